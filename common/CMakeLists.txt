@@ -1,0 +1,43 @@
+# The shared library of the suite, in layers (see DESIGN.md):
+#   rad_core            pure C++ + GLM, no GL header anywhere
+#   rad_gl              needs a current GL context, never creates one, links no GL provider
+#   rad_shell_window    freeglut window  (provider: libGL)
+#   rad_shell_offscreen OSMesa context   (provider: libOSMesa)
+# Files are collected by folder so that a new noun is a new file, not a CMake edit.
+
+file(GLOB RAD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_library(rad_core STATIC ${RAD_CORE_SOURCES})
+target_include_directories(rad_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rad_core PUBLIC rad_options glm::glm
+                               PRIVATE tinyobjloader::tinyobjloader_double PkgConfig::STB)
+target_compile_definitions(rad_core PUBLIC GLM_FORCE_CXX17)
+
+file(GLOB RAD_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
+add_library(rad_gl STATIC ${RAD_GL_SOURCES})
+# Only the headers of OpenGL: the symbols are resolved by the provider each program links.
+target_include_directories(rad_gl PUBLIC ${OPENGL_INCLUDE_DIR})
+target_link_libraries(rad_gl PUBLIC rad_core PRIVATE PkgConfig::STB)
+target_compile_definitions(rad_gl PUBLIC GL_GLEXT_PROTOTYPES
+                                  PRIVATE RAD_FONT_FILE="${RAD_FONT_FILE}"
+                                          RAD_FONT_FILE_BOLD="${RAD_FONT_FILE_BOLD}")
+
+file(GLOB RAD_SHELL_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/common/*.cpp)
+file(GLOB RAD_SHELL_WINDOW CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/window/*.cpp)
+file(GLOB RAD_SHELL_OFFSCREEN CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/offscreen/*.cpp)
+
+add_library(rad_shell_window STATIC ${RAD_SHELL_COMMON} ${RAD_SHELL_WINDOW})
+target_link_libraries(rad_shell_window PUBLIC rad_gl GLUT::GLUT OpenGL::GL)
+target_compile_definitions(rad_shell_window PUBLIC RAD_SHELL_WINDOW=1)
+
+add_library(rad_shell_offscreen STATIC ${RAD_SHELL_COMMON} ${RAD_SHELL_OFFSCREEN})
+target_link_libraries(rad_shell_offscreen PUBLIC rad_gl PkgConfig::OSMESA)
+target_compile_definitions(rad_shell_offscreen PUBLIC RAD_SHELL_OFFSCREEN=1)
+
+# rad_add_program(NAME SOURCES...): the window program NAME and its offscreen twin NAME-offscreen,
+# built from the same sources, each linked with exactly one GL provider.
+function(rad_add_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rad_shell_window)
+  add_executable(${name}-offscreen ${ARGN})
+  target_link_libraries(${name}-offscreen PRIVATE rad_shell_offscreen)
+endfunction()

@@ -1,0 +1,46 @@
+# Tests, by the provider they need:
+#   core/  GL-free claims about the physics and the scene model   -> core_tests
+#   gl/    GL layer in an OSMesa context                          -> gl_tests
+#   cli/   the radiosity program and the offscreen demos, run as a user would -> cli_tests
+#   window/ a freeglut window under xvfb-run                      -> window_check
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(RAD_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(RAD_TEST_OUT ${CMAKE_BINARY_DIR}/test-output)
+file(MAKE_DIRECTORY ${RAD_TEST_OUT})
+
+add_library(rad_test_support INTERFACE)
+target_include_directories(rad_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rad_test_support INTERFACE
+  RAD_TEST_DATA="${RAD_TEST_DATA}" RAD_TEST_OUT="${RAD_TEST_OUT}"
+  RAD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  RAD_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+target_link_libraries(rad_test_support INTERFACE GTest::gtest GTest::gtest_main)
+
+function(rad_test_suite name dir link)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(sources)
+    add_executable(${name} ${sources})
+    target_link_libraries(${name} PRIVATE ${link} rad_test_support)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endif()
+endfunction()
+
+rad_test_suite(core_tests core rad_core)
+rad_test_suite(gl_tests gl rad_shell_offscreen)
+rad_test_suite(cli_tests cli rad_core)
+if(TARGET cli_tests)
+  add_dependencies(cli_tests radiosity)
+endif()
+
+# The window test: a real freeglut window under a virtual X server.
+add_executable(window_check window/window_check.cpp)
+target_link_libraries(window_check PRIVATE rad_shell_window)
+find_program(XVFB_RUN xvfb-run)
+add_test(NAME window.opens_and_draws
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/run_under_xvfb.sh $<TARGET_FILE:window_check>
+                 ${RAD_TEST_OUT}/window_check.png)
+set_tests_properties(window.opens_and_draws PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+add_test(NAME window.no_display_names_the_twin
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/no_display.sh $<TARGET_FILE:window_check>)

@@ -1,0 +1,70 @@
+// The OSMesa shell: a 3.3 core context that really draws. A known triangle covers the pixels
+// inside it and none outside.
+#include "shell/offscreen/offscreen_context.h"
+
+#include "gl/gl.h"
+#include "gl/shader.h"
+
+#include <gtest/gtest.h>
+
+using namespace rad;
+
+TEST(Offscreen, ContextIsCoreProfile33AndNamed) {
+    OffscreenContext ctx(64, 48);
+    EXPECT_FALSE(ctx.info().version.empty());
+    EXPECT_FALSE(ctx.info().renderer.empty());
+    GLint major = 0, minor = 0, mask = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+    EXPECT_GE(major * 10 + minor, 33);
+    EXPECT_TRUE(mask & GL_CONTEXT_CORE_PROFILE_BIT);
+}
+
+TEST(Offscreen, DrawsAKnownTriangle) {
+    const int w = 100, h = 80;
+    OffscreenContext ctx(w, h);
+    GLuint prog = compileProgram(R"(#version 330 core
+layout(location = 0) in vec2 p;
+void main() { gl_Position = vec4(p, 0.0, 1.0); })",
+                                 R"(#version 330 core
+out vec4 c;
+void main() { c = vec4(0.0, 1.0, 0.0, 1.0); })",
+                                 "test triangle");
+    // Lower-left half of the viewport: the triangle (-1,-1) (1,-1) (-1,1).
+    const float tri[] = {-1, -1, 1, -1, -1, 1};
+    GLuint vao, vbo;
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof tri, tri, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glClearColor(0.5f, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glUseProgram(prog);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glFinish();
+    checkGlError("triangle draw");
+    Image8 img = ctx.readPixels(); // top row first
+    const auto* in = img.at(10, h - 10);   // near the bottom-left corner: inside
+    const auto* out = img.at(w - 10, 10);  // near the top-right corner: outside
+    EXPECT_EQ(in[1], 255);
+    EXPECT_EQ(in[0], 0);
+    EXPECT_EQ(out[0], 128);
+    EXPECT_EQ(out[1], 0);
+    // Half of the pixels, give or take the diagonal.
+    int green = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) green += img.at(x, y)[1] == 255;
+    EXPECT_NEAR(green, w * h / 2, w + h);
+    glDeleteBuffers(1, &vbo);
+    glDeleteVertexArrays(1, &vao);
+    glDeleteProgram(prog);
+}
+
+TEST(Offscreen, RefusesAbsurdSizes) {
+    EXPECT_THROW(OffscreenContext(0, 10), GlContextError);
+    EXPECT_THROW(OffscreenContext(10, OffscreenContext::maxSize + 1), GlContextError);
+}

@@ -1,0 +1,5 @@
+# The batch command line: radiosity info | formfactors | solve. It renders hemicubes offscreen,
+# so it links the OSMesa shell.
+file(GLOB RAD_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(radiosity ${RAD_TOOL_SOURCES})
+target_link_libraries(radiosity PRIVATE rad_shell_offscreen CLI11::CLI11 nlohmann_json::nlohmann_json)

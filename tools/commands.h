@@ -1,0 +1,11 @@
+// The subcommands of `radiosity`, one file each. Each add*Command registers its options on the
+// app and a callback that runs it; a callback throws rad::InputError for bad input.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace rad {
+
+void addInfoCommand(CLI::App& app);
+
+} // namespace rad

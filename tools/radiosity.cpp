@@ -1,0 +1,45 @@
+// radiosity: the suite's batch command line.
+//   radiosity info SCENE | info --list      what a scene holds
+// Errors: one line naming what is wrong, a usage line for bad options, non-zero exit.
+#include "commands.h"
+
+#include "core/error.h"
+#include "gl/context_check.h"
+
+#include <cstdio>
+#include <iostream>
+
+int main(int argc, char** argv) {
+    CLI::App app{"radiosity: batch radiosity for diffuse scenes (see README.md)", "radiosity"};
+    app.require_subcommand(1);
+    rad::addInfoCommand(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        // Name the subcommand whose options were wrong, and show how it is used.
+        CLI::App* at = &app;
+        for (auto* sub : app.get_subcommands()) at = sub;
+        std::string usage = at->help();
+        if (auto u = usage.find("Usage:"); u != std::string::npos)
+            usage = usage.substr(u + 7, usage.find('\n', u) - u - 7);
+        std::string name = at->get_parent() ? "radiosity " + at->get_name() : "radiosity";
+        std::cerr << "radiosity: " << e.what() << "\n"
+                  << "usage: " << (at->get_parent() ? "radiosity " : "") << usage << "\n"
+                  << "Run '" << name << " --help' for the options.\n";
+        return 2;
+    } catch (const rad::InputError& e) {
+        std::cerr << "radiosity: " << e.what() << "\n";
+        return 1;
+    } catch (const rad::GlContextError& e) {
+        std::cerr << "radiosity: " << e.what() << "\n";
+        return 3;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "radiosity: out of memory\n";
+        return 4;
+    }
+    return 0;
+}
