@@ -22,6 +22,12 @@ option(RAD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # Warnings (and sanitizers) travel to every target through this INTERFACE target.
 add_library(rad_options INTERFACE)
 target_compile_options(rad_options INTERFACE -Wall -Wextra -Wpedantic)
+if(RAD_FUZZ)
+  # Instrument every library for libFuzzer; only the fuzz targets are built in this preset.
+  target_compile_options(rad_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                               -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(rad_options INTERFACE -fsanitize=address,undefined)
+endif()
 if(RAD_SANITIZE)
   target_compile_options(rad_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                -fno-sanitize-recover=undefined)
@@ -48,6 +54,9 @@ add_subdirectory(demos)
 if(RAD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(RAD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(RAD_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -58,6 +58,7 @@ std::vector<std::array<int, 4>> conformingCuts(const std::vector<const Polygon*>
         for (size_t i = 0; i < polys.size(); ++i) {
             const Polygon& p = *polys[i];
             size_t n = p.vertices.size();
+            if (n > 4) continue; // n-gons are fanned into triangles whole: nothing to tie
             std::array<int*, 4> e{};
             for (size_t k = 0; k < n; ++k) e[k] = &shared[edgeKey(p, k)];
             auto tie = [&](std::initializer_list<size_t> ks) {
@@ -71,7 +72,8 @@ std::vector<std::array<int, 4>> conformingCuts(const std::vector<const Polygon*>
         }
     }
     for (size_t i = 0; i < polys.size(); ++i)
-        for (size_t k = 0; k < polys[i]->vertices.size(); ++k) cuts[i][k] = shared[edgeKey(*polys[i], k)];
+        for (size_t k = 0; k < std::min<size_t>(4, polys[i]->vertices.size()); ++k)
+            cuts[i][k] = shared[edgeKey(*polys[i], k)];
     return cuts;
 }
 

@@ -61,7 +61,7 @@ void forEachLine(const std::string& text, const std::string& file,
     while (std::getline(is, line)) {
         ++number;
         for (unsigned char c : line)
-            if (c == 0 || (c < 32 && c != '\t' && c != '\r' && c != '\f' && c != '\v'))
+            if (c == 0 || (c < 32 && c != '\t' && c != '\r'))
                 throw InputError(located(file, number, "binary data: this is not a text OBJ/MTL file"));
         if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
         auto words = splitWords(line);
@@ -228,6 +228,10 @@ Scene buildScene(const std::string& objText, const std::string& file,
             std::vector<point3> loop;
             for (size_t k = 0; k < n; ++k) {
                 int vi = mesh.indices[offset + k].vertex_index;
+                // The line check above agrees with tinyobjloader on every index; this guards
+                // the two parsers against ever disagreeing.
+                if (vi < 0 || 3 * size_t(vi) + 2 >= attrib.vertices.size())
+                    throw InputError(located(file, 0, "face vertex index out of range"));
                 loop.push_back({attrib.vertices[3 * size_t(vi)], attrib.vertices[3 * size_t(vi) + 1],
                                 attrib.vertices[3 * size_t(vi) + 2]});
             }

@@ -51,12 +51,20 @@ double Polygon::planarityError() const {
 }
 
 bool Polygon::isConvex() const {
-    for (size_t i = 0; i < vertices.size(); ++i) {
+    // Convex: every vertex lies on the inner side of every edge. (Checking only that all
+    // corners turn the same way would accept a pentagram, which winds twice.)
+    const size_t n = vertices.size();
+    for (size_t i = 0; i < n; ++i) {
         const point3& a = vertices[i];
-        const point3& b = vertices[(i + 1) % vertices.size()];
-        const point3& c = vertices[(i + 2) % vertices.size()];
-        if (glm::dot(glm::cross(b - a, c - b), normal) < -1e-12 * glm::length(b - a) * glm::length(c - b))
-            return false;
+        const point3& b = vertices[(i + 1) % n];
+        vec3 edge = b - a;
+        double len = glm::length(edge);
+        if (len == 0) return false; // a repeated vertex
+        for (size_t k = 0; k < n; ++k) {
+            if (k == i || k == (i + 1) % n) continue;
+            vec3 r = vertices[k] - a;
+            if (glm::dot(glm::cross(edge, r), normal) < -1e-12 * len * glm::length(r)) return false;
+        }
     }
     return true;
 }
