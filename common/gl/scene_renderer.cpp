@@ -1,0 +1,366 @@
+#include "gl/scene_renderer.h"
+
+#include "core/camera_matrices.h"
+#include "gl/context_check.h"
+#include "gl/shader.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace rad {
+
+namespace {
+
+// One program per (shading, output) pair, chosen by #defines, so that llvmpipe runs no branch
+// and no lookup it does not need. FLAT: the value is the element's, the same on its corners (a
+// flat varying, exact); else interpolated. OUTPUT: 0 linear radiance, 1 tone-mapped sRGB,
+// 2 false colour.
+const char* sceneVs = R"(
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 vertexValue;
+uniform mat4 clipFromWorld;
+#if FLAT
+flat out vec3 value;
+#else
+out vec3 value;
+#endif
+void main() {
+    value = vertexValue;
+    gl_Position = clipFromWorld * vec4(position, 1.0);
+})";
+
+const char* sceneFs = R"(
+#if FLAT
+flat in vec3 value;
+#else
+in vec3 value;
+#endif
+uniform float valueToRadiance, exposure, scaleLo, scaleHi;
+uniform int scaleLog;
+uniform sampler1D scaleTable;
+out vec4 colour;
+float srgb(float x) {
+    x = clamp(x, 0.0, 1.0);
+    return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
+}
+void main() {
+#if OUTPUT == 2
+    float l = dot(value, vec3(0.2126, 0.7152, 0.0722));
+    float t = scaleLog != 0 ? (l > 0.0 ? (log2(l) - log2(scaleLo)) / (log2(scaleHi) - log2(scaleLo)) : 0.0)
+                            : (l - scaleLo) / (scaleHi - scaleLo);
+    colour = vec4(texture(scaleTable, (clamp(t, 0.0, 1.0) * 255.0 + 0.5) / 256.0).rgb, 1.0);
+#elif OUTPUT == 1
+    vec3 d = value * valueToRadiance * exposure;
+    colour = vec4(srgb(d.r), srgb(d.g), srgb(d.b), 1.0);
+#else
+    colour = vec4(value * valueToRadiance, 1.0);
+#endif
+})";
+
+const char* lineVs = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 clipFromWorld;
+void main() { gl_Position = clipFromWorld * vec4(position, 1.0); })";
+
+const char* lineFs = R"(#version 330 core
+uniform vec3 lineColour;
+out vec4 colour;
+void main() { colour = vec4(lineColour, 1.0); })";
+
+glm::mat4 toFloat(const glm::dmat4& m) {
+    return glm::mat4(m);
+}
+
+GLuint makeBuffer(GLenum target, const void* data, size_t bytes, GLenum usage) {
+    GLuint b = 0;
+    glGenBuffers(1, &b);
+    glBindBuffer(target, b);
+    glBufferData(target, GLsizeiptr(bytes), data, usage);
+    return b;
+}
+
+void attribute(GLuint index, GLuint buffer) {
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+}
+
+} // namespace
+
+SceneRenderer::SceneRenderer(const Mesh& mesh) {
+    elementCount_ = int(mesh.elements.size());
+    vertexCount_ = int(mesh.vertices.size());
+    lineProgram_ = compileProgram(lineVs, lineFs, "scene wireframe");
+
+    // Shared layout: the mesh's vertices, and each element as a fan of triangles over its corners.
+    std::vector<float> positions;
+    positions.reserve(mesh.vertices.size() * 3);
+    for (const point3& p : mesh.vertices) {
+        bounds_.add(p);
+        positions.insert(positions.end(), {float(p.x), float(p.y), float(p.z)});
+    }
+    // Flat layout: a copy of every element's corners, so each can carry the element's value.
+    std::vector<float> cornerPositions;
+    std::vector<GLuint> triangles, flatTriangles;
+    std::vector<std::pair<GLuint, GLuint>> edges;
+    for (int e = 0; e < elementCount_; ++e) {
+        const Element& el = mesh.elements[size_t(e)];
+        GLuint first = GLuint(cornerElement_.size());
+        for (int k = 0; k < el.cornerCount; ++k) {
+            const point3& p = mesh.vertices[size_t(el.corners[size_t(k)])];
+            cornerPositions.insert(cornerPositions.end(), {float(p.x), float(p.y), float(p.z)});
+            cornerElement_.push_back(e);
+        }
+        for (int k = 1; k + 1 < el.cornerCount; ++k) {
+            triangles.insert(triangles.end(), {GLuint(el.corners[0]), GLuint(el.corners[size_t(k)]),
+                                               GLuint(el.corners[size_t(k + 1)])});
+            flatTriangles.insert(flatTriangles.end(),
+                                 {first, first + GLuint(k), first + GLuint(k + 1)});
+        }
+        for (int k = 0; k < el.cornerCount; ++k) {
+            GLuint a = GLuint(el.corners[size_t(k)]),
+                   b = GLuint(el.corners[size_t((k + 1) % el.cornerCount)]);
+            edges.emplace_back(std::min(a, b), std::max(a, b));
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<GLuint> edgeIndices;
+    edgeIndices.reserve(edges.size() * 2);
+    for (auto [a, b] : edges) edgeIndices.insert(edgeIndices.end(), {a, b});
+    triangleCount_ = int(triangles.size() / 3);
+    edgeCount_ = int(edges.size());
+
+    const size_t floatBytes = sizeof(float);
+    glGenVertexArrays(1, &sharedVao_);
+    glBindVertexArray(sharedVao_);
+    positions_ = makeBuffer(GL_ARRAY_BUFFER, positions.data(), positions.size() * floatBytes,
+                            GL_STATIC_DRAW);
+    attribute(0, positions_);
+    std::vector<float> zeros(std::max(positions.size(), cornerPositions.size()), 0.f);
+    vertexValues_ =
+        makeBuffer(GL_ARRAY_BUFFER, zeros.data(), positions.size() * floatBytes, GL_DYNAMIC_DRAW);
+    attribute(1, vertexValues_);
+    triangles_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, triangles.data(),
+                            triangles.size() * sizeof(GLuint), GL_STATIC_DRAW);
+
+    glGenVertexArrays(1, &flatVao_);
+    glBindVertexArray(flatVao_);
+    cornerPositions_ = makeBuffer(GL_ARRAY_BUFFER, cornerPositions.data(),
+                                  cornerPositions.size() * floatBytes, GL_STATIC_DRAW);
+    attribute(0, cornerPositions_);
+    cornerValues_ = makeBuffer(GL_ARRAY_BUFFER, zeros.data(), cornerPositions.size() * floatBytes,
+                               GL_DYNAMIC_DRAW);
+    attribute(1, cornerValues_);
+    flatTriangles_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, flatTriangles.data(),
+                                flatTriangles.size() * sizeof(GLuint), GL_STATIC_DRAW);
+
+    glGenVertexArrays(1, &lineVao_);
+    glBindVertexArray(lineVao_);
+    attribute(0, positions_);
+    edges_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIndices.data(),
+                        edgeIndices.size() * sizeof(GLuint), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+
+    // The false-colour table, the same one the legend draws (core/colour_scale).
+    std::vector<float> table;
+    for (const Rgb& c : scaleTable(256))
+        table.insert(table.end(), {float(c.r), float(c.g), float(c.b)});
+    glGenTextures(1, &scaleTexture_);
+    glBindTexture(GL_TEXTURE_1D, scaleTexture_);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB32F, 256, 0, GL_RGB, GL_FLOAT, table.data());
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_1D, 0);
+    checkGlError("scene renderer upload");
+}
+
+SceneRenderer::~SceneRenderer() {
+    GLuint buffers[] = {positions_,    vertexValues_,  triangles_, cornerPositions_,
+                        cornerValues_, flatTriangles_, edges_};
+    glDeleteBuffers(7, buffers);
+    glDeleteTextures(1, &scaleTexture_);
+    GLuint vaos[] = {sharedVao_, flatVao_, lineVao_};
+    glDeleteVertexArrays(3, vaos);
+    for (auto& row : programs_)
+        for (GLuint p : row)
+            if (p) glDeleteProgram(p);
+    glDeleteProgram(lineProgram_);
+}
+
+GLuint SceneRenderer::program(bool flat, int output) const {
+    GLuint& p = programs_[flat ? 1 : 0][output];
+    if (!p) {
+        std::string head = "#version 330 core\n#define FLAT " + std::to_string(flat ? 1 : 0) +
+                           "\n#define OUTPUT " + std::to_string(output) + "\n";
+        p = compileProgram((head + sceneVs).c_str(), (head + sceneFs).c_str(), "scene renderer");
+        glUseProgram(p);
+        glUniform1i(glGetUniformLocation(p, "scaleTable"), 0);
+    }
+    return p;
+}
+
+void SceneRenderer::setElementValues(const std::vector<Rgb>& values) {
+    if (int(values.size()) != elementCount_)
+        throw std::invalid_argument("scene renderer: " + std::to_string(values.size()) +
+                                    " element values for " + std::to_string(elementCount_) +
+                                    " elements");
+    std::vector<float> packed;
+    packed.reserve(cornerElement_.size() * 3);
+    for (int e : cornerElement_) {
+        const Rgb& v = values[size_t(e)];
+        packed.insert(packed.end(), {float(v.r), float(v.g), float(v.b)});
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, cornerValues_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(packed.size() * sizeof(float)), packed.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void SceneRenderer::setVertexValues(const std::vector<Rgb>& values) {
+    if (int(values.size()) != vertexCount_)
+        throw std::invalid_argument("scene renderer: " + std::to_string(values.size()) +
+                                    " vertex values for " + std::to_string(vertexCount_) +
+                                    " vertices");
+    std::vector<float> packed;
+    packed.reserve(values.size() * 3);
+    for (const Rgb& v : values) packed.insert(packed.end(), {float(v.r), float(v.g), float(v.b)});
+    glBindBuffer(GL_ARRAY_BUFFER, vertexValues_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(packed.size() * sizeof(float)), packed.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void SceneRenderer::drawFill(const glm::dmat4& clipFromWorld, const SceneStyle& style,
+                             int output) const {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE); // both sides: a wall seen from behind still shows its radiosity
+    glDisable(GL_BLEND);
+    bool flat = style.shading == Shading::flat;
+    GLuint p = program(flat, style.falseColour ? 2 : output);
+    glUseProgram(p);
+    glm::mat4 m = toFloat(clipFromWorld);
+    glUniformMatrix4fv(glGetUniformLocation(p, "clipFromWorld"), 1, GL_FALSE, &m[0][0]);
+    glUniform1f(glGetUniformLocation(p, "valueToRadiance"), float(style.valueToRadiance));
+    glUniform1f(glGetUniformLocation(p, "exposure"), float(style.tonemap.exposure));
+    glUniform1f(glGetUniformLocation(p, "scaleLo"), float(style.scale.lo));
+    glUniform1f(glGetUniformLocation(p, "scaleHi"), float(style.scale.hi));
+    glUniform1i(glGetUniformLocation(p, "scaleLog"), style.scale.log ? 1 : 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_1D, scaleTexture_);
+    if (style.wireframe) {
+        glEnable(GL_POLYGON_OFFSET_FILL); // push the fill back so the outlines win the depth test
+        glPolygonOffset(1.f, 1.f);
+    }
+    glBindVertexArray(flat ? flatVao_ : sharedVao_);
+    glDrawElements(GL_TRIANGLES, GLsizei(triangleCount_ * 3), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void SceneRenderer::draw(const glm::dmat4& clipFromWorld, const SceneStyle& style) const {
+    drawFill(clipFromWorld, style, 1);
+    if (style.wireframe) {
+        glUseProgram(lineProgram_);
+        glm::mat4 m = toFloat(clipFromWorld);
+        glUniformMatrix4fv(glGetUniformLocation(lineProgram_, "clipFromWorld"), 1, GL_FALSE,
+                           &m[0][0]);
+        glUniform3f(glGetUniformLocation(lineProgram_, "lineColour"), float(style.wireColour.r),
+                    float(style.wireColour.g), float(style.wireColour.b));
+        glDepthFunc(GL_LEQUAL);
+        glBindVertexArray(lineVao_);
+        glDrawElements(GL_LINES, GLsizei(edgeCount_ * 2), GL_UNSIGNED_INT, nullptr);
+        glDepthFunc(GL_LESS);
+    }
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+void SceneRenderer::drawRadiance(const glm::dmat4& clipFromWorld, const SceneStyle& style) const {
+    drawFill(clipFromWorld, style, 0);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+FloatTarget::FloatTarget(int width, int height) : width_(width), height_(height) {
+    if (width <= 0 || height <= 0)
+        throw GlContextError("float target: size " + std::to_string(width) + "x" +
+                             std::to_string(height));
+    glGenFramebuffers(1, &fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glGenRenderbuffers(1, &colour_);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+    glGenRenderbuffers(1, &depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw GlContextError("float target: the RGBA32F framebuffer is incomplete (status " +
+                             std::to_string(status) + ")");
+}
+
+FloatTarget::~FloatTarget() {
+    glDeleteFramebuffers(1, &fbo_);
+    GLuint rb[] = {colour_, depth_};
+    glDeleteRenderbuffers(2, rb);
+}
+
+void FloatTarget::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, width_, height_);
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+ImageF FloatTarget::read() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFinish();
+    std::vector<float> rgba(size_t(width_) * size_t(height_) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
+    ImageF img(width_, height_);
+    for (int y = 0; y < height_; ++y) // GL's bottom row first -> top row first
+        for (int x = 0; x < width_; ++x) {
+            const float* src = &rgba[(size_t(height_ - 1 - y) * size_t(width_) + size_t(x)) * 4];
+            float* dst = img.at(x, y);
+            dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
+        }
+    checkGlError("float target read-back");
+    return img;
+}
+
+ImageF renderRadiance(const SceneRenderer& renderer, const Camera& camera, int width, int height,
+                      const SceneStyle& style) {
+    FloatTarget target(width, height);
+    target.bind();
+    renderer.drawRadiance(
+        clipFromWorld(camera, double(width) / height, depthRangeFor(camera, renderer.bounds())),
+        style);
+    ImageF img = target.read();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return img;
+}
+
+Image8 renderImage(const SceneRenderer& renderer, const Camera& camera, int width, int height,
+                   const SceneStyle& style) {
+    ImageF img = renderRadiance(renderer, camera, width, height, style);
+    if (!style.falseColour) return tonemapImage(img, style.tonemap);
+    Image8 out(width, height); // false colour: the float target already holds display values
+    for (size_t i = 0; i < size_t(width) * size_t(height); ++i) {
+        for (size_t c = 0; c < 3; ++c)
+            out.rgba[4 * i + c] =
+                std::uint8_t(std::clamp(img.rgb[3 * i + c], 0.f, 1.f) * 255.f + 0.5f);
+        out.rgba[4 * i + 3] = 255;
+    }
+    return out;
+}
+
+} // namespace rad
