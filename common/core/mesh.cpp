@@ -117,6 +117,7 @@ struct Builder {
 
 Mesh meshScene(const Scene& scene, const MeshOptions& options) {
     Mesh mesh;
+    mesh.metresPerUnit = scene.metresPerUnit;
     double quantum = std::max(1e-9, scene.bounds().diagonal() * 1e-9);
     Builder b{mesh, quantum, {}};
     double elementSize = options.elementSize > 0 ? options.elementSize : options.patchSize;

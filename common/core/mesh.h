@@ -31,6 +31,16 @@ struct Patch {
     Polygon polygon;           // its outline (convex), with normal, area, centroid
 };
 
+// A vertex in the middle of another element's edge (left by adaptive subdivision): for display
+// its value is interpolated along that edge, so Gouraud shading shows no crack at the T.
+struct HangingVertex {
+    int vertex = -1;  // the hanging vertex
+    int host = -1;    // the element whose edge it lies on (not one of its corners)
+    int from = -1;    // that edge's end vertices
+    int to = -1;
+    double t = 0.5;   // position along the edge: (1 - t) * from + t * to
+};
+
 struct MeshOptions {
     double patchSize = 0;   // largest patch edge, scene units; 0: one patch per polygon
     double elementSize = 0; // largest element edge; 0: one element per patch
@@ -42,11 +52,14 @@ struct Mesh {
     std::vector<Patch> patches;
     std::vector<Rgb> surfaceRho;      // per surface, from its material
     std::vector<Rgb> surfaceEmission; // per surface, W/m²
+    double metresPerUnit = 1;         // from the scene: areas in watts need (metres/unit)²
+    std::vector<HangingVertex> hanging; // T-vertices (empty for a uniform mesh)
 
     const Rgb& rho(const Element& e) const { return surfaceRho[size_t(e.surface)]; }
     const Rgb& emission(const Element& e) const { return surfaceEmission[size_t(e.surface)]; }
     Polygon elementPolygon(int e) const; // an element's outline as a Polygon
     double totalArea() const;
+    double squareMetresPerUnit() const { return metresPerUnit * metresPerUnit; }
 };
 
 // Cuts every polygon of the scene into a grid (quads) or a triangular grid (triangles) whose

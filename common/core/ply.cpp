@@ -1,0 +1,51 @@
+#include "core/ply.h"
+
+#include "core/image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace rad {
+
+namespace {
+// Linear [0,1] to the sRGB curve, 8 bits.
+int srgb8(double linear) {
+    const double x = std::clamp(linear, 0.0, 1.0);
+    const double s = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
+    return int(std::lround(255 * s));
+}
+} // namespace
+
+std::string plyText(const Mesh& mesh, const std::vector<Radiosity>& vertexRadiosity, double exposure) {
+    std::ostringstream out;
+    out.precision(9);
+    out << "ply\nformat ascii 1.0\n"
+        << "comment radiosity solution: colour = sRGB(exposure * B / pi), radiosity = B in W/m^2\n"
+        << "element vertex " << mesh.vertices.size() << "\n"
+        << "property float x\nproperty float y\nproperty float z\n"
+        << "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+        << "property float radiosity_r\nproperty float radiosity_g\nproperty float radiosity_b\n"
+        << "element face " << mesh.elements.size() << "\n"
+        << "property list uchar int vertex_indices\nend_header\n";
+    for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+        const point3& p = mesh.vertices[v];
+        const Radiosity& B = vertexRadiosity[v];
+        const Rgb L = exposure * B / pi;
+        out << p.x << ' ' << p.y << ' ' << p.z << ' ' << srgb8(L.r) << ' ' << srgb8(L.g) << ' ' << srgb8(L.b) << ' '
+            << B.r << ' ' << B.g << ' ' << B.b << '\n';
+    }
+    for (auto& e : mesh.elements) {
+        out << e.cornerCount;
+        for (int k = 0; k < e.cornerCount; ++k) out << ' ' << e.corners[size_t(k)];
+        out << '\n';
+    }
+    return out.str();
+}
+
+void writePly(const std::string& path, const Mesh& mesh, const std::vector<Radiosity>& vertexRadiosity,
+              double exposure) {
+    writeFileAtomically(path, plyText(mesh, vertexRadiosity, exposure));
+}
+
+} // namespace rad
