@@ -1,0 +1,116 @@
+// The item-buffer hemicube (course steps 5 and 6): the receivers are uploaded once; for a point
+// and a normal the whole scene is drawn with the Z-buffer into the five faces of a hemicube, each
+// receiver k with its own id k + 1 in an integer colour target (R32UI: exact ids, no blending,
+// dithering or sRGB), so each cell holds the nearest receiver seen through it. Reading the ids
+// back and adding the cells' delta form factors per id gives the whole row F(dA -> j).
+//
+// The five faces share one framebuffer, laid out as the unfolded cross of core/hemicube.h, and
+// are read back at once. Needs a current OpenGL 3.3 core context; creates none.
+#pragma once
+
+#include "core/formfactor_row.h"
+#include "core/hemicube.h"
+#include "core/mesh.h"
+#include "gl/gl.h"
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+namespace rad {
+
+struct HemicubeSettings {
+    int resolution = 128;              // R: cells along the top face's edge (even, 2 .. maxResolution)
+    DeltaRule rule = DeltaRule::exact; // delta form factors: exact cell integrals or cell centres
+    double nearFraction = 1e-3;        // near plane distance, as a fraction of the scene's diagonal
+    bool cullFaces = true;             // draw each receiver only into the faces that may see it
+    bool randomRotation = false;       // turn the hemicube about the normal at random (anti-aliasing)
+    uint64_t seed = 1;                 // seed of those random turns (reproducible)
+
+    static constexpr int maxResolution = 4096; // the cross image is 2R x 2R
+};
+
+// What one hemicube draws.
+struct HemicubeDraw {
+    std::vector<int> skip;  // receivers not drawn at all (the shooter's own elements)
+    std::vector<int> only;  // when not empty: draw only these receivers (no occlusion by others)
+    bool readBack = true;   // false: draw and finish, keep no ids (the benchmark's bare draw)
+};
+
+class HemicubeRenderer {
+  public:
+    // Uploads the receivers (convex polygons; receiver k gets id k + 1). Throws InputError when
+    // the settings are out of range or there are more than 2^32 - 2 receivers, GlContextError
+    // when the context cannot hold a 2R x 2R integer target.
+    HemicubeRenderer(const std::vector<Polygon>& receivers, const HemicubeSettings& settings = {});
+    HemicubeRenderer(const Mesh& mesh, const HemicubeSettings& settings = {});
+    ~HemicubeRenderer();
+    HemicubeRenderer(const HemicubeRenderer&) = delete;
+    HemicubeRenderer& operator=(const HemicubeRenderer&) = delete;
+
+    // Draws the hemicube at `point` with unit `normal` into the five faces and reads the ids back.
+    // Leaves the previous framebuffer and viewport bound; changes the program and vertex array.
+    void render(const point3& point, const vec3& normal, const HemicubeDraw& draw = {});
+    // Adds weight * (the delta form factors per id of the last render) to row (size receiverCount()).
+    void addRow(double weight, std::vector<double>& row) const;
+
+    size_t receiverCount() const { return receiverCount_; }
+    const HemicubeSettings& settings() const { return settings_; }
+    const Hemicube& hemicube() const { return cube_; }           // faces, layout, delta table
+    const TangentFrame& lastFrame() const { return frame_; }     // the frame of the last render
+    // The last item buffers: the cross image, (2R)^2 ids, rows bottom first (id 0 = nothing).
+    const std::vector<uint32_t>& items() const { return items_; }
+    // The last item buffer of one face, width x height ids, rows bottom first.
+    std::vector<uint32_t> faceItems(HemicubeFace f) const;
+    // The integer texture (GL_R32UI, 2R x 2R) the faces are drawn into, for a demo to show.
+    GLuint itemTexture() const { return colour_; }
+    double nearDistance() const { return near_; }
+    // Triangles drawn by the last render, over all faces (for the benchmark's notes).
+    size_t lastTriangleCount() const { return lastTriangles_; }
+
+  private:
+    void upload(const std::vector<Polygon>& receivers, const Bounds& bounds);
+
+    HemicubeSettings settings_;
+    Hemicube cube_;
+    TangentFrame frame_;
+    std::mt19937_64 rng_;
+    size_t receiverCount_ = 0;
+    double near_ = 0, far_ = 0;
+    point3 origin_{0, 0, 0}; // vertex positions are uploaded relative to the scene's centre
+    std::vector<point3> positions_;          // every receiver's vertices, world coordinates
+    std::vector<uint32_t> firstVertex_;      // receiver k: vertices firstVertex_[k] .. [k + 1]
+    std::vector<uint32_t> indices_[hemicubeFaceCount];
+    std::vector<uint32_t> outcodes_;
+    std::vector<uint32_t> items_;
+    size_t lastTriangles_ = 0;
+    GLuint program_ = 0, vao_ = 0, vbo_ = 0, ibo_ = 0, fbo_ = 0, colour_ = 0, depth_ = 0;
+    GLint clipFromWorldLoc_ = -1;
+};
+
+// The hemicube row for the solvers: one hemicube per sample point of the shooter, each weighted
+// by its share of the patch; the shooter's own receivers (skipReceivers) are not drawn.
+class HemicubeRow : public FormFactorRow {
+  public:
+    // Uses a renderer the caller keeps (a demo that also shows its faces).
+    explicit HemicubeRow(HemicubeRenderer& renderer) : renderer_(&renderer) {}
+    // Owns a renderer of the mesh's elements (needs a current context).
+    explicit HemicubeRow(const Mesh& mesh, const HemicubeSettings& settings = {})
+        : owned_(std::make_unique<HemicubeRenderer>(mesh, settings)), renderer_(owned_.get()) {}
+    HemicubeRenderer& renderer() { return *renderer_; }
+
+    size_t receiverCount() const override { return renderer_->receiverCount(); }
+    void computeRow(const Shooter& shooter, std::vector<double>& row) override;
+    const char* name() const override { return "hemicube"; }
+
+  private:
+    std::unique_ptr<HemicubeRenderer> owned_;
+    HemicubeRenderer* renderer_;
+};
+
+// Throws InputError unless `count` receivers fit in 32-bit item ids (k + 1 <= 2^32 - 1; 0 is
+// reserved for "nothing").
+void checkItemIdCapacity(size_t count);
+
+} // namespace rad

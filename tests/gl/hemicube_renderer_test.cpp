@@ -1,0 +1,225 @@
+// The item-buffer hemicube against exact point values (ANALYTIC.md §1, §4.2), its rules (the
+// shooter is not drawn, back faces occlude but receive nothing, ids are exact) and closure.
+#include "gl/hemicube_renderer.h"
+
+#include "core/builtin_scenes.h"
+#include "core/error.h"
+#include "core/formfactor_analytic.h"
+#include "core/lambert.h"
+#include "core/mesh.h"
+#include "shell/offscreen/offscreen_context.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace rad;
+
+namespace {
+Polygon polygon(std::vector<point3> v) {
+    Polygon p{std::move(v)};
+    p.init();
+    return p;
+}
+
+HemicubeSettings at(int R) {
+    HemicubeSettings s;
+    s.resolution = R;
+    return s;
+}
+
+// F from a point to receiver 0 by the hemicube.
+double hemicubeValue(HemicubeRenderer& r, const point3& p, const vec3& n, int receiver = 0) {
+    r.render(p, n);
+    std::vector<double> row(r.receiverCount(), 0.0);
+    r.addRow(1.0, row);
+    return row[size_t(receiver)];
+}
+
+// The configurations of ANALYTIC.md §1: parallel (centred and corner), perpendicular, tilted.
+struct Config {
+    const char* name;
+    point3 p;
+    vec3 n;
+    Polygon target; // its front faces p
+};
+
+std::vector<Config> configs() {
+    return {
+        // Off the cell grid (an outline on cell edges would be exact; see the next test).
+        {"parallel", {0, 0, 0}, {0, 0, 1},
+         polygon({{-0.437, -0.291, 1}, {-0.437, 0.709, 1}, {0.563, 0.709, 1}, {0.563, -0.291, 1}})},
+        {"parallel wide", {0.05, -0.17, 0}, {0, 0, 1}, polygon({{0, 0, 1.3}, {0, 1, 1.3}, {2, 1, 1.3}, {2, 0, 1.3}})},
+        {"perpendicular", {0, 0, 0}, {0, 0, 1}, polygon({{-0.7, 2, 0}, {0.9, 2, 0}, {0.9, 2, 1.3}, {-0.7, 2, 1.3}})},
+        {"tilted", {0, 0, 0}, glm::normalize(vec3{0.3, -0.2, 1}),
+         polygon({{-0.430537, 0.782085, 1.195071}, {1.000156, 0.684324, 1.646250}, {0.831808, -0.488803, 1.859397},
+                  {-0.598884, -0.391042, 1.408219}})},
+    };
+}
+} // namespace
+
+// The hemicube error is the cells cut by the target's outline: it falls about as 1/R. Claims:
+// below 0.5% at R = 256 for these large targets (F from 0.03 to 0.24), and the error at R = 512
+// at least 2x smaller than at R = 64 (a single resolution can be lucky; a factor 8 cannot).
+TEST(HemicubeRenderer, ConvergesToTheExactPointValue) {
+    OffscreenContext ctx(16, 16);
+    for (const Config& c : configs()) {
+        double exact = pointToPolygon(c.p, c.n, c.target.vertices);
+        double err[4];
+        int k = 0;
+        for (int R : {64, 128, 256, 512}) {
+            HemicubeRenderer r({c.target}, at(R));
+            err[k++] = std::abs(hemicubeValue(r, c.p, c.n) - exact) / exact;
+        }
+        EXPECT_LT(err[2], 0.005) << c.name;
+        EXPECT_LT(err[3], err[0] / 2) << c.name << " " << err[0] << " " << err[3];
+        EXPECT_LT(err[3], 0.005) << c.name;
+    }
+}
+
+// ANALYTIC.md §4.2: a floor point of the Cornell box sees the light unoccluded: 0.00992636.
+// The light is small (F ~ 0.01, about 40 x 30 cells at R = 256), so its outline error is
+// larger than for the big targets: 1%.
+// A target whose outline runs along cell edges covers whole cells only: with the exact table the
+// hemicube is then exact, up to rounding (1e-12). The unit square centred at distance 1 is one
+// (its edges at +-0.5 fall on cell edges for R divisible by 4).
+TEST(HemicubeRenderer, OutlineOnCellEdgesIsExactWithTheExactTable) {
+    OffscreenContext ctx(16, 16);
+    Polygon square = polygon({{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}});
+    for (int R : {8, 64, 256}) {
+        HemicubeRenderer r({square}, at(R));
+        EXPECT_NEAR(hemicubeValue(r, {0, 0, 0}, {0, 0, 1}), 4 * formFactorB3(0.5, 0.5, 1), 1e-12) << R;
+    }
+}
+
+TEST(HemicubeRenderer, CornellFloorPointSeesTheLight) {
+    OffscreenContext ctx(16, 16);
+    Scene cornell = cornellBox();
+    std::vector<Polygon> receivers;
+    int light = -1;
+    for (auto& s : cornell.surfaces)
+        for (auto& p : s.polygons) {
+            if (s.name == "light") light = int(receivers.size());
+            receivers.push_back(p);
+        }
+    ASSERT_GE(light, 0);
+    HemicubeRenderer r(receivers, at(256));
+    double viaWholeScene = hemicubeValue(r, {100, 0, 450}, {0, 1, 0}, light);
+    EXPECT_NEAR(viaWholeScene, 0.00992636, 0.01 * 0.00992636);
+    // Only the light drawn: the same cells (nothing occludes it from there).
+    HemicubeDraw only;
+    only.only = {light};
+    r.render({100, 0, 450}, {0, 1, 0}, only);
+    std::vector<double> row(receivers.size(), 0.0);
+    r.addRow(1.0, row);
+    EXPECT_DOUBLE_EQ(row[size_t(light)], viaWholeScene);
+    for (size_t j = 0; j < row.size(); ++j)
+        if (int(j) != light) {
+            EXPECT_EQ(row[j], 0.0);
+        }
+}
+
+// In a closed box every cell sees some element: each row sums to the table's total, 1 for the
+// exact table (up to the 1e-12 of the table and of the sums) and 1 + 3.308e-5 for the
+// cell-centre table at R = 128 (ANALYTIC.md §2.1).
+TEST(HemicubeRenderer, ClosedBoxRowsSumToTheTableTotal) {
+    OffscreenContext ctx(16, 16);
+    Mesh mesh = meshScene(furnaceCube(), {0.5, 0.25});
+    for (DeltaRule rule : {DeltaRule::exact, DeltaRule::cellCentre}) {
+        HemicubeSettings s = at(128);
+        s.rule = rule;
+        HemicubeRow row(mesh, s);
+        double expected = rule == DeltaRule::exact ? 1.0 : 1.0 + 3.308e-5;
+        std::vector<double> f;
+        for (size_t i = 0; i < mesh.patches.size(); ++i) {
+            const Patch& p = mesh.patches[i];
+            row.computeRow({p.polygon, 2, p.elements}, f);
+            double sum = 0;
+            for (double x : f) sum += x;
+            EXPECT_NEAR(sum, expected, 1e-9) << "patch " << i;
+            for (int e : p.elements) EXPECT_EQ(f[size_t(e)], 0.0); // the shooter is not drawn
+        }
+    }
+}
+
+TEST(HemicubeRenderer, BackFacesOccludeButReceiveNothing) {
+    OffscreenContext ctx(16, 16);
+    Polygon target = polygon({{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}});
+    // A square between the point and the target, turned away from the point.
+    // (turned by 30 degrees, so that its outline does not run along the cell grid; its corners
+    // at 0.15 sqrt 2 / 0.5 = 0.42 < 0.5 from the axis stay inside the target's cone).
+    auto turned = [](double x, double y) {
+        double c = std::cos(pi / 6), s = std::sin(pi / 6);
+        return point3{c * x - s * y, s * x + c * y, 0.5};
+    };
+    Polygon awayFacing = polygon({turned(-0.15, -0.15), turned(0.15, -0.15), turned(0.15, 0.15), turned(-0.15, 0.15)});
+    HemicubeRenderer r({target, awayFacing}, at(256));
+    r.render({0, 0, 0}, {0, 0, 1});
+    std::vector<double> row(2, 0.0);
+    r.addRow(1.0, row);
+    EXPECT_EQ(row[1], 0.0);
+    // The target loses exactly the solid angle the occluder covers (it lies wholly inside the
+    // target's): F = 4 B3(0.5, 0.5, 1) - F(occluder, seen as if it faced the point). The
+    // target's outline is on cell edges (exact); the occluder's outline error at R = 256 is
+    // ~0.1% of its ~0.1, i.e. ~0.1% of the difference: 1%.
+    std::vector<point3> occluderFacing(awayFacing.vertices.rbegin(), awayFacing.vertices.rend());
+    double occluded = 4 * formFactorB3(0.5, 0.5, 1) - pointToPolygon({0, 0, 0}, {0, 0, 1}, occluderFacing);
+    EXPECT_NEAR(row[0], occluded, 0.01 * occluded);
+    // Skipping the occluder gives the target back whole.
+    HemicubeDraw skip;
+    skip.skip = {1};
+    r.render({0, 0, 0}, {0, 0, 1}, skip);
+    std::vector<double> whole(2, 0.0);
+    r.addRow(1.0, whole);
+    EXPECT_NEAR(whole[0], 4 * formFactorB3(0.5, 0.5, 1), 0.005 * whole[0]);
+}
+
+// The ids in the item buffer are exactly the receivers': a 300 x 300 grid of squares (90000
+// receivers, ids past 16 bits) over the top face at R = 512; every cell whose centre is clear of
+// a square's edge (by 2% of a square, far more than the rasteriser's subpixel snapping) holds
+// exactly the id of the square above its centre.
+TEST(HemicubeRenderer, IdsAreExactBeyond16Bits) {
+    OffscreenContext ctx(16, 16);
+    const int n = 300;
+    std::vector<Polygon> squares;
+    for (int iy = 0; iy < n; ++iy)
+        for (int ix = 0; ix < n; ++ix) {
+            double x0 = -1 + 2.0 * ix / n, x1 = -1 + 2.0 * (ix + 1) / n;
+            double y0 = -1 + 2.0 * iy / n, y1 = -1 + 2.0 * (iy + 1) / n;
+            squares.push_back(polygon({{x0, y0, 1}, {x0, y1, 1}, {x1, y1, 1}, {x1, y0, 1}}));
+        }
+    HemicubeRenderer r(squares, at(512));
+    r.render({0, 0, 0}, {0, 0, 1});
+    const Hemicube& h = r.hemicube();
+    std::vector<uint32_t> top = r.faceItems(HemicubeFace::top);
+    int checked = 0, high = 0;
+    for (int j = 0; j < 512; j += 3)
+        for (int i = 0; i < 512; i += 3) {
+            vec3 c = h.cellDirection(HemicubeFace::top, i + 0.5, j + 0.5);
+            double gx = (c.x + 1) / 2 * n, gy = (c.y + 1) / 2 * n;
+            auto clear = [](double g) { return std::abs(g - std::round(g)) > 0.02; };
+            if (!clear(gx) || !clear(gy)) continue;
+            uint32_t expected = uint32_t(int(gy) * n + int(gx)) + 1;
+            ASSERT_EQ(top[size_t(j * 512 + i)], expected) << i << " " << j;
+            ++checked;
+            high += expected > 65536;
+        }
+    EXPECT_GT(checked, 20000);
+    EXPECT_GT(high, 1000);
+    EXPECT_THROW(checkItemIdCapacity(size_t(0xFFFFFFFFu)), InputError);
+    EXPECT_NO_THROW(checkItemIdCapacity(size_t(0xFFFFFFFEu)));
+}
+
+TEST(HemicubeRenderer, RejectsBadResolutionsAndRotationIsSeeded) {
+    OffscreenContext ctx(16, 16);
+    Polygon target = polygon({{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}});
+    for (int R : {0, 3, -2, HemicubeSettings::maxResolution + 2}) EXPECT_THROW(HemicubeRenderer({target}, at(R)), InputError);
+    HemicubeSettings s = at(128);
+    s.randomRotation = true;
+    s.seed = 7;
+    HemicubeRenderer a({target}, s), b({target}, s);
+    double fa = hemicubeValue(a, {0, 0, 0}, {0, 0, 1}), fb = hemicubeValue(b, {0, 0, 0}, {0, 0, 1});
+    EXPECT_EQ(fa, fb); // same seed, same turns, same ids
+    EXPECT_NEAR(fa, 0.2394564705, 0.01 * 0.2394564705);
+    EXPECT_NEAR(glm::dot(a.lastFrame().n, vec3{0, 0, 1}), 1, 1e-15);
+}
