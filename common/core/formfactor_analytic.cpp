@@ -28,8 +28,9 @@ double formFactorC11(double a, double b, double c) {
     double X = a / c, Y = b / c;
     double sx = std::sqrt(1 + X * X), sy = std::sqrt(1 + Y * Y);
     return 2 / (pi * X * Y) *
-           (std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) + X * sy * std::atan(X / sy) +
-            Y * sx * std::atan(Y / sx) - X * std::atan(X) - Y * std::atan(Y));
+           (std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) +
+            X * sy * std::atan(X / sy) + Y * sx * std::atan(Y / sx) - X * std::atan(X) -
+            Y * std::atan(Y));
 }
 
 double formFactorC14(double l, double w, double h) {
@@ -37,14 +38,18 @@ double formFactorC14(double l, double w, double h) {
     double logTerm = std::log((1 + W * W) * (1 + H * H) / (1 + S)) +
                      W * W * std::log(W * W * (1 + S) / ((1 + W * W) * S)) +
                      H * H * std::log(H * H * (1 + S) / ((1 + H * H) * S));
-    return (W * std::atan(1 / W) + H * std::atan(1 / H) - std::sqrt(S) * std::atan(1 / std::sqrt(S)) +
-            0.25 * logTerm) /
+    return (W * std::atan(1 / W) + H * std::atan(1 / H) -
+            std::sqrt(S) * std::atan(1 / std::sqrt(S)) + 0.25 * logTerm) /
            (pi * W);
 }
 
-double formFactorB12(double r, double h) { return r * r / (r * r + h * h); }
+double formFactorB12(double r, double h) {
+    return r * r / (r * r + h * h);
+}
 
-double formFactorB13(double r, double h, double theta) { return std::cos(theta) * formFactorB12(r, h); }
+double formFactorB13(double r, double h, double theta) {
+    return std::cos(theta) * formFactorB12(r, h);
+}
 
 double pointToDiskOffAxis(double r, double h, double a) {
     double s = h * h + a * a + r * r;
@@ -104,7 +109,8 @@ double integrateSquare(const Map& at, const Jac& jac, const F& f, const Quadratu
         for (int cj = 0; cj < q.cells; ++cj)
             for (int a = 0; a < q.order; ++a)
                 for (int b = 0; b < q.order; ++b) {
-                    double s = (ci + 0.5 * (x[size_t(a)] + 1)) * h, t = (cj + 0.5 * (x[size_t(b)] + 1)) * h;
+                    double s = (ci + 0.5 * (x[size_t(a)] + 1)) * h,
+                           t = (cj + 0.5 * (x[size_t(b)] + 1)) * h;
                     sum += w[size_t(a)] * w[size_t(b)] * 0.25 * h * h * jac(s, t) * f(at(s, t));
                 }
     return sum;
@@ -119,7 +125,8 @@ double areaToAreaUnoccluded(const Polygon& from, const Polygon& to, const Quadra
     if (v.size() == 4) {
         // A quad: the bilinear map of the unit square, its Jacobian |dx/ds x dx/dt|.
         auto at = [&](double s, double t) {
-            return (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] + (1 - s) * t * v[3];
+            return (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] +
+                   (1 - s) * t * v[3];
         };
         auto jac = [&](double s, double t) {
             vec3 ds = (1 - t) * (v[1] - v[0]) + t * (v[2] - v[3]);
@@ -157,7 +164,9 @@ void AnalyticRow::computeRow(const Shooter& shooter, std::vector<double>& row) {
     // Lambert's exact value from each sample point, weighted by its share of the patch.
     for (const SamplePoint& s : samplePoints(shooter.polygon, shooter.samples))
         for (size_t j = 0; j < receivers_.size(); ++j)
-            if (!skip[j]) row[j] += s.weight * pointToPolygon(s.position, shooter.polygon.normal, receivers_[j].vertices);
+            if (!skip[j])
+                row[j] += s.weight * pointToPolygon(s.position, shooter.polygon.normal,
+                                                    receivers_[j].vertices);
 }
 
 } // namespace rad

@@ -48,7 +48,8 @@ struct QuadratureOptions {
 
 // F(from -> to) without occlusion: (1/A_from) times the integral over `from` of Lambert's exact
 // point-to-polygon factor. Both polygons convex; `to`'s front must face `from`'s to count.
-double areaToAreaUnoccluded(const Polygon& from, const Polygon& to, const QuadratureOptions& q = {});
+double areaToAreaUnoccluded(const Polygon& from, const Polygon& to,
+                            const QuadratureOptions& q = {});
 
 // The outlines of a mesh's elements, in element order (the receivers of a row).
 std::vector<Polygon> elementPolygons(const Mesh& mesh);

@@ -20,10 +20,13 @@ void Hemicube::init() {
     const int h = R / 2;
     // The five faces: eye frame, extent on the plane at distance 1, place in the cross image.
     faces[size_t(HemicubeFace::top)] = {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}, -1, 1, -1, 1, h, h, R, R};
-    faces[size_t(HemicubeFace::posU)] = {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}, -1, 0, -1, 1, 3 * h, h, h, R};
-    faces[size_t(HemicubeFace::negU)] = {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}, 0, 1, -1, 1, 0, h, h, R};
+    faces[size_t(HemicubeFace::posU)] = {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}, -1, 0, -1,
+                                         1,          3 * h,      h,         h,  R};
+    faces[size_t(HemicubeFace::negU)] = {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}, 0, 1, -1,
+                                         1,         0,          h,          h, R};
     faces[size_t(HemicubeFace::posV)] = {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}, -1, 1, 0, 1, h, 0, R, h};
-    faces[size_t(HemicubeFace::negV)] = {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}, -1, 1, -1, 0, h, 3 * h, R, h};
+    faces[size_t(HemicubeFace::negV)] = {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}, -1, 1, -1,
+                                         0,         h,          3 * h,      R,  h};
 
     // The delta form factor of every cell of every face.
     const int n = imageSize();
@@ -38,14 +41,16 @@ void Hemicube::init() {
                     value = cellCentreDelta(cellDirection(HemicubeFace(f), i + 0.5, j + 0.5), dA);
                 } else if (f == int(HemicubeFace::top)) {
                     // B-3 superposition on the cell's rectangle [x0,x1] x [y0,y1] at height 1.
-                    vec3 a = cellDirection(HemicubeFace::top, i, j), b = cellDirection(HemicubeFace::top, i + 1, j + 1);
-                    value = pointToParallelRectangle(std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y),
-                                                     std::max(a.y, b.y), 1.0);
+                    vec3 a = cellDirection(HemicubeFace::top, i, j),
+                         b = cellDirection(HemicubeFace::top, i + 1, j + 1);
+                    value = pointToParallelRectangle(std::min(a.x, b.x), std::max(a.x, b.x),
+                                                     std::min(a.y, b.y), std::max(a.y, b.y), 1.0);
                 } else {
                     // Lambert's formula on the cell's rectangle, its front towards the centre.
-                    std::vector<point3> cellPolygon = {
-                        cellDirection(HemicubeFace(f), i, j), cellDirection(HemicubeFace(f), i + 1, j),
-                        cellDirection(HemicubeFace(f), i + 1, j + 1), cellDirection(HemicubeFace(f), i, j + 1)};
+                    std::vector<point3> cellPolygon = {cellDirection(HemicubeFace(f), i, j),
+                                                       cellDirection(HemicubeFace(f), i + 1, j),
+                                                       cellDirection(HemicubeFace(f), i + 1, j + 1),
+                                                       cellDirection(HemicubeFace(f), i, j + 1)};
                     value = pointToPolygon({0, 0, 0}, {0, 0, 1}, cellPolygon);
                 }
                 delta[cellIndex(HemicubeFace(f), i, j)] = value;
@@ -69,14 +74,19 @@ vec3 Hemicube::cellDirection(HemicubeFace f, double i, double j) const {
 void Hemicube::cellOf(const vec3& d, HemicubeFace& f, int& i, int& j) const {
     // The face the direction leaves the cube through: its largest component (z only above).
     double ax = std::abs(d.x), ay = std::abs(d.y);
-    if (d.z >= ax && d.z >= ay) f = HemicubeFace::top;
-    else if (ax >= ay) f = d.x > 0 ? HemicubeFace::posU : HemicubeFace::negU;
-    else f = d.y > 0 ? HemicubeFace::posV : HemicubeFace::negV;
+    if (d.z >= ax && d.z >= ay)
+        f = HemicubeFace::top;
+    else if (ax >= ay)
+        f = d.x > 0 ? HemicubeFace::posU : HemicubeFace::negU;
+    else
+        f = d.y > 0 ? HemicubeFace::posV : HemicubeFace::negV;
     const HemicubeFaceFrame& F = faces[size_t(f)];
     double ez = glm::dot(d, F.forward);
     double ex = glm::dot(d, F.right) / ez, ey = glm::dot(d, F.up) / ez;
-    i = std::clamp(int(std::floor((ex - F.left) / (F.rightEdge - F.left) * F.width)), 0, F.width - 1);
-    j = std::clamp(int(std::floor((ey - F.bottom) / (F.topEdge - F.bottom) * F.height)), 0, F.height - 1);
+    i = std::clamp(int(std::floor((ex - F.left) / (F.rightEdge - F.left) * F.width)), 0,
+                   F.width - 1);
+    j = std::clamp(int(std::floor((ey - F.bottom) / (F.topEdge - F.bottom) * F.height)), 0,
+                   F.height - 1);
 }
 
 double Hemicube::faceSum(HemicubeFace f) const {
@@ -102,21 +112,23 @@ void Hemicube::addRow(const uint32_t* items, double weight, std::vector<double>&
     }
 }
 
-void Hemicube::addRowFromFaces(const std::array<std::vector<uint32_t>, hemicubeFaceCount>& items, double weight,
-                               std::vector<double>& row) const {
+void Hemicube::addRowFromFaces(const std::array<std::vector<uint32_t>, hemicubeFaceCount>& items,
+                               double weight, std::vector<double>& row) const {
     for (int f = 0; f < hemicubeFaceCount; ++f) {
         const HemicubeFaceFrame& F = faces[size_t(f)];
         assert(items[size_t(f)].size() == size_t(F.width) * size_t(F.height));
         for (int j = 0; j < F.height; ++j)
             for (int i = 0; i < F.width; ++i) {
                 uint32_t id = items[size_t(f)][size_t(j) * size_t(F.width) + size_t(i)];
-                if (id != 0 && id <= row.size()) row[id - 1] += weight * cellDelta(HemicubeFace(f), i, j);
+                if (id != 0 && id <= row.size())
+                    row[id - 1] += weight * cellDelta(HemicubeFace(f), i, j);
             }
     }
 }
 
 glm::dmat4 worldFromHemicube(const TangentFrame& t) {
-    return glm::dmat4(glm::dvec4(t.u, 0), glm::dvec4(t.v, 0), glm::dvec4(t.n, 0), glm::dvec4(t.origin, 1));
+    return glm::dmat4(glm::dvec4(t.u, 0), glm::dvec4(t.v, 0), glm::dvec4(t.n, 0),
+                      glm::dvec4(t.origin, 1));
 }
 
 glm::dmat4 hemicubeFromWorld(const TangentFrame& t) {
@@ -127,7 +139,8 @@ glm::dmat4 hemicubeFromWorld(const TangentFrame& t) {
         m[c][1] = t.v[c];
         m[c][2] = t.n[c];
     }
-    m[3] = glm::dvec4(-glm::dot(t.u, t.origin), -glm::dot(t.v, t.origin), -glm::dot(t.n, t.origin), 1);
+    m[3] =
+        glm::dvec4(-glm::dot(t.u, t.origin), -glm::dot(t.v, t.origin), -glm::dot(t.n, t.origin), 1);
     return m;
 }
 
@@ -161,7 +174,8 @@ uint32_t hemicubeOutcode(const vec3& p, const Hemicube& cube) {
     for (int f = 0; f < hemicubeFaceCount; ++f) {
         const HemicubeFaceFrame& F = cube.faces[size_t(f)];
         double ez = glm::dot(p, F.forward), ex = glm::dot(p, F.right), ey = glm::dot(p, F.up);
-        // The four side planes of the face's pyramid: left <= ex/ez <= right, bottom <= ey/ez <= top.
+        // The four side planes of the face's pyramid: left <= ex/ez <= right, bottom <= ey/ez <=
+        // top.
         if (ex < F.left * ez) code |= 1u << (4 * f);
         if (ex > F.rightEdge * ez) code |= 2u << (4 * f);
         if (ey < F.bottom * ez) code |= 4u << (4 * f);

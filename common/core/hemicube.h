@@ -35,9 +35,9 @@ inline constexpr int hemicubeFaceCount = 5;
 
 // One face as a pinhole camera at the hemicube's centre, in the hemicube frame.
 struct HemicubeFaceFrame {
-    vec3 right, up, forward;                // right x up = -forward (a right-handed eye frame)
+    vec3 right, up, forward;                 // right x up = -forward (a right-handed eye frame)
     double left, rightEdge, bottom, topEdge; // the face on the plane at distance 1, in (right, up)
-    int x0, y0, width, height;              // its cells in the cross image (width x height)
+    int x0, y0, width, height;               // its cells in the cross image (width x height)
 };
 
 // Which delta form factor a cell carries.
@@ -77,8 +77,8 @@ struct Hemicube {
     // ignored. `items` holds imageSize()^2 ids in the cross layout.
     void addRow(const uint32_t* items, double weight, std::vector<double>& row) const;
     // The same from five separate item buffers, face f's of width x height ids, rows bottom first.
-    void addRowFromFaces(const std::array<std::vector<uint32_t>, hemicubeFaceCount>& items, double weight,
-                         std::vector<double>& row) const;
+    void addRowFromFaces(const std::array<std::vector<uint32_t>, hemicubeFaceCount>& items,
+                         double weight, std::vector<double>& row) const;
 };
 
 // The course's delta form factor at a cell centre d (hemicube frame, on the unit cube) for a

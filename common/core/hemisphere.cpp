@@ -20,9 +20,10 @@ TangentFrame tangentFrame(const point3& p, const vec3& normal, double angle) {
     TangentFrame f;
     f.origin = p;
     f.n = glm::normalize(normal);
-    vec3 a = std::abs(f.n.x) <= std::abs(f.n.y) && std::abs(f.n.x) <= std::abs(f.n.z) ? vec3{1, 0, 0}
-             : std::abs(f.n.y) <= std::abs(f.n.z)                                     ? vec3{0, 1, 0}
-                                                                                      : vec3{0, 0, 1};
+    vec3 a = std::abs(f.n.x) <= std::abs(f.n.y) && std::abs(f.n.x) <= std::abs(f.n.z)
+                 ? vec3{1, 0, 0}
+             : std::abs(f.n.y) <= std::abs(f.n.z) ? vec3{0, 1, 0}
+                                                  : vec3{0, 0, 1};
     vec3 u = glm::normalize(a - glm::dot(a, f.n) * f.n);
     vec3 v = glm::cross(f.n, u);
     f.u = std::cos(angle) * u + std::sin(angle) * v;
@@ -62,7 +63,8 @@ NusseltProjection projectNusselt(const TangentFrame& frame, const std::vector<po
         // The arc's share of the area enclosed on the disk, (1/2) closed integral of x dy - y dx.
         if (wl > 0) area += 0.5 * beta * glm::cross(a, w).z;
     }
-    // Seen from the point, a front-facing polygon runs clockwise about n: the area comes out negative.
+    // Seen from the point, a front-facing polygon runs clockwise about n: the area comes out
+    // negative.
     out.projectedArea = std::abs(area);
     out.formFactor = out.projectedArea / pi;
     return out;
@@ -77,7 +79,8 @@ double nusseltGridEstimate(const TangentFrame& frame, const std::vector<point3>&
     std::vector<vec3> local;
     for (const point3& p : polygon) local.push_back(frame.toLocal(p));
     vec3 ln{glm::dot(normal, frame.u), glm::dot(normal, frame.v), glm::dot(normal, frame.n)};
-    double planeOffset = glm::dot(ln, local[0]); // the plane: dot(ln, x) = planeOffset (< 0: faces us)
+    double planeOffset =
+        glm::dot(ln, local[0]); // the plane: dot(ln, x) = planeOffset (< 0: faces us)
     double cell = 2.0 / N, covered = 0;
     for (int i = 0; i < N; ++i)
         for (int j = 0; j < N; ++j) {

@@ -40,14 +40,15 @@ struct Vertex {
 
 void checkItemIdCapacity(size_t count) {
     if (count > size_t(0xFFFFFFFEu))
-        throw InputError("too many receivers for 32-bit hemicube item ids: " + std::to_string(count) +
-                         " (at most 4294967294)");
+        throw InputError("too many receivers for 32-bit hemicube item ids: " +
+                         std::to_string(count) + " (at most 4294967294)");
 }
 
 HemicubeRenderer::HemicubeRenderer(const Mesh& mesh, const HemicubeSettings& settings)
     : HemicubeRenderer(elementPolygons(mesh), settings) {}
 
-HemicubeRenderer::HemicubeRenderer(const std::vector<Polygon>& receivers, const HemicubeSettings& settings)
+HemicubeRenderer::HemicubeRenderer(const std::vector<Polygon>& receivers,
+                                   const HemicubeSettings& settings)
     : settings_(settings), rng_(settings.seed) {
     const int R = settings.resolution;
     if (R < 2 || R % 2 != 0 || R > HemicubeSettings::maxResolution)
@@ -61,8 +62,9 @@ HemicubeRenderer::HemicubeRenderer(const std::vector<Polygon>& receivers, const 
     GLint maxTexture = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
     if (2 * R > std::min(maxSize, maxTexture))
-        throw GlContextError("hemicube resolution " + std::to_string(R) + " needs a " + std::to_string(2 * R) +
-                             "^2 target; this OpenGL allows " + std::to_string(std::min(maxSize, maxTexture)));
+        throw GlContextError("hemicube resolution " + std::to_string(R) + " needs a " +
+                             std::to_string(2 * R) + "^2 target; this OpenGL allows " +
+                             std::to_string(std::min(maxSize, maxTexture)));
     cube_.resolution = R;
     cube_.rule = settings.rule;
     cube_.init();
@@ -98,7 +100,8 @@ HemicubeRenderer::HemicubeRenderer(const std::vector<Polygon>& receivers, const 
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
     if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw GlContextError("hemicube framebuffer incomplete (status 0x" + std::to_string(status) + ")");
+        throw GlContextError("hemicube framebuffer incomplete (status 0x" + std::to_string(status) +
+                             ")");
 
     program_ = compileProgram(vertexSource, fragmentSource, "hemicube item buffer");
     clipFromWorldLoc_ = glGetUniformLocation(program_, "clipFromWorld");
@@ -127,11 +130,13 @@ void HemicubeRenderer::upload(const std::vector<Polygon>& receivers, const Bound
     glBindVertexArray(vao_);
     glGenBuffers(1, &vbo_);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
+                 GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
     glEnableVertexAttribArray(1);
-    glVertexAttribIPointer(1, 1, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<void*>(3 * sizeof(float)));
+    glVertexAttribIPointer(1, 1, GL_UNSIGNED_INT, sizeof(Vertex),
+                           reinterpret_cast<void*>(3 * sizeof(float)));
     glGenBuffers(1, &ibo_);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
     glBindVertexArray(0);
@@ -160,7 +165,8 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
     for (int k : draw.skip)
         if (k >= 0 && size_t(k) < receiverCount_) drawn[size_t(k)] = 0;
 
-    // Cull: each receiver goes only to the faces whose pyramid it may enter (never below the horizon).
+    // Cull: each receiver goes only to the faces whose pyramid it may enter (never below the
+    // horizon).
     for (auto& list : indices_) list.clear();
     if (settings_.cullFaces) {
         for (size_t v = 0; v < positions_.size(); ++v)
@@ -178,7 +184,8 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
         for (int f = 0; f < hemicubeFaceCount; ++f) {
             if (!(faces & (1u << f))) continue;
             auto& list = indices_[f];
-            for (uint32_t v = first + 1; v + 1 < end; ++v) list.insert(list.end(), {first, v, v + 1});
+            for (uint32_t v = first + 1; v + 1 < end; ++v)
+                list.insert(list.end(), {first, v, v + 1});
         }
     }
     std::vector<uint32_t> all;
@@ -213,7 +220,8 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
     glUseProgram(program_);
     glBindVertexArray(vao_);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(all.size() * sizeof(uint32_t)), all.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(all.size() * sizeof(uint32_t)), all.data(),
+                 GL_STREAM_DRAW);
     // The vertices are relative to origin_: world = origin_ + local.
     glm::dmat4 worldFromLocal = glm::translate(glm::dmat4(1.0), origin_);
     glm::dmat4 hemicubeFromLocal = hemicubeFromWorld(frame_) * worldFromLocal;
@@ -252,7 +260,8 @@ std::vector<uint32_t> HemicubeRenderer::faceItems(HemicubeFace f) const {
     const HemicubeFaceFrame& F = cube_.face(f);
     std::vector<uint32_t> out(size_t(F.width) * size_t(F.height));
     for (int j = 0; j < F.height; ++j)
-        for (int i = 0; i < F.width; ++i) out[size_t(j * F.width + i)] = items_[cube_.cellIndex(f, i, j)];
+        for (int i = 0; i < F.width; ++i)
+            out[size_t(j * F.width + i)] = items_[cube_.cellIndex(f, i, j)];
     return out;
 }
 

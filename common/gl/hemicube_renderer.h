@@ -21,21 +21,21 @@
 namespace rad {
 
 struct HemicubeSettings {
-    int resolution = 128;              // R: cells along the top face's edge (even, 2 .. maxResolution)
+    int resolution = 128; // R: cells along the top face's edge (even, 2 .. maxResolution)
     DeltaRule rule = DeltaRule::exact; // delta form factors: exact cell integrals or cell centres
     double nearFraction = 1e-3;        // near plane distance, as a fraction of the scene's diagonal
     bool cullFaces = true;             // draw each receiver only into the faces that may see it
-    bool randomRotation = false;       // turn the hemicube about the normal at random (anti-aliasing)
-    uint64_t seed = 1;                 // seed of those random turns (reproducible)
+    bool randomRotation = false; // turn the hemicube about the normal at random (anti-aliasing)
+    uint64_t seed = 1;           // seed of those random turns (reproducible)
 
     static constexpr int maxResolution = 4096; // the cross image is 2R x 2R
 };
 
 // What one hemicube draws.
 struct HemicubeDraw {
-    std::vector<int> skip;  // receivers not drawn at all (the shooter's own elements)
-    std::vector<int> only;  // when not empty: draw only these receivers (no occlusion by others)
-    bool readBack = true;   // false: draw and finish, keep no ids (the benchmark's bare draw)
+    std::vector<int> skip; // receivers not drawn at all (the shooter's own elements)
+    std::vector<int> only; // when not empty: draw only these receivers (no occlusion by others)
+    bool readBack = true;  // false: draw and finish, keep no ids (the benchmark's bare draw)
 };
 
 class HemicubeRenderer {
@@ -52,13 +52,14 @@ class HemicubeRenderer {
     // Draws the hemicube at `point` with unit `normal` into the five faces and reads the ids back.
     // Leaves the previous framebuffer and viewport bound; changes the program and vertex array.
     void render(const point3& point, const vec3& normal, const HemicubeDraw& draw = {});
-    // Adds weight * (the delta form factors per id of the last render) to row (size receiverCount()).
+    // Adds weight * (the delta form factors per id of the last render) to row (size
+    // receiverCount()).
     void addRow(double weight, std::vector<double>& row) const;
 
     size_t receiverCount() const { return receiverCount_; }
     const HemicubeSettings& settings() const { return settings_; }
-    const Hemicube& hemicube() const { return cube_; }           // faces, layout, delta table
-    const TangentFrame& lastFrame() const { return frame_; }     // the frame of the last render
+    const Hemicube& hemicube() const { return cube_; }       // faces, layout, delta table
+    const TangentFrame& lastFrame() const { return frame_; } // the frame of the last render
     // The last item buffers: the cross image, (2R)^2 ids, rows bottom first (id 0 = nothing).
     const std::vector<uint32_t>& items() const { return items_; }
     // The last item buffer of one face, width x height ids, rows bottom first.
@@ -78,9 +79,9 @@ class HemicubeRenderer {
     std::mt19937_64 rng_;
     size_t receiverCount_ = 0;
     double near_ = 0, far_ = 0;
-    point3 origin_{0, 0, 0}; // vertex positions are uploaded relative to the scene's centre
-    std::vector<point3> positions_;          // every receiver's vertices, world coordinates
-    std::vector<uint32_t> firstVertex_;      // receiver k: vertices firstVertex_[k] .. [k + 1]
+    point3 origin_{0, 0, 0};        // vertex positions are uploaded relative to the scene's centre
+    std::vector<point3> positions_; // every receiver's vertices, world coordinates
+    std::vector<uint32_t> firstVertex_; // receiver k: vertices firstVertex_[k] .. [k + 1]
     std::vector<uint32_t> indices_[hemicubeFaceCount];
     std::vector<uint32_t> outcodes_;
     std::vector<uint32_t> items_;

@@ -51,13 +51,16 @@ TEST(ClosedForms, MatchTheTablesOfAnalyticMd) {
 
 // Lambert's formula is exact, B-3 superposition too: they agree to rounding (1e-9 is generous).
 TEST(ClosedForms, LambertEqualsB3SuperpositionAnywhereInThePlane) {
-    struct Rect { double x0, x1, y0, y1, c; };
+    struct Rect {
+        double x0, x1, y0, y1, c;
+    };
     for (Rect r : {Rect{0, 1, 0, 1, 1}, Rect{-0.5, 0.5, -0.5, 0.5, 1}, Rect{-2, 0.3, 0.1, 1.7, 0.8},
                    Rect{0.4, 3, -1, -0.2, 2.5}, Rect{113, 243, -223, -118, 548.8}}) {
         // The rectangle's front faces down, towards the point at the origin.
-        std::vector<point3> rect = {{r.x0, r.y0, r.c}, {r.x0, r.y1, r.c}, {r.x1, r.y1, r.c}, {r.x1, r.y0, r.c}};
-        EXPECT_NEAR(pointToPolygon({0, 0, 0}, {0, 0, 1}, rect), pointToParallelRectangle(r.x0, r.x1, r.y0, r.y1, r.c),
-                    1e-9);
+        std::vector<point3> rect = {
+            {r.x0, r.y0, r.c}, {r.x0, r.y1, r.c}, {r.x1, r.y1, r.c}, {r.x1, r.y0, r.c}};
+        EXPECT_NEAR(pointToPolygon({0, 0, 0}, {0, 0, 1}, rect),
+                    pointToParallelRectangle(r.x0, r.x1, r.y0, r.y1, r.c), 1e-9);
     }
     // ANALYTIC.md §1(a) and §4.2.
     EXPECT_NEAR(pointToParallelRectangle(-0.5, 0.5, -0.5, 0.5, 1), 0.2394564705, 1e-9);
@@ -101,7 +104,8 @@ TEST(AreaToArea, QuadratureMatchesC11AndC14AndIsReciprocal) {
     EXPECT_NEAR(wide.area * f12, wallUp.area * f21, 1e-6);
 
     // A triangle sender (the fan and collapsed-square path): two triangles make the square.
-    Polygon t1 = polygon({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}), t2 = polygon({{0, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+    Polygon t1 = polygon({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}),
+            t2 = polygon({{0, 0, 0}, {1, 1, 0}, {0, 1, 0}});
     double viaTriangles = 0.5 * areaToAreaUnoccluded(t1, top) + 0.5 * areaToAreaUnoccluded(t2, top);
     EXPECT_NEAR(viaTriangles, formFactorC11(1, 1, 1), 1e-6);
 }

@@ -22,13 +22,19 @@ Hemicube makeCube(int R, DeltaRule rule) {
 // The cell-centre sums of ANALYTIC.md §2.1. The table's sums carry 10 digits and the excess 4:
 // tolerance half a unit of the last digit of each (5e-11 on the sums, 5e-9 relative on the excess).
 TEST(HemicubeDelta, CellCentreSumsReproduceTheTable) {
-    struct Row { int N; double top, side, excess; };
-    for (Row r : {Row{8, 0.5564008050, 0.1130419988, 8.569e-03}, Row{32, 0.5542688814, 0.1115651903, 5.296e-04},
-                  Row{64, 0.5541620419, 0.1114925743, 1.323e-04}, Row{128, 0.5541353287, 0.1114744379, 3.308e-05},
+    struct Row {
+        int N;
+        double top, side, excess;
+    };
+    for (Row r : {Row{8, 0.5564008050, 0.1130419988, 8.569e-03},
+                  Row{32, 0.5542688814, 0.1115651903, 5.296e-04},
+                  Row{64, 0.5541620419, 0.1114925743, 1.323e-04},
+                  Row{128, 0.5541353287, 0.1114744379, 3.308e-05},
                   Row{256, 0.5541286502, 0.1114699049, 8.270e-06}}) {
         Hemicube h = makeCube(r.N, DeltaRule::cellCentre);
         EXPECT_NEAR(h.faceSum(HemicubeFace::top), r.top, 5e-11) << r.N;
-        for (auto f : {HemicubeFace::posU, HemicubeFace::negU, HemicubeFace::posV, HemicubeFace::negV})
+        for (auto f :
+             {HemicubeFace::posU, HemicubeFace::negU, HemicubeFace::posV, HemicubeFace::negV})
             EXPECT_NEAR(h.faceSum(f), r.side, 5e-11) << r.N;
         EXPECT_NEAR(h.totalSum() - 1, r.excess, 5e-4 * r.excess) << r.N;
     }
@@ -49,7 +55,10 @@ TEST(HemicubeDelta, ExactTableSumsToOneAndFacesToTheirTotals) {
 // these magnitudes would be too tight for 1e-4..1e-6 values, so 1e-9 relative).
 TEST(HemicubeDelta, ExampleCellsMatchMidpointAndExactColumns) {
     Hemicube mid = makeCube(64, DeltaRule::cellCentre), ex = makeCube(64, DeltaRule::exact);
-    struct Cell { bool top; double a, b, midpoint, exact; }; // a, b: the cell's lower corner
+    struct Cell {
+        bool top;
+        double a, b, midpoint, exact;
+    }; // a, b: the cell's lower corner
     const double s = 2.0 / 64;
     for (Cell c : {Cell{true, 0, 0, 3.1054615646e-04, 3.1044529885e-04},
                    Cell{true, 0.96875, 0.96875, 3.6012233076e-05, 3.6016139235e-05},
@@ -91,10 +100,12 @@ TEST(HemicubeGeometry, FacesTileTheCrossAndTransformsInvert) {
     }
     EXPECT_EQ(covered, 3 * 16 * 16);
     // Eye frames are right-handed rotations: right x up = -forward.
-    for (auto& F : h.faces) EXPECT_NEAR(glm::length(glm::cross(F.right, F.up) + F.forward), 0, 1e-15);
+    for (auto& F : h.faces)
+        EXPECT_NEAR(glm::length(glm::cross(F.right, F.up) + F.forward), 0, 1e-15);
     // Side faces stand on the horizon, their cells above it; neighbours in the cross are
     // neighbours on the cube: the top's +u border meets the +u face's border near the top.
-    vec3 topEdge = h.cellDirection(HemicubeFace::top, 16, 8), sideEdge = h.cellDirection(HemicubeFace::posU, 0, 8);
+    vec3 topEdge = h.cellDirection(HemicubeFace::top, 16, 8),
+         sideEdge = h.cellDirection(HemicubeFace::posU, 0, 8);
     EXPECT_NEAR(glm::length(topEdge - sideEdge), 0, 1e-15);
     EXPECT_NEAR(h.cellDirection(HemicubeFace::posU, 8, 8).z, 0, 1e-15); // outer border: horizon
 
@@ -143,7 +154,10 @@ TEST(HemicubeRowSum, SyntheticBuffersGiveTheirCellsSums) {
     std::array<std::vector<uint32_t>, hemicubeFaceCount> faces;
     for (int f = 0; f < hemicubeFaceCount; ++f) {
         const auto& F = h.faces[size_t(f)];
-        uint32_t id = f == 0 ? 1 : f == int(HemicubeFace::posU) ? 3 : f == int(HemicubeFace::negV) ? 0 : 2;
+        uint32_t id = f == 0                         ? 1
+                      : f == int(HemicubeFace::posU) ? 3
+                      : f == int(HemicubeFace::negV) ? 0
+                                                     : 2;
         faces[size_t(f)].assign(size_t(F.width * F.height), id);
     }
     std::vector<double> row(3, 0.0);
@@ -158,7 +172,8 @@ TEST(HemicubeRowSum, SyntheticBuffersGiveTheirCellsSums) {
         const auto& F = h.faces[size_t(f)];
         for (int j = 0; j < F.height; ++j)
             for (int i = 0; i < F.width; ++i)
-                cross[h.cellIndex(HemicubeFace(f), i, j)] = faces[size_t(f)][size_t(j * F.width + i)];
+                cross[h.cellIndex(HemicubeFace(f), i, j)] =
+                    faces[size_t(f)][size_t(j * F.width + i)];
     }
     std::vector<double> half(3, 0.0);
     h.addRow(cross.data(), 0.5, half);

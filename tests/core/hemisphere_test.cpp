@@ -14,7 +14,9 @@ using namespace rad;
 namespace {
 // ANALYTIC.md §1(e): the tilted quad, reversed so that its front faces the origin.
 std::vector<point3> tiltedQuad() {
-    return {{-0.430537, 0.782085, 1.195071}, {1.000156, 0.684324, 1.646250}, {0.831808, -0.488803, 1.859397},
+    return {{-0.430537, 0.782085, 1.195071},
+            {1.000156, 0.684324, 1.646250},
+            {0.831808, -0.488803, 1.859397},
             {-0.598884, -0.391042, 1.408219}};
 }
 } // namespace
@@ -53,7 +55,11 @@ TEST(Hemisphere, GridEstimateConvergesToTheExactValue) {
     TangentFrame up = tangentFrame({0, 0, 0}, {0, 0, 1});
     std::vector<point3> square = {{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}};
     TangentFrame tilted = tangentFrame({0, 0, 0}, {0.3, -0.2, 1}, 0.4);
-    struct Case { TangentFrame frame; std::vector<point3> poly; double exact; };
+    struct Case {
+        TangentFrame frame;
+        std::vector<point3> poly;
+        double exact;
+    };
     for (const Case& c : {Case{up, square, 0.2394564705}, Case{tilted, tiltedQuad(), 0.1727211}}) {
         double e16 = std::abs(nusseltGridEstimate(c.frame, c.poly, 16) - c.exact);
         double e64 = std::abs(nusseltGridEstimate(c.frame, c.poly, 64) - c.exact);

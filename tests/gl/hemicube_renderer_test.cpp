@@ -47,12 +47,24 @@ struct Config {
 std::vector<Config> configs() {
     return {
         // Off the cell grid (an outline on cell edges would be exact; see the next test).
-        {"parallel", {0, 0, 0}, {0, 0, 1},
+        {"parallel",
+         {0, 0, 0},
+         {0, 0, 1},
          polygon({{-0.437, -0.291, 1}, {-0.437, 0.709, 1}, {0.563, 0.709, 1}, {0.563, -0.291, 1}})},
-        {"parallel wide", {0.05, -0.17, 0}, {0, 0, 1}, polygon({{0, 0, 1.3}, {0, 1, 1.3}, {2, 1, 1.3}, {2, 0, 1.3}})},
-        {"perpendicular", {0, 0, 0}, {0, 0, 1}, polygon({{-0.7, 2, 0}, {0.9, 2, 0}, {0.9, 2, 1.3}, {-0.7, 2, 1.3}})},
-        {"tilted", {0, 0, 0}, glm::normalize(vec3{0.3, -0.2, 1}),
-         polygon({{-0.430537, 0.782085, 1.195071}, {1.000156, 0.684324, 1.646250}, {0.831808, -0.488803, 1.859397},
+        {"parallel wide",
+         {0.05, -0.17, 0},
+         {0, 0, 1},
+         polygon({{0, 0, 1.3}, {0, 1, 1.3}, {2, 1, 1.3}, {2, 0, 1.3}})},
+        {"perpendicular",
+         {0, 0, 0},
+         {0, 0, 1},
+         polygon({{-0.7, 2, 0}, {0.9, 2, 0}, {0.9, 2, 1.3}, {-0.7, 2, 1.3}})},
+        {"tilted",
+         {0, 0, 0},
+         glm::normalize(vec3{0.3, -0.2, 1}),
+         polygon({{-0.430537, 0.782085, 1.195071},
+                  {1.000156, 0.684324, 1.646250},
+                  {0.831808, -0.488803, 1.859397},
                   {-0.598884, -0.391042, 1.408219}})},
     };
 }
@@ -88,7 +100,8 @@ TEST(HemicubeRenderer, OutlineOnCellEdgesIsExactWithTheExactTable) {
     Polygon square = polygon({{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}});
     for (int R : {8, 64, 256}) {
         HemicubeRenderer r({square}, at(R));
-        EXPECT_NEAR(hemicubeValue(r, {0, 0, 0}, {0, 0, 1}), 4 * formFactorB3(0.5, 0.5, 1), 1e-12) << R;
+        EXPECT_NEAR(hemicubeValue(r, {0, 0, 0}, {0, 0, 1}), 4 * formFactorB3(0.5, 0.5, 1), 1e-12)
+            << R;
     }
 }
 
@@ -152,7 +165,8 @@ TEST(HemicubeRenderer, BackFacesOccludeButReceiveNothing) {
         double c = std::cos(pi / 6), s = std::sin(pi / 6);
         return point3{c * x - s * y, s * x + c * y, 0.5};
     };
-    Polygon awayFacing = polygon({turned(-0.15, -0.15), turned(0.15, -0.15), turned(0.15, 0.15), turned(-0.15, 0.15)});
+    Polygon awayFacing = polygon(
+        {turned(-0.15, -0.15), turned(0.15, -0.15), turned(0.15, 0.15), turned(-0.15, 0.15)});
     HemicubeRenderer r({target, awayFacing}, at(256));
     r.render({0, 0, 0}, {0, 0, 1});
     std::vector<double> row(2, 0.0);
@@ -163,7 +177,8 @@ TEST(HemicubeRenderer, BackFacesOccludeButReceiveNothing) {
     // target's outline is on cell edges (exact); the occluder's outline error at R = 256 is
     // ~0.1% of its ~0.1, i.e. ~0.1% of the difference: 1%.
     std::vector<point3> occluderFacing(awayFacing.vertices.rbegin(), awayFacing.vertices.rend());
-    double occluded = 4 * formFactorB3(0.5, 0.5, 1) - pointToPolygon({0, 0, 0}, {0, 0, 1}, occluderFacing);
+    double occluded =
+        4 * formFactorB3(0.5, 0.5, 1) - pointToPolygon({0, 0, 0}, {0, 0, 1}, occluderFacing);
     EXPECT_NEAR(row[0], occluded, 0.01 * occluded);
     // Skipping the occluder gives the target back whole.
     HemicubeDraw skip;
@@ -213,7 +228,8 @@ TEST(HemicubeRenderer, IdsAreExactBeyond16Bits) {
 TEST(HemicubeRenderer, RejectsBadResolutionsAndRotationIsSeeded) {
     OffscreenContext ctx(16, 16);
     Polygon target = polygon({{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}});
-    for (int R : {0, 3, -2, HemicubeSettings::maxResolution + 2}) EXPECT_THROW(HemicubeRenderer({target}, at(R)), InputError);
+    for (int R : {0, 3, -2, HemicubeSettings::maxResolution + 2})
+        EXPECT_THROW(HemicubeRenderer({target}, at(R)), InputError);
     HemicubeSettings s = at(128);
     s.randomRotation = true;
     s.seed = 7;
