@@ -1,6 +1,7 @@
 #include "core/builtin_scenes.h"
 
 #include "core/error.h"
+#include "core/large_scenes.h"
 #include "core/obj_loader.h"
 
 #include <filesystem>
@@ -154,6 +155,10 @@ const std::vector<BuiltinScene>& builtinScenes() {
         {"two-squares", "two opposed unit squares at distance 1", twoSquares},
         {"perpendicular-squares", "two unit squares sharing an edge at 90 degrees",
          perpendicularSquares},
+        {"cathedral", "a Gothic nave with aisles, columns, windows as area lights; cathedral:BAYS (1-100, default 6)",
+         [] { return cathedral(); }},
+        {"factory", "a sawtooth-roofed hall, skylights, machines, lamps; factory:SPANS (1-30, default 4)",
+         [] { return factory(); }},
     };
     return all;
 }
@@ -168,6 +173,10 @@ Scene loadSceneArgument(const std::string& arg) {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (fs::exists(arg, ec)) return loadObj(arg);
+    if (auto large = largeSceneArgument(arg)) { // cathedral[:BAYS], factory[:SPANS]
+        large->validate();
+        return *large;
+    }
     if (auto* b = findBuiltinScene(arg)) {
         Scene s = b->make();
         s.validate();
