@@ -3,6 +3,7 @@
 
 #include "core/builtin_scenes.h"
 #include "core/error.h"
+#include "core/mesh.h"
 
 #include <cstdio>
 #include <memory>
@@ -45,12 +46,22 @@ void addInfoCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("info", "Describe a scene: surfaces, areas, materials, emitted power");
     auto scene = std::make_shared<std::string>();
     auto list = std::make_shared<bool>(false);
+    auto elementSize = std::make_shared<double>(0);
     cmd->add_option("SCENE", *scene, "an .obj file, or the name of a built-in scene");
     cmd->add_flag("--list", *list, "list the built-in scenes");
-    cmd->callback([scene, list] {
+    cmd->add_option("--element-size", *elementSize,
+                    "also mesh the scene uniformly with elements this size (scene units) and count them")
+        ->check(CLI::PositiveNumber);
+    cmd->callback([scene, list, elementSize] {
         if (*list) return listBuiltins();
         if (scene->empty()) throw CLI::RequiredError("SCENE (or --list)");
-        printInfo(loadSceneArgument(*scene));
+        Scene s = loadSceneArgument(*scene);
+        printInfo(s);
+        if (*elementSize > 0) {
+            Mesh m = meshScene(s, {0, *elementSize});
+            std::printf("uniform mesh, element size %g: %zu elements, %zu vertices\n", *elementSize,
+                        m.elements.size(), m.vertices.size());
+        }
     });
 }
 

@@ -157,7 +157,7 @@ const std::vector<BuiltinScene>& builtinScenes() {
          perpendicularSquares},
         {"cathedral", "a Gothic nave with aisles, columns, windows as area lights; cathedral:BAYS (1-100, default 6)",
          [] { return cathedral(); }},
-        {"factory", "a sawtooth-roofed hall, skylights, machines, lamps; factory:SPANS (1-30, default 4)",
+        {"factory", "a sawtooth-roofed hall, skylights, machines, lamps; factory:SPANS (1-20, default 4)",
          [] { return factory(); }},
     };
     return all;

@@ -2,12 +2,23 @@
 // parametric: the size parameter sets how many elements a uniform mesh makes of them.
 //
 //   cathedral[:BAYS]   BAYS in [1, 100], default 6: a nave with aisles, BAYS bays of 6 m
-//   factory[:SPANS]    SPANS in [1, 30], default 4: a sawtooth-roofed hall of SPANS x SPANS
+//   factory[:SPANS]    SPANS in [1, 20], default 4: a sawtooth-roofed hall of SPANS x SPANS
 //                      machine bays of 8 x 8 m
 //
-// Elements of meshScene(scene, {0, size}) (measured: `radiosity info NAME --elements SIZE`):
-//   scene          polygons   size 0.5 m   size 0.25 m
-//   (see below)
+// Elements of the uniform mesh meshScene(scene, {0, size}), measured with
+// `radiosity info NAME --element-size SIZE` (0.5 m suits a solve, 1 m a quick look):
+//   scene           polygons   size 1 m   size 0.5 m   size 0.25 m
+//   cathedral:1          162      2 738       10 040        38 468
+//   cathedral:6          622      8 593       30 420       113 928
+//   cathedral:24       2 278     29 671      103 788       385 584
+//   cathedral:100      9 270    118 667      413 564     1 532 576
+//   factory:1             63        638        2 221         8 496
+//   factory:2            192      1 723        5 926        22 608
+//   factory:4            702      5 547       18 473        69 994
+//   factory:8          2 682     19 297       63 548       239 764
+//   factory:12         5 942     41 520      135 788
+//   factory:20        16 302    110 773      359 932
+// The cathedral grows linearly with its bays, the factory with the square of its spans.
 #pragma once
 
 #include "core/scene.h"
@@ -18,7 +29,7 @@
 namespace rad {
 
 constexpr int cathedralDefaultBays = 6, cathedralMaxBays = 100;
-constexpr int factoryDefaultSpans = 4, factoryMaxSpans = 30;
+constexpr int factoryDefaultSpans = 4, factoryMaxSpans = 20;
 
 Scene cathedral(int bays = cathedralDefaultBays);
 Scene factory(int spans = factoryDefaultSpans);

@@ -6,9 +6,7 @@
 //            (2.5-7.5 m) per bay in the outer walls
 //   ends     west wall (z = 0) with a door and a great window, east wall with a tall window
 // Windows are area lights filling openings cut in their walls (no two polygons overlap).
-// Element counts, `radiosity`-free measure: meshScene(cathedral(bays), {0, size}).elements:
-//   bays    size 0.5 m   size 0.25 m
-//   (filled in from the measurement below)
+// Element counts for each size: core/large_scenes.h (about 4 100 per bay at 0.5 m).
 #include "core/large_scenes.h"
 #include "core/scene_builder.h"
 

@@ -5,7 +5,7 @@
 //   machines one per bay, a box with (every other one) a smaller head on top, colour-coded
 //   lamps    one above each machine at 4.2 m: a small box whose emitting bottom faces down
 // Openings and footprints are cut out of the walls, floor and machine tops: no two polygons
-// overlap. Element counts: see core/large_scenes.h.
+// overlap. Element counts for each size: core/large_scenes.h.
 #include "core/large_scenes.h"
 #include "core/scene_builder.h"
 
