@@ -57,7 +57,9 @@ struct SceneParts {
     std::vector<Part> parts;
 
     void add(const std::string& name, int material, const std::vector<Loop>& loops);
-    void add(const std::string& name, int material, const Loop& loop) { add(name, material, std::vector<Loop>{loop}); }
+    void add(const std::string& name, int material, const Loop& loop) {
+        add(name, material, std::vector<Loop>{loop});
+    }
     void addTo(Scene& scene) const;
 };
 

@@ -64,7 +64,8 @@ Scene cathedral(int bays) {
     // Floor: a conforming grid on the pier and arcade lines, less the piers' footprints
     {
         PlaneGrid g{{0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {0, 1, 0}};
-        std::vector<double> xs = {-aisleOut, -arcadeOut, -naveHalf, naveHalf, arcadeOut, aisleOut}, zs;
+        std::vector<double> xs = {-aisleOut, -arcadeOut, -naveHalf, naveHalf, arcadeOut, aisleOut},
+                            zs;
         std::vector<Opening> feet;
         for (auto [z0, z1] : piers) {
             zs.push_back(z0), zs.push_back(z1);
@@ -92,18 +93,20 @@ Scene cathedral(int bays) {
             const double top = x == naveHalf ? clerestorySill : aisleRoofTop;
             std::vector<Loop> strips;
             for (auto [z0, z1] : piers)
-                strips.push_back(facing({{sx * x, springing, z0}, {sx * x, springing, z1},
-                                         {sx * x, top, z1}, {sx * x, top, z0}},
+                strips.push_back(facing({{sx * x, springing, z0},
+                                         {sx * x, springing, z1},
+                                         {sx * x, top, z1},
+                                         {sx * x, top, z0}},
                                         front));
             for (int k = 0; k < bays; ++k) {
-                auto arch = pointedArch(piers[size_t(k)].second, piers[size_t(k) + 1].first, springing,
-                                        archSegments);
+                auto arch = pointedArch(piers[size_t(k)].second, piers[size_t(k) + 1].first,
+                                        springing, archSegments);
                 for (size_t i = 0; i + 1 < arch.size(); ++i) {
                     auto [za, ya] = arch[i];
                     auto [zb, yb] = arch[i + 1];
-                    strips.push_back(facing({{sx * x, ya, za}, {sx * x, yb, zb}, {sx * x, top, zb},
-                                             {sx * x, top, za}},
-                                            front));
+                    strips.push_back(facing(
+                        {{sx * x, ya, za}, {sx * x, yb, zb}, {sx * x, top, zb}, {sx * x, top, za}},
+                        front));
                 }
             }
             parts.add("arcade", stone, strips);
@@ -116,9 +119,12 @@ Scene cathedral(int bays) {
                 auto [za, ya] = arch[i];
                 auto [zb, yb] = arch[i + 1];
                 // Faces the inside of the opening: towards the middle of the springing line
-                vec3 towards = vec3{0, springing, 0.5 * (z0 + z1)} - vec3{0, 0.5 * (ya + yb), 0.5 * (za + zb)};
-                soffits.push_back(facing({{sx * naveHalf, ya, za}, {sx * naveHalf, yb, zb},
-                                          {sx * arcadeOut, yb, zb}, {sx * arcadeOut, ya, za}},
+                vec3 towards =
+                    vec3{0, springing, 0.5 * (z0 + z1)} - vec3{0, 0.5 * (ya + yb), 0.5 * (za + zb)};
+                soffits.push_back(facing({{sx * naveHalf, ya, za},
+                                          {sx * naveHalf, yb, zb},
+                                          {sx * arcadeOut, yb, zb},
+                                          {sx * arcadeOut, ya, za}},
                                          towards));
             }
             parts.add("arcade", stone, soffits);
@@ -152,8 +158,10 @@ Scene cathedral(int bays) {
         }
         // Aisle roof: a lean-to, one plane from the outer wall up to the arcade wall
         parts.add("aisle_roof", stone,
-                  facing({{sx * aisleOut, aisleWallTop, 0}, {sx * arcadeOut, aisleRoofTop, 0},
-                          {sx * arcadeOut, aisleRoofTop, length}, {sx * aisleOut, aisleWallTop, length}},
+                  facing({{sx * aisleOut, aisleWallTop, 0},
+                          {sx * arcadeOut, aisleRoofTop, 0},
+                          {sx * arcadeOut, aisleRoofTop, length},
+                          {sx * aisleOut, aisleWallTop, length}},
                          {0, -1, 0}));
     }
 
@@ -165,7 +173,8 @@ Scene cathedral(int bays) {
             auto [xa, ya] = vault[i];
             auto [xb, yb] = vault[i + 1];
             vec3 towards = vec3{0, vaultSpringing, 0} - vec3{0.5 * (xa + xb), 0.5 * (ya + yb), 0};
-            strips.push_back(facing({{xa, ya, 0}, {xb, yb, 0}, {xb, yb, length}, {xa, ya, length}}, towards));
+            strips.push_back(
+                facing({{xa, ya, 0}, {xb, yb, 0}, {xb, yb, length}, {xa, ya, length}}, towards));
         }
         parts.add("vault", stone, strips);
     }
@@ -200,11 +209,15 @@ Scene cathedral(int bays) {
         for (size_t i = 0; i + 1 < vault.size(); ++i) {
             auto [xa, ya] = vault[i];
             auto [xb, yb] = vault[i + 1];
-            wall.push_back(facing({{xa, vaultSpringing, z}, {xb, vaultSpringing, z}, {xb, yb, z}, {xa, ya, z}}, front));
+            wall.push_back(
+                facing({{xa, vaultSpringing, z}, {xb, vaultSpringing, z}, {xb, yb, z}, {xa, ya, z}},
+                       front));
         }
         for (int side : {-1, 1})
-            wall.push_back(facing({{side * arcadeOut, 0, z}, {side * aisleOut, 0, z},
-                                   {side * aisleOut, aisleWallTop, z}, {side * arcadeOut, aisleRoofTop, z}},
+            wall.push_back(facing({{side * arcadeOut, 0, z},
+                                   {side * aisleOut, 0, z},
+                                   {side * aisleOut, aisleWallTop, z},
+                                   {side * arcadeOut, aisleRoofTop, z}},
                                   front));
         parts.add("end_wall", stone, wall);
     }

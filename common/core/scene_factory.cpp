@@ -38,7 +38,8 @@ Scene factory(int spans) {
 
     auto rowCentre = [&](int r) { return endAisle + (r + 0.5) * pitch; };
     auto machineHalf = [&](int sp, int r) {
-        return vec3{0.5 * machineWidths[sp % 3], machineHeights[(sp + 2 * r) % 3], 0.5 * machineDepths[r % 3]};
+        return vec3{0.5 * machineWidths[sp % 3], machineHeights[(sp + 2 * r) % 3],
+                    0.5 * machineDepths[r % 3]};
     };
 
     // Floor: per span, a grid on the machines' footprints (rows share their z breaks, so spans
@@ -66,7 +67,8 @@ Scene factory(int spans) {
             const bool head = (sp + r) % 2 == 0;
             BoxFaces sides;
             sides.top = !head;
-            parts.add("machine", paint, boxFaces({c.x - h.x, 0, c.z - h.z}, {c.x + h.x, h.y, c.z + h.z}, sides));
+            parts.add("machine", paint,
+                      boxFaces({c.x - h.x, 0, c.z - h.z}, {c.x + h.x, h.y, c.z + h.z}, sides));
             if (head) {
                 // The base's top less the head's footprint, then the head
                 PlaneGrid g{{0, h.y, 0}, {1, 0, 0}, {0, 0, 1}, {0, 1, 0}};
@@ -83,7 +85,8 @@ Scene factory(int spans) {
                       boxFaces({c.x - lampHalf, lampHeight, c.z - lampHalf},
                                {c.x + lampHalf, lampHeight + lampHousing, c.z + lampHalf}, shade));
             PlaneGrid g{{0, lampHeight, 0}, {1, 0, 0}, {0, 0, 1}, {0, -1, 0}};
-            parts.add("lamp", lampLight, g.rect(c.x - lampHalf, c.x + lampHalf, c.z - lampHalf, c.z + lampHalf));
+            parts.add("lamp", lampLight,
+                      g.rect(c.x - lampHalf, c.x + lampHalf, c.z - lampHalf, c.z + lampHalf));
         }
 
     // Roof: per span a slope facing down into the hall, and the north light's vertical face
@@ -91,12 +94,14 @@ Scene factory(int spans) {
     for (int sp = 0; sp < spans; ++sp) {
         const double x0 = sp * span, x1 = x0 + span;
         parts.add("roof", roofing,
-                  facing({{x0, ridge, 0}, {x1, eaves, 0}, {x1, eaves, depth}, {x0, ridge, depth}}, {0, -1, 0}));
+                  facing({{x0, ridge, 0}, {x1, eaves, 0}, {x1, eaves, depth}, {x0, ridge, depth}},
+                         {0, -1, 0}));
         PlaneGrid g{{x0, 0, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}};
         std::vector<double> zs = {0}, ys = {eaves, paneLow, paneHigh, ridge};
         std::vector<Opening> panes;
         for (double z = 0; z + module <= depth + 1e-9; z += module) {
-            zs.push_back(z + paneMargin), zs.push_back(z + module - paneMargin), zs.push_back(z + module);
+            zs.push_back(z + paneMargin), zs.push_back(z + module - paneMargin),
+                zs.push_back(z + module);
             panes.push_back({z + paneMargin, z + module - paneMargin, paneLow, paneHigh});
         }
         parts.add("roof", roofing, wallCells(g, zs, ys, panes));
@@ -105,12 +110,15 @@ Scene factory(int spans) {
 
     // Walls: west and east along the hall, and the sawtooth gables at both ends
     std::vector<Loop> walls;
-    walls.push_back(facing({{0, 0, 0}, {0, 0, depth}, {0, eaves, depth}, {0, eaves, 0}}, {1, 0, 0}));
-    walls.push_back(facing({{width, 0, 0}, {width, 0, depth}, {width, eaves, depth}, {width, eaves, 0}}, {-1, 0, 0}));
+    walls.push_back(
+        facing({{0, 0, 0}, {0, 0, depth}, {0, eaves, depth}, {0, eaves, 0}}, {1, 0, 0}));
+    walls.push_back(facing(
+        {{width, 0, 0}, {width, 0, depth}, {width, eaves, depth}, {width, eaves, 0}}, {-1, 0, 0}));
     for (double z : {0.0, depth})
         for (int sp = 0; sp < spans; ++sp) {
             const double x0 = sp * span, x1 = x0 + span;
-            walls.push_back(facing({{x0, 0, z}, {x1, 0, z}, {x1, eaves, z}, {x0, ridge, z}}, {0, 0, z == 0 ? 1.0 : -1.0}));
+            walls.push_back(facing({{x0, 0, z}, {x1, 0, z}, {x1, eaves, z}, {x0, ridge, z}},
+                                   {0, 0, z == 0 ? 1.0 : -1.0}));
         }
     parts.add("wall", brick, walls);
     parts.addTo(s);

@@ -20,7 +20,8 @@ TEST(CliLargeScenes, ListShowsTheSizeSyntax) {
 TEST(CliLargeScenes, InfoWithASizeAndAnElementCount) {
     auto r = runCommand(exe + " info cathedral:2 --element-size 1");
     ASSERT_EQ(r.status, 0) << r.err;
-    for (const char* name : {"cathedral:2", "floor", "column", "window", "vault", "nave_wall", "elements"})
+    for (const char* name :
+         {"cathedral:2", "floor", "column", "window", "vault", "nave_wall", "elements"})
         EXPECT_NE(r.out.find(name), std::string::npos) << name;
     auto f = runCommand(exe + " info factory");
     ASSERT_EQ(f.status, 0) << f.err;

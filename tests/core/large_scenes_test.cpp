@@ -22,7 +22,9 @@ struct Named {
 };
 
 std::vector<Named> smallScenes() {
-    return {{"cathedral:1", cathedral(1)}, {"cathedral:3", cathedral(3)}, {"factory:1", factory(1)},
+    return {{"cathedral:1", cathedral(1)},
+            {"cathedral:3", cathedral(3)},
+            {"factory:1", factory(1)},
             {"factory:3", factory(3)}};
 }
 
@@ -71,9 +73,9 @@ std::vector<point3> insidePoints(const Named& n) {
     std::vector<point3> pts = {n.scene.viewCamera().eye};
     if (n.arg.rfind("cathedral", 0) == 0) {
         double length = n.scene.bounds().hi.z;
-        pts.push_back({0, 10, 0.5 * length});       // the nave
+        pts.push_back({0, 10, 0.5 * length});                // the nave
         pts.push_back({9, 3, 3}), pts.push_back({-9, 8, 3}); // the aisles, mid first bay
-        pts.push_back({0, 25, 1});                  // under the vault, by the west wall
+        pts.push_back({0, 25, 1});                           // under the vault, by the west wall
     } else {
         Bounds b = n.scene.bounds();
         pts.push_back({0.5 * b.hi.x + 3, 3.8, 10}); // between machine rows, below the lamps
@@ -107,7 +109,8 @@ TEST(LargeScenes, PolygonsArePlanarConvexWithArea) {
 
 TEST(LargeScenes, OverlapDetectorSeesAnOverlap) {
     // The detector of the next test, on two unit squares shifted by half: overlap 0.5.
-    Polygon a{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}}, b{{{0.5, 0, 0}, {1.5, 0, 0}, {1.5, 1, 0}, {0.5, 1, 0}}};
+    Polygon a{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}},
+        b{{{0.5, 0, 0}, {1.5, 0, 0}, {1.5, 1, 0}, {0.5, 1, 0}}};
     a.init(), b.init();
     EXPECT_NEAR(overlapArea(a, b), 0.5, 1e-12);
     Polygon c{{{1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}}}; // shares an edge only
@@ -151,11 +154,13 @@ TEST(LargeScenes, ClosedRoomsAndEverySurfaceFacesTheRoom) {
             for (int r = 0; r < 400; ++r) {
                 vec3 d = glm::normalize(vec3{g(rng), g(rng), g(rng)});
                 Hit h = castRay(n.scene, o, d);
-                ASSERT_NE(h.polygon, nullptr) << "a ray from (" << o.x << ", " << o.y << ", " << o.z << ") escapes";
+                ASSERT_NE(h.polygon, nullptr)
+                    << "a ray from (" << o.x << ", " << o.y << ", " << o.z << ") escapes";
                 EXPECT_LT(h.cosine, 0) << h.surface->name << " shows its back";
                 seen.insert(h.surface->name);
             }
-        for (const char* name : {"floor", "window", "column", "vault", "skylight", "machine", "roof"})
+        for (const char* name :
+             {"floor", "window", "column", "vault", "skylight", "machine", "roof"})
             if (find(n.scene, name)) {
                 EXPECT_TRUE(seen.count(name)) << name << " never seen";
             }
@@ -168,7 +173,8 @@ TEST(LargeScenes, CathedralBoundaryFacesTheNave) {
     Scene s = cathedral(4);
     point3 nave{0, 10, 12};
     for (auto& surf : s.surfaces) {
-        if (surf.name == "column" || surf.name == "arcade") continue; // solids between nave and aisles
+        if (surf.name == "column" || surf.name == "arcade")
+            continue; // solids between nave and aisles
         for (auto& p : surf.polygons)
             EXPECT_GT(glm::dot(nave - p.centroid, p.normal), 0) << surf.name;
     }
@@ -225,7 +231,8 @@ TEST(LargeScenes, EmittedPowerIsTheLightsAreasTimesTheirEmission) {
         Scene s = cathedral(bays);
         double clerestory = 0, aisle = 0;
         for (auto& surf : s.surfaces)
-            if (surf.name == "window") (s.materialOf(surf).emission.r > 50 ? clerestory : aisle) += surf.area();
+            if (surf.name == "window")
+                (s.materialOf(surf).emission.r > 50 ? clerestory : aisle) += surf.area();
         EXPECT_NEAR(clerestory, bays * 2 * 15.0, 1e-9);
         EXPECT_NEAR(aisle, bays * 2 * 12.0, 1e-9);
         EXPECT_NEAR(find(s, "west_window")->area(), 40.0, 1e-9);
@@ -247,11 +254,12 @@ TEST(LargeScenes, EmittedPowerIsTheLightsAreasTimesTheirEmission) {
 }
 
 TEST(LargeScenes, SceneArgumentsNameTheSize) {
-    EXPECT_EQ(loadSceneArgument("cathedral").polygonCount(), cathedral(cathedralDefaultBays).polygonCount());
+    EXPECT_EQ(loadSceneArgument("cathedral").polygonCount(),
+              cathedral(cathedralDefaultBays).polygonCount());
     EXPECT_EQ(loadSceneArgument("cathedral:3").polygonCount(), cathedral(3).polygonCount());
     EXPECT_EQ(loadSceneArgument("factory:2").name, "factory:2");
-    for (const char* bad : {"cathedral:0", "cathedral:", "cathedral:2x", "cathedral:-1", "factory:21",
-                            "factory:99999999999"}) {
+    for (const char* bad : {"cathedral:0", "cathedral:", "cathedral:2x", "cathedral:-1",
+                            "factory:21", "factory:99999999999"}) {
         try {
             loadSceneArgument(bad);
             ADD_FAILURE() << bad << " was accepted";
