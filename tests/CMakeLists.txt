@@ -23,7 +23,8 @@ function(rad_test_suite name dir link)
   if(sources)
     add_executable(${name} ${sources})
     target_link_libraries(${name} PRIVATE ${link} rad_test_support)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 300 ENVIRONMENT "RAD_GL_DEBUG=1")
   endif()
 endfunction()
 
@@ -41,6 +42,7 @@ find_program(XVFB_RUN xvfb-run)
 add_test(NAME window.opens_and_draws
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/run_under_xvfb.sh $<TARGET_FILE:window_check>
                  ${RAD_TEST_OUT}/window_check.png)
-set_tests_properties(window.opens_and_draws PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(window.opens_and_draws PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                     ENVIRONMENT "RAD_GL_DEBUG=1")
 add_test(NAME window.no_display_names_the_twin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/no_display.sh $<TARGET_FILE:window_check>)

@@ -33,7 +33,12 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
     fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) throw InputError(path + ": folder '" + dir.string() + "' does not exist");
-    fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+    // A hidden name beside the target, unique to this process, so the rename is atomic.
+    std::string tmpName = ".";
+    tmpName += target.filename().string();
+    tmpName += ".tmp";
+    tmpName += std::to_string(getpid());
+    fs::path tmp = dir / tmpName;
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) throw InputError(path + ": cannot write in folder '" + dir.string() + "'");

@@ -68,3 +68,16 @@ TEST(Offscreen, RefusesAbsurdSizes) {
     EXPECT_THROW(OffscreenContext(0, 10), GlContextError);
     EXPECT_THROW(OffscreenContext(10, OffscreenContext::maxSize + 1), GlContextError);
 }
+
+// The tests run with RAD_GL_DEBUG=1 (tests/CMakeLists.txt): a GL error must abort the program
+// with its message, so that no test can pass with a GL error in it.
+TEST(OffscreenDeathTest, AGlErrorAbortsUnderRadGlDebug) {
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    EXPECT_DEATH(
+        {
+            setenv("RAD_GL_DEBUG", "1", 1);
+            OffscreenContext ctx(8, 8);
+            glEnable(GLenum(0x7fff)); // not a capability: GL_INVALID_ENUM
+        },
+        "OpenGL error");
+}

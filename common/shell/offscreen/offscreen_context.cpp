@@ -1,5 +1,6 @@
 #include "shell/offscreen/offscreen_context.h"
 
+#include "gl/debug_output.h"
 #include "gl/gl.h"
 
 #include <GL/osmesa.h>
@@ -40,6 +41,7 @@ OffscreenContext::OffscreenContext(int width, int height) : impl_(std::make_uniq
         throw GlContextError("offscreen context: OSMesa could not create an OpenGL 3.3 core context");
     resize(width, height);
     info_ = verifyContext("offscreen context (OSMesa)");
+    enableGlDebugOutput();
 }
 
 OffscreenContext::~OffscreenContext() {

@@ -1,5 +1,6 @@
 #include "shell/window/window_context.h"
 
+#include "gl/debug_output.h"
 #include "gl/gl.h"
 
 #include <GL/freeglut.h>
@@ -48,6 +49,7 @@ int openWindow(int& argc, char** argv, const WindowOptions& options) {
     try {
         GlInfo info = verifyContext(options.program + " (freeglut window)");
         (void)info;
+        enableGlDebugOutput();
     } catch (const GlContextError& e) {
         std::fprintf(stderr, "%s\n", e.what());
         std::exit(3);
