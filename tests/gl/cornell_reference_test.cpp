@@ -1,0 +1,53 @@
+// The Cornell box solved by progressive refinement with hemicubes, against an independent Monte
+// Carlo path tracer (tests/support/path_tracer.h) that uses no mesh, no form factor and no GL:
+// the area-mean radiosity of every named surface must agree.
+#include "core/builtin_scenes.h"
+#include "core/mesh.h"
+#include "core/progressive.h"
+#include "gl/hemicube_renderer.h"
+#include "shell/offscreen/offscreen_context.h"
+#include "support/path_tracer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+using namespace rad;
+
+TEST(CornellReference, ProgressiveHemicubeSolveMatchesPathTracedSurfaceMeans) {
+    OffscreenContext ctx(16, 16);
+    Scene scene = cornellBox();
+    ProgressiveOptions po;
+    Mesh mesh = meshScene(scene, {100, 25}); // 100 mm patches shoot, 25 mm elements receive
+    HemicubeSettings hs;
+    hs.resolution = 128;
+    HemicubeRow rows(mesh, hs);
+    po.stopFraction = 1e-3; // 0.1% of the emitted power left unshot: far below the tolerance
+    ProgressiveSolver solver(mesh, rows, po);
+    solver.solve();
+
+    std::vector<Rgb> sum(scene.surfaces.size(), Rgb(0));
+    std::vector<double> area(scene.surfaces.size(), 0);
+    for (size_t e = 0; e < mesh.elements.size(); ++e) {
+        const Element& el = mesh.elements[e];
+        sum[size_t(el.surface)] += solver.radiosity()[e] * el.area;
+        area[size_t(el.surface)] += el.area;
+    }
+    radtest::PathTracer tracer(scene);
+    for (size_t s = 0; s < scene.surfaces.size(); ++s) {
+        Rgb mean, err;
+        tracer.surfaceMean(int(s), 40000, 1234 + s, mean, err);
+        Rgb solved = sum[s] / area[s];
+        for (int c = 0; c < 3; ++c) {
+            // Tolerance: 4 standard errors of the path tracer, plus 3% for the discretisation.
+            // Measured here: the solve is 0-3% low; most of it comes from patches shooting from
+            // their centre, which for a floor patch half under a block lies inside the block
+            // (50 mm patches halve the gap on the short block, from -2.9% to -2.1%).
+            double tol = 4 * err[c] + 0.03 * mean[c];
+            EXPECT_NEAR(solved[c], mean[c], tol) << scene.surfaces[s].name << " band " << c;
+            std::printf("%-12s band %d: radiosity %9.4f  path traced %9.4f +- %.4f  (%+.2f%%)\n",
+                        scene.surfaces[s].name.c_str(), c, solved[c], mean[c], err[c],
+                        100 * (solved[c] - mean[c]) / mean[c]);
+        }
+    }
+}
