@@ -1,6 +1,7 @@
 #include "core/ply.h"
 
 #include "core/image.h"
+#include "core/tonemap.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,14 +9,6 @@
 
 namespace rad {
 
-namespace {
-// Linear [0,1] to the sRGB curve, 8 bits.
-int srgb8(double linear) {
-    const double x = std::clamp(linear, 0.0, 1.0);
-    const double s = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
-    return int(std::lround(255 * s));
-}
-} // namespace
 
 std::string plyText(const Mesh& mesh, const std::vector<Radiosity>& vertexRadiosity, double exposure) {
     std::ostringstream out;
@@ -31,8 +24,9 @@ std::string plyText(const Mesh& mesh, const std::vector<Radiosity>& vertexRadios
     for (size_t v = 0; v < mesh.vertices.size(); ++v) {
         const point3& p = mesh.vertices[v];
         const Radiosity& B = vertexRadiosity[v];
-        const Rgb L = exposure * B / pi;
-        out << p.x << ' ' << p.y << ' ' << p.z << ' ' << srgb8(L.r) << ' ' << srgb8(L.g) << ' ' << srgb8(L.b) << ' '
+        const Tonemap tm{exposure};
+        out << p.x << ' ' << p.y << ' ' << p.z << ' ' << int(toByte(B.r / pi, tm)) << ' ' << int(toByte(B.g / pi, tm))
+            << ' ' << int(toByte(B.b / pi, tm)) << ' '
             << B.r << ' ' << B.g << ' ' << B.b << '\n';
     }
     for (auto& e : mesh.elements) {

@@ -21,17 +21,22 @@ std::string humanBytes(std::uint64_t bytes) {
 }
 } // namespace
 
-RadiositySystem::RadiositySystem(const Mesh& mesh, FormFactorRow& rows, const SystemOptions& options,
-                                 const ProgressCallback& progress)
-    : n_(mesh.elements.size()), squareMetresPerUnit_(mesh.squareMetresPerUnit()) {
-    // Estimate the matrix memory before allocating it
-    const std::uint64_t need = matrixBytes(n_);
+void checkMatrixMemory(size_t n, const SystemOptions& options) {
+    const std::uint64_t need = matrixBytes(n);
     if (need > options.memoryLimit)
-        throw InputError("the full form-factor matrix of " + std::to_string(n_) + " elements needs " +
+        throw InputError("the full form-factor matrix of " + std::to_string(n) + " elements needs " +
                          std::to_string(need) + " bytes (" + humanBytes(need) + "), above the limit of " +
                          std::to_string(options.memoryLimit) + " bytes (" + humanBytes(options.memoryLimit) +
                          "): " + options.raiseHint +
                          ", use fewer elements, or use progressive refinement, which stores no matrix");
+}
+
+RadiositySystem::RadiositySystem(const Mesh& mesh, FormFactorRow& rows, const SystemOptions& options,
+                                 const ProgressCallback& progress)
+    : n_(mesh.elements.size()), squareMetresPerUnit_(mesh.squareMetresPerUnit()) {
+    // Estimate the matrix memory before allocating it
+    checkMatrixMemory(n_, options);
+    const std::uint64_t need = matrixBytes(n_);
     if (rows.receiverCount() != n_)
         throw InputError(std::string("the form-factor source '") + rows.name() + "' has " +
                          std::to_string(rows.receiverCount()) + " receivers, the mesh " + std::to_string(n_) +

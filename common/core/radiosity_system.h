@@ -35,6 +35,9 @@ struct IterationRecord {
 
 // Bytes the matrix of n elements takes (n² single-precision form factors).
 std::uint64_t matrixBytes(size_t elementCount);
+// Throws InputError, giving the bytes needed and suggesting progressive refinement, when the
+// matrix of n elements would exceed options.memoryLimit.
+void checkMatrixMemory(size_t elementCount, const SystemOptions& options);
 
 class RadiositySystem {
   public:
