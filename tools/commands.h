@@ -7,5 +7,6 @@
 namespace rad {
 
 void addInfoCommand(CLI::App& app);
+void addSolveCommand(CLI::App& app);
 
 } // namespace rad

@@ -1,5 +1,6 @@
 // radiosity: the suite's batch command line.
 //   radiosity info SCENE | info --list      what a scene holds
+//   radiosity solve SCENE [options]          mesh, form factors, solve, image/HDR/PLY/stats
 // Errors: one line naming what is wrong, a usage line for bad options, non-zero exit.
 #include "commands.h"
 
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
     CLI::App app{"radiosity: batch radiosity for diffuse scenes (see README.md)", "radiosity"};
     app.require_subcommand(1);
     rad::addInfoCommand(app);
+    rad::addSolveCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

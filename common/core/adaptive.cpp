@@ -20,7 +20,8 @@ struct VertexIndex {
     std::map<Key, int> byPosition;
 
     Key key(int plane, const point3& p) const {
-        return {plane, std::llround(p.x / quantum), std::llround(p.y / quantum), std::llround(p.z / quantum)};
+        return {plane, std::llround(p.x / quantum), std::llround(p.y / quantum),
+                std::llround(p.z / quantum)};
     }
     int find(int plane, const point3& p) const {
         auto it = byPosition.find(key(plane, p));
@@ -52,14 +53,16 @@ VertexIndex indexVertices(Mesh& mesh) {
 double longestEdge(const Mesh& mesh, const Element& e) {
     double longest = 0;
     for (int k = 0; k < e.cornerCount; ++k)
-        longest = std::max(longest, glm::length(mesh.vertices[size_t(e.corners[size_t((k + 1) % e.cornerCount)])] -
-                                                mesh.vertices[size_t(e.corners[size_t(k)])]));
+        longest = std::max(
+            longest, glm::length(mesh.vertices[size_t(e.corners[size_t((k + 1) % e.cornerCount)])] -
+                                 mesh.vertices[size_t(e.corners[size_t(k)])]));
     return longest;
 }
 
 void setOutline(const Mesh& mesh, Element& e) {
     Polygon p;
-    for (int k = 0; k < e.cornerCount; ++k) p.vertices.push_back(mesh.vertices[size_t(e.corners[size_t(k)])]);
+    for (int k = 0; k < e.cornerCount; ++k)
+        p.vertices.push_back(mesh.vertices[size_t(e.corners[size_t(k)])]);
     p.init();
     e.normal = p.normal;
     e.area = p.area;
@@ -68,8 +71,8 @@ void setOutline(const Mesh& mesh, Element& e) {
 
 // The vertices inside edge (a, b) of one flat piece: its midpoint if it exists, and recursively
 // those of both halves (every split cuts an edge in its middle).
-void hangingOnEdge(const VertexIndex& index, int plane, int host, int a, int b, int from, int to, double t0,
-                   double t1, std::map<int, HangingVertex>& out, int depth) {
+void hangingOnEdge(const VertexIndex& index, int plane, int host, int a, int b, int from, int to,
+                   double t0, double t1, std::map<int, HangingVertex>& out, int depth) {
     if (depth > 40) return;
     const point3 pa = index.mesh.vertices[size_t(a)], pb = index.mesh.vertices[size_t(b)];
     const int m = index.find(plane, 0.5 * (pa + pb));
@@ -95,9 +98,12 @@ void findHanging(Mesh& mesh, const VertexIndex& index) {
 
 } // namespace
 
-void findHangingVertices(Mesh& mesh) { findHanging(mesh, indexVertices(mesh)); }
+void findHangingVertices(Mesh& mesh) {
+    findHanging(mesh, indexVertices(mesh));
+}
 
-Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity, const AdaptiveOptions& options) {
+Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity,
+                     const AdaptiveOptions& options) {
     const size_t n = mesh.elements.size();
     Refinement r;
     r.parentOf.resize(n);
@@ -112,17 +118,23 @@ Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity, const 
     for (auto& users : usersOf)
         for (int a : users)
             for (int b : users)
-                if (a < b && mesh.elements[size_t(a)].plane == mesh.elements[size_t(b)].plane) pairs.insert({a, b});
+                if (a < b && mesh.elements[size_t(a)].plane == mesh.elements[size_t(b)].plane)
+                    pairs.insert({a, b});
     for (auto& h : mesh.hanging)
-        for (int a : usersOf[size_t(h.vertex)]) pairs.insert({std::min(a, h.host), std::max(a, h.host)});
+        for (int a : usersOf[size_t(h.vertex)])
+            pairs.insert({std::min(a, h.host), std::max(a, h.host)});
 
     // Mark both elements of every pair that differ by more than the threshold
-    auto level = [&](int i) { const Rgb& b = radiosity[size_t(i)]; return b.r + b.g + b.b; };
+    auto level = [&](int i) {
+        const Rgb& b = radiosity[size_t(i)];
+        return b.r + b.g + b.b;
+    };
     std::vector<char> marked(n, 0);
     for (auto [a, b] : pairs) {
         const double la = level(a), lb = level(b);
         const double local = std::max(la, lb);
-        if (local > 0 && std::abs(la - lb) > options.threshold * local) marked[size_t(a)] = marked[size_t(b)] = 1;
+        if (local > 0 && std::abs(la - lb) > options.threshold * local)
+            marked[size_t(a)] = marked[size_t(b)] = 1;
     }
 
     // Split the marked elements that are still large enough, into four
@@ -135,7 +147,8 @@ Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity, const 
         auto P = [&](int k) { return mesh.vertices[size_t(parent.corners[size_t(k)])]; };
         const int c = parent.cornerCount;
         std::array<int, 4> mid{};
-        for (int k = 0; k < c; ++k) mid[size_t(k)] = index.findOrAdd(parent.plane, 0.5 * (P(k) + P((k + 1) % c)));
+        for (int k = 0; k < c; ++k)
+            mid[size_t(k)] = index.findOrAdd(parent.plane, 0.5 * (P(k) + P((k + 1) % c)));
         std::vector<std::vector<int>> children;
         auto corner = [&](int k) { return parent.corners[size_t(k)]; };
         if (c == 4) {
@@ -158,7 +171,8 @@ Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity, const 
             for (size_t q = 0; q < children[k].size(); ++q) child.corners[q] = children[k][q];
             setOutline(mesh, child);
             int index = int(i);
-            if (k == 0) mesh.elements[i] = child;
+            if (k == 0)
+                mesh.elements[i] = child;
             else {
                 index = int(mesh.elements.size());
                 mesh.elements.push_back(child);
@@ -173,7 +187,8 @@ Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity, const 
     return r;
 }
 
-std::vector<Radiosity> inheritRadiosity(const std::vector<Radiosity>& values, const Refinement& refinement) {
+std::vector<Radiosity> inheritRadiosity(const std::vector<Radiosity>& values,
+                                        const Refinement& refinement) {
     std::vector<Radiosity> out(refinement.parentOf.size());
     for (size_t j = 0; j < out.size(); ++j) out[j] = values[size_t(refinement.parentOf[j])];
     return out;

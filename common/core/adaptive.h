@@ -35,10 +35,12 @@ struct Refinement {
 // One pass: marks every pair of neighbouring elements (same flat piece, sharing a vertex or a
 // T-vertex) whose radiosities differ by more than the threshold, splits the marked elements
 // that are large enough, and updates Mesh::hanging.
-Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity, const AdaptiveOptions& options);
+Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity,
+                     const AdaptiveOptions& options);
 
 // Values per element of the refined mesh: each new element takes its parent's.
-std::vector<Radiosity> inheritRadiosity(const std::vector<Radiosity>& values, const Refinement& refinement);
+std::vector<Radiosity> inheritRadiosity(const std::vector<Radiosity>& values,
+                                        const Refinement& refinement);
 
 // Rebuilds Mesh::hanging from the mesh's geometry: every vertex that lies inside an edge of an
 // element of the same flat piece without being its corner.

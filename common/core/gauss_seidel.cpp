@@ -14,7 +14,8 @@ void GaussSeidel::restart(std::vector<Radiosity> start) {
 
 double GaussSeidel::sweep() {
     // Each element gathers from all others, the ones before it already updated this sweep
-    for (size_t i = 0; i < system_.size(); ++i) B_[i] = system_.emission(i) + system_.rho(i) * system_.gather(i, B_);
+    for (size_t i = 0; i < system_.size(); ++i)
+        B_[i] = system_.emission(i) + system_.rho(i) * system_.gather(i, B_);
     residual_ = system_.relativeResidual(B_);
     history_.push_back({int(history_.size()) + 1, residual_});
     return residual_;
@@ -25,7 +26,9 @@ int GaussSeidel::solve(const ProgressCallback& progress) {
     while (!converged() && iterations() < options_.maxIterations) {
         sweep();
         ++done;
-        if (progress) progress({"gauss-seidel", size_t(iterations()), size_t(options_.maxIterations), residual_});
+        if (progress)
+            progress(
+                {"gauss-seidel", size_t(iterations()), size_t(options_.maxIterations), residual_});
     }
     return done;
 }

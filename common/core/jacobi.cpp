@@ -2,7 +2,8 @@
 
 namespace rad {
 
-Jacobi::Jacobi(const RadiositySystem& system, IterativeOptions options) : system_(system), options_(options) {
+Jacobi::Jacobi(const RadiositySystem& system, IterativeOptions options)
+    : system_(system), options_(options) {
     restart(system.emission());
 }
 
@@ -14,7 +15,8 @@ void Jacobi::restart(std::vector<Radiosity> start) {
 double Jacobi::sweep() {
     // Every element gathers from the previous values only
     std::vector<Radiosity> next(B_.size());
-    for (size_t i = 0; i < system_.size(); ++i) next[i] = system_.emission(i) + system_.rho(i) * system_.gather(i, B_);
+    for (size_t i = 0; i < system_.size(); ++i)
+        next[i] = system_.emission(i) + system_.rho(i) * system_.gather(i, B_);
     B_ = std::move(next);
     residual_ = system_.relativeResidual(B_);
     history_.push_back({int(history_.size()) + 1, residual_});
@@ -26,7 +28,8 @@ int Jacobi::solve(const ProgressCallback& progress) {
     while (!converged() && iterations() < options_.maxIterations) {
         sweep();
         ++done;
-        if (progress) progress({"jacobi", size_t(iterations()), size_t(options_.maxIterations), residual_});
+        if (progress)
+            progress({"jacobi", size_t(iterations()), size_t(options_.maxIterations), residual_});
     }
     return done;
 }

@@ -9,8 +9,8 @@
 
 namespace rad {
 
-
-std::string plyText(const Mesh& mesh, const std::vector<Radiosity>& vertexRadiosity, double exposure) {
+std::string plyText(const Mesh& mesh, const std::vector<Radiosity>& vertexRadiosity,
+                    double exposure) {
     std::ostringstream out;
     out.precision(9);
     out << "ply\nformat ascii 1.0\n"
@@ -25,9 +25,9 @@ std::string plyText(const Mesh& mesh, const std::vector<Radiosity>& vertexRadios
         const point3& p = mesh.vertices[v];
         const Radiosity& B = vertexRadiosity[v];
         const Tonemap tm{exposure};
-        out << p.x << ' ' << p.y << ' ' << p.z << ' ' << int(toByte(B.r / pi, tm)) << ' ' << int(toByte(B.g / pi, tm))
-            << ' ' << int(toByte(B.b / pi, tm)) << ' '
-            << B.r << ' ' << B.g << ' ' << B.b << '\n';
+        out << p.x << ' ' << p.y << ' ' << p.z << ' ' << int(toByte(B.r / pi, tm)) << ' '
+            << int(toByte(B.g / pi, tm)) << ' ' << int(toByte(B.b / pi, tm)) << ' ' << B.r << ' '
+            << B.g << ' ' << B.b << '\n';
     }
     for (auto& e : mesh.elements) {
         out << e.cornerCount;
@@ -37,8 +37,8 @@ std::string plyText(const Mesh& mesh, const std::vector<Radiosity>& vertexRadios
     return out.str();
 }
 
-void writePly(const std::string& path, const Mesh& mesh, const std::vector<Radiosity>& vertexRadiosity,
-              double exposure) {
+void writePly(const std::string& path, const Mesh& mesh,
+              const std::vector<Radiosity>& vertexRadiosity, double exposure) {
     writeFileAtomically(path, plyText(mesh, vertexRadiosity, exposure));
 }
 

@@ -12,8 +12,9 @@
 namespace rad {
 
 // vertexRadiosity has one value per Mesh::vertices entry (see vertex_radiosity.h).
-std::string plyText(const Mesh& mesh, const std::vector<Radiosity>& vertexRadiosity, double exposure = 1.0);
-void writePly(const std::string& path, const Mesh& mesh, const std::vector<Radiosity>& vertexRadiosity,
-              double exposure = 1.0);
+std::string plyText(const Mesh& mesh, const std::vector<Radiosity>& vertexRadiosity,
+                    double exposure = 1.0);
+void writePly(const std::string& path, const Mesh& mesh,
+              const std::vector<Radiosity>& vertexRadiosity, double exposure = 1.0);
 
 } // namespace rad

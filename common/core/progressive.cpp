@@ -7,10 +7,13 @@
 namespace rad {
 
 namespace {
-double bandSum(const Rgb& c) { return c.r + c.g + c.b; }
+double bandSum(const Rgb& c) {
+    return c.r + c.g + c.b;
+}
 } // namespace
 
-ProgressiveSolver::ProgressiveSolver(const Mesh& mesh, FormFactorRow& rows, ProgressiveOptions options)
+ProgressiveSolver::ProgressiveSolver(const Mesh& mesh, FormFactorRow& rows,
+                                     ProgressiveOptions options)
     : mesh_(mesh), rows_(&rows), options_(options) {
     if (rows.receiverCount() != mesh.elements.size())
         throw InputError(std::string("the form-factor source '") + rows.name() + "' has " +
@@ -27,7 +30,8 @@ ProgressiveSolver::ProgressiveSolver(const Mesh& mesh, FormFactorRow& rows, Prog
 
 double ProgressiveSolver::patchUnshotPower(int p) const {
     double power = 0;
-    for (int e : mesh_.patches[size_t(p)].elements) power += bandSum(dB_[size_t(e)]) * mesh_.elements[size_t(e)].area;
+    for (int e : mesh_.patches[size_t(p)].elements)
+        power += bandSum(dB_[size_t(e)]) * mesh_.elements[size_t(e)].area;
     return power;
 }
 
@@ -86,7 +90,9 @@ double ProgressiveSolver::unshotFraction() const {
     return unshot / emittedSum_;
 }
 
-bool ProgressiveSolver::converged() const { return unshotFraction() < options_.stopFraction; }
+bool ProgressiveSolver::converged() const {
+    return unshotFraction() < options_.stopFraction;
+}
 
 int ProgressiveSolver::solve(const ProgressCallback& progress) {
     int done = 0;
@@ -96,7 +102,8 @@ int ProgressiveSolver::solve(const ProgressCallback& progress) {
         if (progress && (done & 7) == 0)
             progress({"progressive", size_t(shots()), size_t(options_.maxShots), unshotFraction()});
     }
-    if (progress) progress({"progressive", size_t(shots()), size_t(options_.maxShots), unshotFraction()});
+    if (progress)
+        progress({"progressive", size_t(shots()), size_t(options_.maxShots), unshotFraction()});
     return done;
 }
 
@@ -134,7 +141,8 @@ EnergyBalance ProgressiveSolver::energy() const {
     return e;
 }
 
-void ProgressiveSolver::refine(const Refinement& refinement, FormFactorRow& rows, const ProgressCallback& progress) {
+void ProgressiveSolver::refine(const Refinement& refinement, FormFactorRow& rows,
+                               const ProgressCallback& progress) {
     rows_ = &rows;
     const size_t n = mesh_.elements.size();
     if (rows.receiverCount() != n)

@@ -51,8 +51,8 @@ class ProgressiveSolver {
     // 1/(1 - mean rho) times. For display while converging, never added to the solution.
     Rgb ambient() const;
     std::vector<Radiosity> displayRadiosity() const; // B_j + rho_j x ambient
-    double unshotFraction() const;                    // unshot power / emitted power
-    EnergyBalance energy() const;                     // watts per band, after every shot
+    double unshotFraction() const;                   // unshot power / emitted power
+    EnergyBalance energy() const;                    // watts per band, after every shot
     int shots() const { return int(history_.size()); }
     const std::vector<ShotRecord>& history() const { return history_; }
     const ProgressiveOptions& options() const { return options_; }
@@ -61,7 +61,8 @@ class ProgressiveSolver {
     // mesh. New elements inherit dB from their parent (the patches' unshot power is kept) and
     // gather B from every patch's radiosity shot so far, one row from each new element
     // (B_e = E_e + rho_e sum_p F_ep Bshot_p). `rows` is the source for the refined mesh.
-    void refine(const Refinement& refinement, FormFactorRow& rows, const ProgressCallback& progress = {});
+    void refine(const Refinement& refinement, FormFactorRow& rows,
+                const ProgressCallback& progress = {});
 
   private:
     double patchUnshotPower(int p) const; // sum over bands of dB A, scene units
@@ -70,8 +71,8 @@ class ProgressiveSolver {
     ProgressiveOptions options_;
     std::vector<Radiosity> B_, dB_;
     std::vector<Radiosity> shotB_; // per patch: the radiosity it has shot so far
-    Rgb absorbed_{0, 0, 0};       // watts
-    double emittedSum_ = 0;       // sum over bands of E A, scene units
+    Rgb absorbed_{0, 0, 0};        // watts
+    double emittedSum_ = 0;        // sum over bands of E A, scene units
     int lastSequential_ = -1;
     std::vector<ShotRecord> history_;
     std::vector<double> row_;

@@ -15,8 +15,10 @@ std::uint64_t matrixBytes(size_t elementCount) {
 namespace {
 std::string humanBytes(std::uint64_t bytes) {
     char buf[64];
-    if (bytes >= (1ull << 30)) std::snprintf(buf, sizeof buf, "%.2f GiB", double(bytes) / double(1ull << 30));
-    else std::snprintf(buf, sizeof buf, "%.1f MiB", double(bytes) / double(1ull << 20));
+    if (bytes >= (1ull << 30))
+        std::snprintf(buf, sizeof buf, "%.2f GiB", double(bytes) / double(1ull << 30));
+    else
+        std::snprintf(buf, sizeof buf, "%.1f MiB", double(bytes) / double(1ull << 20));
     return buf;
 }
 } // namespace
@@ -24,23 +26,24 @@ std::string humanBytes(std::uint64_t bytes) {
 void checkMatrixMemory(size_t n, const SystemOptions& options) {
     const std::uint64_t need = matrixBytes(n);
     if (need > options.memoryLimit)
-        throw InputError("the full form-factor matrix of " + std::to_string(n) + " elements needs " +
-                         std::to_string(need) + " bytes (" + humanBytes(need) + "), above the limit of " +
-                         std::to_string(options.memoryLimit) + " bytes (" + humanBytes(options.memoryLimit) +
-                         "): " + options.raiseHint +
-                         ", use fewer elements, or use progressive refinement, which stores no matrix");
+        throw InputError(
+            "the full form-factor matrix of " + std::to_string(n) + " elements needs " +
+            std::to_string(need) + " bytes (" + humanBytes(need) + "), above the limit of " +
+            std::to_string(options.memoryLimit) + " bytes (" + humanBytes(options.memoryLimit) +
+            "): " + options.raiseHint +
+            ", use fewer elements, or use progressive refinement, which stores no matrix");
 }
 
-RadiositySystem::RadiositySystem(const Mesh& mesh, FormFactorRow& rows, const SystemOptions& options,
-                                 const ProgressCallback& progress)
+RadiositySystem::RadiositySystem(const Mesh& mesh, FormFactorRow& rows,
+                                 const SystemOptions& options, const ProgressCallback& progress)
     : n_(mesh.elements.size()), squareMetresPerUnit_(mesh.squareMetresPerUnit()) {
     // Estimate the matrix memory before allocating it
     checkMatrixMemory(n_, options);
     const std::uint64_t need = matrixBytes(n_);
     if (rows.receiverCount() != n_)
         throw InputError(std::string("the form-factor source '") + rows.name() + "' has " +
-                         std::to_string(rows.receiverCount()) + " receivers, the mesh " + std::to_string(n_) +
-                         " elements");
+                         std::to_string(rows.receiverCount()) + " receivers, the mesh " +
+                         std::to_string(n_) + " elements");
     F_.assign(size_t(need / sizeof(float)), 0.0f);
     for (auto& e : mesh.elements) {
         rho_.push_back(mesh.rho(e));

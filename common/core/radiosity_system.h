@@ -16,14 +16,15 @@
 namespace rad {
 
 struct SystemOptions {
-    int samples = 1;                          // k x k points on each element for its row
-    std::uint64_t memoryLimit = 1ull << 30;   // bytes the matrix may take (1 GiB)
-    std::string raiseHint = "raise the limit"; // how the user raises it (a command names its option)
+    int samples = 1;                        // k x k points on each element for its row
+    std::uint64_t memoryLimit = 1ull << 30; // bytes the matrix may take (1 GiB)
+    std::string raiseHint =
+        "raise the limit"; // how the user raises it (a command names its option)
 };
 
 // When an iterative solver (Jacobi, Gauss-Seidel) stops.
 struct IterativeOptions {
-    double tolerance = 1e-6; // stop when the relative residual falls below this
+    double tolerance = 1e-6;  // stop when the relative residual falls below this
     int maxIterations = 1000; // and never sweep more than this
 };
 

@@ -9,10 +9,10 @@
 namespace rad {
 
 struct SolverProgress {
-    const char* phase = "";   // "matrix", "gauss-seidel", "jacobi", "progressive", "regather"
-    size_t done = 0;          // rows, sweeps or shots done so far
-    size_t total = 0;         // how many there will be at most (0: unknown)
-    double measure = 0;       // residual (iterative solvers) or unshot fraction (progressive)
+    const char* phase = ""; // "matrix", "gauss-seidel", "jacobi", "progressive", "regather"
+    size_t done = 0;        // rows, sweeps or shots done so far
+    size_t total = 0;       // how many there will be at most (0: unknown)
+    double measure = 0;     // residual (iterative solvers) or unshot fraction (progressive)
 };
 
 // Called now and then by a solver; never required (an empty function is fine).

@@ -2,7 +2,8 @@
 
 namespace rad {
 
-std::vector<Radiosity> vertexRadiosity(const Mesh& mesh, const std::vector<Radiosity>& elementRadiosity) {
+std::vector<Radiosity> vertexRadiosity(const Mesh& mesh,
+                                       const std::vector<Radiosity>& elementRadiosity) {
     // Average the elements around each vertex, weighted by their areas
     std::vector<Radiosity> sum(mesh.vertices.size(), Radiosity(0.0));
     std::vector<double> weight(mesh.vertices.size(), 0.0);

@@ -12,6 +12,7 @@
 
 namespace rad {
 
-std::vector<Radiosity> vertexRadiosity(const Mesh& mesh, const std::vector<Radiosity>& elementRadiosity);
+std::vector<Radiosity> vertexRadiosity(const Mesh& mesh,
+                                       const std::vector<Radiosity>& elementRadiosity);
 
 } // namespace rad

@@ -5,6 +5,7 @@
 
 #include "core/adaptive.h"
 #include "core/builtin_scenes.h"
+#include "core/display_mesh.h"
 #include "core/progressive.h"
 #include "core/vertex_radiosity.h"
 
@@ -84,8 +85,10 @@ TEST(Adaptive, RefinesTheBlocksContactLinesMoreThanMidFloor) {
         if (e.surface != floor) continue;
         double d = std::min(distanceToOutline(e.centre.x, e.centre.z, shortBlock),
                             distanceToOutline(e.centre.x, e.centre.z, tallBlock));
-        if (d < 40) nearArea += e.area, ++nearCount;
-        else if (d > 150) farArea += e.area, ++farCount;
+        if (d < 40)
+            nearArea += e.area, ++nearCount;
+        else if (d > 150)
+            farArea += e.area, ++farCount;
     }
     ASSERT_GT(nearCount, 0);
     ASSERT_GT(farCount, 0);
@@ -138,7 +141,8 @@ TEST(VertexRadiosity, GouraudOfAUniformlyLitSurfaceHasNoSeams) {
     // the T-vertices.
     Mesh mesh = meshScene(furnaceCube(), {0.5, 0.25});
     std::vector<Radiosity> field(mesh.elements.size());
-    for (size_t i = 0; i < field.size(); ++i) field[i] = Rgb(mesh.elements[i].centre.x < 0.3 ? 1.0 : 3.0);
+    for (size_t i = 0; i < field.size(); ++i)
+        field[i] = Rgb(mesh.elements[i].centre.x < 0.3 ? 1.0 : 3.0);
     Refinement r = subdivide(mesh, field, {0.1, 0.0, 100000});
     ASSERT_GT(r.split, 0u);
     ASSERT_FALSE(mesh.hanging.empty());
@@ -166,16 +170,40 @@ TEST(VertexRadiosity, TVerticesInterpolateAlongTheCoarseEdge) {
     // (1 - t) V(from) + t V(to), and inherited element values keep the field linear.
     Mesh mesh = meshScene(twoSquares(), {0, 0.25});
     std::vector<Radiosity> step(mesh.elements.size());
-    for (size_t i = 0; i < step.size(); ++i) step[i] = Rgb(mesh.elements[i].centre.x < 0.5 ? 1.0 : 2.0);
+    for (size_t i = 0; i < step.size(); ++i)
+        step[i] = Rgb(mesh.elements[i].centre.x < 0.5 ? 1.0 : 2.0);
     subdivide(mesh, step, {0.1, 0.0, 100000});
     ASSERT_FALSE(mesh.hanging.empty());
     std::vector<Radiosity> B(mesh.elements.size());
-    for (size_t i = 0; i < B.size(); ++i) B[i] = Rgb(1.0 + mesh.elements[i].centre.x * mesh.elements[i].centre.y);
+    for (size_t i = 0; i < B.size(); ++i)
+        B[i] = Rgb(1.0 + mesh.elements[i].centre.x * mesh.elements[i].centre.y);
     auto V = vertexRadiosity(mesh, B);
     for (auto& h : mesh.hanging) {
         const point3 p = mesh.vertices[size_t(h.vertex)];
-        const point3 expected = (1 - h.t) * mesh.vertices[size_t(h.from)] + h.t * mesh.vertices[size_t(h.to)];
+        const point3 expected =
+            (1 - h.t) * mesh.vertices[size_t(h.from)] + h.t * mesh.vertices[size_t(h.to)];
         EXPECT_LT(glm::length(p - expected), 1e-12); // the vertex is where t says, on the edge
-        EXPECT_NEAR(V[size_t(h.vertex)].r, (1 - h.t) * V[size_t(h.from)].r + h.t * V[size_t(h.to)].r, 1e-12);
+        EXPECT_NEAR(V[size_t(h.vertex)].r,
+                    (1 - h.t) * V[size_t(h.from)].r + h.t * V[size_t(h.to)].r, 1e-12);
     }
+}
+
+TEST(DisplayMesh, DrawsThroughEveryTVertex) {
+    // The display mesh of a refined mesh has no T-vertex left (each element with T-vertices on
+    // its edges becomes a fan through them), keeps every element's area, and maps back to it.
+    const AdaptiveCornell& c = adaptiveCornell();
+    ASSERT_FALSE(c.mesh.hanging.empty());
+    DisplayMesh d = conformingDisplayMesh(c.mesh);
+    Mesh check = d.mesh;
+    findHangingVertices(check);
+    EXPECT_TRUE(check.hanging.empty()) << check.hanging.size() << " T-vertices left";
+    std::vector<double> area(c.mesh.elements.size(), 0.0);
+    for (size_t i = 0; i < d.mesh.elements.size(); ++i)
+        area[size_t(d.elementOf[i])] += d.mesh.elements[i].area;
+    for (size_t i = 0; i < area.size(); ++i)
+        EXPECT_NEAR(area[i], c.mesh.elements[i].area, 1e-9 * c.mesh.elements[i].area);
+    EXPECT_EQ(d.mesh.vertices.size(), c.mesh.vertices.size() + d.centreOf.size());
+    // A uniform field stays uniform at the added centres (no seam there either).
+    std::vector<Radiosity> uniform(c.mesh.vertices.size(), Rgb(2.0));
+    for (auto& v : d.vertexValues(uniform, c.mesh)) EXPECT_NEAR(v.r, 2.0, 1e-12);
 }

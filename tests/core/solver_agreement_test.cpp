@@ -21,8 +21,8 @@ namespace {
 // faces differ; patches = elements of 0.25 (96).
 Scene colouredCube() {
     Scene s = emittingFloorCube();
-    const Rgb rhos[6] = {{0.5, 0.5, 0.5}, {0.8, 0.7, 0.6}, {0.7, 0.1, 0.1}, {0.1, 0.6, 0.1},
-                         {0.3, 0.3, 0.9}, {0.9, 0.9, 0.9}};
+    const Rgb rhos[6] = {{0.5, 0.5, 0.5}, {0.8, 0.7, 0.6}, {0.7, 0.1, 0.1},
+                         {0.1, 0.6, 0.1}, {0.3, 0.3, 0.9}, {0.9, 0.9, 0.9}};
     for (size_t f = 0; f < 6; ++f) {
         Material m = s.materialOf(s.surfaces[f]);
         m.rho = rhos[f];
@@ -61,8 +61,10 @@ TEST(SolverAgreement, GaussSeidelJacobiAndProgressiveAgree) {
     for (size_t i = 0; i < mesh.elements.size(); ++i)
         for (int c = 0; c < 3; ++c) {
             const double ref = gs.radiosity()[i][c];
-            EXPECT_NEAR(jacobi.radiosity()[i][c], ref, 0.005 * ref) << "element " << i << " band " << c;
-            EXPECT_NEAR(prog.radiosity()[i][c], ref, 0.005 * ref) << "element " << i << " band " << c;
+            EXPECT_NEAR(jacobi.radiosity()[i][c], ref, 0.005 * ref)
+                << "element " << i << " band " << c;
+            EXPECT_NEAR(prog.radiosity()[i][c], ref, 0.005 * ref)
+                << "element " << i << " band " << c;
         }
 }
 

@@ -16,10 +16,12 @@ namespace {
 // Faces in the built-in order: floor (emitter), ceiling (opposite), four walls.
 constexpr int floorFace = 0, ceilingFace = 1;
 
-void expectFaces(const std::vector<Rgb>& means, double emitter, double opposite, double side, double relTol) {
+void expectFaces(const std::vector<Rgb>& means, double emitter, double opposite, double side,
+                 double relTol) {
     EXPECT_NEAR(means[floorFace].r, emitter, relTol * emitter);
     EXPECT_NEAR(means[ceilingFace].r, opposite, relTol * opposite);
-    for (int f = 2; f < 6; ++f) EXPECT_NEAR(means[size_t(f)].r, side, relTol * side) << "wall " << f;
+    for (int f = 2; f < 6; ++f)
+        EXPECT_NEAR(means[size_t(f)].r, side, relTol * side) << "wall " << f;
 }
 } // namespace
 
@@ -54,7 +56,8 @@ TEST(SolverCube, FineMeshKeepsTheUniformRhoEnergyIdentity) {
     gs.solve();
     ASSERT_TRUE(gs.converged());
     double sum = 0;
-    for (size_t i = 0; i < mesh.elements.size(); ++i) sum += mesh.elements[i].area * gs.radiosity()[i].r;
+    for (size_t i = 0; i < mesh.elements.size(); ++i)
+        sum += mesh.elements[i].area * gs.radiosity()[i].r;
     EXPECT_NEAR(sum, 2.0, 0.005 * 2.0);
 }
 
@@ -115,5 +118,6 @@ TEST(SolverCube, JacobiAndGaussSeidelIteratesMatchTheTable) {
     // And converged: the exact row of the table.
     GaussSeidel converged(system, {1e-11, 500});
     converged.solve();
-    expectFaces(surfaceMeans(mesh, converged.radiosity()), 1.09090910, 0.18174583, 0.18183627, 1e-6);
+    expectFaces(surfaceMeans(mesh, converged.radiosity()), 1.09090910, 0.18174583, 0.18183627,
+                1e-6);
 }

@@ -60,7 +60,8 @@ TEST_P(Furnace, UniformRhoAndEmissionGiveEOverOneMinusRho) {
     auto B = solveWith(GetParam(), mesh);
     const double expected = 1.0 / (1 - 0.5); // E = 1, rho = 0.5
     for (size_t i = 0; i < B.size(); ++i)
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(B[i][c], expected, 0.005 * expected) << "element " << i;
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(B[i][c], expected, 0.005 * expected) << "element " << i;
 }
 
 TEST_P(Furnace, EmissionOneMinusRhoGivesOneEverywhere) {
@@ -83,11 +84,13 @@ TEST_P(Furnace, EmissionOneMinusRhoGivesOneEverywhere) {
     // rho up to 0.95 makes convergence slow (the error falls as 0.95^k): the tolerances above
     // leave well under 0.5%.
     for (size_t i = 0; i < B.size(); ++i)
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(B[i][c], 1.0, 0.005) << "element " << i << " band " << c;
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(B[i][c], 1.0, 0.005) << "element " << i << " band " << c;
 }
 
 INSTANTIATE_TEST_SUITE_P(EverySolver, Furnace,
-                         ::testing::Values(Method::GaussSeidel, Method::Jacobi, Method::Progressive),
+                         ::testing::Values(Method::GaussSeidel, Method::Jacobi,
+                                           Method::Progressive),
                          [](const auto& info) {
                              return std::string(info.param == Method::GaussSeidel ? "GaussSeidel"
                                                 : info.param == Method::Jacobi    ? "Jacobi"

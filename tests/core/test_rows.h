@@ -52,7 +52,8 @@ class ExactRow : public FormFactorRow {
                 if (skip[j]) continue;
                 const Element& e = mesh_.elements[j];
                 std::vector<point3> outline;
-                for (int k = 0; k < e.cornerCount; ++k) outline.push_back(mesh_.vertices[size_t(e.corners[size_t(k)])]);
+                for (int k = 0; k < e.cornerCount; ++k)
+                    outline.push_back(mesh_.vertices[size_t(e.corners[size_t(k)])]);
                 double f = pointToPolygon(sp.position, shooter.polygon.normal, outline);
                 if (f <= 0) continue;
                 if (!occluders_.empty()) {
@@ -86,12 +87,14 @@ inline double opposedUnitSquares() {
     return 2 / (pi * X * Y) *
            (std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) +
             X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
-            Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) - X * std::atan(X) - Y * std::atan(Y));
+            Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) - X * std::atan(X) -
+            Y * std::atan(Y));
 }
 inline double adjacentUnitSquares() {
     const double H = 1, W = 1, S = H * H + W * W;
     return 1 / (pi * W) *
-           (W * std::atan(1 / W) + H * std::atan(1 / H) - std::sqrt(S) * std::atan(1 / std::sqrt(S)) +
+           (W * std::atan(1 / W) + H * std::atan(1 / H) -
+            std::sqrt(S) * std::atan(1 / std::sqrt(S)) +
             0.25 * std::log((1 + W * W) * (1 + H * H) / (1 + S) *
                             std::pow(W * W * (1 + S) / ((1 + W * W) * S), W * W) *
                             std::pow(H * H * (1 + S) / ((1 + H * H) * S), H * H)));
@@ -107,8 +110,10 @@ class CubeFaceRow : public FormFactorRow {
         row.assign(mesh_.elements.size(), 0.0);
         for (size_t j = 0; j < row.size(); ++j) {
             const double c = glm::dot(shooter.polygon.normal, mesh_.elements[j].normal);
-            if (c < -0.5) row[j] = opposedUnitSquares();       // facing each other
-            else if (std::abs(c) < 0.5) row[j] = adjacentUnitSquares(); // at 90 degrees
+            if (c < -0.5)
+                row[j] = opposedUnitSquares(); // facing each other
+            else if (std::abs(c) < 0.5)
+                row[j] = adjacentUnitSquares(); // at 90 degrees
         }
     }
 
