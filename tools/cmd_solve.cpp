@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -305,6 +306,8 @@ void runSolve(const SolveArgs& args) {
                   methodName(plan.method) + ", hemicube " +
                   std::to_string(plan.hemicube.resolution));
 
+    if (luminance(scene.emittedPower()) <= 0)
+        progress.note("warning: the scene emits no light: every radiosity is 0");
     OffscreenContext context(64, 64);
     auto rows = std::make_unique<HemicubeRow>(mesh, plan.hemicube);
     auto cb = [&](const SolverProgress& p) { progress(p); };
@@ -404,6 +407,9 @@ void runSolve(const SolveArgs& args) {
     const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
     // T-vertices (adaptive) are drawn through: no pixel cracks
     const DisplayMesh display = conformingDisplayMesh(mesh);
+    // What the camera sees of each surface: mean radiance over its pixels (for a path tracer)
+    std::vector<Rgb> seenSum(scene.surfaces.size(), Rgb(0.0));
+    std::vector<long> seenPixels(scene.surfaces.size(), 0);
     if (!args.image.empty() || !args.hdr.empty()) {
         SceneRenderer renderer(display.mesh);
         renderer.setElementValues(display.elementValues(B));
@@ -411,14 +417,25 @@ void runSolve(const SolveArgs& args) {
         SceneStyle style;
         style.shading = plan.shading;
         style.tonemap.exposure = exposure;
-        if (!args.hdr.empty()) {
-            ImageF radiance =
-                renderRadiance(renderer, plan.camera, plan.size.width, plan.size.height, style);
-            writePfm(args.hdr, radiance);
-            if (!args.image.empty()) writePng(args.image, tonemapImage(radiance, style.tonemap));
-        } else {
-            writePng(args.image,
-                     renderImage(renderer, plan.camera, plan.size.width, plan.size.height, style));
+        const int w = plan.size.width, h = plan.size.height;
+        ImageF radiance = renderRadiance(renderer, plan.camera, w, h, style);
+        if (!args.hdr.empty()) writePfm(args.hdr, radiance);
+        if (!args.image.empty()) writePng(args.image, tonemapImage(radiance, style.tonemap));
+        // An id image: each element drawn flat in (its surface + 1), read back as floats
+        std::vector<Rgb> ids(display.mesh.elements.size());
+        for (size_t i = 0; i < ids.size(); ++i)
+            ids[i] = Rgb(double(display.mesh.elements[i].surface + 1));
+        renderer.setElementValues(ids);
+        SceneStyle idStyle;
+        idStyle.shading = Shading::flat;
+        idStyle.valueToRadiance = 1;
+        ImageF idImage = renderRadiance(renderer, plan.camera, w, h, idStyle);
+        for (size_t p = 0; p < size_t(w) * size_t(h); ++p) {
+            const long id = std::lround(idImage.rgb[3 * p]) - 1;
+            if (id < 0 || id >= long(scene.surfaces.size())) continue;
+            seenSum[size_t(id)] +=
+                Rgb(radiance.rgb[3 * p], radiance.rgb[3 * p + 1], radiance.rgb[3 * p + 2]);
+            ++seenPixels[size_t(id)];
         }
     }
     if (!args.exportPly.empty())
@@ -454,8 +471,17 @@ void runSolve(const SolveArgs& args) {
         j["units"] = {
             {"radiosity", "W/m^2"}, {"radiance", "W/(m^2 sr)"}, {"area", "scene units^2"}};
         j["surfaces"] = surfaceSummary(scene, mesh, B);
+        if (!args.image.empty() || !args.hdr.empty())
+            for (size_t k = 0; k < scene.surfaces.size(); ++k) {
+                const Rgb mean = seenPixels[k] > 0 ? seenSum[k] / double(seenPixels[k]) : Rgb(0.0);
+                j["surfaces"][k]["camera_pixels"] = seenPixels[k];
+                j["surfaces"][k]["camera_mean_radiance"] = rgbJson(mean);
+            }
         writeFileAtomically(args.stats, j.dump(2) + "\n");
     }
+    if (!result["converged"].get<bool>())
+        progress.note("warning: stopped after --max-iterations " +
+                      std::to_string(int(result["iterations"])) + " before reaching --tolerance");
     if (!args.quiet) {
         std::string line = "done in " + std::to_string(clock.seconds()).substr(0, 5) +
                            " s: " + std::to_string(mesh.elements.size()) + " elements, " +

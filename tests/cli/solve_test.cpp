@@ -86,6 +86,15 @@ TEST(CliSolve, CornellWritesImageHdrStatsAndPly) {
     };
     EXPECT_GT(redness(8, 20), 1.05 * redness(108, 120));
 
+    // What the camera sees per surface: pixels add up to at most the image, and the light (flat
+    // up to its tiny reflected part) reads the same radiance seen or averaged over its area.
+    long pixels = 0;
+    for (auto& s : j["surfaces"]) pixels += s["camera_pixels"].get<long>();
+    EXPECT_LE(pixels, 128 * 128);
+    EXPECT_GT(surface(j, "back_wall")["camera_pixels"].get<long>(), 0);
+    EXPECT_NEAR(surface(j, "light")["camera_mean_radiance"][0].get<double>(),
+                surface(j, "light")["mean_radiance"][0].get<double>(), 0.01 * 17);
+
     rad::Image8 png = rad::readPng(out + "c.png");
     EXPECT_EQ(png.width, 128);
 
