@@ -8,5 +8,6 @@ namespace rad {
 
 void addInfoCommand(CLI::App& app);
 void addSolveCommand(CLI::App& app);
+void addFormFactorsCommand(CLI::App& app);
 
 } // namespace rad

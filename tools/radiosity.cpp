@@ -1,6 +1,7 @@
 // radiosity: the suite's batch command line.
 //   radiosity info SCENE | info --list      what a scene holds
 //   radiosity solve SCENE [options]          mesh, form factors, solve, image/HDR/PLY/stats
+//   radiosity formfactors SCENE [--method hemicube|analytic|montecarlo] ...  the matrix F[i][j]
 // Errors: one line naming what is wrong, a usage line for bad options, non-zero exit.
 #include "commands.h"
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     rad::addInfoCommand(app);
     rad::addSolveCommand(app);
+    rad::addFormFactorsCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,156 @@
+// radiosity formfactors SCENE: the matrix of form factors F[i][j] between the polygons of a
+// scene (one patch per polygon, no meshing), by the hemicube (with occlusion), the exact point
+// formula (no occlusion) or Monte Carlo (area to area, with occlusion).
+#include "commands.h"
+
+#include "core/builtin_scenes.h"
+#include "core/error.h"
+#include "core/formfactor_analytic.h"
+#include "core/montecarlo.h"
+#include "core/text_parse.h"
+#include "gl/hemicube_renderer.h"
+#include "shell/offscreen/offscreen_context.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace rad {
+
+namespace {
+
+struct FormFactorsOptions {
+    std::string scene;
+    std::string method = "hemicube";
+    std::string resolution = "128"; // --hemicube R
+    std::string samples = "1";      // --samples K
+    std::string rays = "1000000";   // --rays N
+    std::string seed = "1";         // --seed S
+    bool json = false;
+};
+
+struct NamedPatch {
+    std::string name;
+    Polygon polygon;
+};
+
+// One patch per polygon; "surface#k" when the surface has several.
+std::vector<NamedPatch> patchesOf(const Scene& scene) {
+    std::vector<NamedPatch> out;
+    for (const Surface& s : scene.surfaces)
+        for (size_t k = 0; k < s.polygons.size(); ++k)
+            out.push_back(
+                {s.polygons.size() > 1 ? s.name + "#" + std::to_string(k) : s.name, s.polygons[k]});
+    return out;
+}
+
+void run(const FormFactorsOptions& o) {
+    // Validate every option before any work, each with a message that names it.
+    if (o.method != "hemicube" && o.method != "analytic" && o.method != "montecarlo")
+        throw InputError("--method: '" + o.method +
+                         "' is not one of hemicube, analytic, montecarlo");
+    const long maxR =
+        std::min<long>(HemicubeSettings::maxResolution, OffscreenContext::maxSize / 2);
+    long R = parseInteger(o.resolution, "--hemicube", 2, maxR);
+    if (R % 2 != 0)
+        throw InputError("--hemicube: " + o.resolution +
+                         " is odd; the side faces are R x R/2, so R must be even");
+    long K = parseInteger(o.samples, "--samples", 1, 1000);
+    long N = parseInteger(o.rays, "--rays", 1, 1000000000000L);
+    long S = parseInteger(o.seed, "--seed", 0, 0x7FFFFFFFFFFFFFFFL);
+
+    Scene scene = loadSceneArgument(o.scene);
+    std::vector<NamedPatch> patches = patchesOf(scene);
+    std::vector<Polygon> polygons;
+    for (auto& p : patches) polygons.push_back(p.polygon);
+    const size_t n = patches.size();
+
+    // One row per sending patch.
+    std::vector<std::vector<double>> F(n), errors;
+    if (o.method == "hemicube") {
+        OffscreenContext context(16, 16);
+        HemicubeSettings settings;
+        settings.resolution = int(R);
+        HemicubeRenderer renderer(polygons, settings);
+        HemicubeRow row(renderer);
+        for (size_t i = 0; i < n; ++i) row.computeRow({polygons[i], int(K), {int(i)}}, F[i]);
+    } else if (o.method == "analytic") {
+        AnalyticRow row(polygons);
+        for (size_t i = 0; i < n; ++i) row.computeRow({polygons[i], int(K), {int(i)}}, F[i]);
+    } else {
+        MonteCarloOptions mc;
+        mc.rays = N;
+        mc.seed = uint64_t(S);
+        MonteCarloRow row(polygons, mc);
+        errors.resize(n);
+        for (size_t i = 0; i < n; ++i) {
+            row.computeRow({polygons[i], int(K), {int(i)}}, F[i]);
+            errors[i] = row.standardErrors();
+        }
+    }
+
+    if (o.json) {
+        nlohmann::ordered_json j;
+        j["method"] = o.method;
+        j["resolution"] =
+            o.method == "hemicube" ? nlohmann::ordered_json(R) : nlohmann::ordered_json(nullptr);
+        j["patches"] = nlohmann::ordered_json::array();
+        for (auto& p : patches)
+            j["patches"].push_back({{"name", p.name}, {"area", p.polygon.area}});
+        j["F"] = F;
+        std::printf("%s\n", j.dump().c_str());
+        return;
+    }
+    // A readable table: one row per sending patch, its sum last.
+    std::printf("form factors of %s by %s", scene.name.c_str(), o.method.c_str());
+    if (o.method == "hemicube") std::printf(" (R = %ld, %ld x %ld samples per patch)", R, K, K);
+    if (o.method == "analytic") std::printf(" (no occlusion, %ld x %ld samples per patch)", K, K);
+    if (o.method == "montecarlo")
+        std::printf(" (%ld rays per patch, seed %ld; standard errors below)", N, S);
+    std::printf("\nF[i][j]: fraction of the energy leaving patch i that reaches patch j\n");
+    std::printf("%4s %-18s %12s", "i", "patch", "area");
+    for (size_t j = 0; j < n; ++j) std::printf(" %9zu", j);
+    std::printf(" %9s\n", "sum");
+    for (size_t i = 0; i < n; ++i) {
+        double sum = 0;
+        std::printf("%4zu %-18s %12.6g", i, patches[i].name.c_str(), patches[i].polygon.area);
+        for (size_t j = 0; j < n; ++j) std::printf(" %9.6f", F[i][j]), sum += F[i][j];
+        std::printf(" %9.6f\n", sum);
+        if (!errors.empty()) {
+            std::printf("%4s %-18s %12s", "", "  +- (1 s.e.)", "");
+            for (size_t j = 0; j < n; ++j) std::printf(" %9.6f", errors[i][j]);
+            std::printf("\n");
+        }
+    }
+}
+
+} // namespace
+
+void addFormFactorsCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand(
+        "formfactors",
+        "Form factors F[i][j] between the polygons of a scene (one patch per polygon)");
+    auto o = std::make_shared<FormFactorsOptions>();
+    cmd->add_option("SCENE", o->scene, "an .obj file, or the name of a built-in scene")->required();
+    cmd->add_option("--method", o->method,
+                    "hemicube (with occlusion), analytic (exact point values, no "
+                    "occlusion) or montecarlo (area to area, with occlusion)")
+        ->default_str("hemicube");
+    cmd->add_option("--hemicube", o->resolution,
+                    "hemicube resolution R: even, cells along the top face")
+        ->default_str("128");
+    cmd->add_option("--samples", o->samples,
+                    "K: K x K sample points per sending patch (1: its centre)")
+        ->default_str("1");
+    cmd->add_option("--rays", o->rays, "Monte Carlo: rays per sending patch")
+        ->default_str("1000000");
+    cmd->add_option("--seed", o->seed, "Monte Carlo: seed of the random numbers")->default_str("1");
+    cmd->add_flag("--json", o->json,
+                  "print {\"method\", \"resolution\", \"patches\", \"F\"} as JSON");
+    cmd->callback([o] { run(*o); });
+}
+
+} // namespace rad
