@@ -8,6 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <string>
 
 namespace rad {
@@ -15,26 +17,34 @@ namespace rad {
 namespace {
 
 // Every receiver in its own id; a back face writes depth (it occludes) but id 0 (it receives
-// nothing). Integer output: exact, never blended, dithered or sRGB-encoded.
+// nothing). Integer output: exact, never blended, dithered or sRGB-encoded. Vertices are shared
+// between receivers, so the id is the triangle's: the list of ids of this row's triangles, in
+// drawing order, is read at firstTriangle + gl_PrimitiveID.
 const char* vertexSource = R"(#version 330 core
 layout(location = 0) in vec3 position;
-layout(location = 1) in uint id;
 uniform mat4 clipFromWorld;
-flat out uint itemId;
-void main() {
-    itemId = id;
-    gl_Position = clipFromWorld * vec4(position, 1.0);
-})";
+void main() { gl_Position = clipFromWorld * vec4(position, 1.0); })";
 
 const char* fragmentSource = R"(#version 330 core
-flat in uint itemId;
+uniform usamplerBuffer triangleIds;
+uniform int firstTriangle;
 layout(location = 0) out uint item;
-void main() { item = gl_FrontFacing ? itemId : 0u; })";
+void main() { item = gl_FrontFacing ? texelFetch(triangleIds, firstTriangle + gl_PrimitiveID).r : 0u; })";
 
-struct Vertex {
-    float x, y, z;
-    uint32_t id;
-};
+// Shared vertices of a list of polygons: equal positions (exactly) become one vertex.
+void shareVertices(const std::vector<Polygon>& polygons, std::vector<point3>& positions,
+                   std::vector<uint32_t>& corners, std::vector<uint32_t>& firstCorner) {
+    std::map<std::array<double, 3>, uint32_t> index;
+    for (const Polygon& p : polygons) {
+        firstCorner.push_back(uint32_t(corners.size()));
+        for (const point3& v : p.vertices) {
+            auto [it, added] = index.try_emplace({v.x, v.y, v.z}, uint32_t(positions.size()));
+            if (added) positions.push_back(v);
+            corners.push_back(it->second);
+        }
+    }
+    firstCorner.push_back(uint32_t(corners.size()));
+}
 
 } // namespace
 
@@ -44,19 +54,39 @@ void checkItemIdCapacity(size_t count) {
                          std::to_string(count) + " (at most 4294967294)");
 }
 
-HemicubeRenderer::HemicubeRenderer(const Mesh& mesh, const HemicubeSettings& settings)
-    : HemicubeRenderer(elementPolygons(mesh), settings) {}
-
 HemicubeRenderer::HemicubeRenderer(const std::vector<Polygon>& receivers,
                                    const HemicubeSettings& settings)
     : settings_(settings), rng_(settings.seed) {
+    std::vector<point3> positions;
+    std::vector<uint32_t> corners, firstCorner;
+    shareVertices(receivers, positions, corners, firstCorner);
+    init(positions, corners, firstCorner);
+}
+
+HemicubeRenderer::HemicubeRenderer(const Mesh& mesh, const HemicubeSettings& settings)
+    : settings_(settings), rng_(settings.seed) {
+    // The mesh's own shared vertices; each element's corners in order.
+    std::vector<uint32_t> corners, firstCorner;
+    for (const Element& e : mesh.elements) {
+        firstCorner.push_back(uint32_t(corners.size()));
+        for (int c = 0; c < e.cornerCount; ++c) corners.push_back(uint32_t(e.corners[size_t(c)]));
+    }
+    firstCorner.push_back(uint32_t(corners.size()));
+    init(mesh.vertices, corners, firstCorner);
+}
+
+void HemicubeRenderer::init(const std::vector<point3>& positions,
+                            const std::vector<uint32_t>& corners,
+                            const std::vector<uint32_t>& firstCorner) {
+    const size_t receiverCount = firstCorner.size() - 1;
+    const HemicubeSettings& settings = settings_;
     const int R = settings.resolution;
     if (R < 2 || R % 2 != 0 || R > HemicubeSettings::maxResolution)
         throw InputError("hemicube resolution " + std::to_string(R) + ": must be even, from 2 to " +
                          std::to_string(HemicubeSettings::maxResolution));
     if (!(settings.nearFraction > 0 && settings.nearFraction < 1))
         throw InputError("hemicube near fraction must be in (0, 1)");
-    checkItemIdCapacity(receivers.size());
+    checkItemIdCapacity(receiverCount);
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     GLint maxTexture = 0;
@@ -71,14 +101,17 @@ HemicubeRenderer::HemicubeRenderer(const std::vector<Polygon>& receivers,
     frame_ = tangentFrame({0, 0, 0}, {0, 0, 1});
 
     Bounds bounds;
-    for (auto& p : receivers)
-        for (auto& v : p.vertices) bounds.add(v);
-    if (receivers.empty()) bounds.add({0, 0, 0}), bounds.add({1, 1, 1});
+    for (uint32_t c : corners) bounds.add(positions[c]);
+    if (corners.empty()) bounds.add({0, 0, 0}), bounds.add({1, 1, 1});
     double diagonal = std::max(bounds.diagonal(), 1e-30);
     // Near: small next to the smallest gap between elements that matters; far: past the scene.
     near_ = settings.nearFraction * diagonal;
     far_ = 2 * diagonal;
-    upload(receivers, bounds);
+    receiverCount_ = receiverCount;
+    positions_ = positions;
+    corners_ = corners;
+    firstCorner_ = firstCorner;
+    upload(bounds);
 
     // One framebuffer for the five faces: an R32UI colour texture and a depth buffer, 2R x 2R.
     const int n = cube_.imageSize();
@@ -105,41 +138,46 @@ HemicubeRenderer::HemicubeRenderer(const std::vector<Polygon>& receivers,
 
     program_ = compileProgram(vertexSource, fragmentSource, "hemicube item buffer");
     clipFromWorldLoc_ = glGetUniformLocation(program_, "clipFromWorld");
+    firstTriangleLoc_ = glGetUniformLocation(program_, "firstTriangle");
+    glUseProgram(program_);
+    glUniform1i(glGetUniformLocation(program_, "triangleIds"), 0);
+    glUseProgram(0);
     items_.assign(size_t(n) * size_t(n), 0u);
     checkGlError("hemicube renderer setup");
 }
 
-void HemicubeRenderer::upload(const std::vector<Polygon>& receivers, const Bounds& bounds) {
-    // Each receiver's own vertices (its id on every one), a fan of triangles per convex polygon.
-    receiverCount_ = receivers.size();
+void HemicubeRenderer::upload(const Bounds& bounds) {
+    // The shared vertices once, relative to the scene's centre (float precision); the index
+    // and triangle-id lists are filled per row.
     origin_ = bounds.centre();
-    std::vector<Vertex> vertices;
-    firstVertex_.clear();
-    for (size_t k = 0; k < receivers.size(); ++k) {
-        firstVertex_.push_back(uint32_t(positions_.size()));
-        for (const point3& v : receivers[k].vertices) {
-            positions_.push_back(v);
-            point3 local = v - origin_;
-            vertices.push_back({float(local.x), float(local.y), float(local.z), uint32_t(k + 1)});
-        }
+    std::vector<float> vertices;
+    vertices.reserve(positions_.size() * 3);
+    for (const point3& v : positions_) {
+        point3 local = v - origin_;
+        vertices.insert(vertices.end(), {float(local.x), float(local.y), float(local.z)});
     }
-    firstVertex_.push_back(uint32_t(positions_.size()));
     outcodes_.assign(positions_.size(), 0u);
 
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
     glGenBuffers(1, &vbo_);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(),
                  GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribIPointer(1, 1, GL_UNSIGNED_INT, sizeof(Vertex),
-                           reinterpret_cast<void*>(3 * sizeof(float)));
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
     glGenBuffers(1, &ibo_);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
     glBindVertexArray(0);
+    glGenBuffers(1, &idBuffer_);
+    glBindBuffer(GL_TEXTURE_BUFFER, idBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, 4, nullptr, GL_STREAM_DRAW);
+    glGenTextures(1, &idTexture_);
+    glBindTexture(GL_TEXTURE_BUFFER, idTexture_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, idBuffer_);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTriangles_);
 }
 
 HemicubeRenderer::~HemicubeRenderer() {
@@ -148,6 +186,8 @@ HemicubeRenderer::~HemicubeRenderer() {
     glDeleteRenderbuffers(1, &depth_);
     glDeleteTextures(1, &colour_);
     glDeleteBuffers(1, &ibo_);
+    glDeleteTextures(1, &idTexture_);
+    glDeleteBuffers(1, &idBuffer_);
     glDeleteBuffers(1, &vbo_);
     glDeleteVertexArrays(1, &vao_);
 }
@@ -168,32 +208,44 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
     // Cull: each receiver goes only to the faces whose pyramid it may enter (never below the
     // horizon).
     for (auto& list : indices_) list.clear();
+    for (auto& list : triangleIds_) list.clear();
     if (settings_.cullFaces) {
         for (size_t v = 0; v < positions_.size(); ++v)
             outcodes_[v] = hemicubeOutcode(frame_.toLocal(positions_[v]), cube_);
     }
     for (size_t k = 0; k < receiverCount_; ++k) {
         if (!drawn[k]) continue;
-        uint32_t first = firstVertex_[k], end = firstVertex_[k + 1];
+        const uint32_t first = firstCorner_[k], end = firstCorner_[k + 1];
         unsigned faces = 31u;
         if (settings_.cullFaces) {
             uint32_t all = ~0u;
-            for (uint32_t v = first; v < end; ++v) all &= outcodes_[v];
+            for (uint32_t c = first; c < end; ++c) all &= outcodes_[corners_[c]];
             faces = facesFromOutcode(all);
         }
+        // A fan of triangles per convex receiver, each carrying the receiver's id k + 1.
         for (int f = 0; f < hemicubeFaceCount; ++f) {
             if (!(faces & (1u << f))) continue;
-            auto& list = indices_[f];
-            for (uint32_t v = first + 1; v + 1 < end; ++v)
-                list.insert(list.end(), {first, v, v + 1});
+            for (uint32_t c = first + 1; c + 1 < end; ++c) {
+                indices_[f].insert(indices_[f].end(),
+                                   {corners_[first], corners_[c], corners_[c + 1]});
+                triangleIds_[f].push_back(uint32_t(k + 1));
+            }
         }
     }
-    std::vector<uint32_t> all;
+    std::vector<uint32_t> all, ids;
     size_t offsets[hemicubeFaceCount + 1] = {0};
     for (int f = 0; f < hemicubeFaceCount; ++f) offsets[f + 1] = offsets[f] + indices_[f].size();
     all.reserve(offsets[hemicubeFaceCount]);
-    for (auto& list : indices_) all.insert(all.end(), list.begin(), list.end());
-    lastTriangles_ = all.size() / 3;
+    ids.reserve(offsets[hemicubeFaceCount] / 3);
+    for (int f = 0; f < hemicubeFaceCount; ++f) {
+        all.insert(all.end(), indices_[f].begin(), indices_[f].end());
+        ids.insert(ids.end(), triangleIds_[f].begin(), triangleIds_[f].end());
+    }
+    lastTriangles_ = ids.size();
+    if (ids.size() > size_t(maxTriangles_))
+        throw GlContextError("hemicube: " + std::to_string(ids.size()) +
+                             " triangles in one row exceed this OpenGL's texture buffer size " +
+                             std::to_string(maxTriangles_));
 
     // Draw the whole scene with the Z-buffer into the five faces of one framebuffer.
     GLint previousFbo = 0, viewport[4];
@@ -222,6 +274,15 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(all.size() * sizeof(uint32_t)), all.data(),
                  GL_STREAM_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, idBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(std::max<size_t>(1, ids.size()) * sizeof(uint32_t)),
+                 ids.empty() ? nullptr : ids.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    GLint previousTexture = 0, previousUnit = 0;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &previousUnit);
+    glActiveTexture(GL_TEXTURE0);
+    glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &previousTexture);
+    glBindTexture(GL_TEXTURE_BUFFER, idTexture_);
     // The vertices are relative to origin_: world = origin_ + local.
     glm::dmat4 worldFromLocal = glm::translate(glm::dmat4(1.0), origin_);
     glm::dmat4 hemicubeFromLocal = hemicubeFromWorld(frame_) * worldFromLocal;
@@ -232,6 +293,7 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
         glViewport(F.x0, F.y0, F.width, F.height);
         glm::mat4 clip(clipFromEye(F, near_, far_) * eyeFromHemicube(F) * hemicubeFromLocal);
         glUniformMatrix4fv(clipFromWorldLoc_, 1, GL_FALSE, &clip[0][0]);
+        glUniform1i(firstTriangleLoc_, GLint(offsets[f] / 3));
         glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
                        reinterpret_cast<void*>(offsets[f] * sizeof(uint32_t)));
     }
@@ -244,6 +306,8 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
         glFinish();
     }
     glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_BUFFER, GLuint(previousTexture));
+    glActiveTexture(GLenum(previousUnit));
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     if (!depthWasOn) glDisable(GL_DEPTH_TEST);

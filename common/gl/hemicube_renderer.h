@@ -71,7 +71,9 @@ class HemicubeRenderer {
     size_t lastTriangleCount() const { return lastTriangles_; }
 
   private:
-    void upload(const std::vector<Polygon>& receivers, const Bounds& bounds);
+    void init(const std::vector<point3>& positions, const std::vector<uint32_t>& corners,
+              const std::vector<uint32_t>& firstCorner);
+    void upload(const Bounds& bounds);
 
     HemicubeSettings settings_;
     Hemicube cube_;
@@ -80,14 +82,17 @@ class HemicubeRenderer {
     size_t receiverCount_ = 0;
     double near_ = 0, far_ = 0;
     point3 origin_{0, 0, 0};        // vertex positions are uploaded relative to the scene's centre
-    std::vector<point3> positions_; // every receiver's vertices, world coordinates
-    std::vector<uint32_t> firstVertex_; // receiver k: vertices firstVertex_[k] .. [k + 1]
-    std::vector<uint32_t> indices_[hemicubeFaceCount];
-    std::vector<uint32_t> outcodes_;
+    std::vector<point3> positions_; // shared vertices, world coordinates
+    std::vector<uint32_t> corners_; // receiver k: corners_[firstCorner_[k] .. firstCorner_[k+1])
+    std::vector<uint32_t> firstCorner_;                    // receiverCount_ + 1 entries
+    std::vector<uint32_t> indices_[hemicubeFaceCount];     // this row's triangles per face
+    std::vector<uint32_t> triangleIds_[hemicubeFaceCount]; // their receivers' ids
+    std::vector<uint32_t> outcodes_;                       // per vertex, this row
     std::vector<uint32_t> items_;
     size_t lastTriangles_ = 0;
     GLuint program_ = 0, vao_ = 0, vbo_ = 0, ibo_ = 0, fbo_ = 0, colour_ = 0, depth_ = 0;
-    GLint clipFromWorldLoc_ = -1;
+    GLuint idBuffer_ = 0, idTexture_ = 0;
+    GLint clipFromWorldLoc_ = -1, firstTriangleLoc_ = -1, maxTriangles_ = 0;
 };
 
 // The hemicube row for the solvers: one hemicube per sample point of the shooter, each weighted

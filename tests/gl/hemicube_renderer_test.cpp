@@ -239,3 +239,32 @@ TEST(HemicubeRenderer, RejectsBadResolutionsAndRotationIsSeeded) {
     EXPECT_NEAR(fa, 0.2394564705, 0.01 * 0.2394564705);
     EXPECT_NEAR(glm::dot(a.lastFrame().n, vec3{0, 0, 1}), 1, 1e-15);
 }
+
+// Adjacent elements (the near plane must not cut them): the floor element next to the wall of
+// perpendicular-squares, meshed into 0.125 elements, sees the wall's 64 elements; their sum is
+// the exact point value to the whole wall (Lambert) within the outline error, 0.5% at R = 256.
+// The elements of one surface share edges exactly, so no cell falls between them.
+TEST(HemicubeRenderer, AdjacentElementsAreSeenWhole) {
+    OffscreenContext ctx(16, 16);
+    Scene scene = perpendicularSquares();
+    Mesh mesh = meshScene(scene, {0.125, 0.125});
+    HemicubeRenderer r(mesh, at(256));
+    const Polygon& wall = scene.surfaces[1].polygons[0];
+    int tested = 0;
+    for (size_t e = 0; e < mesh.elements.size(); ++e) {
+        const Element& el = mesh.elements[e];
+        if (el.surface != 0 || el.centre.y > 0.125) continue; // floor elements along the wall
+        HemicubeDraw d;
+        d.skip = {int(e)};
+        r.render(el.centre, el.normal, d);
+        std::vector<double> row(mesh.elements.size(), 0.0);
+        r.addRow(1.0, row);
+        double toWall = 0;
+        for (size_t j = 0; j < row.size(); ++j)
+            if (mesh.elements[j].surface == 1) toWall += row[j];
+        double exact = pointToPolygon(el.centre, el.normal, wall.vertices);
+        EXPECT_NEAR(toWall, exact, 0.005 * exact) << "element " << e;
+        ++tested;
+    }
+    EXPECT_EQ(tested, 8);
+}
