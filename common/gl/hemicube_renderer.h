@@ -28,7 +28,7 @@ struct HemicubeSettings {
     bool randomRotation = false; // turn the hemicube about the normal at random (anti-aliasing)
     uint64_t seed = 1;           // seed of those random turns (reproducible)
 
-    static constexpr int maxResolution = 4096; // the cross image is 2R x 2R
+    static constexpr int maxResolution = 2048; // the cross image is 2R x 2R (4096^2 ids, doubles)
 };
 
 // What one hemicube draws.
