@@ -1,0 +1,242 @@
+#include "gl/text.h"
+
+#include "gl/context_check.h"
+#include "gl/shader.h"
+
+#include <stb_truetype.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <map>
+
+namespace rad {
+
+namespace {
+
+constexpr float bakeSize = 64;    // pixel height the atlas is baked at; drawn sizes scale from it
+constexpr int atlasWidth = 2048, atlasHeight = 2048;
+
+// The code points the overlay may use.
+std::vector<int> wantedCodePoints() {
+    std::vector<int> cps;
+    auto range = [&](int a, int b) {
+        for (int c = a; c <= b; ++c) cps.push_back(c);
+    };
+    range(0x20, 0x7E);     // ASCII
+    range(0xA0, 0x17F);    // Latin-1 and Latin Extended-A: é è ê à ç ù ô î ï œ « » ° ± · × ÷ ²
+    range(0x391, 0x3C9);   // Greek
+    range(0x1D62, 0x1D62); // subscript i
+    range(0x2C7C, 0x2C7C); // subscript j
+    range(0x2010, 0x2044); // dashes, quotes, bullets, ellipsis, primes
+    range(0x2070, 0x209C); // superscripts and subscripts
+    range(0x2190, 0x21FF); // arrows
+    range(0x2200, 0x22FF); // mathematical operators
+    range(0x25A0, 0x25CF); // squares, triangles, circles
+    range(0xFFFD, 0xFFFD); // the replacement character
+    return cps;
+}
+
+} // namespace
+
+std::u32string decodeUtf8(const std::string& s) {
+    std::u32string out;
+    for (size_t i = 0; i < s.size();) {
+        unsigned char c = static_cast<unsigned char>(s[i]);
+        int extra = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
+        if (extra < 0 || i + size_t(extra) >= s.size() + (extra == 0 ? 1 : 0)) {
+            out.push_back(0xFFFD);
+            ++i;
+            continue;
+        }
+        char32_t cp = extra == 0 ? c : c & (0x3F >> extra);
+        bool ok = true;
+        for (int k = 1; k <= extra; ++k) {
+            unsigned char d = static_cast<unsigned char>(s[i + size_t(k)]);
+            if ((d >> 6) != 2) ok = false;
+            cp = (cp << 6) | (d & 0x3F);
+        }
+        out.push_back(ok ? cp : 0xFFFD);
+        i += ok ? size_t(extra) + 1 : 1;
+    }
+    return out;
+}
+
+struct TextRenderer::Face {
+    std::vector<unsigned char> ttf;
+    stbtt_fontinfo info{};
+    std::map<char32_t, stbtt_packedchar> glyphs;
+    float ascent = 0, descent = 0, lineGap = 0; // at bakeSize
+    GLuint texture = 0;
+};
+
+namespace {
+
+std::unique_ptr<TextRenderer::Face> loadFace(const char* path);
+
+} // namespace
+
+TextRenderer::TextRenderer() {
+    faces_[0] = loadFace(RAD_FONT_FILE);
+    faces_[1] = loadFace(RAD_FONT_FILE_BOLD);
+    program_ = compileProgram(R"(#version 330 core
+layout(location = 0) in vec2 pixel;
+layout(location = 1) in vec2 uv;
+layout(location = 2) in vec4 colourIn;
+uniform vec2 viewport;
+out vec2 texCoord;
+out vec4 colour;
+void main() {
+    texCoord = uv;
+    colour = colourIn;
+    gl_Position = vec4(pixel.x / viewport.x * 2.0 - 1.0, 1.0 - pixel.y / viewport.y * 2.0, 0.0, 1.0);
+})",
+                              R"(#version 330 core
+in vec2 texCoord;
+in vec4 colour;
+uniform sampler2D atlas;
+out vec4 fragColour;
+void main() { fragColour = vec4(colour.rgb, colour.a * texture(atlas, texCoord).r); })",
+                              "text");
+    glGenVertexArrays(1, &vao_);
+    glBindVertexArray(vao_);
+    glGenBuffers(1, &vbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    const GLsizei stride = 8 * sizeof(float);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(2 * sizeof(float)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(4 * sizeof(float)));
+    glBindVertexArray(0);
+    checkGlError("text renderer setup");
+}
+
+namespace {
+
+std::unique_ptr<TextRenderer::Face> loadFace(const char* path) {
+    auto face = std::make_unique<TextRenderer::Face>();
+    std::ifstream in(path, std::ios::binary);
+    face->ttf.assign(std::istreambuf_iterator<char>(in), {});
+    if (face->ttf.empty() || !stbtt_InitFont(&face->info, face->ttf.data(), 0))
+        throw GlContextError(std::string("overlay font: cannot read ") + path +
+                             " (install fonts-dejavu-core, or set RAD_FONT_FILE)");
+    std::vector<int> cps;
+    for (int c : wantedCodePoints())
+        if (stbtt_FindGlyphIndex(&face->info, c) != 0) cps.push_back(c);
+    std::vector<stbtt_packedchar> packed(cps.size());
+    std::vector<unsigned char> pixels(size_t(atlasWidth) * atlasHeight, 0);
+    stbtt_pack_context pc;
+    stbtt_PackBegin(&pc, pixels.data(), atlasWidth, atlasHeight, 0, 4, nullptr); // 4 px apart: mipmaps
+    stbtt_pack_range range{};
+    range.font_size = bakeSize;
+    range.array_of_unicode_codepoints = cps.data();
+    range.num_chars = int(cps.size());
+    range.chardata_for_range = packed.data();
+    int ok = stbtt_PackFontRanges(&pc, face->ttf.data(), 0, &range, 1);
+    stbtt_PackEnd(&pc);
+    if (!ok) throw GlContextError(std::string("overlay font: the glyphs of ") + path + " do not fit the atlas");
+    for (size_t i = 0; i < cps.size(); ++i) face->glyphs[char32_t(cps[i])] = packed[i];
+    int ascent, descent, gap;
+    stbtt_GetFontVMetrics(&face->info, &ascent, &descent, &gap);
+    float scale = stbtt_ScaleForPixelHeight(&face->info, bakeSize);
+    face->ascent = ascent * scale, face->descent = descent * scale, face->lineGap = gap * scale;
+    glGenTextures(1, &face->texture);
+    glBindTexture(GL_TEXTURE_2D, face->texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlasWidth, atlasHeight, 0, GL_RED, GL_UNSIGNED_BYTE, pixels.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return face;
+}
+
+const stbtt_packedchar* glyph(const TextRenderer::Face& f, char32_t c) {
+    auto it = f.glyphs.find(c);
+    if (it == f.glyphs.end()) it = f.glyphs.find(0xFFFD);
+    return it == f.glyphs.end() ? nullptr : &it->second;
+}
+
+} // namespace
+
+TextRenderer::~TextRenderer() {
+    for (auto& f : faces_)
+        if (f) glDeleteTextures(1, &f->texture);
+    glDeleteBuffers(1, &vbo_);
+    glDeleteVertexArrays(1, &vao_);
+    glDeleteProgram(program_);
+}
+
+double TextRenderer::width(const std::string& utf8, double sizePx, Weight weight) const {
+    const Face& f = *faces_[weight == Weight::bold ? 1 : 0];
+    double w = 0;
+    for (char32_t c : decodeUtf8(utf8))
+        if (const stbtt_packedchar* g = glyph(f, c)) w += g->xadvance;
+    return w * sizePx / bakeSize;
+}
+
+double TextRenderer::ascent(double sizePx) const { return faces_[0]->ascent * sizePx / bakeSize; }
+
+double TextRenderer::lineHeight(double sizePx) const {
+    const Face& f = *faces_[0];
+    return (f.ascent - f.descent + f.lineGap) * sizePx / bakeSize;
+}
+
+std::u32string TextRenderer::missingGlyphs(const std::string& utf8, Weight weight) const {
+    const Face& f = *faces_[weight == Weight::bold ? 1 : 0];
+    std::u32string missing;
+    for (char32_t c : decodeUtf8(utf8))
+        if (!f.glyphs.count(c) && missing.find(c) == std::u32string::npos) missing.push_back(c);
+    return missing;
+}
+
+double TextRenderer::add(const std::string& utf8, double x, double y, double sizePx, const Rgba& colour,
+                         Weight weight) {
+    int w = weight == Weight::bold ? 1 : 0;
+    const Face& f = *faces_[w];
+    float s = float(sizePx / bakeSize);
+    double x0 = x;
+    for (char32_t c : decodeUtf8(utf8)) {
+        const stbtt_packedchar* g = glyph(f, c);
+        if (!g) continue;
+        float qx0 = float(x) + g->xoff * s, qy0 = float(y) + g->yoff * s;
+        float qx1 = float(x) + g->xoff2 * s, qy1 = float(y) + g->yoff2 * s;
+        float u0 = g->x0 / float(atlasWidth), v0 = g->y0 / float(atlasHeight);
+        float u1 = g->x1 / float(atlasWidth), v1 = g->y1 / float(atlasHeight);
+        const float corners[6][4] = {{qx0, qy0, u0, v0}, {qx1, qy0, u1, v0}, {qx1, qy1, u1, v1},
+                                     {qx0, qy0, u0, v0}, {qx1, qy1, u1, v1}, {qx0, qy1, u0, v1}};
+        for (const auto& v : corners)
+            quads_[w].insert(quads_[w].end(), {v[0], v[1], v[2], v[3], colour.r, colour.g, colour.b, colour.a});
+        x += g->xadvance * s;
+    }
+    return x - x0;
+}
+
+void TextRenderer::flush(int width, int height) {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glUseProgram(program_);
+    glUniform2f(glGetUniformLocation(program_, "viewport"), float(width), float(height));
+    glUniform1i(glGetUniformLocation(program_, "atlas"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    for (int w = 0; w < 2; ++w) {
+        if (quads_[w].empty()) continue;
+        glBindTexture(GL_TEXTURE_2D, faces_[w]->texture);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(quads_[w].size() * sizeof(float)), quads_[w].data(), GL_STREAM_DRAW);
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(quads_[w].size() / 8));
+        quads_[w].clear();
+    }
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glDisable(GL_BLEND);
+}
+
+} // namespace rad

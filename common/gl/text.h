@@ -1,0 +1,52 @@
+// Overlay text drawn as the library's own textured quads (never glutBitmapString), so a window
+// and an offscreen image show the same letters. Glyphs come from the DejaVu fonts (RAD_FONT_FILE,
+// RAD_FONT_FILE_BOLD) through stb_truetype: Latin-1 and Latin Extended-A (French accents, œ),
+// Greek (θ, π, Δ, Σ), sub- and superscripts (ᵢ ⱼ ₖ ²), arrows and the mathematical operators
+// (∑ ∫ ≈ ≤ √ ·), baked once into one atlas per weight and scaled to any size.
+// Positions are pixels of the viewport, origin top left, y down; y is the baseline.
+#pragma once
+
+#include "gl/gl.h"
+#include "gl/painter.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rad {
+
+enum class Weight { regular, bold };
+
+// Decodes UTF-8; a malformed byte becomes U+FFFD.
+std::u32string decodeUtf8(const std::string& text);
+
+class TextRenderer {
+  public:
+    // Loads and bakes both fonts; throws GlContextError naming the file if one cannot be read.
+    TextRenderer();
+    ~TextRenderer();
+    TextRenderer(const TextRenderer&) = delete;
+    TextRenderer& operator=(const TextRenderer&) = delete;
+
+    // Width in pixels of a line of text at a size (the font's pixel height: ascent - descent).
+    double width(const std::string& utf8, double sizePx, Weight weight = Weight::regular) const;
+    double ascent(double sizePx) const;     // above the baseline
+    double lineHeight(double sizePx) const; // baseline to baseline
+    // Code points of the text that the font has no glyph for (shown as a box if drawn).
+    std::u32string missingGlyphs(const std::string& utf8, Weight weight = Weight::regular) const;
+
+    // Queues one line of text with its baseline starting at (x, y); returns its width.
+    double add(const std::string& utf8, double x, double y, double sizePx, const Rgba& colour,
+               Weight weight = Weight::regular);
+    // Draws the queued text into the bound framebuffer of a width x height viewport.
+    void flush(int width, int height);
+
+    struct Face; // one font, baked (defined in text.cpp)
+
+  private:
+    std::unique_ptr<Face> faces_[2];
+    GLuint program_ = 0, vao_ = 0, vbo_ = 0;
+    std::vector<float> quads_[2]; // per weight: x, y, u, v, r, g, b, a per vertex
+};
+
+} // namespace rad

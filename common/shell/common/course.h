@@ -1,0 +1,22 @@
+// The course's steps, in order: what `n` / `p` walk through and what each overlay's title says.
+// A step's program is demos/<program>.cpp, built as bin/<program> and bin/<program>-offscreen.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rad {
+
+struct CourseStep {
+    int number = 0;
+    std::string program; // e.g. "01_form_factor"
+    std::string titleFr, titleEn;
+};
+
+const std::vector<CourseStep>& courseSteps();
+
+// nullptr when the course has no such step.
+const CourseStep* findCourseStep(int number);
+const CourseStep* findCourseStep(const std::string& program);
+
+} // namespace rad

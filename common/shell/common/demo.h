@@ -1,0 +1,127 @@
+// A course step as the shell runs it. A demo is a small class with a fixed set of callbacks
+// (setup, reset, step, key, click, draw, overlay, keys); the shell owns everything else: the
+// window or the offscreen context, the camera's mouse moves, the shared keys, the overlay with
+// the step's title and the help, screenshots, the language, and `n`/`p` to the next or previous
+// course step. The same demo file builds a freeglut program and an offscreen twin:
+//
+//   class MyStep : public rad::Demo { ... };
+//   RAD_DEMO_MAIN(MyStep)
+//
+// Shared keys (reserved, a demo never sees them): h help, space step, r reset, s screenshot,
+// f full screen, n / p next / previous course step, l French / English, q / Esc quit. Mouse: left
+// drag orbits the camera about its target, right drag or the wheel zooms; a left click without a
+// drag goes to Demo::click.
+#pragma once
+
+#include "core/camera.h"
+#include "gl/painter.h"
+#include "gl/text.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rad {
+
+enum class Language { fr, en };
+
+// Keys as a demo receives them: a printable key is its character ('+', 'a'); the others are these.
+// In an offscreen --keys string they are written <left>, <right>, <up>, <down>, <pgup>, <pgdn>.
+namespace key {
+inline constexpr int escape = 27;
+inline constexpr int left = 0x101, right = 0x102, up = 0x103, down = 0x104, pageUp = 0x105, pageDown = 0x106;
+} // namespace key
+
+// One line of the help (`h`): the key as shown, and what it does in each language.
+struct KeyHelp {
+    std::string keys; // "+ / -", "← →", "o"
+    std::string fr, en;
+};
+
+// The text a demo adds under its title: formulas, live values, notes. Sizes are the shell's.
+class Overlay {
+  public:
+    enum class Style { formula, value, note };
+    struct Line {
+        std::string text;
+        Style style;
+    };
+    void formula(const std::string& text) { lines.push_back({text, Style::formula}); }
+    void value(const std::string& text) { lines.push_back({text, Style::value}); }
+    void note(const std::string& text) { lines.push_back({text, Style::note}); }
+    std::vector<Line> lines;
+};
+
+// What the shell offers a demo while it runs.
+class App {
+  public:
+    virtual ~App() = default;
+
+    int width() const { return width_; }   // viewport, pixels
+    int height() const { return height_; }
+    // Overlay sizes are given for a 1080-pixel-high screen and multiplied by this.
+    double uiScale() const;
+    Language language() const { return language_; }
+    // The French or the English text, by the current language.
+    const std::string& tr(const std::string& fr, const std::string& en) const {
+        return language_ == Language::fr ? fr : en;
+    }
+    // A number with `digits` significant digits (fixed or scientific, whichever is shorter),
+    // with a decimal comma in French.
+    std::string number(double value, int digits = 4) const;
+    bool offscreen() const { return offscreen_; }
+
+    // The camera: set it in reset(); the shell orbits and zooms it with the mouse.
+    Camera& camera() { return camera_; }
+    // The camera's matrix for the current viewport, with a depth range enclosing `scene`.
+    glm::dmat4 clipFromWorld(const Bounds& scene) const;
+
+    Painter& painter() { return *painter_; }
+    TextRenderer& text() { return *text_; }
+    // Text at a world point (seen through the painter's last begin3D), centred on it; size in
+    // 1080p pixels (scaled). Drawn when the shell flushes the text, after Demo::draw.
+    void label(const point3& at, const std::string& text, const Rgba& colour, double size = 30);
+    // A line shown at the bottom for a few seconds (also printed on stdout).
+    void message(const std::string& text);
+    // Keep drawing frames (an animation) instead of waiting for input.
+    void animate(bool on) { animate_ = on; }
+    double now() const; // seconds since the program started
+
+  protected:
+    int width_ = 1, height_ = 1;
+    Language language_ = Language::fr;
+    bool offscreen_ = false, animate_ = false;
+    Camera camera_;
+    std::unique_ptr<Painter> painter_;
+    std::unique_ptr<TextRenderer> text_;
+    std::string message_;
+    double messageUntil_ = 0; // on the clock of now()
+};
+
+class Demo {
+  public:
+    virtual ~Demo() = default;
+    virtual int courseStep() const = 0;     // its number in shell/common/course.h
+    virtual void setup(App&) {}             // once, the GL context current: build GPU resources
+    virtual void reset(App&) {}             // after setup, and on `r`: the starting state
+    virtual void step(App&) {}              // `space`: the demo's next stage
+    virtual bool key(App&, int) { return false; }           // its own keys; true when used
+    virtual bool click(App&, int, int) { return false; }    // a left click at a pixel
+    virtual void draw(App& app) = 0;                         // the picture, cleared beforehand
+    virtual void overlay(App&, Overlay&) {}                  // formulas and live values
+    virtual std::vector<KeyHelp> keys() const { return {}; } // its own keys, for the help
+};
+
+using DemoFactory = std::unique_ptr<Demo> (*)();
+
+// The program's main: in a window (freeglut) or offscreen (OSMesa), by the shell linked.
+int runDemo(int argc, char** argv, DemoFactory make);
+
+} // namespace rad
+
+#define RAD_DEMO_MAIN(DemoClass)                                                                   \
+    int main(int argc, char** argv) {                                                              \
+        return rad::runDemo(argc, argv, []() -> std::unique_ptr<rad::Demo> {                       \
+            return std::make_unique<DemoClass>();                                                  \
+        });                                                                                        \
+    }

@@ -1,0 +1,57 @@
+#include "shell/common/options.h"
+
+#include "core/error.h"
+#include "core/text_parse.h"
+
+#include <filesystem>
+
+namespace rad {
+
+ShellOptions parseShellOptions(int argc, char** argv, bool offscreen) {
+    ShellOptions o;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw InputError(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            o.help = true;
+        } else if (a == "--out" && offscreen) {
+            o.out = value();
+        } else if (a == "--size") {
+            ImageSize s = parseImageSize(value(), "--size", 16384);
+            o.width = s.width, o.height = s.height;
+        } else if (a == "--keys") {
+            o.keys = value();
+        } else if (a == "--lang") {
+            std::string l = value();
+            if (l != "fr" && l != "en") throw InputError("--lang '" + l + "': expected fr or en");
+            o.language = l == "fr" ? Language::fr : Language::en;
+        } else if (a == "--fullscreen" && !offscreen) {
+            o.fullscreen = true;
+        } else if (a == "--quit-after-frames" && !offscreen) {
+            o.quitAfterFrames = int(parseInteger(value(), "--quit-after-frames", 1, 1000000));
+        } else {
+            throw InputError("unknown option '" + a + "'");
+        }
+    }
+    if (offscreen && !o.help && o.out.empty()) throw InputError("--out FILE.png is required");
+    return o;
+}
+
+std::string shellUsage(const std::string& program, bool offscreen) {
+    if (offscreen)
+        return "usage: " + program + "-offscreen --out FILE.png [--size WxH] [--keys \"KEYS\"] [--lang fr|en]";
+    return "usage: " + program + " [--size WxH] [--fullscreen] [--keys \"KEYS\"] [--lang fr|en]";
+}
+
+std::string programName(const char* argv0) {
+    std::string name = std::filesystem::path(argv0 ? argv0 : "demo").filename().string();
+    const std::string suffix = "-offscreen";
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        name.resize(name.size() - suffix.size());
+    return name;
+}
+
+} // namespace rad

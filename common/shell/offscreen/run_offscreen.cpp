@@ -1,0 +1,53 @@
+// The offscreen runner: NN_name-offscreen --out FILE.png [--size WxH] [--keys "KEYS"]
+// [--lang fr|en] replays the keys through the shell's handler, draws one frame, writes it.
+// Exit status: 0 written, 1 a file could not be written, 2 bad options or keys, 3 no GL context.
+#include "core/error.h"
+#include "shell/common/options.h"
+#include "shell/common/shell.h"
+#include "shell/offscreen/offscreen_context.h"
+
+#include <cstdio>
+
+namespace rad {
+
+int runDemo(int argc, char** argv, DemoFactory make) {
+    std::string program = programName(argc > 0 ? argv[0] : nullptr);
+    ShellOptions options;
+    try {
+        options = parseShellOptions(argc, argv, true);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "%s-offscreen: %s\n%s\n", program.c_str(), e.what(), shellUsage(program, true).c_str());
+        return 2;
+    }
+    if (options.help) {
+        std::printf("%s\n", shellUsage(program, true).c_str());
+        return 0;
+    }
+    try {
+        OffscreenContext context(options.width, options.height);
+        Shell shell(make(), program, options.language, true);
+        shell.start(options.width, options.height);
+        try {
+            for (ShellAction a : shell.replay(options.keys))
+                if (a == ShellAction::nextStep || a == ShellAction::previousStep)
+                    std::fprintf(stderr, "%s-offscreen: n / p start another program; ignored offscreen\n",
+                                 program.c_str());
+        } catch (const InputError& e) {
+            std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
+            return 2;
+        }
+        shell.render();
+        glFinish();
+        checkGlError("offscreen frame");
+        writePng(options.out, context.readPixels());
+        return 0;
+    } catch (const GlContextError& e) {
+        std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
+        return 3;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
+        return 1;
+    }
+}
+
+} // namespace rad
