@@ -46,3 +46,19 @@ set_tests_properties(window.opens_and_draws PROPERTIES SKIP_RETURN_CODE 77 TIMEO
                      ENVIRONMENT "RAD_GL_DEBUG=1")
 add_test(NAME window.no_display_names_the_twin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/no_display.sh $<TARGET_FILE:window_check>)
+
+# Every demo's window: opens under Xvfb, draws a few frames, quits on the scripted `q`
+# (--quit-after-frames); skipped with a notice when xvfb-run is missing.
+file(GLOB RAD_DEMO_WINDOWS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/demos/[0-9][0-9]_*.cpp)
+foreach(src ${RAD_DEMO_WINDOWS})
+  get_filename_component(demo ${src} NAME_WE)
+  add_test(NAME window.${demo}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/run_under_xvfb.sh $<TARGET_FILE:${demo}>
+                   --quit-after-frames 3 --keys h)
+  set_tests_properties(window.${demo} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  if(TARGET cli_tests)
+    add_dependencies(cli_tests ${demo}-offscreen)
+  endif()
+endforeach()
+add_test(NAME window.demo_without_display_names_its_twin
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/no_display.sh $<TARGET_FILE:01_form_factor>)

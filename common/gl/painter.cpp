@@ -35,7 +35,8 @@ Painter::Painter() {
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(4 * sizeof(float)));
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(4 * sizeof(float)));
     glBindVertexArray(0);
 }
 
@@ -62,13 +63,17 @@ void Painter::begin2D(int width, int height) {
     twoD_ = true;
 }
 
-glm::dvec4 Painter::clip(const point3& p) const { return clipFromWorld_ * glm::dvec4(p, 1.0); }
-
-void Painter::emit(const glm::dvec4& c, const Rgba& colour) {
-    vertices_.push_back({float(c.x), float(c.y), float(c.z), float(c.w), colour.r, colour.g, colour.b, colour.a});
+glm::dvec4 Painter::clip(const point3& p) const {
+    return clipFromWorld_ * glm::dvec4(p, 1.0);
 }
 
-void Painter::clipTriangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c, const Rgba& colour) {
+void Painter::emit(const glm::dvec4& c, const Rgba& colour) {
+    vertices_.push_back(
+        {float(c.x), float(c.y), float(c.z), float(c.w), colour.r, colour.g, colour.b, colour.a});
+}
+
+void Painter::clipTriangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c,
+                           const Rgba& colour) {
     // Clip against w = nearW so that nothing behind the eye folds over the image.
     glm::dvec4 in[3] = {a, b, c}, out[4];
     int n = 0;
@@ -78,20 +83,23 @@ void Painter::clipTriangle(const glm::dvec4& a, const glm::dvec4& b, const glm::
         if (pIn) out[n++] = p;
         if (pIn != qIn) out[n++] = p + (q - p) * ((nearW - p.w) / (q.w - p.w));
     }
-    for (int k = 1; k + 1 < n; ++k) emit(out[0], colour), emit(out[k], colour), emit(out[k + 1], colour);
+    for (int k = 1; k + 1 < n; ++k)
+        emit(out[0], colour), emit(out[k], colour), emit(out[k + 1], colour);
 }
 
 void Painter::triangle(const point3& a, const point3& b, const point3& c, const Rgba& colour) {
     clipTriangle(clip(a), clip(b), clip(c), colour);
 }
 
-void Painter::quad(const point3& a, const point3& b, const point3& c, const point3& d, const Rgba& colour) {
+void Painter::quad(const point3& a, const point3& b, const point3& c, const point3& d,
+                   const Rgba& colour) {
     triangle(a, b, c, colour);
     triangle(a, c, d, colour);
 }
 
 void Painter::polygon(const std::vector<point3>& convex, const Rgba& colour) {
-    for (size_t k = 1; k + 1 < convex.size(); ++k) triangle(convex[0], convex[k], convex[k + 1], colour);
+    for (size_t k = 1; k + 1 < convex.size(); ++k)
+        triangle(convex[0], convex[k], convex[k + 1], colour);
 }
 
 void Painter::line(const point3& a, const point3& b, const Rgba& colour, double widthPx) {
@@ -106,14 +114,18 @@ void Painter::line(const point3& a, const point3& b, const Rgba& colour, double 
     double len = glm::length(d);
     if (len < 1e-9) return;
     vec2 normal = vec2(-d.y, d.x) / len * (widthPx / 2) * vec2(2.0 / width_, 2.0 / height_);
-    auto offset = [](const glm::dvec4& c, const vec2& o) { return glm::dvec4(c.x + o.x * c.w, c.y + o.y * c.w, c.z, c.w); };
-    glm::dvec4 p0 = offset(p, normal), p1 = offset(p, -normal), q0 = offset(q, normal), q1 = offset(q, -normal);
+    auto offset = [](const glm::dvec4& c, const vec2& o) {
+        return glm::dvec4(c.x + o.x * c.w, c.y + o.y * c.w, c.z, c.w);
+    };
+    glm::dvec4 p0 = offset(p, normal), p1 = offset(p, -normal), q0 = offset(q, normal),
+               q1 = offset(q, -normal);
     emit(p0, colour), emit(p1, colour), emit(q1, colour);
     emit(p0, colour), emit(q1, colour), emit(q0, colour);
 }
 
 void Painter::outline(const std::vector<point3>& loop, const Rgba& colour, double widthPx) {
-    for (size_t k = 0; k < loop.size(); ++k) line(loop[k], loop[(k + 1) % loop.size()], colour, widthPx);
+    for (size_t k = 0; k < loop.size(); ++k)
+        line(loop[k], loop[(k + 1) % loop.size()], colour, widthPx);
 }
 
 void Painter::point(const point3& p, const Rgba& colour, double sizePx) {
@@ -142,10 +154,12 @@ void Painter::arrow(const point3& from, const point3& to, const Rgba& colour, do
     vec2 n{-d.y, d.x};
     glm::dvec4 tip = clip(to);
     auto at = [&](const vec2& px) {
-        return glm::dvec4((px.x / width_ * 2 - 1) * tip.w, (1 - px.y / height_ * 2) * tip.w, tip.z, tip.w);
+        return glm::dvec4((px.x / width_ * 2 - 1) * tip.w, (1 - px.y / height_ * 2) * tip.w, tip.z,
+                          tip.w);
     };
     vec2 base = b - d * head;
-    emit(at(b), colour), emit(at(base + n * head * 0.45), colour), emit(at(base - n * head * 0.45), colour);
+    emit(at(b), colour), emit(at(base + n * head * 0.45), colour),
+        emit(at(base - n * head * 0.45), colour);
 }
 
 void Painter::rect(double x, double y, double w, double h, const Rgba& colour) {
@@ -182,7 +196,8 @@ void Painter::flush(const FlushOptions& options) {
     glUseProgram(program_);
     glBindVertexArray(vao_);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices_.size() * sizeof(Vertex)), vertices_.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices_.size() * sizeof(Vertex)), vertices_.data(),
+                 GL_STREAM_DRAW);
     glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices_.size()));
     glBindVertexArray(0);
     glDepthMask(GL_TRUE);

@@ -20,8 +20,8 @@ struct Rgba {
 };
 
 struct FlushOptions {
-    bool depthTest = true;   // hide what is behind (3D); off for 2D overlays
-    bool depthWrite = true;  // off for translucent layers drawn over opaque ones
+    bool depthTest = true;  // hide what is behind (3D); off for 2D overlays
+    bool depthWrite = true; // off for translucent layers drawn over opaque ones
 };
 
 class Painter {
@@ -40,8 +40,9 @@ class Painter {
     void line(const point3& a, const point3& b, const Rgba& colour, double widthPx = 2);
     void point(const point3& p, const Rgba& colour, double sizePx = 8); // a disc facing the viewer
     void triangle(const point3& a, const point3& b, const point3& c, const Rgba& colour);
-    void quad(const point3& a, const point3& b, const point3& c, const point3& d, const Rgba& colour);
-    void polygon(const std::vector<point3>& convex, const Rgba& colour);       // a fan
+    void quad(const point3& a, const point3& b, const point3& c, const point3& d,
+              const Rgba& colour);
+    void polygon(const std::vector<point3>& convex, const Rgba& colour); // a fan
     void outline(const std::vector<point3>& loop, const Rgba& colour, double widthPx = 2);
     void arrow(const point3& from, const point3& to, const Rgba& colour, double widthPx = 3);
     // 2D conveniences (pixels): a filled rectangle and its frame.
@@ -61,7 +62,8 @@ class Painter {
         float r, g, b, a;
     };
     glm::dvec4 clip(const point3& p) const;
-    void clipTriangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c, const Rgba& colour);
+    void clipTriangle(const glm::dvec4& a, const glm::dvec4& b, const glm::dvec4& c,
+                      const Rgba& colour);
     void emit(const glm::dvec4& c, const Rgba& colour);
 
     glm::dmat4 clipFromWorld_{1.0};

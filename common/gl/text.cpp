@@ -15,7 +15,7 @@ namespace rad {
 
 namespace {
 
-constexpr float bakeSize = 64;    // pixel height the atlas is baked at; drawn sizes scale from it
+constexpr float bakeSize = 64; // pixel height the atlas is baked at; drawn sizes scale from it
 constexpr int atlasWidth = 2048, atlasHeight = 2048;
 
 // The code points the overlay may use.
@@ -24,8 +24,8 @@ std::vector<int> wantedCodePoints() {
     auto range = [&](int a, int b) {
         for (int c = a; c <= b; ++c) cps.push_back(c);
     };
-    range(0x20, 0x7E);     // ASCII
-    range(0xA0, 0x17F);    // Latin-1 and Latin Extended-A: é è ê à ç ù ô î ï œ « » ° ± · × ÷ ²
+    range(0x20, 0x7E); // ASCII
+    range(0xA0, 0x17F); // Latin-1 and Latin Extended-A: é è ê à ç ù ô î ï œ « » ° ± · × ÷ ²
     range(0x391, 0x3C9);   // Greek
     range(0x1D62, 0x1D62); // subscript i
     range(0x2C7C, 0x2C7C); // subscript j
@@ -107,9 +107,11 @@ void main() { fragColour = vec4(colour.rgb, colour.a * texture(atlas, texCoord).
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(2 * sizeof(float)));
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(2 * sizeof(float)));
     glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(4 * sizeof(float)));
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(4 * sizeof(float)));
     glBindVertexArray(0);
     checkGlError("text renderer setup");
 }
@@ -129,7 +131,8 @@ std::unique_ptr<TextRenderer::Face> loadFace(const char* path) {
     std::vector<stbtt_packedchar> packed(cps.size());
     std::vector<unsigned char> pixels(size_t(atlasWidth) * atlasHeight, 0);
     stbtt_pack_context pc;
-    stbtt_PackBegin(&pc, pixels.data(), atlasWidth, atlasHeight, 0, 4, nullptr); // 4 px apart: mipmaps
+    stbtt_PackBegin(&pc, pixels.data(), atlasWidth, atlasHeight, 0, 4,
+                    nullptr); // 4 px apart: mipmaps
     stbtt_pack_range range{};
     range.font_size = bakeSize;
     range.array_of_unicode_codepoints = cps.data();
@@ -137,7 +140,9 @@ std::unique_ptr<TextRenderer::Face> loadFace(const char* path) {
     range.chardata_for_range = packed.data();
     int ok = stbtt_PackFontRanges(&pc, face->ttf.data(), 0, &range, 1);
     stbtt_PackEnd(&pc);
-    if (!ok) throw GlContextError(std::string("overlay font: the glyphs of ") + path + " do not fit the atlas");
+    if (!ok)
+        throw GlContextError(std::string("overlay font: the glyphs of ") + path +
+                             " do not fit the atlas");
     for (size_t i = 0; i < cps.size(); ++i) face->glyphs[char32_t(cps[i])] = packed[i];
     int ascent, descent, gap;
     stbtt_GetFontVMetrics(&face->info, &ascent, &descent, &gap);
@@ -146,7 +151,8 @@ std::unique_ptr<TextRenderer::Face> loadFace(const char* path) {
     glGenTextures(1, &face->texture);
     glBindTexture(GL_TEXTURE_2D, face->texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlasWidth, atlasHeight, 0, GL_RED, GL_UNSIGNED_BYTE, pixels.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlasWidth, atlasHeight, 0, GL_RED, GL_UNSIGNED_BYTE,
+                 pixels.data());
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -180,7 +186,9 @@ double TextRenderer::width(const std::string& utf8, double sizePx, Weight weight
     return w * sizePx / bakeSize;
 }
 
-double TextRenderer::ascent(double sizePx) const { return faces_[0]->ascent * sizePx / bakeSize; }
+double TextRenderer::ascent(double sizePx) const {
+    return faces_[0]->ascent * sizePx / bakeSize;
+}
 
 double TextRenderer::lineHeight(double sizePx) const {
     const Face& f = *faces_[0];
@@ -195,8 +203,8 @@ std::u32string TextRenderer::missingGlyphs(const std::string& utf8, Weight weigh
     return missing;
 }
 
-double TextRenderer::add(const std::string& utf8, double x, double y, double sizePx, const Rgba& colour,
-                         Weight weight) {
+double TextRenderer::add(const std::string& utf8, double x, double y, double sizePx,
+                         const Rgba& colour, Weight weight) {
     int w = weight == Weight::bold ? 1 : 0;
     const Face& f = *faces_[w];
     float s = float(sizePx / bakeSize);
@@ -211,7 +219,8 @@ double TextRenderer::add(const std::string& utf8, double x, double y, double siz
         const float corners[6][4] = {{qx0, qy0, u0, v0}, {qx1, qy0, u1, v0}, {qx1, qy1, u1, v1},
                                      {qx0, qy0, u0, v0}, {qx1, qy1, u1, v1}, {qx0, qy1, u0, v1}};
         for (const auto& v : corners)
-            quads_[w].insert(quads_[w].end(), {v[0], v[1], v[2], v[3], colour.r, colour.g, colour.b, colour.a});
+            quads_[w].insert(quads_[w].end(),
+                             {v[0], v[1], v[2], v[3], colour.r, colour.g, colour.b, colour.a});
         x += g->xadvance * s;
     }
     return x - x0;
@@ -230,7 +239,8 @@ void TextRenderer::flush(int width, int height) {
     for (int w = 0; w < 2; ++w) {
         if (quads_[w].empty()) continue;
         glBindTexture(GL_TEXTURE_2D, faces_[w]->texture);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(quads_[w].size() * sizeof(float)), quads_[w].data(), GL_STREAM_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(quads_[w].size() * sizeof(float)),
+                     quads_[w].data(), GL_STREAM_DRAW);
         glDrawArrays(GL_TRIANGLES, 0, GLsizei(quads_[w].size() / 8));
         quads_[w].clear();
     }

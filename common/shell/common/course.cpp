@@ -4,13 +4,17 @@ namespace rad {
 
 const std::vector<CourseStep>& courseSteps() {
     static const std::vector<CourseStep> steps{
-        {1, "01_form_factor", "Le facteur de forme entre deux surfaces", "The form factor between two surfaces"},
-        {2, "02_hemisphere", "Projection sur l’hémisphère (Nusselt)", "Projection on the hemisphere (Nusselt)"},
+        {1, "01_form_factor", "Le facteur de forme entre deux surfaces",
+         "The form factor between two surfaces"},
+        {2, "02_hemisphere", "Projection sur l’hémisphère (Nusselt)",
+         "Projection on the hemisphere (Nusselt)"},
         {3, "03_hemicube_cells", "L’hémicube et ses cellules", "The hemicube and its cells"},
-        {4, "04_hemicube_projection", "Un patch projeté sur l’hémicube", "A patch projected on the hemicube"},
+        {4, "04_hemicube_projection", "Un patch projeté sur l’hémicube",
+         "A patch projected on the hemicube"},
         {5, "05_occlusion", "L’occultation : le Z-buffer", "Occlusion: the Z-buffer"},
         {6, "06_hemicube_row", "Un hémicube donne une ligne de F", "One hemicube gives a row of F"},
-        {7, "07_full_solve", "Le système linéaire, Gauss-Seidel", "The linear system, Gauss-Seidel"},
+        {7, "07_full_solve", "Le système linéaire, Gauss-Seidel",
+         "The linear system, Gauss-Seidel"},
         {8, "08_display", "Affichage : plat, Gouraud, débordement de couleur",
          "Display: flat, Gouraud, colour bleeding"},
         {9, "09_progressive", "La radiosité progressive", "Progressive radiosity"},

@@ -29,7 +29,8 @@ enum class Language { fr, en };
 // In an offscreen --keys string they are written <left>, <right>, <up>, <down>, <pgup>, <pgdn>.
 namespace key {
 inline constexpr int escape = 27;
-inline constexpr int left = 0x101, right = 0x102, up = 0x103, down = 0x104, pageUp = 0x105, pageDown = 0x106;
+inline constexpr int left = 0x101, right = 0x102, up = 0x103, down = 0x104, pageUp = 0x105,
+                     pageDown = 0x106;
 } // namespace key
 
 // One line of the help (`h`): the key as shown, and what it does in each language.
@@ -57,7 +58,7 @@ class App {
   public:
     virtual ~App() = default;
 
-    int width() const { return width_; }   // viewport, pixels
+    int width() const { return width_; } // viewport, pixels
     int height() const { return height_; }
     // Overlay sizes are given for a 1080-pixel-high screen and multiplied by this.
     double uiScale() const;
@@ -101,12 +102,12 @@ class App {
 class Demo {
   public:
     virtual ~Demo() = default;
-    virtual int courseStep() const = 0;     // its number in shell/common/course.h
-    virtual void setup(App&) {}             // once, the GL context current: build GPU resources
-    virtual void reset(App&) {}             // after setup, and on `r`: the starting state
-    virtual void step(App&) {}              // `space`: the demo's next stage
-    virtual bool key(App&, int) { return false; }           // its own keys; true when used
-    virtual bool click(App&, int, int) { return false; }    // a left click at a pixel
+    virtual int courseStep() const = 0; // its number in shell/common/course.h
+    virtual void setup(App&) {}         // once, the GL context current: build GPU resources
+    virtual void reset(App&) {}         // after setup, and on `r`: the starting state
+    virtual void step(App&) {}          // `space`: the demo's next stage
+    virtual bool key(App&, int) { return false; }            // its own keys; true when used
+    virtual bool click(App&, int, int) { return false; }     // a left click at a pixel
     virtual void draw(App& app) = 0;                         // the picture, cleared beforehand
     virtual void overlay(App&, Overlay&) {}                  // formulas and live values
     virtual std::vector<KeyHelp> keys() const { return {}; } // its own keys, for the help

@@ -42,14 +42,16 @@ ShellOptions parseShellOptions(int argc, char** argv, bool offscreen) {
 
 std::string shellUsage(const std::string& program, bool offscreen) {
     if (offscreen)
-        return "usage: " + program + "-offscreen --out FILE.png [--size WxH] [--keys \"KEYS\"] [--lang fr|en]";
+        return "usage: " + program +
+               "-offscreen --out FILE.png [--size WxH] [--keys \"KEYS\"] [--lang fr|en]";
     return "usage: " + program + " [--size WxH] [--fullscreen] [--keys \"KEYS\"] [--lang fr|en]";
 }
 
 std::string programName(const char* argv0) {
     std::string name = std::filesystem::path(argv0 ? argv0 : "demo").filename().string();
     const std::string suffix = "-offscreen";
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
         name.resize(name.size() - suffix.size());
     return name;
 }

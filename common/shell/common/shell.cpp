@@ -28,7 +28,9 @@ std::string superscript(int n) {
 
 } // namespace
 
-double App::uiScale() const { return std::min(height_ / 1080.0, width_ / 1920.0); }
+double App::uiScale() const {
+    return std::min(height_ / 1080.0, width_ / 1920.0);
+}
 
 std::string App::number(double v, int digits) const {
     char buf[64];
@@ -36,13 +38,15 @@ std::string App::number(double v, int digits) const {
     double a = std::abs(v);
     std::string s;
     if (a == 0 || (a >= 1e-3 && a < 1e5)) {
-        int decimals = a == 0 ? digits - 1 : std::max(0, digits - 1 - int(std::floor(std::log10(a))));
+        int decimals =
+            a == 0 ? digits - 1 : std::max(0, digits - 1 - int(std::floor(std::log10(a))));
         std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
         s = buf;
     } else {
         int e = int(std::floor(std::log10(a)));
         double m = v / std::pow(10.0, e);
-        if (std::abs(std::round(m * std::pow(10.0, digits - 1))) >= std::pow(10.0, digits)) m /= 10, ++e;
+        if (std::abs(std::round(m * std::pow(10.0, digits - 1))) >= std::pow(10.0, digits))
+            m /= 10, ++e;
         std::snprintf(buf, sizeof buf, "%.*f", std::max(0, digits - 1), m);
         s = std::string(buf) + "·10" + superscript(e);
     }
@@ -146,13 +150,17 @@ void Shell::drawOverlay() {
     Overlay o;
     demo_->overlay(*this, o);
     for (const auto& line : o.lines) {
-        if (line.style == Overlay::Style::formula) items.push_back({line.text, 32, formulaColour, Weight::regular});
-        if (line.style == Overlay::Style::value) items.push_back({line.text, 30, valueColour, Weight::regular});
-        if (line.style == Overlay::Style::note) items.push_back({line.text, 26, noteColour, Weight::regular});
+        if (line.style == Overlay::Style::formula)
+            items.push_back({line.text, 32, formulaColour, Weight::regular});
+        if (line.style == Overlay::Style::value)
+            items.push_back({line.text, 30, valueColour, Weight::regular});
+        if (line.style == Overlay::Style::note)
+            items.push_back({line.text, 26, noteColour, Weight::regular});
     }
     // Shrink the block (never below what fits) when a line is wider than the window.
     double widest = 0;
-    for (const Item& it : items) widest = std::max(widest, t.width(it.text, it.size * s, it.weight));
+    for (const Item& it : items)
+        widest = std::max(widest, t.width(it.text, it.size * s, it.weight));
     double fit = widest > 0 ? std::min(1.0, (width_ - 2 * margin - 2 * pad) / widest) : 1;
     double y = margin + pad, boxW = widest * fit + 2 * pad, boxH = 0;
     for (const Item& it : items) boxH += t.lineHeight(it.size * s * fit);
@@ -211,17 +219,32 @@ void Shell::drawOverlay() {
 ShellAction Shell::key(int k) {
     keyUnused_ = false;
     switch (k) {
-    case 'h': help_ = !help_; return ShellAction::none;
-    case ' ': demo_->step(*this); return ShellAction::none;
-    case 'r': demo_->reset(*this); return ShellAction::none;
-    case 's': return ShellAction::screenshot;
-    case 'f': return ShellAction::fullScreen;
-    case 'n': return ShellAction::nextStep;
-    case 'p': return ShellAction::previousStep;
-    case 'l': language_ = language_ == Language::fr ? Language::en : Language::fr; return ShellAction::none;
+    case 'h':
+        help_ = !help_;
+        return ShellAction::none;
+    case ' ':
+        demo_->step(*this);
+        return ShellAction::none;
+    case 'r':
+        demo_->reset(*this);
+        return ShellAction::none;
+    case 's':
+        return ShellAction::screenshot;
+    case 'f':
+        return ShellAction::fullScreen;
+    case 'n':
+        return ShellAction::nextStep;
+    case 'p':
+        return ShellAction::previousStep;
+    case 'l':
+        language_ = language_ == Language::fr ? Language::en : Language::fr;
+        return ShellAction::none;
     case 'q':
-    case key::escape: return ShellAction::quit;
-    default: keyUnused_ = !demo_->key(*this, k); return ShellAction::none;
+    case key::escape:
+        return ShellAction::quit;
+    default:
+        keyUnused_ = !demo_->key(*this, k);
+        return ShellAction::none;
     }
 }
 
@@ -247,25 +270,32 @@ void Shell::mouseMove(int x, int y) {
     if (dragButton_ == 2) zoom(camera_, std::exp(dy * 0.005));
 }
 
-void Shell::wheel(int clicks) { zoom(camera_, std::pow(0.9, clicks)); }
+void Shell::wheel(int clicks) {
+    zoom(camera_, std::pow(0.9, clicks));
+}
 
 std::vector<ShellAction> Shell::replay(const std::string& keys) {
     std::vector<ShellAction> actions;
-    auto fail = [&](const std::string& why) { throw InputError("--keys \"" + keys + "\": " + why); };
+    auto fail = [&](const std::string& why) {
+        throw InputError("--keys \"" + keys + "\": " + why);
+    };
     for (size_t i = 0; i < keys.size();) {
         int k = 0;
         if (keys[i] == '<') {
             size_t end = keys.find('>', i);
-            if (end == std::string::npos) fail("'<' at position " + std::to_string(i + 1) + " is never closed");
+            if (end == std::string::npos)
+                fail("'<' at position " + std::to_string(i + 1) + " is never closed");
             std::string token = keys.substr(i + 1, end - i - 1);
             i = end + 1;
             std::string name = token.substr(0, token.find(':'));
-            std::string args = token.find(':') == std::string::npos ? "" : token.substr(token.find(':') + 1);
+            std::string args =
+                token.find(':') == std::string::npos ? "" : token.substr(token.find(':') + 1);
             double a = 0, b = 0;
             char comma = 0;
             std::istringstream in(args);
             if (name == "orbit" || name == "click") {
-                if (!(in >> a >> comma >> b) || comma != ',') fail("<" + token + "> needs two numbers: <" + name + ":x,y>");
+                if (!(in >> a >> comma >> b) || comma != ',')
+                    fail("<" + token + "> needs two numbers: <" + name + ":x,y>");
                 if (name == "orbit") {
                     mouseDown(0, 0, 0);
                     mouseMove(int(a), int(b));
@@ -282,13 +312,15 @@ std::vector<ShellAction> Shell::replay(const std::string& keys) {
                 continue;
             }
             static const std::pair<const char*, int> named[] = {
-                {"left", key::left}, {"right", key::right}, {"up", key::up},    {"down", key::down},
-                {"pgup", key::pageUp}, {"pgdn", key::pageDown}, {"esc", key::escape}, {"space", ' '}};
+                {"left", key::left},  {"right", key::right}, {"up", key::up},
+                {"down", key::down},  {"pgup", key::pageUp}, {"pgdn", key::pageDown},
+                {"esc", key::escape}, {"space", ' '}};
             for (auto [n, code] : named)
                 if (name == n) k = code;
             if (!k)
                 fail("unknown token <" + token +
-                     "> (use <left> <right> <up> <down> <pgup> <pgdn> <esc> <space> <orbit:dx,dy> <zoom:n> "
+                     "> (use <left> <right> <up> <down> <pgup> <pgdn> <esc> <space> <orbit:dx,dy> "
+                     "<zoom:n> "
                      "<click:x,y>)");
         } else {
             k = static_cast<unsigned char>(keys[i++]);

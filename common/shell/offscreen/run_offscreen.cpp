@@ -16,7 +16,8 @@ int runDemo(int argc, char** argv, DemoFactory make) {
     try {
         options = parseShellOptions(argc, argv, true);
     } catch (const InputError& e) {
-        std::fprintf(stderr, "%s-offscreen: %s\n%s\n", program.c_str(), e.what(), shellUsage(program, true).c_str());
+        std::fprintf(stderr, "%s-offscreen: %s\n%s\n", program.c_str(), e.what(),
+                     shellUsage(program, true).c_str());
         return 2;
     }
     if (options.help) {
@@ -30,7 +31,8 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         try {
             for (ShellAction a : shell.replay(options.keys))
                 if (a == ShellAction::nextStep || a == ShellAction::previousStep)
-                    std::fprintf(stderr, "%s-offscreen: n / p start another program; ignored offscreen\n",
+                    std::fprintf(stderr,
+                                 "%s-offscreen: n / p start another program; ignored offscreen\n",
                                  program.c_str());
         } catch (const InputError& e) {
             std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());

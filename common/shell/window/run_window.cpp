@@ -41,7 +41,8 @@ void switchStep(int delta) {
         std::string lang = shell->language() == Language::fr ? "fr" : "en";
         std::string size = std::to_string(shell->width()) + "x" + std::to_string(shell->height());
         std::string nextPath = next.string();
-        std::vector<const char*> args{nextPath.c_str(), "--lang", lang.c_str(), "--size", size.c_str()};
+        std::vector<const char*> args{nextPath.c_str(), "--lang", lang.c_str(), "--size",
+                                      size.c_str()};
         if (fullscreen) args.push_back("--fullscreen");
         args.push_back(nullptr);
         shell.reset();
@@ -50,14 +51,18 @@ void switchStep(int delta) {
         std::fprintf(stderr, "%s: cannot start %s\n", options.keys.c_str(), nextPath.c_str());
         std::exit(1);
     }
-    shell->message(shell->tr(delta > 0 ? "C’est la dernière étape construite." : "C’est la première étape.",
-                             delta > 0 ? "This is the last step built." : "This is the first step."));
+    shell->message(
+        shell->tr(delta > 0 ? "C’est la dernière étape construite." : "C’est la première étape.",
+                  delta > 0 ? "This is the last step built." : "This is the first step."));
 }
 
 void act(ShellAction a) {
     switch (a) {
-    case ShellAction::none: break;
-    case ShellAction::quit: quit(); return;
+    case ShellAction::none:
+        break;
+    case ShellAction::quit:
+        quit();
+        return;
     case ShellAction::fullScreen:
         glutFullScreenToggle();
         fullscreen = !fullscreen;
@@ -73,8 +78,12 @@ void act(ShellAction a) {
         }
         break;
     }
-    case ShellAction::nextStep: switchStep(+1); return;
-    case ShellAction::previousStep: switchStep(-1); return;
+    case ShellAction::nextStep:
+        switchStep(+1);
+        return;
+    case ShellAction::previousStep:
+        switchStep(-1);
+        return;
     }
     glutPostRedisplay();
 }
@@ -101,11 +110,11 @@ void keyboard(unsigned char k, int, int) {
 }
 
 void special(int k, int, int) {
-    int code = k == GLUT_KEY_LEFT      ? key::left
-               : k == GLUT_KEY_RIGHT   ? key::right
-               : k == GLUT_KEY_UP      ? key::up
-               : k == GLUT_KEY_DOWN    ? key::down
-               : k == GLUT_KEY_PAGE_UP ? key::pageUp
+    int code = k == GLUT_KEY_LEFT        ? key::left
+               : k == GLUT_KEY_RIGHT     ? key::right
+               : k == GLUT_KEY_UP        ? key::up
+               : k == GLUT_KEY_DOWN      ? key::down
+               : k == GLUT_KEY_PAGE_UP   ? key::pageUp
                : k == GLUT_KEY_PAGE_DOWN ? key::pageDown
                                          : 0;
     if (shell && code) act(shell->key(code));
@@ -117,8 +126,10 @@ void mouse(int button, int state, int x, int y) {
         if (state == GLUT_DOWN) shell->wheel(button == 3 ? 1 : -1);
     } else {
         int b = button == GLUT_LEFT_BUTTON ? 0 : button == GLUT_RIGHT_BUTTON ? 2 : 1;
-        if (state == GLUT_DOWN) shell->mouseDown(b, x, y);
-        else shell->mouseUp(b, x, y);
+        if (state == GLUT_DOWN)
+            shell->mouseDown(b, x, y);
+        else
+            shell->mouseUp(b, x, y);
     }
     glutPostRedisplay();
 }
@@ -136,7 +147,8 @@ int runDemo(int argc, char** argv, DemoFactory make) {
     try {
         options = parseShellOptions(argc, argv, false);
     } catch (const InputError& e) {
-        std::fprintf(stderr, "%s: %s\n%s\n", program.c_str(), e.what(), shellUsage(program, false).c_str());
+        std::fprintf(stderr, "%s: %s\n%s\n", program.c_str(), e.what(),
+                     shellUsage(program, false).c_str());
         return 2;
     }
     if (options.help) {
@@ -146,7 +158,8 @@ int runDemo(int argc, char** argv, DemoFactory make) {
     shell = std::make_unique<Shell>(make(), program, options.language, false);
     WindowOptions w;
     const CourseStep* step = shell->courseStep();
-    w.title = step ? std::to_string(step->number) + ". " + step->titleFr + " — " + step->titleEn : program;
+    w.title = step ? std::to_string(step->number) + ". " + step->titleFr + " — " + step->titleEn
+                   : program;
     w.width = options.width;
     w.height = options.height;
     w.program = program;

@@ -1,0 +1,37 @@
+#include "gl/legend.h"
+
+#include <cmath>
+
+namespace rad {
+
+void drawLegend(Painter& p, TextRenderer& t, const ColourScale& scale, const std::string& title,
+                const LegendStyle& s, const std::function<std::string(double)>& format) {
+    const int bands = 64;
+    // The bar, bottom (lo) to top (hi).
+    for (int k = 0; k < bands; ++k) {
+        double y0 = s.y + s.height * (1 - double(k + 1) / bands),
+               y1 = s.y + s.height * (1 - double(k) / bands);
+        p.rect(s.x, y0, s.width, y1 - y0 + 0.5, Rgba(scaleColour((k + 0.5) / bands)));
+    }
+    p.frame(s.x - 1, s.y - 1, s.width + 2, s.height + 2, Rgba(0.9f, 0.9f, 0.9f), 1);
+    // Tick values: whole decades on a log scale, evenly spaced values on a linear one.
+    std::vector<double> values;
+    if (scale.log) {
+        for (int e = int(std::ceil(std::log10(scale.lo) - 1e-9));
+             e <= int(std::floor(std::log10(scale.hi) + 1e-9)); ++e)
+            values.push_back(std::pow(10.0, e));
+        if (values.size() < 2) values = {scale.lo, scale.hi};
+    } else {
+        for (int k = 0; k < s.ticks; ++k)
+            values.push_back(scale.valueAt(double(k) / (s.ticks - 1)));
+    }
+    const Rgba ink{0.92f, 0.92f, 0.92f};
+    for (double v : values) {
+        double y = s.y + s.height * (1 - scale.position(v));
+        p.rect(s.x + s.width, y - 1, 8, 2, ink);
+        t.add(format(v), s.x + s.width + 12, y + t.ascent(s.textSize) * 0.4, s.textSize, ink);
+    }
+    t.add(title, s.x, s.y - t.lineHeight(s.textSize) * 0.6, s.textSize, ink, Weight::bold);
+}
+
+} // namespace rad

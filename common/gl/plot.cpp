@@ -1,0 +1,73 @@
+#include "gl/plot.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rad {
+
+void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
+              const std::function<std::string(double)>& format) {
+    const Rgba ink{0.9f, 0.9f, 0.9f}, faint{0.5f, 0.5f, 0.55f, 0.6f};
+    p.rect(f.x, f.y, f.width, f.height, Rgba(0, 0, 0, 0.65f));
+    double ts = f.textSize, pad = ts * 0.6;
+    // The data's range, in axis units (log10 where the axis is logarithmic).
+    auto ax = [&](double v, bool log) { return log ? std::log10(v) : v; };
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    auto include = [&](const vec2& q) {
+        if ((plot.logX && !(q.x > 0)) || (plot.logY && !(q.y > 0))) return;
+        x0 = std::min(x0, ax(q.x, plot.logX)), x1 = std::max(x1, ax(q.x, plot.logX));
+        y0 = std::min(y0, ax(q.y, plot.logY)), y1 = std::max(y1, ax(q.y, plot.logY));
+    };
+    for (const auto& s : plot.series)
+        for (const vec2& q : s.points) include(q);
+    for (const vec2& q : plot.marks) include(q);
+    if (x0 > x1) x0 = 0, x1 = 1;
+    if (y0 > y1) y0 = 0, y1 = 1;
+    if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
+    if (y1 - y0 < 1e-12) y0 -= 0.5, y1 += 0.5;
+    if (!plot.logY && y0 > 0 && y0 < 0.5 * y1) y0 = 0; // start linear y at zero when it is close
+    // The drawing area inside the panel: room for the title above, labels left and below.
+    double left = f.x + pad + t.width("0,0000", ts), right = f.x + f.width - pad;
+    double top = f.y + pad + t.lineHeight(ts) * 1.2,
+           bottom = f.y + f.height - pad - t.lineHeight(ts) * 1.6;
+    auto px = [&](const vec2& q) {
+        return point3(left + (ax(q.x, plot.logX) - x0) / (x1 - x0) * (right - left),
+                      bottom - (ax(q.y, plot.logY) - y0) / (y1 - y0) * (bottom - top), 0);
+    };
+    t.add(plot.title, f.x + pad, f.y + pad + t.ascent(ts), ts, ink, Weight::bold);
+    p.line({left, bottom, 0}, {right, bottom, 0}, ink, 1.5);
+    p.line({left, bottom, 0}, {left, top, 0}, ink, 1.5);
+    // Ticks: both ends and the middle of each axis.
+    for (int k = 0; k <= 2; ++k) {
+        double a = x0 + (x1 - x0) * k / 2, b = y0 + (y1 - y0) * k / 2;
+        double xv = plot.logX ? std::pow(10.0, a) : a, yv = plot.logY ? std::pow(10.0, b) : b;
+        point3 xp = px({xv, plot.logY ? std::pow(10.0, y0) : y0}),
+               yp = px({plot.logX ? std::pow(10.0, x0) : x0, yv});
+        std::string xs = format(xv), ys = format(yv);
+        t.add(xs, xp.x - t.width(xs, ts * 0.85) / 2, bottom + t.lineHeight(ts * 0.85), ts * 0.85,
+              ink);
+        t.add(ys, left - t.width(ys, ts * 0.85) - 6, yp.y + t.ascent(ts * 0.85) * 0.4, ts * 0.85,
+              ink);
+        if (k > 0) p.line({left, yp.y, 0}, {right, yp.y, 0}, faint, 1);
+    }
+    t.add(plot.xLabel, right - t.width(plot.xLabel, ts * 0.85), f.y + f.height - pad * 0.6,
+          ts * 0.85, ink);
+    t.add(plot.yLabel, left + 6, top - t.lineHeight(ts) * 0.25, ts * 0.85, ink);
+    // The series and the marks.
+    for (const auto& s : plot.series) {
+        const vec2* prev = nullptr;
+        for (const vec2& q : s.points) {
+            if ((plot.logX && !(q.x > 0)) || (plot.logY && !(q.y > 0))) {
+                prev = nullptr;
+                continue;
+            }
+            if (prev) p.line(px(*prev), px(q), s.colour, 2);
+            p.point(px(q), s.colour, 6);
+            prev = &q;
+        }
+    }
+    for (const vec2& q : plot.marks)
+        if ((!plot.logX || q.x > 0) && (!plot.logY || q.y > 0)) p.point(px(q), Rgba(1, 1, 1), 12);
+}
+
+} // namespace rad

@@ -1,0 +1,199 @@
+// Step 1 — the form factor between two surfaces.
+//
+// Two square patches, i on the floor and j above it, each with its normal. A sample pair of
+// points shows what the differential form factor depends on: the distance r and the angles θi,
+// θj between each normal and the segment joining the points:
+//     dF(dAi→dAj) = cos θi cos θj / (π r²) · H · dAj
+// The patch-to-patch factor Fij averages that over both areas (a quadruple integral). The
+// course's first approximation takes the value from the centre of i, F(dAi→Aj) (exact by
+// Lambert's contour formula); the overlay shows both and the error of the approximation, which
+// grows as the patches come close. With the occluder on, the visibility H matters: sample rays
+// from i to j are drawn green (H = 1) or red (H = 0) and a Monte-Carlo estimate counts them.
+//
+// Keys: ← → move j sideways, ↑ ↓ move j up / down, a / z tilt j, o occluder on / off,
+// + / - more / fewer sample rays, space a new sample pair; and the shell's keys (h lists them).
+#include "core/formfactor_analytic.h"
+#include "core/lambert.h"
+#include "core/polygon_shapes.h"
+#include "shell/common/demo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace {
+
+using namespace rad;
+
+class FormFactorDemo : public Demo {
+  public:
+    int courseStep() const override { return 1; }
+
+    void reset(App& app) override {
+        offset_ = {0, 0};
+        height_ = 1.0;
+        tilt_ = 0;
+        occluder_ = false;
+        rays_ = 256;
+        seed_ = 1;
+        app.camera() =
+            Camera{{2.2, 1.5, 3.1}, {-0.45, 0.72, 0.1}, {0, 1, 0}, 40}; // scene right of the text
+        update();
+    }
+
+    void step(App&) override {
+        ++seed_;
+        update();
+    }
+
+    bool key(App&, int k) override {
+        if (k == key::left || k == key::right)
+            offset_.x += k == key::right ? 0.1 : -0.1;
+        else if (k == key::up || k == key::down)
+            height_ = std::max(0.1, height_ + (k == key::up ? 0.1 : -0.1));
+        else if (k == 'a' || k == 'z')
+            tilt_ += k == 'a' ? 10 : -10;
+        else if (k == 'o')
+            occluder_ = !occluder_;
+        else if (k == '+' || k == '-')
+            rays_ = std::clamp(k == '+' ? rays_ * 2 : rays_ / 2, 16, 65536);
+        else
+            return false;
+        update();
+        return true;
+    }
+
+    void draw(App& app) override {
+        Bounds box;
+        for (const Polygon* p : {&i_, &j_})
+            for (const point3& v : p->vertices) box.add(v);
+        Painter& paint = app.painter();
+        paint.begin3D(app.clipFromWorld(box), app.width(), app.height());
+        const Rgba iColour{0.30f, 0.55f, 0.95f}, jColour{0.98f, 0.62f, 0.22f}, white{1, 1, 1};
+        for (const Polygon* p : {&i_, &j_, &occluderPolygon_}) {
+            if (p == &occluderPolygon_ && !occluder_) continue;
+            paint.outline(p->vertices, white, 2);
+        }
+        // The sample rays, with their visibility H.
+        if (occluder_)
+            for (size_t k = 0; k < std::min<size_t>(size_t(rays_), 64);
+                 ++k) // 64 of them, to stay readable
+                paint.line(samples_[k].first, samples_[k].second,
+                           visible_[k] ? Rgba(0.3f, 0.9f, 0.4f, 0.8f)
+                                       : Rgba(1.0f, 0.3f, 0.25f, 0.9f),
+                           1.5);
+        // The normals, and the sample pair with r, θi, θj.
+        paint.arrow(i_.centroid, i_.centroid + i_.normal * 0.45, iColour, 3);
+        paint.arrow(j_.centroid, j_.centroid + j_.normal * 0.45, jColour, 3);
+        paint.line(xi_, xj_, white, 3);
+        paint.arrow(xi_, xi_ + i_.normal * 0.3, white, 2);
+        paint.arrow(xj_, xj_ + j_.normal * 0.3, white, 2);
+        paint.point(xi_, white, 10);
+        paint.point(xj_, white, 10);
+        paint.flush();
+        // The patches, translucent over the lines so that nothing hides the pair.
+        paint.polygon(i_.vertices, iColour.withAlpha(0.7f));
+        paint.polygon(j_.vertices, jColour.withAlpha(0.7f));
+        if (occluder_) paint.polygon(occluderPolygon_.vertices, Rgba(0.6f, 0.6f, 0.62f, 0.8f));
+        paint.flush({true, false});
+        app.label(i_.vertices[1] + vec3(0.1, 0, 0.1), "i", white, 44);
+        app.label(j_.vertices[2] + vec3(0.1, 0.1, 0), "j", white, 44);
+        app.label(0.5 * (xi_ + xj_) + vec3(0.08, 0, 0), "r", white, 32);
+        app.label(xi_ + i_.normal * 0.38 + vec3(0.1, 0, 0), "θᵢ", white, 32);
+        app.label(xj_ + j_.normal * 0.38 + vec3(0.1, 0, 0), "θⱼ", white, 32);
+    }
+
+    void overlay(App& app, Overlay& o) override {
+        auto deg = [&](double c) {
+            return app.number(std::acos(std::clamp(c, -1.0, 1.0)) * 180 / pi, 3) + "°";
+        };
+        o.formula("dF(dAᵢ→dAⱼ) = cos θᵢ cos θⱼ / (π r²) · H · dAⱼ");
+        o.value("r = " + app.number(r_, 3) + "    θᵢ = " + deg(cosI_) + "    θⱼ = " + deg(cosJ_) +
+                "    H = " + (pairVisible_ ? "1" : "0"));
+        o.formula("Fᵢⱼ = (1/Aᵢ) ∫∫ cos θᵢ cos θⱼ / (π r²) · H dAⱼ dAᵢ");
+        o.value(app.tr("Fᵢⱼ (surface à surface, sans obstacle) = ",
+                       "Fᵢⱼ (area to area, unoccluded) = ") +
+                app.number(area_, 4));
+        o.value(app.tr("F(dAᵢ→Aⱼ) depuis le centre de i (Lambert) = ",
+                       "F(dAᵢ→Aⱼ) from the centre of i (Lambert) = ") +
+                app.number(point_, 4));
+        o.value(app.tr("erreur de l’approximation Fᵢⱼ ≈ F(dAᵢ→Aⱼ) : ",
+                       "error of the approximation Fᵢⱼ ≈ F(dAᵢ→Aⱼ): ") +
+                app.number(100 * (point_ - area_) / area_, 3) + " %");
+        if (occluder_)
+            o.value(app.tr("avec l’obstacle, Monte-Carlo (", "with the occluder, Monte-Carlo (") +
+                    std::to_string(rays_) + app.tr(" rayons) : Fᵢⱼ ≈ ", " rays): Fᵢⱼ ≈ ") +
+                    app.number(monteCarlo_, 3) + " ± " + app.number(monteCarloError_, 2));
+        o.note(app.tr("hauteur de j : ", "height of j: ") + app.number(height_, 2) +
+               app.tr("    inclinaison : ", "    tilt: ") + app.number(tilt_, 3) + "°");
+    }
+
+    std::vector<KeyHelp> keys() const override {
+        return {{"← →", "déplacer j latéralement", "move j sideways"},
+                {"↑ ↓", "monter / descendre j", "move j up / down"},
+                {"a / z", "incliner j", "tilt j"},
+                {"o", "obstacle entre i et j", "occluder between i and j"},
+                {"+ / -", "plus / moins de rayons", "more / fewer rays"}};
+    }
+
+  private:
+    void update() {
+        // Patch i on the floor, facing up; patch j above it, facing down, moved and tilted.
+        i_ = makeSquare({0, 0, 0}, {0, 0, 1}, {1, 0, 0}, 1.0);
+        double t = tilt_ * pi / 180;
+        vec3 a{1, 0, 0}, b{0, std::sin(t), std::cos(t)};
+        j_ = makeSquare({offset_.x, height_, offset_.y}, a, b, 1.0);
+        occluderPolygon_ =
+            makeSquare({offset_.x / 2, height_ / 2, 0.1}, {0, 0, 1}, {1, 0, 0}, 0.45);
+        point_ = pointToPolygon(i_.centroid, i_.normal, j_.vertices);
+        area_ = areaToAreaUnoccluded(i_, j_);
+        // Uniform sample pairs (xi on i, xj on j): the first is the pair shown.
+        std::mt19937_64 rng(seed_);
+        auto u = [&] { return double(rng() >> 11) * 0x1.0p-53; };
+        auto sample = [&](const Polygon& p) {
+            vec3 e1 = p.vertices[1] - p.vertices[0], e2 = p.vertices[3] - p.vertices[0];
+            return p.vertices[0] + e1 * u() + e2 * u();
+        };
+        samples_.clear();
+        visible_.clear();
+        double sum = 0, sum2 = 0;
+        for (int k = 0; k < rays_; ++k) {
+            point3 a0 = sample(i_), b0 = sample(j_);
+            bool h = !occluder_ || !segmentCrossesPolygon(a0, b0, occluderPolygon_);
+            vec3 d = b0 - a0;
+            double r2 = glm::dot(d, d), r = std::sqrt(r2);
+            double ci = glm::dot(i_.normal, d) / r, cj = -glm::dot(j_.normal, d) / r;
+            // The estimator of Fij for one uniform pair: cos θi cos θj / (π r²) · H · Aj.
+            double f = ci > 0 && cj > 0 && h ? ci * cj / (pi * r2) * j_.area : 0;
+            sum += f, sum2 += f * f;
+            samples_.emplace_back(a0, b0);
+            visible_.push_back(h);
+        }
+        monteCarlo_ = sum / rays_;
+        monteCarloError_ =
+            std::sqrt(std::max(0.0, sum2 / rays_ - monteCarlo_ * monteCarlo_) / rays_);
+        xi_ = samples_[0].first, xj_ = samples_[0].second;
+        pairVisible_ = visible_[0];
+        vec3 d = xj_ - xi_;
+        r_ = glm::length(d);
+        cosI_ = glm::dot(i_.normal, d) / r_;
+        cosJ_ = -glm::dot(j_.normal, d) / r_;
+    }
+
+    vec2 offset_{0, 0};
+    double height_ = 1, tilt_ = 0;
+    bool occluder_ = false;
+    int rays_ = 256;
+    unsigned seed_ = 1;
+    Polygon i_, j_, occluderPolygon_;
+    double point_ = 0, area_ = 0, monteCarlo_ = 0, monteCarloError_ = 0, r_ = 0, cosI_ = 0,
+           cosJ_ = 0;
+    point3 xi_, xj_;
+    bool pairVisible_ = true;
+    std::vector<std::pair<point3, point3>> samples_;
+    std::vector<bool> visible_;
+};
+
+} // namespace
+
+RAD_DEMO_MAIN(FormFactorDemo)

@@ -1,0 +1,47 @@
+// Overlay text: the font has every glyph the French and English overlays use, drawn letters are
+// as tall as their size says (readable on a projector: >= 24 px at 1080p), widths scale with the
+// size, and malformed UTF-8 does not crash.
+#include "gl/text.h"
+#include "shell/offscreen/offscreen_context.h"
+
+#include <gtest/gtest.h>
+
+using namespace rad;
+
+TEST(Text, FontHasTheCourseCharacters) {
+    OffscreenContext ctx(16, 16);
+    TextRenderer t;
+    const std::string used = "ÉÈÀÇÔéèêëàâçîïôûùœ’«»—–·×−±°²³⁻⁴θπΔΣ∑∫≈≤≥→←↑↓ᵢⱼ√∞ΓφΩ";
+    EXPECT_EQ(t.missingGlyphs(used), U"");
+    EXPECT_EQ(t.missingGlyphs(used, Weight::bold), U"");
+}
+
+TEST(Text, Utf8DecodesAccentsAndRejectsBadBytes) {
+    EXPECT_EQ(decodeUtf8("é→θ"), std::u32string(U"é→θ"));
+    EXPECT_EQ(decodeUtf8("a\xff"
+                         "b"),
+              std::u32string(U"a\uFFFDb"));
+    EXPECT_EQ(decodeUtf8("\xc3"), std::u32string(U"\uFFFD")); // truncated sequence
+}
+
+TEST(Text, LettersAreAsTallAsTheirSizeAndWidthsScale) {
+    const int w = 200, h = 120;
+    OffscreenContext ctx(w, h);
+    TextRenderer t;
+    EXPECT_NEAR(t.width("Étape 1", 48), 2 * t.width("Étape 1", 24), 1e-9);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    t.add("É", 20, 90, 48, Rgba(1, 1, 1));
+    t.flush(w, h);
+    Image8 img = ctx.readPixels();
+    int top = h, bottom = -1;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (img.at(x, y)[0] > 128) top = std::min(top, y), bottom = std::max(bottom, y);
+    // A capital with its accent spans most of the font's pixel height (ascent - descent = 48):
+    // DejaVu's É is about 0.95 of the ascent, 0.74 of 48 px; its foot sits on the baseline.
+    ASSERT_GE(bottom, 0) << "nothing was drawn";
+    EXPECT_GE(bottom - top + 1, int(0.6 * 48));
+    EXPECT_LE(bottom - top + 1, 48);
+    EXPECT_NEAR(bottom, 89, 2);
+}
