@@ -75,23 +75,32 @@ std::vector<Config> configs() {
 // at least 2x smaller than at R = 64 (a single resolution can be lucky; a factor 8 cannot).
 TEST(HemicubeRenderer, ConvergesToTheExactPointValue) {
     OffscreenContext ctx(16, 16);
-    for (const Config& c : configs()) {
-        double exact = pointToPolygon(c.p, c.n, c.target.vertices);
-        double err[4];
-        int k = 0;
-        for (int R : {64, 128, 256, 512}) {
-            HemicubeRenderer r({c.target}, at(R));
-            err[k++] = std::abs(hemicubeValue(r, c.p, c.n) - exact) / exact;
+    std::vector<Config> cs = configs();
+    std::vector<Polygon> targets;
+    for (const Config& c : cs) targets.push_back(c.target);
+    double err[4][4];
+    int k = 0;
+    for (int R : {64, 128, 256, 512}) {
+        // One renderer per resolution; each configuration draws only its own target.
+        HemicubeRenderer r(targets, at(R));
+        for (size_t t = 0; t < cs.size(); ++t) {
+            HemicubeDraw only;
+            only.only = {int(t)};
+            r.render(cs[t].p, cs[t].n, only);
+            std::vector<double> row(targets.size(), 0.0);
+            r.addRow(1.0, row);
+            double exact = pointToPolygon(cs[t].p, cs[t].n, cs[t].target.vertices);
+            err[t][k] = std::abs(row[t] - exact) / exact;
         }
-        EXPECT_LT(err[2], 0.005) << c.name;
-        EXPECT_LT(err[3], err[0] / 2) << c.name << " " << err[0] << " " << err[3];
-        EXPECT_LT(err[3], 0.005) << c.name;
+        ++k;
+    }
+    for (size_t t = 0; t < cs.size(); ++t) {
+        EXPECT_LT(err[t][2], 0.005) << cs[t].name;
+        EXPECT_LT(err[t][3], err[t][0] / 2) << cs[t].name << " " << err[t][0] << " " << err[t][3];
+        EXPECT_LT(err[t][3], 0.005) << cs[t].name;
     }
 }
 
-// ANALYTIC.md §4.2: a floor point of the Cornell box sees the light unoccluded: 0.00992636.
-// The light is small (F ~ 0.01, about 40 x 30 cells at R = 256), so its outline error is
-// larger than for the big targets: 1%.
 // A target whose outline runs along cell edges covers whole cells only: with the exact table the
 // hemicube is then exact, up to rounding (1e-12). The unit square centred at distance 1 is one
 // (its edges at +-0.5 fall on cell edges for R divisible by 4).
@@ -190,7 +199,7 @@ TEST(HemicubeRenderer, BackFacesOccludeButReceiveNothing) {
 }
 
 // The ids in the item buffer are exactly the receivers': a 300 x 300 grid of squares (90000
-// receivers, ids past 16 bits) over the top face at R = 512; every cell whose centre is clear of
+// receivers, ids past 16 bits) over the top face at R = 256; every cell whose centre is clear of
 // a square's edge (by 2% of a square, far more than the rasteriser's subpixel snapping) holds
 // exactly the id of the square above its centre.
 TEST(HemicubeRenderer, IdsAreExactBeyond16Bits) {
@@ -203,19 +212,19 @@ TEST(HemicubeRenderer, IdsAreExactBeyond16Bits) {
             double y0 = -1 + 2.0 * iy / n, y1 = -1 + 2.0 * (iy + 1) / n;
             squares.push_back(polygon({{x0, y0, 1}, {x0, y1, 1}, {x1, y1, 1}, {x1, y0, 1}}));
         }
-    HemicubeRenderer r(squares, at(512));
+    HemicubeRenderer r(squares, at(256));
     r.render({0, 0, 0}, {0, 0, 1});
     const Hemicube& h = r.hemicube();
     std::vector<uint32_t> top = r.faceItems(HemicubeFace::top);
     int checked = 0, high = 0;
-    for (int j = 0; j < 512; j += 3)
-        for (int i = 0; i < 512; i += 3) {
+    for (int j = 0; j < 256; ++j)
+        for (int i = 0; i < 256; ++i) {
             vec3 c = h.cellDirection(HemicubeFace::top, i + 0.5, j + 0.5);
             double gx = (c.x + 1) / 2 * n, gy = (c.y + 1) / 2 * n;
             auto clear = [](double g) { return std::abs(g - std::round(g)) > 0.02; };
             if (!clear(gx) || !clear(gy)) continue;
             uint32_t expected = uint32_t(int(gy) * n + int(gx)) + 1;
-            ASSERT_EQ(top[size_t(j * 512 + i)], expected) << i << " " << j;
+            ASSERT_EQ(top[size_t(j * 256 + i)], expected) << i << " " << j;
             ++checked;
             high += expected > 65536;
         }
