@@ -1,0 +1,136 @@
+// Step 8 — display: flat and Gouraud shading, colour bleeding.
+//
+// The Cornell box is solved once, at the start (progressive radiosity with hemicubes, step 9).
+// Displaying the solution is an ordinary Z-buffer pass: flat shading gives each element its own
+// radiosity, so the mesh shows; Gouraud shading gives each vertex the area-weighted mean of
+// the elements around it and interpolates across each element, so the light looks smooth. The
+// red and green walls tint the white floor, ceiling and blocks next to them: colour bleeding,
+// light that bounced off a coloured surface. Compare with the same box whose walls are grey of
+// the same brightness (key b): the tint is gone. The solution does not depend on the viewer:
+// walking through the box costs one Z-buffer pass per frame, never a new solution.
+//
+// Keys: g flat / Gouraud, w wireframe, b coloured / grey walls (colour bleeding),
+// ↑ ↓ ← → PgUp PgDn walk through the box; and the shell's keys (h lists them).
+#include "core/builtin_scenes.h"
+#include "core/camera_matrices.h"
+#include "core/progressive.h"
+#include "core/tonemap.h"
+#include "gl/hemicube_renderer.h"
+#include "gl/radiosity_display.h"
+#include "shell/common/demo.h"
+#include "shell/common/walk_keys.h"
+
+#include <cstdio>
+#include <memory>
+
+namespace {
+
+using namespace rad;
+
+constexpr double patchSize = 110;  // mm: the patches that shoot
+constexpr double elementSize = 28; // mm: the elements that receive and are displayed
+
+// The same box with every coloured material replaced by a grey of the same luminance.
+Scene greyWalls(Scene scene) {
+    for (Material& m : scene.materials) m.rho = Rgb(luminance(m.rho));
+    return scene;
+}
+
+// Progressive radiosity to 1 % of the emitted power left unshot.
+std::vector<Radiosity> solve(const Mesh& mesh) {
+    HemicubeRow rows(mesh);
+    ProgressiveSolver solver(mesh, rows);
+    solver.solve();
+    std::printf("08_display: %d shots, %.2f %% left unshot\n", solver.shots(),
+                100 * solver.unshotFraction());
+    return solver.radiosity();
+}
+
+class DisplayDemo : public Demo {
+  public:
+    int courseStep() const override { return 8; }
+
+    void setup(App&) override {
+        mesh_ = meshScene(scene_, {patchSize, elementSize});
+        coloured_ = solve(mesh_);
+        renderer_ = std::make_unique<SceneRenderer>(mesh_);
+        style_.tonemap.exposure = equilibriumExposure(mesh_);
+    }
+
+    void reset(App& app) override {
+        app.camera() = scene_.viewCamera();
+        zoom(app.camera(), 1.1);
+        style_.shading = Shading::flat;
+        style_.wireframe = false;
+        grey_ = false;
+        showRadiosity(*renderer_, mesh_, coloured_);
+    }
+
+    void step(App& app) override { key(app, 'g'); }
+
+    bool key(App& app, int k) override {
+        if (k == 'g') {
+            style_.shading = style_.shading == Shading::flat ? Shading::gouraud : Shading::flat;
+        } else if (k == 'w') {
+            style_.wireframe = !style_.wireframe;
+        } else if (k == 'b') {
+            grey_ = !grey_;
+            if (grey_ && greySolution_.empty()) // the same mesh, solved with grey walls
+                greySolution_ = solve(meshScene(greyScene_, {patchSize, elementSize}));
+            showRadiosity(*renderer_, mesh_, grey_ ? greySolution_ : coloured_);
+        } else {
+            return walkKey(app.camera(), k, 40); // 4 cm a step
+        }
+        return true;
+    }
+
+    void draw(App& app) override {
+        // The display alone, timed to its end (glFinish): what a frame of the walkthrough costs.
+        const double start = app.now();
+        renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
+        glFinish();
+        const double seconds = app.now() - start;
+        frameTime_ = frameTime_ > 0 ? 0.8 * frameTime_ + 0.2 * seconds : seconds;
+    }
+
+    void overlay(App& app, Overlay& o) override {
+        bool flat = style_.shading == Shading::flat;
+        o.formula(flat ? app.tr("plat : chaque élément dans sa radiosité Bₑ",
+                                "flat: each element in its own radiosity Bₑ")
+                       : app.tr("Gouraud : B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ aux sommets v, interpolé",
+                                "Gouraud: B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ at the vertices v, interpolated"));
+        o.value(std::to_string(mesh_.elements.size()) + app.tr(" éléments, ", " elements, ") +
+                std::to_string(renderer_->triangleCount()) + app.tr(" triangles", " triangles"));
+        if (app.offscreen())
+            o.value(app.tr("affichage : mesuré dans la fenêtre", "display: measured in the window"));
+        else
+            o.value(app.tr("affichage : ", "display: ") + app.number(1000 * frameTime_, 3) +
+                    app.tr(" ms par image (", " ms per frame (") + app.number(1 / frameTime_, 3) +
+                    app.tr(" images/s), sans nouvelle solution", " frames/s), no new solution"));
+        o.note(grey_ ? app.tr("murs gris de même luminance : plus de débordement de couleur",
+                              "grey walls of the same luminance: no colour bleeding")
+                     : app.tr("murs rouge et vert : ils teintent le sol, le plafond, les blocs",
+                              "red and green walls: they tint the floor, ceiling and blocks"));
+    }
+
+    std::vector<KeyHelp> keys() const override {
+        std::vector<KeyHelp> k{{"g", "plat / Gouraud", "flat / Gouraud"},
+                               {"w", "maillage affiché / caché", "show / hide the mesh"},
+                               {"b", "murs colorés / gris", "coloured / grey walls"}};
+        for (const KeyHelp& w : walkKeyHelp()) k.push_back(w);
+        return k;
+    }
+
+  private:
+    Scene scene_ = cornellBox(), greyScene_ = greyWalls(cornellBox());
+    Mesh mesh_;
+    std::vector<Radiosity> coloured_, greySolution_;
+    std::unique_ptr<SceneRenderer> renderer_;
+    SceneStyle style_;
+    bool grey_ = false;
+    double frameTime_ = 0; // seconds, smoothed
+};
+
+} // namespace
+
+RAD_DEMO_MAIN(DisplayDemo)

@@ -1,0 +1,231 @@
+// Step 9 — progressive radiosity.
+//
+// No matrix: one row of form factors at a time, computed when it is used. Two arrays, B (the
+// radiosity so far) and ΔB (received but not yet shot), both start at E. Each `space` is one
+// shot: the patch p with the most unshot energy ΔB·A (outlined in pink, its bar pink in the chart
+// at the bottom) computes its row Fₚⱼ with one hemicube (then outlined in yellow, its hemicube
+// drawn at its centre; top right, what each cell of that hemicube sees) and gives every
+// element j its share
+//     ΔR = ρⱼ ΔBₚ Fₚⱼ Aₚ / Aⱼ ;   ΔBⱼ += ΔR ;   Bⱼ += ΔR ;   then ΔBₚ = 0.
+// The first shots light the box directly, the next ones bounce the light. The ambient term
+// (key a) spreads the energy not yet shot evenly over the room, for display only, so the early
+// pictures are not too dark. The plot shows the unshot fraction against the shots; key o
+// restarts in sequential order (patches in turn), slower, its curve kept beside the other.
+//
+// Keys: space one shot, t ten shots, a ambient term, o largest-first / sequential order;
+// and the shell's keys (h lists them).
+#include "core/builtin_scenes.h"
+#include "core/camera_matrices.h"
+#include "core/progressive.h"
+#include "core/tonemap.h"
+#include "gl/hemicube_renderer.h"
+#include "gl/image_quad.h"
+#include "gl/plot.h"
+#include "gl/radiosity_display.h"
+#include "shell/common/demo.h"
+
+#include <algorithm>
+#include <memory>
+
+namespace {
+
+using namespace rad;
+
+constexpr double patchSize = 110;  // mm: the patches that shoot
+constexpr double elementSize = 55; // mm: the elements that receive and are displayed
+constexpr int hemicubeResolution = 64;
+const Rgba pink(1, 0.35f, 0.75f); // the next shooter
+
+class ProgressiveDemo : public Demo {
+  public:
+    int courseStep() const override { return 9; }
+
+    void setup(App&) override {
+        mesh_ = meshScene(scene_, {patchSize, elementSize});
+        HemicubeSettings settings;
+        settings.resolution = hemicubeResolution;
+        hemicubes_ = std::make_unique<HemicubeRenderer>(mesh_, settings);
+        rows_ = std::make_unique<HemicubeRow>(*hemicubes_);
+        renderer_ = std::make_unique<SceneRenderer>(mesh_);
+        style_.tonemap.exposure = equilibriumExposure(mesh_);
+        items_ = std::make_unique<ImageQuad>();
+    }
+
+    void reset(App& app) override {
+        app.camera() = scene_.viewCamera();
+        zoom(app.camera(), 1.25); // room around the box for the inset, the bars and the plot
+        ambient_ = false;
+        order_ = ShootingOrder::LargestUnshot;
+        other_.clear();
+        restart();
+    }
+
+    void step(App&) override { shoot(1); }
+
+    bool key(App&, int k) override {
+        if (k == 't') {
+            shoot(10);
+        } else if (k == 'a') {
+            ambient_ = !ambient_;
+        } else if (k == 'o') {
+            other_ = curve(); // keep this order's curve to compare
+            order_ = order_ == ShootingOrder::LargestUnshot ? ShootingOrder::Sequential
+                                                            : ShootingOrder::LargestUnshot;
+            restart();
+        } else {
+            return false;
+        }
+        return true;
+    }
+
+    void draw(App& app) override {
+        showRadiosity(*renderer_, mesh_, ambient_ ? solver_->displayRadiosity() : solver_->radiosity());
+        renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
+        Painter& paint = app.painter();
+        const Rgba yellow(1, 0.85f, 0.2f);
+        paint.begin3D(app.clipFromWorld(renderer_->bounds()), app.width(), app.height());
+        if (int next = solver_->nextShooter(); next >= 0) // the next shooter
+            paint.outline(mesh_.patches[size_t(next)].polygon.vertices, pink, 3);
+        if (shooter_ >= 0) { // the last shooter, and its hemicube (the unit cube scaled to 40 mm)
+            const Polygon& patch = mesh_.patches[size_t(shooter_)].polygon;
+            paint.outline(patch.vertices, yellow, 4);
+            const TangentFrame& f = hemicubes_->lastFrame();
+            auto at = [&](double x, double y, double z) { return f.origin + 40.0 * (x * f.u + y * f.v + z * f.n); };
+            for (int k = 0; k < 4; ++k) {
+                const double cx[4] = {-1, 1, 1, -1}, cy[4] = {-1, -1, 1, 1};
+                int m = (k + 1) % 4;
+                paint.line(at(cx[k], cy[k], 1), at(cx[m], cy[m], 1), yellow, 2); // top face
+                paint.line(at(cx[k], cy[k], 0), at(cx[m], cy[m], 0), yellow, 2); // base
+                paint.line(at(cx[k], cy[k], 0), at(cx[k], cy[k], 1), yellow, 2); // side edge
+            }
+        }
+        paint.flush({false, false});
+        const double s = app.uiScale(), side = 330 * s, x = app.width() - side - 24 * s;
+        if (shooter_ >= 0) { // what the shooter's hemicube saw, as the unfolded cross
+            items_->draw(x, 24 * s, side, side, app.width(), app.height());
+        }
+        paint.begin2D(app.width(), app.height());
+        if (shooter_ >= 0) {
+            paint.frame(x, 24 * s, side, side, yellow, 2 * s);
+            app.text().add(app.tr("l’hémicube de l’émetteur", "the shooter’s hemicube"), x,
+                           24 * s + side + 28 * s, 22 * s, Rgba(0.9f, 0.9f, 0.9f));
+        }
+        drawBars(app, 24 * s, app.height() - 250 * s, app.width() - 640 * s, 160 * s);
+        Plot plot;
+        plot.title = app.tr("énergie non émise / émise", "unshot / emitted energy");
+        plot.xLabel = app.tr("tirs", "shots");
+        plot.logY = true;
+        const bool largest = order_ == ShootingOrder::LargestUnshot;
+        const char* names[2] = {"ΔB·A max", "séquentiel"};
+        const char* namesEn[2] = {"ΔB·A max", "sequential"};
+        plot.series.push_back({other_, Rgba(0.4f, 0.8f, 1), app.tr(names[largest], namesEn[largest])});
+        plot.series.push_back({curve(), yellow, app.tr(names[!largest], namesEn[!largest])});
+        PlotFrame frame{app.width() - 584 * s, app.height() - 364 * s, 560 * s, 340 * s, 24 * s};
+        drawPlot(paint, app.text(), plot, frame, [&](double v) { return app.number(v, 2); });
+        paint.flush({false, false});
+    }
+
+    void overlay(App& app, Overlay& o) override {
+        o.formula("ΔR = ρⱼ ΔBₚ Fₚⱼ Aₚ / Aⱼ ;   ΔBⱼ += ΔR ;   Bⱼ += ΔR ;   ΔBₚ = 0");
+        o.value(std::to_string(mesh_.patches.size()) + app.tr(" patchs émettent, ", " patches shoot, ") +
+                std::to_string(mesh_.elements.size()) + app.tr(" éléments reçoivent", " elements receive"));
+        o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver_->shots()) +
+                app.tr(", énergie non émise : ", ", unshot energy: ") +
+                app.number(100 * solver_->unshotFraction(), 3) + " %");
+        o.note(app.tr(order_ == ShootingOrder::LargestUnshot ? "ordre : le plus de ΔB·A d’abord (o : séquentiel)"
+                                                           : "ordre : séquentiel (o : le plus de ΔB·A d’abord)",
+                      order_ == ShootingOrder::LargestUnshot ? "order: largest ΔB·A first (o: sequential)"
+                                                           : "order: sequential (o: largest ΔB·A first)"));
+        o.note(ambient_ ? app.tr("terme ambiant affiché : B + ρ·ambiant (a : sans)",
+                                 "ambient term shown: B + ρ·ambient (a: without)")
+                        : app.tr("sans terme ambiant (a : avec)", "no ambient term (a: with it)"));
+    }
+
+    std::vector<KeyHelp> keys() const override {
+        return {{"espace", "un tir", "one shot"},
+                {"t", "dix tirs", "ten shots"},
+                {"a", "terme ambiant", "ambient term"},
+                {"o", "ordre : ΔB·A max / séquentiel", "order: largest ΔB·A / sequential"}};
+    }
+
+  private:
+    void restart() {
+        ProgressiveOptions options;
+        options.order = order_;
+        solver_ = std::make_unique<ProgressiveSolver>(mesh_, *rows_, options);
+        shooter_ = -1;
+    }
+
+    void shoot(int shots) {
+        for (int i = 0; i < shots; ++i) {
+            int p = solver_->shoot();
+            if (p >= 0) shooter_ = p;
+        }
+        if (shooter_ >= 0) updateItems();
+    }
+
+    // The last item buffer, each cell in the colour of the element it sees (black: nothing).
+    void updateItems() {
+        const std::vector<uint32_t>& ids = hemicubes_->items();
+        const int size = hemicubes_->hemicube().imageSize();
+        const std::vector<Radiosity>& B = solver_->displayRadiosity();
+        Image8 image(size, size);
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                uint32_t id = ids[size_t((size - 1 - y) * size + x)]; // rows bottom first
+                std::uint8_t* px = image.at(x, y);
+                for (int c = 0; c < 3; ++c)
+                    px[c] = id ? toByte(B[id - 1][c] / pi, style_.tonemap) : 0;
+                px[3] = 255;
+            }
+        items_->set(image);
+    }
+
+    // One bar per patch: its unshot energy ΔB·A (all bands), in its surface's colour, relative
+    // to the largest; the next shooter's bar in pink.
+    void drawBars(App& app, double x, double y, double w, double h) {
+        Painter& paint = app.painter();
+        const double s = app.uiScale();
+        paint.rect(x, y, w, h, Rgba(0, 0, 0, 0.65f));
+        std::vector<double> unshot(mesh_.patches.size(), 0.0);
+        for (size_t p = 0; p < unshot.size(); ++p)
+            for (int e : mesh_.patches[p].elements) {
+                const Radiosity& dB = solver_->unshotRadiosity()[size_t(e)];
+                unshot[p] += (dB.r + dB.g + dB.b) * mesh_.elements[size_t(e)].area;
+            }
+        const double largest = *std::max_element(unshot.begin(), unshot.end());
+        const int next = solver_->nextShooter();
+        const double pad = 10 * s, barW = (w - 2 * pad) / double(unshot.size());
+        for (size_t p = 0; p < unshot.size() && largest > 0; ++p) {
+            double bh = (h - 2 * pad - 30 * s) * unshot[p] / largest;
+            Rgb rho = mesh_.surfaceRho[size_t(mesh_.patches[p].surface)];
+            Rgba colour = int(p) == next ? pink : Rgba(glm::sqrt(rho / std::max({rho.r, rho.g, rho.b})) * 0.8);
+            paint.rect(x + pad + barW * double(p), y + h - pad - bh, std::max(barW - 1, 1.0), bh, colour);
+        }
+        app.text().add(app.tr("ΔB·A non émise, par patch", "unshot ΔB·A, per patch"), x + pad,
+                       y + pad + 20 * s, 22 * s, Rgba(0.9f, 0.9f, 0.9f));
+    }
+
+    std::vector<vec2> curve() const {
+        std::vector<vec2> points{{0, 1}};
+        for (const ShotRecord& r : solver_->history()) points.push_back({r.shot, r.unshotFraction});
+        return points;
+    }
+
+    Scene scene_ = cornellBox();
+    Mesh mesh_;
+    std::unique_ptr<HemicubeRenderer> hemicubes_;
+    std::unique_ptr<HemicubeRow> rows_;
+    std::unique_ptr<ProgressiveSolver> solver_;
+    std::unique_ptr<SceneRenderer> renderer_;
+    std::unique_ptr<ImageQuad> items_;
+    SceneStyle style_;
+    ShootingOrder order_ = ShootingOrder::LargestUnshot;
+    bool ambient_ = false;
+    int shooter_ = -1;         // the patch that shot last
+    std::vector<vec2> other_; // the unshot curve of the other order, when it ran
+};
+
+} // namespace
+
+RAD_DEMO_MAIN(ProgressiveDemo)

@@ -1,0 +1,133 @@
+// Examples and conclusion — large scenes.
+//
+// The course's examples: a cathedral (a nave with aisles, columns, its windows as area lights)
+// and a factory (sawtooth roofs with skylights, machines, lamps), each meshed into thousands of
+// elements. No matrix could be stored for them comfortably, so progressive radiosity solves
+// them live: between two frames the window shoots as many patches as it can (the brightest
+// first), and the picture improves as it shoots: the windows and skylights first light the
+// floor, then the light bounces into the aisles and under the roofs. Soft shadows and indirect
+// light come for free; view independence too: walk through while it solves. Its drawbacks are
+// visible as well: diffuse light only, and slowness (count the shots per second).
+//
+// Keys: space pause / resume the shooting, + a hundred shots now, c cathedral / factory,
+// a ambient term, w mesh overlay, ↑ ↓ ← → PgUp PgDn walk; and the shell's keys (h lists them).
+#include "core/large_scenes.h"
+#include "core/progressive.h"
+#include "gl/hemicube_renderer.h"
+#include "gl/radiosity_display.h"
+#include "shell/common/demo.h"
+#include "shell/common/walk_keys.h"
+
+#include <memory>
+
+namespace {
+
+using namespace rad;
+
+struct Example {
+    const char* scene;      // its built-in name (core/large_scenes.h)
+    const char *fr, *en;    // what it is called in the overlay
+    double patch, element;  // metres: patches shoot, elements receive
+};
+const Example examples[2] = {{"cathedral:6", "cathédrale", "cathedral", 2, 1},
+                             {"factory:4", "usine", "factory", 2, 1}};
+constexpr double frameBudget = 0.05; // seconds of shooting between two frames
+
+class ScenesDemo : public Demo {
+  public:
+    int courseStep() const override { return 11; }
+
+    void reset(App& app) override {
+        load(app, 0);
+        running_ = true;
+        ambient_ = true;
+        style_.wireframe = false;
+    }
+
+    void step(App&) override { running_ = !running_; }
+
+    bool key(App& app, int k) override {
+        if (k == '+') for (int i = 0; i < 100; ++i) solver_->shoot();
+        else if (k == 'c') load(app, 1 - example_);
+        else if (k == 'a') ambient_ = !ambient_;
+        else if (k == 'w') style_.wireframe = !style_.wireframe;
+        else return walkKey(app.camera(), k, 1.0); // a metre a step
+        shown_ = false;
+        return true;
+    }
+
+    void draw(App& app) override {
+        // Shoot between frames (the window only: an offscreen image is one frame after its keys).
+        const bool live = running_ && !app.offscreen() && !solver_->converged();
+        if (live) {
+            const double start = app.now();
+            int shots = 0;
+            while (app.now() - start < frameBudget && solver_->shoot() >= 0) ++shots;
+            shotsPerSecond_ = 0.8 * shotsPerSecond_ + 0.2 * shots / (app.now() - start);
+            shown_ = false;
+        }
+        app.animate(live);
+        if (!shown_) showRadiosity(*renderer_, mesh_, ambient_ ? solver_->displayRadiosity() : solver_->radiosity());
+        shown_ = true;
+        renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
+    }
+
+    void overlay(App& app, Overlay& o) override {
+        const Example& ex = examples[example_];
+        o.value(app.tr(ex.fr, ex.en) + " (" + ex.scene + ") : " + std::to_string(mesh_.patches.size()) +
+                app.tr(" patchs, ", " patches, ") + std::to_string(mesh_.elements.size()) +
+                app.tr(" éléments", " elements"));
+        std::string state = solver_->converged() ? app.tr("  convergé", "  converged")
+                            : app.offscreen() || !running_ ? app.tr("  en pause", "  paused")
+                            : "  " + app.number(shotsPerSecond_, 3) + app.tr(" tirs/s", " shots/s");
+        o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver_->shots()) +
+                app.tr(", énergie non émise ", ", unshot energy ") +
+                app.number(100 * solver_->unshotFraction(), 3) + " %" + state);
+        o.note(ambient_ ? app.tr("avec le terme ambiant (a : sans)", "with the ambient term (a: without)")
+                        : app.tr("sans terme ambiant (a : avec)", "no ambient term (a: with it)"));
+        o.note(app.tr("lumière diffuse seulement : pas de reflets ni de transparence",
+                      "diffuse light only: no highlights, no transparency"));
+    }
+
+    std::vector<KeyHelp> keys() const override {
+        std::vector<KeyHelp> k{{"espace", "tirs en pause / en cours", "pause / resume the shooting"},
+                               {"+", "cent tirs tout de suite", "a hundred shots now"},
+                               {"c", "cathédrale / usine", "cathedral / factory"},
+                               {"a", "terme ambiant", "ambient term"},
+                               {"w", "maillage affiché / caché", "show / hide the mesh"}};
+        for (const KeyHelp& w : walkKeyHelp()) k.push_back(w);
+        return k;
+    }
+
+  private:
+    void load(App& app, int example) {
+        example_ = example;
+        const Example& ex = examples[example];
+        Scene scene = *largeSceneArgument(ex.scene);
+        solver_.reset(), rows_.reset(), renderer_.reset();
+        mesh_ = meshScene(scene, {ex.patch, ex.element});
+        rows_ = std::make_unique<HemicubeRow>(mesh_);
+        ProgressiveOptions options;
+        options.stopFraction = 0.001;
+        solver_ = std::make_unique<ProgressiveSolver>(mesh_, *rows_, options);
+        renderer_ = std::make_unique<SceneRenderer>(mesh_);
+        style_.tonemap.exposure = equilibriumExposure(mesh_);
+        style_.wireColour = Rgb(0.2);
+        app.camera() = scene.viewCamera();
+        shotsPerSecond_ = 0;
+        shown_ = false;
+    }
+
+    int example_ = 0;
+    Mesh mesh_;
+    std::unique_ptr<HemicubeRow> rows_;
+    std::unique_ptr<ProgressiveSolver> solver_;
+    std::unique_ptr<SceneRenderer> renderer_;
+    SceneStyle style_;
+    bool running_ = true, ambient_ = true, shown_ = false;
+    double shotsPerSecond_ = 0;
+};
+
+} // namespace
+
+RAD_DEMO_MAIN(ScenesDemo)
