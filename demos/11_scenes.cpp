@@ -31,7 +31,7 @@ struct Example {
 };
 const Example examples[2] = {{"cathedral:6", "cathédrale", "cathedral", 2, 1},
                              {"factory:4", "usine", "factory", 2, 1}};
-constexpr double frameBudget = 0.05; // seconds of shooting between two frames
+constexpr double frameBudget = 0.03; // seconds of shooting between two frames
 
 class ScenesDemo : public Demo {
   public:
@@ -59,13 +59,19 @@ class ScenesDemo : public Demo {
     void draw(App& app) override {
         // Shoot between frames (the window only: an offscreen image is one frame after its keys).
         const bool live = running_ && !app.offscreen() && !solver_->converged();
+        int shots = 0;
         if (live) {
             const double start = app.now();
-            int shots = 0;
             while (app.now() - start < frameBudget && solver_->shoot() >= 0) ++shots;
-            shotsPerSecond_ = 0.8 * shotsPerSecond_ + 0.2 * shots / (app.now() - start);
             shown_ = false;
         }
+        // Shots and frames per second of the wall clock, smoothed over about ten frames.
+        const double t = app.now(), dt = t - lastFrame_;
+        if (lastFrame_ > 0 && dt > 0) {
+            shotsPerSecond_ = 0.9 * shotsPerSecond_ + 0.1 * shots / dt;
+            framesPerSecond_ = 0.9 * framesPerSecond_ + 0.1 / dt;
+        }
+        lastFrame_ = t;
         app.animate(live);
         if (!shown_) showRadiosity(*renderer_, mesh_, ambient_ ? solver_->displayRadiosity() : solver_->radiosity());
         shown_ = true;
@@ -79,7 +85,8 @@ class ScenesDemo : public Demo {
                 app.tr(" éléments", " elements"));
         std::string state = solver_->converged() ? app.tr("  convergé", "  converged")
                             : app.offscreen() || !running_ ? app.tr("  en pause", "  paused")
-                            : "  " + app.number(shotsPerSecond_, 3) + app.tr(" tirs/s", " shots/s");
+                            : "  " + app.number(shotsPerSecond_, 3) + app.tr(" tirs/s, ", " shots/s, ") +
+                                  app.number(framesPerSecond_, 3) + app.tr(" images/s", " frames/s");
         o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver_->shots()) +
                 app.tr(", énergie non émise ", ", unshot energy ") +
                 app.number(100 * solver_->unshotFraction(), 3) + " %" + state);
@@ -114,7 +121,7 @@ class ScenesDemo : public Demo {
         style_.tonemap.exposure = equilibriumExposure(mesh_);
         style_.wireColour = Rgb(0.2);
         app.camera() = scene.viewCamera();
-        shotsPerSecond_ = 0;
+        shotsPerSecond_ = framesPerSecond_ = lastFrame_ = 0;
         shown_ = false;
     }
 
@@ -125,7 +132,7 @@ class ScenesDemo : public Demo {
     std::unique_ptr<SceneRenderer> renderer_;
     SceneStyle style_;
     bool running_ = true, ambient_ = true, shown_ = false;
-    double shotsPerSecond_ = 0;
+    double shotsPerSecond_ = 0, framesPerSecond_ = 0, lastFrame_ = 0;
 };
 
 } // namespace
