@@ -55,6 +55,7 @@ class DisplayDemo : public Demo {
         coloured_ = solve(mesh_);
         renderer_ = std::make_unique<SceneRenderer>(mesh_);
         style_.tonemap.exposure = equilibriumExposure(mesh_);
+        style_.wireColour = Rgb(0.15); // dark outlines over the light walls
     }
 
     void reset(App& app) override {

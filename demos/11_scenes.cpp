@@ -80,11 +80,12 @@ class ScenesDemo : public Demo {
 
     void overlay(App& app, Overlay& o) override {
         const Example& ex = examples[example_];
-        o.value(app.tr(ex.fr, ex.en) + " (" + ex.scene + ") : " + std::to_string(mesh_.patches.size()) +
+        o.value(app.tr(ex.fr, ex.en) + " (" + ex.scene + ")" + app.tr(" : ", ": ") + std::to_string(mesh_.patches.size()) +
                 app.tr(" patchs, ", " patches, ") + std::to_string(mesh_.elements.size()) +
                 app.tr(" éléments", " elements"));
         std::string state = solver_->converged() ? app.tr("  convergé", "  converged")
-                            : app.offscreen() || !running_ ? app.tr("  en pause", "  paused")
+                            : app.offscreen() ? app.tr("  (hors écran : + tire)", "  (offscreen: + shoots)")
+                            : !running_ ? app.tr("  en pause", "  paused")
                             : "  " + app.number(shotsPerSecond_, 3) + app.tr(" tirs/s, ", " shots/s, ") +
                                   app.number(framesPerSecond_, 3) + app.tr(" images/s", " frames/s");
         o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver_->shots()) +
