@@ -91,6 +91,7 @@ class DisplayDemo : public Demo {
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
         glFinish();
         const double seconds = app.now() - start;
+        if (frames_++ == 0) return; // the first frame also compiles the shaders
         frameTime_ = frameTime_ > 0 ? 0.8 * frameTime_ + 0.2 * seconds : seconds;
     }
 
@@ -104,7 +105,7 @@ class DisplayDemo : public Demo {
                 std::to_string(renderer_->triangleCount()) + app.tr(" triangles", " triangles"));
         if (app.offscreen())
             o.value(app.tr("affichage : mesuré dans la fenêtre", "display: measured in the window"));
-        else
+        else if (frameTime_ > 0)
             o.value(app.tr("affichage : ", "display: ") + app.number(1000 * frameTime_, 3) +
                     app.tr(" ms par image (", " ms per frame (") + app.number(1 / frameTime_, 3) +
                     app.tr(" images/s), sans nouvelle solution", " frames/s), no new solution"));
@@ -130,6 +131,7 @@ class DisplayDemo : public Demo {
     SceneStyle style_;
     bool grey_ = false;
     double frameTime_ = 0; // seconds, smoothed
+    int frames_ = 0;
 };
 
 } // namespace
