@@ -61,7 +61,8 @@ void frames(Fixture& f, Shading shading, bool wireframe, benchmark::State& state
         glFinish();
     }
     state.counters["elements"] = double(f.renderer->elementCount());
-    state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["fps"] =
+        benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_LargeClearOnly(benchmark::State& state) {
@@ -71,12 +72,24 @@ void BM_LargeClearOnly(benchmark::State& state) {
         glFinish();
     }
 }
-void BM_CathedralFlat(benchmark::State& s) { frames(cathedralFixture(), Shading::flat, false, s); }
-void BM_CathedralGouraud(benchmark::State& s) { frames(cathedralFixture(), Shading::gouraud, false, s); }
-void BM_CathedralGouraudWire(benchmark::State& s) { frames(cathedralFixture(), Shading::gouraud, true, s); }
-void BM_FactoryFlat(benchmark::State& s) { frames(factoryFixture(), Shading::flat, false, s); }
-void BM_FactoryGouraud(benchmark::State& s) { frames(factoryFixture(), Shading::gouraud, false, s); }
-void BM_FactoryGouraudWire(benchmark::State& s) { frames(factoryFixture(), Shading::gouraud, true, s); }
+void BM_CathedralFlat(benchmark::State& s) {
+    frames(cathedralFixture(), Shading::flat, false, s);
+}
+void BM_CathedralGouraud(benchmark::State& s) {
+    frames(cathedralFixture(), Shading::gouraud, false, s);
+}
+void BM_CathedralGouraudWire(benchmark::State& s) {
+    frames(cathedralFixture(), Shading::gouraud, true, s);
+}
+void BM_FactoryFlat(benchmark::State& s) {
+    frames(factoryFixture(), Shading::flat, false, s);
+}
+void BM_FactoryGouraud(benchmark::State& s) {
+    frames(factoryFixture(), Shading::gouraud, false, s);
+}
+void BM_FactoryGouraudWire(benchmark::State& s) {
+    frames(factoryFixture(), Shading::gouraud, true, s);
+}
 
 } // namespace
 

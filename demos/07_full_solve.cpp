@@ -35,8 +35,10 @@ constexpr double elementSize = 110; // mm: a coarse mesh, so that F (n² numbers
 constexpr int hemicubeResolution = 64;
 constexpr double rowBudget = 0.03; // seconds of hemicubes per frame while F is being built
 
-const char* bandNames[4][2] = {
-    {"rouge, vert, bleu", "red, green, blue"}, {"rouge", "red"}, {"vert", "green"}, {"bleu", "blue"}};
+const char* bandNames[4][2] = {{"rouge, vert, bleu", "red, green, blue"},
+                               {"rouge", "red"},
+                               {"vert", "green"},
+                               {"bleu", "blue"}};
 
 class FullSolveDemo : public Demo {
   public:
@@ -66,14 +68,19 @@ class FullSolveDemo : public Demo {
 
     void step(App& app) override {
         buildRows(app, 1e9); // F must be complete before the first sweep
-        if (useJacobi_) jacobi_->sweep();
-        else gaussSeidel_->sweep();
+        if (useJacobi_)
+            jacobi_->sweep();
+        else
+            gaussSeidel_->sweep();
     }
 
     bool key(App&, int k) override {
-        if (k == 'j') useJacobi_ = !useJacobi_;
-        else if (k == 'c') band_ = (band_ + 1) % 4;
-        else return false;
+        if (k == 'j')
+            useJacobi_ = !useJacobi_;
+        else if (k == 'c')
+            band_ = (band_ + 1) % 4;
+        else
+            return false;
         return true;
     }
 
@@ -113,22 +120,24 @@ class FullSolveDemo : public Demo {
         o.formula("Bᵢ − ρᵢ Σⱼ Fᵢⱼ Bⱼ = Eᵢ");
         o.formula(app.tr("Gauss-Seidel : Bᵢ ← Eᵢ + ρᵢ Σⱼ Fᵢⱼ Bⱼ (valeurs les plus récentes)",
                          "Gauss-Seidel: Bᵢ ← Eᵢ + ρᵢ Σⱼ Fᵢⱼ Bⱼ (newest values)"));
-        o.value(app.tr("n = ", "n = ") + std::to_string(n) + app.tr(" éléments, F : n² = ",
-                                                                    " elements, F: n² = ") +
-                std::to_string(n * n) + app.tr(" facteurs de forme", " form factors"));
+        o.value(app.tr("n = ", "n = ") + std::to_string(n) +
+                app.tr(" éléments, F : n² = ", " elements, F: n² = ") + std::to_string(n * n) +
+                app.tr(" facteurs de forme", " form factors"));
         if (!system_) {
             o.value(app.tr("hémicubes : ligne ", "hemicubes: row ") + std::to_string(rows_.size()) +
                     " / " + std::to_string(n));
         } else {
             o.value(app.tr("Σⱼ Fᵢⱼ moyen = ", "mean Σⱼ Fᵢⱼ = ") + app.number(meanRowSum_, 4) +
-                    app.tr("  (< 1 : la boîte est ouverte devant)", "  (< 1: the box is open at the front)"));
+                    app.tr("  (< 1 : la boîte est ouverte devant)",
+                           "  (< 1: the box is open at the front)"));
             const auto& history = useJacobi_ ? jacobi_->history() : gaussSeidel_->history();
             double r = useJacobi_ ? jacobi_->residual() : gaussSeidel_->residual();
             o.value((useJacobi_ ? std::string("Jacobi") : std::string("Gauss-Seidel")) +
                     app.tr(" : balayage ", ": sweep ") + std::to_string(history.size()) +
                     app.tr(", résidu ", ", residual ") + app.number(r, 3));
         }
-        o.note(app.tr("courbes : jaune Gauss-Seidel, bleu Jacobi", "curves: yellow Gauss-Seidel, blue Jacobi"));
+        o.note(app.tr("courbes : jaune Gauss-Seidel, bleu Jacobi",
+                      "curves: yellow Gauss-Seidel, blue Jacobi"));
         o.note(app.tr("bandes affichées : ", "bands shown: ") +
                app.tr(bandNames[band_][0], bandNames[band_][1]) +
                app.tr("  (un système par bande : ρ et E diffèrent)",
@@ -193,7 +202,8 @@ class FullSolveDemo : public Demo {
         std::vector<vec2> points;
         if (solver) points.push_back({0, startResidual_});
         if (solver)
-            for (const IterationRecord& r : solver->history()) points.push_back({r.iteration, r.residual});
+            for (const IterationRecord& r : solver->history())
+                points.push_back({r.iteration, r.residual});
         return points;
     }
 

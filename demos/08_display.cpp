@@ -97,14 +97,16 @@ class DisplayDemo : public Demo {
 
     void overlay(App& app, Overlay& o) override {
         bool flat = style_.shading == Shading::flat;
-        o.formula(flat ? app.tr("plat : chaque élément dans sa radiosité Bₑ",
-                                "flat: each element in its own radiosity Bₑ")
-                       : app.tr("Gouraud : B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ aux sommets v, interpolé",
-                                "Gouraud: B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ at the vertices v, interpolated"));
+        o.formula(flat
+                      ? app.tr("plat : chaque élément dans sa radiosité Bₑ",
+                               "flat: each element in its own radiosity Bₑ")
+                      : app.tr("Gouraud : B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ aux sommets v, interpolé",
+                               "Gouraud: B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ at the vertices v, interpolated"));
         o.value(std::to_string(mesh_.elements.size()) + app.tr(" éléments, ", " elements, ") +
                 std::to_string(renderer_->triangleCount()) + app.tr(" triangles", " triangles"));
         if (app.offscreen())
-            o.value(app.tr("affichage : mesuré dans la fenêtre", "display: measured in the window"));
+            o.value(
+                app.tr("affichage : mesuré dans la fenêtre", "display: measured in the window"));
         else if (frameTime_ > 0)
             o.value(app.tr("affichage : ", "display: ") + app.number(1000 * frameTime_, 3) +
                     app.tr(" ms par image (", " ms per frame (") + app.number(1 / frameTime_, 3) +

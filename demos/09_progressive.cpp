@@ -79,7 +79,8 @@ class ProgressiveDemo : public Demo {
     }
 
     void draw(App& app) override {
-        showRadiosity(*renderer_, mesh_, ambient_ ? solver_->displayRadiosity() : solver_->radiosity());
+        showRadiosity(*renderer_, mesh_,
+                      ambient_ ? solver_->displayRadiosity() : solver_->radiosity());
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
         Painter& paint = app.painter();
         const Rgba yellow(1, 0.85f, 0.2f);
@@ -90,7 +91,9 @@ class ProgressiveDemo : public Demo {
             const Polygon& patch = mesh_.patches[size_t(shooter_)].polygon;
             paint.outline(patch.vertices, yellow, 4);
             const TangentFrame& f = hemicubes_->lastFrame();
-            auto at = [&](double x, double y, double z) { return f.origin + 40.0 * (x * f.u + y * f.v + z * f.n); };
+            auto at = [&](double x, double y, double z) {
+                return f.origin + 40.0 * (x * f.u + y * f.v + z * f.n);
+            };
             for (int k = 0; k < 4; ++k) {
                 const double cx[4] = {-1, 1, 1, -1}, cy[4] = {-1, -1, 1, 1};
                 int m = (k + 1) % 4;
@@ -118,7 +121,8 @@ class ProgressiveDemo : public Demo {
         const bool largest = order_ == ShootingOrder::LargestUnshot;
         const char* names[2] = {"ΔB·A max", "séquentiel"};
         const char* namesEn[2] = {"ΔB·A max", "sequential"};
-        plot.series.push_back({other_, Rgba(0.4f, 0.8f, 1), app.tr(names[largest], namesEn[largest])});
+        plot.series.push_back(
+            {other_, Rgba(0.4f, 0.8f, 1), app.tr(names[largest], namesEn[largest])});
         plot.series.push_back({curve(), yellow, app.tr(names[!largest], namesEn[!largest])});
         PlotFrame frame{app.width() - 584 * s, app.height() - 364 * s, 560 * s, 340 * s, 24 * s};
         drawPlot(paint, app.text(), plot, frame, [&](double v) { return app.number(v, 2); });
@@ -127,15 +131,19 @@ class ProgressiveDemo : public Demo {
 
     void overlay(App& app, Overlay& o) override {
         o.formula("ΔR = ρⱼ ΔBₚ Fₚⱼ Aₚ / Aⱼ ;   ΔBⱼ += ΔR ;   Bⱼ += ΔR ;   ΔBₚ = 0");
-        o.value(std::to_string(mesh_.patches.size()) + app.tr(" patchs émettent, ", " patches shoot, ") +
-                std::to_string(mesh_.elements.size()) + app.tr(" éléments reçoivent", " elements receive"));
+        o.value(std::to_string(mesh_.patches.size()) +
+                app.tr(" patchs émettent, ", " patches shoot, ") +
+                std::to_string(mesh_.elements.size()) +
+                app.tr(" éléments reçoivent", " elements receive"));
         o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver_->shots()) +
                 app.tr(", énergie non émise : ", ", unshot energy: ") +
                 app.number(100 * solver_->unshotFraction(), 3) + " %");
-        o.note(app.tr(order_ == ShootingOrder::LargestUnshot ? "ordre : le plus de ΔB·A d’abord (o : séquentiel)"
-                                                           : "ordre : séquentiel (o : le plus de ΔB·A d’abord)",
-                      order_ == ShootingOrder::LargestUnshot ? "order: largest ΔB·A first (o: sequential)"
-                                                           : "order: sequential (o: largest ΔB·A first)"));
+        o.note(app.tr(order_ == ShootingOrder::LargestUnshot
+                          ? "ordre : le plus de ΔB·A d’abord (o : séquentiel)"
+                          : "ordre : séquentiel (o : le plus de ΔB·A d’abord)",
+                      order_ == ShootingOrder::LargestUnshot
+                          ? "order: largest ΔB·A first (o: sequential)"
+                          : "order: sequential (o: largest ΔB·A first)"));
         o.note(ambient_ ? app.tr("terme ambiant affiché : B + ρ·ambiant (a : sans)",
                                  "ambient term shown: B + ρ·ambient (a: without)")
                         : app.tr("sans terme ambiant (a : avec)", "no ambient term (a: with it)"));
@@ -199,8 +207,11 @@ class ProgressiveDemo : public Demo {
         for (size_t p = 0; p < unshot.size() && largest > 0; ++p) {
             double bh = (h - 2 * pad - 30 * s) * unshot[p] / largest;
             Rgb rho = mesh_.surfaceRho[size_t(mesh_.patches[p].surface)];
-            Rgba colour = int(p) == next ? pink : Rgba(glm::sqrt(rho / std::max({rho.r, rho.g, rho.b})) * 0.8);
-            paint.rect(x + pad + barW * double(p), y + h - pad - bh, std::max(barW - 1, 1.0), bh, colour);
+            Rgba colour = int(p) == next
+                              ? pink
+                              : Rgba(glm::sqrt(rho / std::max({rho.r, rho.g, rho.b})) * 0.8);
+            paint.rect(x + pad + barW * double(p), y + h - pad - bh, std::max(barW - 1, 1.0), bh,
+                       colour);
         }
         app.text().add(app.tr("ΔB·A non émise, par patch", "unshot ΔB·A, per patch"), x + pad,
                        y + pad + 20 * s, 22 * s, Rgba(0.9f, 0.9f, 0.9f));
@@ -222,7 +233,7 @@ class ProgressiveDemo : public Demo {
     SceneStyle style_;
     ShootingOrder order_ = ShootingOrder::LargestUnshot;
     bool ambient_ = false;
-    int shooter_ = -1;         // the patch that shot last
+    int shooter_ = -1;        // the patch that shot last
     std::vector<vec2> other_; // the unshot curve of the other order, when it ran
 };
 

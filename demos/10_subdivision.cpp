@@ -74,15 +74,22 @@ class SubdivisionDemo : public Demo {
     }
 
     bool key(App&, int k) override {
-        if (k == '+') threshold_ = std::min(threshold_ * 1.5, 1.0);
-        else if (k == '-') threshold_ = std::max(threshold_ / 1.5, 0.01);
-        else if (k == 'w') style_.wireframe = !style_.wireframe;
-        else if (k == 'g') style_.shading = style_.shading == Shading::flat ? Shading::gouraud : Shading::flat;
-        else return false;
+        if (k == '+')
+            threshold_ = std::min(threshold_ * 1.5, 1.0);
+        else if (k == '-')
+            threshold_ = std::max(threshold_ / 1.5, 0.01);
+        else if (k == 'w')
+            style_.wireframe = !style_.wireframe;
+        else if (k == 'g')
+            style_.shading = style_.shading == Shading::flat ? Shading::gouraud : Shading::flat;
+        else
+            return false;
         return true;
     }
 
-    void draw(App& app) override { renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_); }
+    void draw(App& app) override {
+        renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
+    }
 
     void overlay(App& app, Overlay& o) override {
         o.formula(app.tr("diviser i et j voisins si |Bᵢ − Bⱼ| > seuil × max(Bᵢ, Bⱼ)",
@@ -91,8 +98,8 @@ class SubdivisionDemo : public Demo {
                 app.tr("   passes : ", "   passes: ") + std::to_string(passes_) +
                 app.tr(", dernière : ", ", last: ") + std::to_string(lastSplit_) +
                 app.tr(" éléments divisés", " elements split"));
-        o.value(std::to_string(mesh_.elements.size()) + app.tr(" éléments (uniforme aussi fin : ",
-                                                               " elements (uniform as fine: ") +
+        o.value(std::to_string(mesh_.elements.size()) +
+                app.tr(" éléments (uniforme aussi fin : ", " elements (uniform as fine: ") +
                 std::to_string(uniformElements_) + app.tr("), ", "), ") +
                 std::to_string(mesh_.hanging.size()) + app.tr(" sommets en T", " T-vertices"));
         o.value(app.tr("solution : ", "solution: ") + std::to_string(solver_->shots()) +

@@ -25,9 +25,9 @@ namespace {
 using namespace rad;
 
 struct Example {
-    const char* scene;      // its built-in name (core/large_scenes.h)
-    const char *fr, *en;    // what it is called in the overlay
-    double patch, element;  // metres: patches shoot, elements receive
+    const char* scene;     // its built-in name (core/large_scenes.h)
+    const char *fr, *en;   // what it is called in the overlay
+    double patch, element; // metres: patches shoot, elements receive
 };
 const Example examples[2] = {{"cathedral:6", "cathédrale", "cathedral", 2, 1},
                              {"factory:4", "usine", "factory", 2, 1}};
@@ -47,11 +47,16 @@ class ScenesDemo : public Demo {
     void step(App&) override { running_ = !running_; }
 
     bool key(App& app, int k) override {
-        if (k == '+') for (int i = 0; i < 100; ++i) solver_->shoot();
-        else if (k == 'c') load(app, 1 - example_);
-        else if (k == 'a') ambient_ = !ambient_;
-        else if (k == 'w') style_.wireframe = !style_.wireframe;
-        else return walkKey(app.camera(), k, 1.0); // a metre a step
+        if (k == '+')
+            for (int i = 0; i < 100; ++i) solver_->shoot();
+        else if (k == 'c')
+            load(app, 1 - example_);
+        else if (k == 'a')
+            ambient_ = !ambient_;
+        else if (k == 'w')
+            style_.wireframe = !style_.wireframe;
+        else
+            return walkKey(app.camera(), k, 1.0); // a metre a step
         shown_ = false;
         return true;
     }
@@ -73,36 +78,42 @@ class ScenesDemo : public Demo {
         }
         lastFrame_ = t;
         app.animate(live);
-        if (!shown_) showRadiosity(*renderer_, mesh_, ambient_ ? solver_->displayRadiosity() : solver_->radiosity());
+        if (!shown_)
+            showRadiosity(*renderer_, mesh_,
+                          ambient_ ? solver_->displayRadiosity() : solver_->radiosity());
         shown_ = true;
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
     }
 
     void overlay(App& app, Overlay& o) override {
         const Example& ex = examples[example_];
-        o.value(app.tr(ex.fr, ex.en) + " (" + ex.scene + ")" + app.tr(" : ", ": ") + std::to_string(mesh_.patches.size()) +
-                app.tr(" patchs, ", " patches, ") + std::to_string(mesh_.elements.size()) +
-                app.tr(" éléments", " elements"));
-        std::string state = solver_->converged() ? app.tr("  convergé", "  converged")
-                            : app.offscreen() ? app.tr("  (hors écran : + tire)", "  (offscreen: + shoots)")
-                            : !running_ ? app.tr("  en pause", "  paused")
-                            : "  " + app.number(shotsPerSecond_, 3) + app.tr(" tirs/s, ", " shots/s, ") +
-                                  app.number(framesPerSecond_, 3) + app.tr(" images/s", " frames/s");
+        o.value(app.tr(ex.fr, ex.en) + " (" + ex.scene + ")" + app.tr(" : ", ": ") +
+                std::to_string(mesh_.patches.size()) + app.tr(" patchs, ", " patches, ") +
+                std::to_string(mesh_.elements.size()) + app.tr(" éléments", " elements"));
+        std::string state =
+            solver_->converged() ? app.tr("  convergé", "  converged")
+            : app.offscreen()    ? app.tr("  (hors écran : + tire)", "  (offscreen: + shoots)")
+            : !running_
+                ? app.tr("  en pause", "  paused")
+                : "  " + app.number(shotsPerSecond_, 3) + app.tr(" tirs/s, ", " shots/s, ") +
+                      app.number(framesPerSecond_, 3) + app.tr(" images/s", " frames/s");
         o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver_->shots()) +
                 app.tr(", énergie non émise ", ", unshot energy ") +
                 app.number(100 * solver_->unshotFraction(), 3) + " %" + state);
-        o.note(ambient_ ? app.tr("avec le terme ambiant (a : sans)", "with the ambient term (a: without)")
+        o.note(ambient_ ? app.tr("avec le terme ambiant (a : sans)",
+                                 "with the ambient term (a: without)")
                         : app.tr("sans terme ambiant (a : avec)", "no ambient term (a: with it)"));
         o.note(app.tr("lumière diffuse seulement : pas de reflets ni de transparence",
                       "diffuse light only: no highlights, no transparency"));
     }
 
     std::vector<KeyHelp> keys() const override {
-        std::vector<KeyHelp> k{{"espace", "tirs en pause / en cours", "pause / resume the shooting"},
-                               {"+", "cent tirs tout de suite", "a hundred shots now"},
-                               {"c", "cathédrale / usine", "cathedral / factory"},
-                               {"a", "terme ambiant", "ambient term"},
-                               {"w", "maillage affiché / caché", "show / hide the mesh"}};
+        std::vector<KeyHelp> k{
+            {"espace", "tirs en pause / en cours", "pause / resume the shooting"},
+            {"+", "cent tirs tout de suite", "a hundred shots now"},
+            {"c", "cathédrale / usine", "cathedral / factory"},
+            {"a", "terme ambiant", "ambient term"},
+            {"w", "maillage affiché / caché", "show / hide the mesh"}};
         for (const KeyHelp& w : walkKeyHelp()) k.push_back(w);
         return k;
     }

@@ -9,14 +9,16 @@ namespace {
 
 constexpr double eps = 1e-12; // a few ulps of values of order 10
 
-Camera tilted() { return Camera{{1, 2, 3}, {4, 1, -1}, {0, 1, 0}, 45}; } // looking down a little
+Camera tilted() {
+    return Camera{{1, 2, 3}, {4, 1, -1}, {0, 1, 0}, 45};
+} // looking down a little
 
 TEST(Walkthrough, WalkStepsHorizontallyAndKeepsTheView) {
     Camera c = tilted(), before = c;
     walk(c, 2.5);
     vec3 step = c.eye - before.eye;
-    EXPECT_NEAR(step.y, 0, eps);                 // never climbs
-    EXPECT_NEAR(glm::length(step), 2.5, eps);    // the distance asked
+    EXPECT_NEAR(step.y, 0, eps);              // never climbs
+    EXPECT_NEAR(glm::length(step), 2.5, eps); // the distance asked
     EXPECT_NEAR(glm::length((c.target - c.eye) - (before.target - before.eye)), 0, eps);
     // along the horizontal part of the view direction (3, -1, -4) -> (3, 0, -4) / 5
     EXPECT_NEAR(step.x, 2.5 * 0.6, eps);

@@ -32,7 +32,8 @@ TEST(ImageQuad, DrawsThePictureUprightOnTheRectangleAsked) {
         for (int dy = -2; dy <= 2; ++dy)
             for (int dx = -6; dx <= 6; ++dx) {
                 const std::uint8_t* p = shot.at(cx + dx, cy + dy);
-                for (int c = 0; c < 3; ++c) EXPECT_EQ(p[c], colours[i][c]) << i << " " << dx << " " << dy;
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_EQ(p[c], colours[i][c]) << i << " " << dx << " " << dy;
             }
     }
     // Outside the rectangle: untouched (black).

@@ -14,13 +14,26 @@ namespace rad {
 inline bool walkKey(Camera& camera, int k, double stride) {
     constexpr double turnStep = 0.1; // radians per press (about 6 degrees)
     switch (k) {
-    case key::up: walk(camera, stride); return true;
-    case key::down: walk(camera, -stride); return true;
-    case key::left: turn(camera, turnStep); return true;
-    case key::right: turn(camera, -turnStep); return true;
-    case key::pageUp: rise(camera, stride / 2); return true;
-    case key::pageDown: rise(camera, -stride / 2); return true;
-    default: return false;
+    case key::up:
+        walk(camera, stride);
+        return true;
+    case key::down:
+        walk(camera, -stride);
+        return true;
+    case key::left:
+        turn(camera, turnStep);
+        return true;
+    case key::right:
+        turn(camera, -turnStep);
+        return true;
+    case key::pageUp:
+        rise(camera, stride / 2);
+        return true;
+    case key::pageDown:
+        rise(camera, -stride / 2);
+        return true;
+    default:
+        return false;
     }
 }
 
