@@ -107,7 +107,10 @@ class DisplayDemo : public Demo {
         if (app.offscreen())
             o.value(
                 app.tr("affichage : mesuré dans la fenêtre", "display: measured in the window"));
-        else if (frameTime_ > 0)
+        else if (frameTime_ == 0)
+            o.value(
+                app.tr("affichage : déplacez-vous pour le mesurer", "display: move to measure it"));
+        else
             o.value(app.tr("affichage : ", "display: ") + app.number(1000 * frameTime_, 3) +
                     app.tr(" ms par image (", " ms per frame (") + app.number(1 / frameTime_, 3) +
                     app.tr(" images/s), sans nouvelle solution", " frames/s), no new solution"));
