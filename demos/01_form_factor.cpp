@@ -14,6 +14,7 @@
 // + / - more / fewer sample rays, space a new sample pair; and the shell's keys (h lists them).
 #include "core/formfactor_analytic.h"
 #include "core/lambert.h"
+#include "core/montecarlo.h"
 #include "core/polygon_shapes.h"
 #include "shell/common/demo.h"
 
@@ -34,7 +35,7 @@ class FormFactorDemo : public Demo {
         height_ = 1.0;
         tilt_ = 0;
         occluder_ = false;
-        rays_ = 256;
+        rays_ = 4096;
         seed_ = 1;
         app.camera() =
             Camera{{2.2, 1.5, 3.1}, {-0.45, 0.72, 0.1}, {0, 1, 0}, 40}; // scene right of the text
@@ -56,7 +57,7 @@ class FormFactorDemo : public Demo {
         else if (k == 'o')
             occluder_ = !occluder_;
         else if (k == '+' || k == '-')
-            rays_ = std::clamp(k == '+' ? rays_ * 2 : rays_ / 2, 16, 65536);
+            rays_ = std::clamp(k == '+' ? rays_ * 4 : rays_ / 4, 256LL, 1048576LL);
         else
             return false;
         update();
@@ -76,8 +77,7 @@ class FormFactorDemo : public Demo {
         }
         // The sample rays, with their visibility H.
         if (occluder_)
-            for (size_t k = 0; k < std::min<size_t>(size_t(rays_), 64);
-                 ++k) // 64 of them, to stay readable
+            for (size_t k = 0; k < samples_.size(); ++k)
                 paint.line(samples_[k].first, samples_[k].second,
                            visible_[k] ? Rgba(0.3f, 0.9f, 0.4f, 0.8f)
                                        : Rgba(1.0f, 0.3f, 0.25f, 0.9f),
@@ -154,24 +154,20 @@ class FormFactorDemo : public Demo {
             vec3 e1 = p.vertices[1] - p.vertices[0], e2 = p.vertices[3] - p.vertices[0];
             return p.vertices[0] + e1 * u() + e2 * u();
         };
+        // The pairs drawn (64 of them), each with its visibility H.
         samples_.clear();
         visible_.clear();
-        double sum = 0, sum2 = 0;
-        for (int k = 0; k < rays_; ++k) {
+        for (int k = 0; k < 64; ++k) {
             point3 a0 = sample(i_), b0 = sample(j_);
-            bool h = !occluder_ || !segmentCrossesPolygon(a0, b0, occluderPolygon_);
-            vec3 d = b0 - a0;
-            double r2 = glm::dot(d, d), r = std::sqrt(r2);
-            double ci = glm::dot(i_.normal, d) / r, cj = -glm::dot(j_.normal, d) / r;
-            // The estimator of Fij for one uniform pair: cos θi cos θj / (π r²) · H · Aj.
-            double f = ci > 0 && cj > 0 && h ? ci * cj / (pi * r2) * j_.area : 0;
-            sum += f, sum2 += f * f;
             samples_.emplace_back(a0, b0);
-            visible_.push_back(h);
+            visible_.push_back(!occluder_ || !segmentCrossesPolygon(a0, b0, occluderPolygon_));
         }
-        monteCarlo_ = sum / rays_;
-        monteCarloError_ =
-            std::sqrt(std::max(0.0, sum2 / rays_ - monteCarlo_ * monteCarlo_) / rays_);
+        // The Monte-Carlo estimate of Fij with occlusion (core/montecarlo: rays from i, first hit).
+        std::vector<Polygon> scene{i_, j_};
+        if (occluder_) scene.push_back(occluderPolygon_);
+        MonteCarloEstimate mc = monteCarloAreaToArea(i_, 0, 1, scene, {rays_, seed_});
+        monteCarlo_ = mc.value;
+        monteCarloError_ = mc.standardError;
         xi_ = samples_[0].first, xj_ = samples_[0].second;
         pairVisible_ = visible_[0];
         vec3 d = xj_ - xi_;
@@ -183,8 +179,8 @@ class FormFactorDemo : public Demo {
     vec2 offset_{0, 0};
     double height_ = 1, tilt_ = 0;
     bool occluder_ = false;
-    int rays_ = 256;
-    unsigned seed_ = 1;
+    long long rays_ = 4096;
+    uint64_t seed_ = 1;
     Polygon i_, j_, occluderPolygon_;
     double point_ = 0, area_ = 0, monteCarlo_ = 0, monteCarloError_ = 0, r_ = 0, cosI_ = 0,
            cosJ_ = 0;

@@ -13,6 +13,7 @@
 // table; and the shell's keys (h lists them).
 #include "core/colour_scale.h"
 #include "core/hemicube.h"
+#include "gl/hemicube_view.h"
 #include "gl/legend.h"
 #include "shell/common/demo.h"
 
@@ -61,35 +62,11 @@ class HemicubeCellsDemo : public Demo {
         Painter& paint = app.painter();
         paint.begin3D(app.clipFromWorld(Bounds{{-2, 0, -2}, {2, 1, 2}}), app.width(), app.height());
         const Hemicube& cube = exactTable_ ? exact_ : centre_;
-        const int R = cube.resolution;
-        // Each cell as a quad: on the cube (folded), or laid flat in the cross (unfolded).
-        for (int f = 0; f < hemicubeFaceCount; ++f) {
-            const HemicubeFaceFrame& face = cube.faces[size_t(f)];
-            for (int i = 0; i < face.width; ++i)
-                for (int j = 0; j < face.height; ++j) {
-                    double d = cube.cellDelta(HemicubeFace(f), i, j);
-                    Rgba colour(scaleColour(scale_.position(d)));
-                    std::array<point3, 4> q;
-                    const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
-                    for (int k = 0; k < 4; ++k) {
-                        if (unfolded_) { // cross cell (x0 + i, y0 + j) of the 2R x 2R image,
-                                         // centred, half size
-                            double x = (face.x0 + i + di[k]) * 1.0 / R - 1,
-                                   y = (face.y0 + j + dj[k]) * 1.0 / R - 1;
-                            q[size_t(k)] =
-                                frame_.toWorld({x, -y, 0}); // image up is -v (core/hemicube.h)
-                        } else {
-                            q[size_t(k)] = frame_.toWorld(
-                                cube.cellDirection(HemicubeFace(f), i + di[k], j + dj[k]));
-                        }
-                    }
-                    paint.quad(q[0], q[1], q[2], q[3], colour);
-                    if (R <= 16)
-                        for (int k = 0; k < 4; ++k)
-                            paint.line(q[size_t(k)], q[size_t((k + 1) % 4)], Rgba(0, 0, 0, 0.6f),
-                                       1);
-                }
-        }
+        HemicubeView view;
+        view.unfolded = unfolded_;
+        drawHemicubeCells(paint, cube, frame_, view, [&](HemicubeFace f, int i, int j) {
+            return Rgba(scaleColour(scale_.position(cube.cellDelta(f, i, j))));
+        });
         paint.flush();
         paint.arrow(frame_.origin, frame_.toWorld({0, 0, unfolded_ ? 0.8 : 1.5}), Rgba(1, 1, 1), 3);
         paint.point(frame_.origin, Rgba(1, 1, 1), 10);

@@ -1,0 +1,189 @@
+// Step 6 — one hemicube gives a whole row of form factors.
+//
+// In the Cornell box, the hemicube at the centre of patch i draws the whole scene into its five
+// faces with the Z-buffer, every element in its own colour (the item buffer, shown unfolded in
+// the inset: one colour per element id). Summing, for every id found, the delta form factors of
+// its cells gives the row F(i→1) … F(i→n) at once; the scene is painted with it in false colour
+// (log scale, see the legend). In a closed scene the row sums to 1 (all the light leaving i
+// lands somewhere). The Cornell box is open at the front, so the overlay compares 1 − Σ with
+// the exact factor from i to the opening.
+//
+// Keys: ← → previous / next patch (or click a surface), + / - resolution R; and the shell's
+// keys (h lists them).
+#include "core/builtin_scenes.h"
+#include "core/camera_matrices.h"
+#include "core/formfactor_analytic.h"
+#include "core/lambert.h"
+#include "core/mesh.h"
+#include "core/montecarlo.h"
+#include "core/polygon_shapes.h"
+#include "gl/hemicube_renderer.h"
+#include "gl/hemicube_view.h"
+#include "gl/legend.h"
+#include "gl/scene_renderer.h"
+#include "shell/common/demo.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace {
+
+using namespace rad;
+
+class HemicubeRowDemo : public Demo {
+  public:
+    int courseStep() const override { return 6; }
+
+    void setup(App&) override {
+        scene_ = cornellBox();
+        mesh_ = meshScene(scene_, {140, 70});
+        elements_ = elementPolygons(mesh_);
+        display_ = std::make_unique<SceneRenderer>(mesh_);
+    }
+
+    void reset(App& app) override {
+        resolution_ = 64;
+        // Start on the floor, at the back left, clear of the blocks.
+        double best = 1e300;
+        for (size_t p = 0; p < mesh_.patches.size(); ++p) {
+            if (scene_.surfaces[size_t(mesh_.patches[p].surface)].name != "floor") continue;
+            double d = glm::length(mesh_.patches[p].polygon.centroid - point3(130, 0, 470));
+            if (d < best) best = d, patch_ = int(p);
+        }
+        app.camera() = scene_.viewCamera();
+        zoom(app.camera(), 1.35); // step back: room for the overlay and the inset
+        update();
+    }
+
+    bool key(App&, int k) override {
+        int n = int(mesh_.patches.size());
+        if (k == key::left || k == key::right)
+            patch_ = (patch_ + (k == key::right ? 1 : n - 1)) % n;
+        else if (k == '+' || k == '-')
+            resolution_ = std::clamp(k == '+' ? resolution_ * 2 : resolution_ / 2, 4, 512);
+        else
+            return false;
+        update();
+        return true;
+    }
+
+    bool click(App& app, int x, int y) override {
+        // The element under the cursor: a ray from the eye through the pixel, first hit.
+        glm::dmat4 worldFromClip = glm::inverse(app.clipFromWorld(display_->bounds()));
+        double nx = (x + 0.5) / app.width() * 2 - 1, ny = 1 - (y + 0.5) / app.height() * 2;
+        glm::dvec4 a = worldFromClip * glm::dvec4(nx, ny, -1, 1),
+                   b = worldFromClip * glm::dvec4(nx, ny, 1, 1);
+        point3 o = point3(a) / a.w;
+        double t = 0;
+        int e = firstHit(elements_, o, glm::normalize(point3(b) / b.w - o), 0, t);
+        if (e < 0) return false;
+        patch_ = mesh_.elements[size_t(e)].patch;
+        update();
+        return true;
+    }
+
+    void draw(App& app) override {
+        glm::dmat4 clip = app.clipFromWorld(display_->bounds());
+        SceneStyle style;
+        style.shading = Shading::flat;
+        style.falseColour = true;
+        style.scale = scale_;
+        style.wireframe = true;
+        style.wireColour = {0.1, 0.1, 0.1};
+        display_->draw(clip, style);
+        // The shooting patch, outlined.
+        Painter& paint = app.painter();
+        paint.begin3D(clip, app.width(), app.height());
+        const Polygon& shooter = mesh_.patches[size_t(patch_)].polygon;
+        paint.outline(shooter.vertices, Rgba(1, 1, 1), 4);
+        paint.arrow(shooter.centroid, shooter.centroid + shooter.normal * 120.0, Rgba(1, 1, 1), 3);
+        paint.flush({false, false});
+        // The item buffer, unfolded, at the bottom right: one colour per element id.
+        double s = app.uiScale(), side = 360 * s, x0 = app.width() - side - 24 * s,
+               y0 = app.height() - side - 24 * s;
+        paint.begin2D(app.width(), app.height());
+        paint.rect(x0 - 6 * s, y0 - 6 * s, side + 12 * s, side + 12 * s, Rgba(0, 0, 0, 0.7f));
+        const auto& items = hemicube_->items();
+        int n = hemicube_->hemicube().imageSize();
+        double cell = side / n;
+        for (int r = 0; r < n; ++r) // rows bottom first: row r is drawn from the bottom up
+            for (int c = 0; c < n; ++c) {
+                uint32_t id = items[size_t(r) * size_t(n) + size_t(c)];
+                if (id)
+                    paint.rect(x0 + c * cell, y0 + side - (r + 1) * cell, cell + 0.3, cell + 0.3,
+                               itemColour(id));
+            }
+        LegendStyle legend;
+        legend.x = app.width() - 170 * s, legend.y = 140 * s, legend.width = 32 * s,
+        legend.height = 380 * s;
+        legend.textSize = 26 * s;
+        drawLegend(paint, app.text(), scale_, "Fᵢⱼ", legend,
+                   [&](double v) { return app.number(v, 2); });
+        paint.flush({false, false});
+        app.text().add(app.tr("tampon d’items (déplié)", "item buffer (unfolded)"), x0, y0 - 14 * s,
+                       26 * s, Rgba(0.9f, 0.9f, 0.9f));
+    }
+
+    void overlay(App& app, Overlay& o) override {
+        o.formula(app.tr("Fᵢⱼ = Σ ΔF des cellules où le tampon d’items vaut j",
+                         "Fᵢⱼ = Σ ΔF over the cells whose item is j"));
+        o.value(app.tr("patch i = ", "patch i = ") + std::to_string(patch_) + " (" +
+                scene_.surfaces[size_t(mesh_.patches[size_t(patch_)].surface)].name +
+                ")   R = " + std::to_string(resolution_));
+        o.value(app.tr("Σⱼ Fᵢⱼ = ", "Σⱼ Fᵢⱼ = ") + app.number(sum_, 4) +
+                app.tr("    1 − Σ = ", "    1 − Σ = ") + app.number(1 - sum_, 3) +
+                app.tr("    F(i→ouverture) = ", "    F(i→opening) = ") + app.number(opening_, 3));
+        o.note(app.tr(
+            "la boîte est ouverte devant (côté caméra) : ce qui manque à 1 sort par l’ouverture",
+            "the box is open at the front (the camera's side): what Σ lacks leaves through the "
+            "opening"));
+        o.value(app.tr("le plus grand : Fᵢⱼ = ", "largest: Fᵢⱼ = ") + app.number(largest_, 3) +
+                app.tr("    éléments : ", "    elements: ") +
+                std::to_string(mesh_.elements.size()));
+    }
+
+    std::vector<KeyHelp> keys() const override {
+        return {
+            {"← →", "patch précédent / suivant", "previous / next patch"},
+            {"clic / click", "choisir le patch sous la souris", "pick the patch under the mouse"},
+            {"+ / -", "résolution R", "resolution R"}};
+    }
+
+  private:
+    void update() {
+        HemicubeSettings settings;
+        settings.resolution = resolution_;
+        hemicube_ = std::make_unique<HemicubeRenderer>(mesh_, settings);
+        HemicubeRow rowMaker(*hemicube_);
+        Shooter shooter{mesh_.patches[size_t(patch_)].polygon, 1,
+                        mesh_.patches[size_t(patch_)].elements};
+        rowMaker.computeRow(shooter, row_);
+        sum_ = std::accumulate(row_.begin(), row_.end(), 0.0);
+        largest_ = *std::max_element(row_.begin(), row_.end());
+        // The open front of the box: Lambert's exact factor from the centre of i (no occlusion).
+        Bounds b = display_->bounds();
+        Polygon opening = makeRectangle({b.centre().x, b.centre().y, b.lo.z}, {1, 0, 0}, {0, 1, 0},
+                                        b.hi.x - b.lo.x, b.hi.y - b.lo.y);
+        opening_ =
+            pointToPolygon(shooter.polygon.centroid, shooter.polygon.normal, opening.vertices);
+        std::vector<Rgb> values;
+        for (double f : row_) values.push_back(Rgb(f));
+        display_->setElementValues(values);
+        scale_ = fitScale(row_);
+        scale_.lo = std::max(scale_.lo, scale_.hi * 1e-4); // four decades
+    }
+
+    Scene scene_;
+    Mesh mesh_;
+    std::vector<Polygon> elements_;
+    std::unique_ptr<SceneRenderer> display_;
+    std::unique_ptr<HemicubeRenderer> hemicube_;
+    std::vector<double> row_;
+    int patch_ = 0, resolution_ = 64;
+    double sum_ = 0, largest_ = 0, opening_ = 0;
+    ColourScale scale_;
+};
+
+} // namespace
+
+RAD_DEMO_MAIN(HemicubeRowDemo)
