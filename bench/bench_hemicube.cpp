@@ -217,7 +217,7 @@ void rowBenchmark(benchmark::State& state, bool cull, bool readBack) {
     for (auto _ : state) {
         const Patch& p = mesh.patches[k++ % mesh.patches.size()];
         if (readBack) {
-            row.computeRow({p.polygon, 1, p.elements}, f);
+            row.computeRow({p.polygon, 1, p.elements, {}}, f);
         } else {
             HemicubeDraw d;
             d.skip = p.elements;

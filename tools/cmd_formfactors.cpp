@@ -76,10 +76,10 @@ void run(const FormFactorsOptions& o) {
         settings.resolution = int(R);
         HemicubeRenderer renderer(polygons, settings);
         HemicubeRow row(renderer);
-        for (size_t i = 0; i < n; ++i) row.computeRow({polygons[i], int(K), {int(i)}}, F[i]);
+        for (size_t i = 0; i < n; ++i) row.computeRow({polygons[i], int(K), {int(i)}, {}}, F[i]);
     } else if (o.method == "analytic") {
         AnalyticRow row(polygons);
-        for (size_t i = 0; i < n; ++i) row.computeRow({polygons[i], int(K), {int(i)}}, F[i]);
+        for (size_t i = 0; i < n; ++i) row.computeRow({polygons[i], int(K), {int(i)}, {}}, F[i]);
     } else {
         MonteCarloOptions mc;
         mc.rays = N;
@@ -87,7 +87,7 @@ void run(const FormFactorsOptions& o) {
         MonteCarloRow row(polygons, mc);
         errors.resize(n);
         for (size_t i = 0; i < n; ++i) {
-            row.computeRow({polygons[i], int(K), {int(i)}}, F[i]);
+            row.computeRow({polygons[i], int(K), {int(i)}, {}}, F[i]);
             errors[i] = row.standardErrors();
         }
     }

@@ -162,7 +162,7 @@ void AnalyticRow::computeRow(const Shooter& shooter, std::vector<double>& row) {
     for (int j : shooter.skipReceivers)
         if (j >= 0 && size_t(j) < skip.size()) skip[size_t(j)] = 1;
     // Lambert's exact value from each sample point, weighted by its share of the patch.
-    for (const SamplePoint& s : samplePoints(shooter.polygon, shooter.samples))
+    for (const SamplePoint& s : shooterPoints(shooter))
         for (size_t j = 0; j < receivers_.size(); ++j)
             if (!skip[j])
                 row[j] += s.weight * pointToPolygon(s.position, shooter.polygon.normal,

@@ -22,6 +22,10 @@ void sampleTriangle(const point3& a, const point3& b, const point3& c, int k, do
 }
 } // namespace
 
+std::vector<SamplePoint> shooterPoints(const Shooter& shooter) {
+    return shooter.points.empty() ? samplePoints(shooter.polygon, shooter.samples) : shooter.points;
+}
+
 std::vector<SamplePoint> samplePoints(const Polygon& polygon, int k) {
     assert(k >= 1);
     const auto& v = polygon.vertices;

@@ -52,6 +52,39 @@ int ProgressiveSolver::nextShooter() const {
     return best;
 }
 
+std::vector<SamplePoint> ProgressiveSolver::shootingPoints(int p) const {
+    // Shoot from where the patch's unshot energy is. A patch is lit unevenly (a floor patch half
+    // under a block is dark on that half); shooting from its plain centre would send the lit
+    // half's energy from a point that may be inside the block. So each sample point is weighted
+    // by the unshot power of the element it falls in (k = 1: the energy-weighted centroid).
+    const Patch& patch = mesh_.patches[size_t(p)];
+    if (patch.elements.size() < 2) return {};
+    auto power = [&](int e) {
+        const Rgb& d = dB_[size_t(e)];
+        return (d.r + d.g + d.b) * mesh_.elements[size_t(e)].area;
+    };
+    double total = 0;
+    point3 centroid{0, 0, 0};
+    for (int e : patch.elements) total += power(e), centroid += power(e) * mesh_.elements[size_t(e)].centre;
+    if (!(total > 0)) return {};
+    if (options_.samples <= 1) return {{centroid / total, 1.0}};
+    std::vector<SamplePoint> points = samplePoints(patch.polygon, options_.samples);
+    double sum = 0;
+    for (SamplePoint& s : points) {
+        // The element holding the point: the one whose centre is nearest (elements of a patch
+        // form a grid).
+        int nearest = patch.elements[0];
+        double best = 1e300;
+        for (int e : patch.elements)
+            if (double d = glm::length(mesh_.elements[size_t(e)].centre - s.position); d < best) best = d, nearest = e;
+        s.weight *= power(nearest) / mesh_.elements[size_t(nearest)].area;
+        sum += s.weight;
+    }
+    if (!(sum > 0)) return {};
+    for (SamplePoint& s : points) s.weight /= sum;
+    return points;
+}
+
 int ProgressiveSolver::shoot() {
     const int p = nextShooter();
     if (p < 0) return -1;
@@ -61,7 +94,7 @@ int ProgressiveSolver::shoot() {
     for (int e : patch.elements) dBp += dB_[size_t(e)] * mesh_.elements[size_t(e)].area;
     dBp /= patch.polygon.area;
     // One row of form factors from the patch to every element
-    Shooter shooter{patch.polygon, options_.samples, patch.elements};
+    Shooter shooter{patch.polygon, options_.samples, patch.elements, shootingPoints(p)};
     rows_->computeRow(shooter, row_);
     // Shoot: every element receives dB_p F_pj A_p / A_j and reflects rho_j of it
     const double m2 = mesh_.squareMetresPerUnit();
@@ -160,7 +193,7 @@ void ProgressiveSolver::refine(const Refinement& refinement, FormFactorRow& rows
     size_t done = 0;
     for (int e : refinement.changed) {
         const Element& el = mesh_.elements[size_t(e)];
-        Shooter shooter{mesh_.elementPolygon(e), options_.samples, {e}};
+        Shooter shooter{mesh_.elementPolygon(e), options_.samples, {e}, {}};
         rows.computeRow(shooter, row);
         Rgb gathered{0, 0, 0};
         for (size_t j = 0; j < n; ++j)

@@ -66,6 +66,7 @@ class ProgressiveSolver {
 
   private:
     double patchUnshotPower(int p) const; // sum over bands of dB A, scene units
+    std::vector<SamplePoint> shootingPoints(int p) const; // where patch p's unshot energy is
     const Mesh& mesh_;
     FormFactorRow* rows_;
     ProgressiveOptions options_;

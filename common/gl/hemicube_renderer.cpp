@@ -334,7 +334,7 @@ void HemicubeRow::computeRow(const Shooter& shooter, std::vector<double>& row) {
     HemicubeDraw draw;
     draw.skip = shooter.skipReceivers;
     // One hemicube per sample point of the shooter, weighted by its share of the area.
-    for (const SamplePoint& s : samplePoints(shooter.polygon, shooter.samples)) {
+    for (const SamplePoint& s : shooterPoints(shooter)) {
         renderer_->render(s.position, shooter.polygon.normal, draw);
         renderer_->addRow(s.weight, row);
     }

@@ -119,15 +119,15 @@ TEST(AnalyticRowTest, CentreValueAndRefinementTowardsAreaToArea) {
     EXPECT_EQ(row.receiverCount(), 2u);
     EXPECT_STREQ(row.name(), "analytic");
     std::vector<double> f;
-    row.computeRow({receivers[0], 1, {0}}, f);
+    row.computeRow({receivers[0], 1, {0}, {}}, f);
     ASSERT_EQ(f.size(), 2u);
     EXPECT_EQ(f[0], 0.0);
     EXPECT_NEAR(f[1], 4 * formFactorB3(0.5, 0.5, 1), 1e-12);
     // The midpoint rule on K x K cells: error ~ 1/K^2; at K = 32 well within 1e-4 of C-11.
-    row.computeRow({receivers[0], 32, {0}}, f);
+    row.computeRow({receivers[0], 32, {0}, {}}, f);
     EXPECT_NEAR(f[1], formFactorC11(1, 1, 1), 1e-4);
     double coarse = std::abs(f[1] - formFactorC11(1, 1, 1));
-    row.computeRow({receivers[0], 8, {0}}, f);
+    row.computeRow({receivers[0], 8, {0}, {}}, f);
     EXPECT_GT(std::abs(f[1] - formFactorC11(1, 1, 1)), coarse);
 }
 
@@ -141,7 +141,7 @@ TEST(AnalyticRowTest, ClosedCubeRowsSumToOne) {
     std::vector<double> f;
     for (int k : {1, 3}) {
         for (int i = 0; i < 6; ++i) {
-            row.computeRow({faces[size_t(i)], k, {i}}, f);
+            row.computeRow({faces[size_t(i)], k, {i}, {}}, f);
             double sum = 0;
             for (double x : f) sum += x;
             EXPECT_NEAR(sum, 1.0, 1e-12) << "face " << i << " K " << k;

@@ -80,7 +80,7 @@ TEST(MonteCarlo, ClosedCubeRowsSumToOne) {
     EXPECT_STREQ(row.name(), "montecarlo");
     std::vector<double> f;
     for (int i = 0; i < 6; ++i) {
-        row.computeRow({faces[size_t(i)], 1, {i}}, f);
+        row.computeRow({faces[size_t(i)], 1, {i}, {}}, f);
         double sum = 0;
         for (int j = 0; j < 6; ++j) {
             sum += f[size_t(j)];

@@ -40,9 +40,10 @@ TEST(CornellReference, ProgressiveHemicubeSolveMatchesPathTracedSurfaceMeans) {
         Rgb solved = sum[s] / area[s];
         for (int c = 0; c < 3; ++c) {
             // Tolerance: 4 standard errors of the path tracer, plus 3% for the discretisation.
-            // Measured here: the solve is 0-3% low; most of it comes from patches shooting from
-            // their centre, which for a floor patch half under a block lies inside the block
-            // (50 mm patches halve the gap on the short block, from -2.9% to -2.1%).
+            // Measured here: within 0.8% on every surface but the tall block (+2.6%, about
+            // 3 standard errors of the tracer). Shooting from the plain patch centres instead of
+            // where the unshot energy is made the solve 1-3% low: a floor patch half under a
+            // block shot its lit half's energy from inside the block.
             double tol = 4 * err[c] + 0.03 * mean[c];
             EXPECT_NEAR(solved[c], mean[c], tol) << scene.surfaces[s].name << " band " << c;
             std::printf("%-12s band %d: radiosity %9.4f  path traced %9.4f +- %.4f  (%+.2f%%)\n",

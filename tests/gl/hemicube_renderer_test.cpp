@@ -155,7 +155,7 @@ TEST(HemicubeRenderer, ClosedBoxRowsSumToTheTableTotal) {
         std::vector<double> f;
         for (size_t i = 0; i < mesh.patches.size(); ++i) {
             const Patch& p = mesh.patches[i];
-            row.computeRow({p.polygon, 2, p.elements}, f);
+            row.computeRow({p.polygon, 2, p.elements, {}}, f);
             double sum = 0;
             for (double x : f) sum += x;
             EXPECT_NEAR(sum, expected, 1e-9) << "patch " << i;
