@@ -19,7 +19,7 @@ TEST(RecordedRows, AssembleTheSameSystemAsTheSourceItself) {
     const size_t n = mesh.elements.size();
     std::vector<std::vector<double>> rows(n);
     for (size_t i = 0; i < n; ++i)
-        exact.computeRow({mesh.elementPolygon(int(i)), 1, {int(i)}}, rows[i]);
+        exact.computeRow({mesh.elementPolygon(int(i)), 1, {int(i)}, {}}, rows[i]);
     RecordedRows recorded(rows, n, "analytic, recorded");
     RadiositySystem direct(mesh, exact), replayed(mesh, recorded);
     ASSERT_EQ(replayed.size(), direct.size());
@@ -33,8 +33,8 @@ TEST(RecordedRows, RefusesAShooterItHasNoRowFor) {
     RecordedRows recorded({{0.0, 0.5}}, 2, "test");
     std::vector<double> row;
     EXPECT_THROW(recorded.computeRow({Polygon{}, 1, {}}, row), std::out_of_range);
-    EXPECT_THROW(recorded.computeRow({Polygon{}, 1, {1}}, row), std::out_of_range);
-    recorded.computeRow({Polygon{}, 1, {0}}, row);
+    EXPECT_THROW(recorded.computeRow({Polygon{}, 1, {1}, {}}, row), std::out_of_range);
+    recorded.computeRow({Polygon{}, 1, {0}, {}}, row);
     EXPECT_EQ(row, (std::vector<double>{0.0, 0.5}));
 }
 
