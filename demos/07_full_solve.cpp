@@ -158,7 +158,7 @@ class FullSolveDemo : public Demo {
         HemicubeRow hemicube(*hemicubes_);
         const double start = app.now();
         while (rows_.size() < n && app.now() - start < budget) {
-            Shooter shooter{mesh_.elementPolygon(int(rows_.size())), 1, {int(rows_.size())}};
+            Shooter shooter{mesh_.elementPolygon(int(rows_.size())), 1, {int(rows_.size())}, {}};
             rows_.emplace_back();
             hemicube.computeRow(shooter, rows_.back());
         }

@@ -24,7 +24,7 @@ struct Shooter {
     std::vector<int> skipReceivers; // receivers never counted (the shooter's own elements)
     // When not empty: shoot from these points (weights summing to 1) instead of the k x k grid,
     // e.g. where a patch's unshot energy actually is.
-    std::vector<SamplePoint> points;
+    std::vector<SamplePoint> points = {};
 };
 
 class FormFactorRow {

@@ -32,7 +32,7 @@ TEST(RecordedRows, AssembleTheSameSystemAsTheSourceItself) {
 TEST(RecordedRows, RefusesAShooterItHasNoRowFor) {
     RecordedRows recorded({{0.0, 0.5}}, 2, "test");
     std::vector<double> row;
-    EXPECT_THROW(recorded.computeRow({Polygon{}, 1, {}}, row), std::out_of_range);
+    EXPECT_THROW(recorded.computeRow({Polygon{}, 1, {}, {}}, row), std::out_of_range);
     EXPECT_THROW(recorded.computeRow({Polygon{}, 1, {1}, {}}, row), std::out_of_range);
     recorded.computeRow({Polygon{}, 1, {0}, {}}, row);
     EXPECT_EQ(row, (std::vector<double>{0.0, 0.5}));
