@@ -52,3 +52,31 @@ TEST(CornellReference, ProgressiveHemicubeSolveMatchesPathTracedSurfaceMeans) {
         }
     }
 }
+
+// ANALYTIC.md §5's closed cube with an emitting floor: a fine mesh converges to the true
+// per-face means (which the path tracer measures), not to the one-element-per-face values of the
+// table (1.0909 / 0.1817 / 0.1818), because radiosity varies across each face.
+TEST(CubeReference, FineMeshMatchesPathTracedFaceMeans) {
+    OffscreenContext ctx(16, 16);
+    Scene scene = emittingFloorCube();
+    Mesh mesh = meshScene(scene, {0.25, 0.0625});
+    HemicubeRow rows(mesh, {});
+    ProgressiveOptions po;
+    po.stopFraction = 1e-4;
+    ProgressiveSolver solver(mesh, rows, po);
+    solver.solve();
+    std::vector<double> sum(6, 0), area(6, 0);
+    for (size_t e = 0; e < mesh.elements.size(); ++e) {
+        sum[size_t(mesh.elements[e].surface)] += solver.radiosity()[e].r * mesh.elements[e].area;
+        area[size_t(mesh.elements[e].surface)] += mesh.elements[e].area;
+    }
+    radtest::PathTracer tracer(scene);
+    for (size_t s = 0; s < 6; ++s) {
+        Rgb mean, err;
+        tracer.surfaceMean(int(s), 100000, 99 + s, mean, err);
+        // 4 standard errors of the tracer plus 1% for the mesh (1/16 of a face per element).
+        EXPECT_NEAR(sum[s] / area[s], mean.r, 4 * err.r + 0.01 * mean.r) << scene.surfaces[s].name;
+    }
+    // And the floor is clearly above the table's constant-per-face 1.0909.
+    EXPECT_GT(sum[0] / area[0], 1.0909 + 0.005);
+}

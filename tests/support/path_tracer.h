@@ -9,6 +9,7 @@
 
 #include "core/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
