@@ -38,7 +38,6 @@ class FormFactorRow {
     virtual const char* name() const = 0;
 };
 
-
 // The sample points of a convex polygon: k = 1 gives its centroid; otherwise the centres of the
 // cells of a k x k grid (bilinear on a quad, k² sub-triangles on a triangle, a fan of those for
 // other polygons), each weighted by its cell's area.

@@ -65,7 +65,8 @@ std::vector<SamplePoint> ProgressiveSolver::shootingPoints(int p) const {
     };
     double total = 0;
     point3 centroid{0, 0, 0};
-    for (int e : patch.elements) total += power(e), centroid += power(e) * mesh_.elements[size_t(e)].centre;
+    for (int e : patch.elements)
+        total += power(e), centroid += power(e) * mesh_.elements[size_t(e)].centre;
     if (!(total > 0)) return {};
     if (options_.samples <= 1) return {{centroid / total, 1.0}};
     std::vector<SamplePoint> points = samplePoints(patch.polygon, options_.samples);
@@ -76,7 +77,8 @@ std::vector<SamplePoint> ProgressiveSolver::shootingPoints(int p) const {
         int nearest = patch.elements[0];
         double best = 1e300;
         for (int e : patch.elements)
-            if (double d = glm::length(mesh_.elements[size_t(e)].centre - s.position); d < best) best = d, nearest = e;
+            if (double d = glm::length(mesh_.elements[size_t(e)].centre - s.position); d < best)
+                best = d, nearest = e;
         s.weight *= power(nearest) / mesh_.elements[size_t(nearest)].area;
         sum += s.weight;
     }

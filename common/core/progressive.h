@@ -65,7 +65,7 @@ class ProgressiveSolver {
                 const ProgressCallback& progress = {});
 
   private:
-    double patchUnshotPower(int p) const; // sum over bands of dB A, scene units
+    double patchUnshotPower(int p) const;                 // sum over bands of dB A, scene units
     std::vector<SamplePoint> shootingPoints(int p) const; // where patch p's unshot energy is
     const Mesh& mesh_;
     FormFactorRow* rows_;

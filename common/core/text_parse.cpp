@@ -17,8 +17,10 @@ InputError bad(const std::string& option, const std::string& text, const std::st
 std::vector<std::string> split(const std::string& text, char sep) {
     std::vector<std::string> parts(1);
     for (char c : text) {
-        if (c == sep) parts.emplace_back();
-        else parts.back() += c;
+        if (c == sep)
+            parts.emplace_back();
+        else
+            parts.back() += c;
     }
     return parts;
 }
@@ -39,7 +41,8 @@ long parseInteger(const std::string& text, const std::string& option, long lo, l
     char* end = nullptr;
     errno = 0;
     long x = std::strtol(s, &end, 10);
-    std::string range = "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    std::string range =
+        "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     if (text.empty() || end == s || *end != '\0' || errno == ERANGE || x < lo || x > hi)
         throw bad(option, text, range);
     return x;

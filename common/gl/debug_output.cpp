@@ -9,8 +9,8 @@
 namespace rad {
 
 namespace {
-void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
-                               const GLchar* message, const void* user) {
+void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity,
+                               GLsizei length, const GLchar* message, const void* user) {
     (void)source, (void)id, (void)severity, (void)length, (void)user;
     if (type != GL_DEBUG_TYPE_ERROR) return; // performance hints and the like are not errors
     std::fprintf(stderr, "OpenGL error (RAD_GL_DEBUG): %s\n", message);

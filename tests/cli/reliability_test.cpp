@@ -23,15 +23,17 @@ std::string outDir(const std::string& name) {
 
 // The JSON text with every "seconds" object blanked: timings are the only thing allowed to move.
 std::string withoutTimings(std::string json) {
-    return std::regex_replace(json, std::regex("\"seconds\"\\s*:\\s*\\{[^}]*\\}"), "\"seconds\":{}");
+    return std::regex_replace(json, std::regex("\"seconds\"\\s*:\\s*\\{[^}]*\\}"),
+                              "\"seconds\":{}");
 }
 } // namespace
 
 TEST(Reproducible, SolveCornellTwiceGivesIdenticalFiles) {
     std::string out[2] = {outDir("repro-a"), outDir("repro-b")};
     for (auto& o : out) {
-        auto r = runCommand(exe + " solve cornell --quiet --element-size 70 --size 96x96 --image " + o +
-                            "c.png --hdr " + o + "c.pfm --export " + o + "c.ply --stats " + o + "c.json");
+        auto r = runCommand(exe + " solve cornell --quiet --element-size 70 --size 96x96 --image " +
+                            o + "c.png --hdr " + o + "c.pfm --export " + o + "c.ply --stats " + o +
+                            "c.json");
         ASSERT_EQ(r.status, 0) << r.err;
     }
     for (const char* f : {"c.png", "c.pfm", "c.ply"}) {
@@ -47,7 +49,8 @@ TEST(Reproducible, SolveCornellTwiceGivesIdenticalFiles) {
 TEST(Reproducible, ADemoTwiceGivesIdenticalImages) {
     std::string o = outDir("repro-demo");
     for (const char* name : {"a.png", "b.png"}) {
-        auto r = runCommand(binary("09_progressive-offscreen") + " --size 320x180 --keys tt --out " + o + name);
+        auto r = runCommand(binary("09_progressive-offscreen") +
+                            " --size 320x180 --keys tt --out " + o + name);
         ASSERT_EQ(r.status, 0) << r.err;
     }
     std::string a = slurp(o + "a.png");
@@ -57,11 +60,17 @@ TEST(Reproducible, ADemoTwiceGivesIdenticalImages) {
 
 TEST(BadInput, EveryCommandNamesTheBadSceneFile) {
     std::string o = outDir("bad-scenes");
-    std::string garbage = writeTestFile("bad-scenes/garbage.obj", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10));
-    std::string truncated = writeTestFile("bad-scenes/truncated.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2");
-    std::string rhoObj = writeTestFile("bad-scenes/rho.obj", "mtllib rho.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl w\nf 1 2 3\n");
+    std::string garbage =
+        writeTestFile("bad-scenes/garbage.obj", std::string("\x7f"
+                                                            "ELF\x02\x01\x01\0\0\0",
+                                                            10));
+    std::string truncated =
+        writeTestFile("bad-scenes/truncated.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2");
+    std::string rhoObj = writeTestFile(
+        "bad-scenes/rho.obj", "mtllib rho.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl w\nf 1 2 3\n");
     writeTestFile("bad-scenes/rho.mtl", "newmtl w\nKd 0.5 1.0 0.5\n");
-    std::string noMtl = writeTestFile("bad-scenes/nomtl.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n");
+    std::string noMtl = writeTestFile("bad-scenes/nomtl.obj",
+                                      "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n");
     struct Case {
         std::string scene, fragment;
     } cases[] = {
@@ -76,8 +85,10 @@ TEST(BadInput, EveryCommandNamesTheBadSceneFile) {
         for (auto& c : cases) {
             auto r = runCommand(exe + command + "'" + c.scene + "'");
             EXPECT_EQ(r.status, 1) << command << c.scene << ": " << r.err;
-            EXPECT_NE(r.err.find(c.fragment), std::string::npos) << command << c.scene << ": " << r.err;
-            EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << command << c.scene << ": " << r.err;
+            EXPECT_NE(r.err.find(c.fragment), std::string::npos)
+                << command << c.scene << ": " << r.err;
+            EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1)
+                << command << c.scene << ": " << r.err;
         }
     }
 }
@@ -86,7 +97,8 @@ TEST(BadInput, OutputIntoAMissingFolderFailsAndLeavesNothing) {
     std::string o = outDir("bad-outputs");
     for (const char* option : {"--image", "--hdr", "--stats", "--export"}) {
         std::string target = o + "no-such-folder/out.file";
-        auto r = runCommand(exe + " solve two-squares --quiet --element-size 0.5 " + option + " " + target);
+        auto r = runCommand(exe + " solve two-squares --quiet --element-size 0.5 " + option + " " +
+                            target);
         EXPECT_NE(r.status, 0) << option;
         EXPECT_NE(r.err.find("no-such-folder"), std::string::npos) << option << ": " << r.err;
         EXPECT_FALSE(fs::exists(o + "no-such-folder")) << option;
@@ -101,8 +113,8 @@ TEST(BadInput, OutputIntoAMissingFolderFailsAndLeavesNothing) {
     }
     fs::permissions(o + "read-only", fs::perms::owner_all);
     // No temporary file is ever left beside the outputs.
-    auto r = runCommand(exe + " solve two-squares --quiet --element-size 0.5 --image " + o + "ok.png --stats " + o +
-                        "ok.json");
+    auto r = runCommand(exe + " solve two-squares --quiet --element-size 0.5 --image " + o +
+                        "ok.png --stats " + o + "ok.json");
     ASSERT_EQ(r.status, 0) << r.err;
     for (auto& e : fs::directory_iterator(o))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
@@ -112,7 +124,8 @@ TEST(BadInput, OffscreenDemoNamesABadOutputOrSize) {
     auto r = runCommand(binary("01_form_factor-offscreen") + " --out /no/such/folder/x.png");
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_NE(r.err.find("/no/such/folder"), std::string::npos) << r.err;
-    auto s = runCommand(binary("01_form_factor-offscreen") + " --size 0x0 --out " + std::string(RAD_TEST_OUT) + "/x.png");
+    auto s = runCommand(binary("01_form_factor-offscreen") + " --size 0x0 --out " +
+                        std::string(RAD_TEST_OUT) + "/x.png");
     EXPECT_NE(s.status, 0);
     EXPECT_NE(s.err.find("--size"), std::string::npos) << s.err;
 }

@@ -28,7 +28,8 @@ TEST(TextParse, GoodValues) {
 }
 
 TEST(TextParse, BadValuesNameTheOption) {
-    expectBad([] { parseVector3("1,2", "--eye"); }, "--eye: expected three numbers x,y,z, got '1,2'");
+    expectBad([] { parseVector3("1,2", "--eye"); },
+              "--eye: expected three numbers x,y,z, got '1,2'");
     expectBad([] { parseVector3("1,2,3,4", "--up"); }, "--up");
     expectBad([] { parseVector3("1,,3", "--target"); }, "'1,,3'");
     expectBad([] { parseVector3("1,nan,3", "--eye"); }, "finite");

@@ -29,7 +29,8 @@ class PathTracer {
             for (auto& p : scene.surfaces[s].polygons) {
                 const auto& m = scene.materialOf(scene.surfaces[s]);
                 polys_.push_back({p, int(s), m.rho, m.emission});
-                if (glm::length(m.emission) > 0) emitters_.push_back(int(polys_.size()) - 1), emitterArea_ += p.area;
+                if (glm::length(m.emission) > 0)
+                    emitters_.push_back(int(polys_.size()) - 1), emitterArea_ += p.area;
             }
         scale_ = scene.bounds().diagonal();
     }
@@ -64,12 +65,15 @@ class PathTracer {
     }
 
   private:
-    static double uniform(std::mt19937_64& rng) { return std::uniform_real_distribution<double>(0, 1)(rng); }
+    static double uniform(std::mt19937_64& rng) {
+        return std::uniform_real_distribution<double>(0, 1)(rng);
+    }
 
     static rad::point3 pointIn(const rad::Polygon& p, std::mt19937_64& rng) {
         const auto& v = p.vertices;
         double total = 0;
-        for (size_t f = 1; f + 1 < v.size(); ++f) total += glm::length(glm::cross(v[f] - v[0], v[f + 1] - v[0]));
+        for (size_t f = 1; f + 1 < v.size(); ++f)
+            total += glm::length(glm::cross(v[f] - v[0], v[f + 1] - v[0]));
         double pick = uniform(rng) * total;
         size_t f = 1;
         for (; f + 2 < v.size(); ++f) {
@@ -131,10 +135,12 @@ class PathTracer {
                     double cx = glm::dot(n, d), cy = -glm::dot(light.poly.normal, d);
                     double t;
                     if (cx > 0 && cy > 0 && hit(x, d, r * (1 - 1e-9), t) < 0)
-                        total += throughput * light.emission * (cx * cy / (rad::pi * r2) * emitterArea_);
+                        total +=
+                            throughput * light.emission * (cx * cy / (rad::pi * r2) * emitterArea_);
                 }
             }
-            // Continue along a cosine-distributed direction (pdf cos/pi: the estimator of H is B(y)).
+            // Continue along a cosine-distributed direction (pdf cos/pi: the estimator of H is
+            // B(y)).
             double u1 = uniform(rng), u2 = uniform(rng);
             double sr = std::sqrt(u1), phi = 2 * rad::pi * u2;
             rad::vec3 t1 = std::abs(n.x) > 0.5 ? glm::normalize(glm::cross(n, rad::vec3(0, 1, 0)))
@@ -143,7 +149,8 @@ class PathTracer {
             rad::vec3 d = sr * std::cos(phi) * t1 + sr * std::sin(phi) * t2 + std::sqrt(1 - u1) * n;
             double t;
             int next = hit(x, d, 1e300, t);
-            if (next < 0 || glm::dot(polys_[size_t(next)].poly.normal, d) >= 0) break; // escaped, or a back face
+            if (next < 0 || glm::dot(polys_[size_t(next)].poly.normal, d) >= 0)
+                break; // escaped, or a back face
             // Russian roulette on the throughput.
             double survive = std::min(1.0, std::max({throughput.r, throughput.g, throughput.b}));
             if (survive < 0.5) {
