@@ -120,6 +120,7 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
     mesh.metresPerUnit = scene.metresPerUnit;
     double quantum = std::max(1e-9, scene.bounds().diagonal() * 1e-9);
     Builder b{mesh, quantum, {}};
+    int nextPlane = 0; // smooth pieces, numbered across all surfaces
     double elementSize = options.elementSize > 0 ? options.elementSize : options.patchSize;
     // How many element cuts make one patch cut.
     int perPatch = 1;
@@ -153,7 +154,7 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
         std::vector<std::vector<const Polygon*>> planes;
         for (auto& [r, group] : pieces) planes.push_back(group);
         for (auto& group : planes) {
-            int plane = int(si) * 1000 + int(&group - &planes[0]);
+            const int plane = nextPlane++; // unique over the whole mesh
             auto cuts = conformingCuts(group, elementSize, quantum);
             for (size_t gi = 0; gi < group.size(); ++gi) {
                 const auto& v = group[gi]->vertices;
