@@ -9,8 +9,14 @@
 // light come for free; view independence too: walk through while it solves. Its drawbacks are
 // visible as well: diffuse light only, and slowness (count the shots per second).
 //
+// Walking through stays cheap however many elements there are: the back of every surface is
+// left out (a closed interior never shows it), and the elements far down the nave that cover a
+// pixel or less are drawn in blocks, each with the mean of its elements (core/display_lod). The
+// overlay counts the triangles drawn; d switches to drawing every element.
+//
 // Keys: space pause / resume the shooting, + a hundred shots now, c cathedral / factory,
-// a ambient term, w mesh overlay, ↑ ↓ ← → PgUp PgDn walk; and the shell's keys (h lists them).
+// a ambient term, w mesh overlay, d level of detail, ↑ ↓ ← → PgUp PgDn walk; and the shell's
+// keys (h lists them).
 #include "core/large_scenes.h"
 #include "core/progressive.h"
 #include "gl/hemicube_renderer.h"
@@ -32,6 +38,7 @@ struct Example {
 const Example examples[2] = {{"cathedral:6", "cathédrale", "cathedral", 2, 1},
                              {"factory:4", "usine", "factory", 2, 1}};
 constexpr double frameBudget = 0.03; // seconds of shooting between two frames
+constexpr double lodPixels = 2;      // merge blocks of elements at most this many pixels a side
 
 class ScenesDemo : public Demo {
   public:
@@ -42,6 +49,8 @@ class ScenesDemo : public Demo {
         running_ = true;
         ambient_ = true;
         style_.wireframe = false;
+        style_.cullBackFaces = true;
+        style_.lodPixels = lodPixels;
     }
 
     void step(App&) override { running_ = !running_; }
@@ -55,6 +64,8 @@ class ScenesDemo : public Demo {
             ambient_ = !ambient_;
         else if (k == 'w')
             style_.wireframe = !style_.wireframe;
+        else if (k == 'd')
+            style_.lodPixels = style_.lodPixels > 0 ? 0 : lodPixels;
         else
             return walkKey(app.camera(), k, 1.0); // a metre a step
         shown_ = false;
@@ -100,6 +111,15 @@ class ScenesDemo : public Demo {
         o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver_->shots()) +
                 app.tr(", énergie non émise ", ", unshot energy ") +
                 app.number(100 * solver_->unshotFraction(), 3) + " %" + state);
+        const std::string drawn = std::to_string(renderer_->lastDraw().triangles),
+                          all = std::to_string(renderer_->triangleCount());
+        o.note(style_.lodPixels > 0
+                   ? app.tr("niveau de détail : " + drawn + " triangles dessinés sur " + all +
+                                " (d : tous les éléments)",
+                            "level of detail: " + drawn + " of " + all +
+                                " triangles drawn (d: every element)")
+                   : app.tr("tous les éléments : " + all + " triangles (d : niveau de détail)",
+                            "every element: " + all + " triangles (d: level of detail)"));
         o.note(ambient_ ? app.tr("avec le terme ambiant (a : sans)",
                                  "with the ambient term (a: without)")
                         : app.tr("sans terme ambiant (a : avec)", "no ambient term (a: with it)"));
@@ -113,7 +133,8 @@ class ScenesDemo : public Demo {
             {"+", "cent tirs tout de suite", "a hundred shots now"},
             {"c", "cathédrale / usine", "cathedral / factory"},
             {"a", "terme ambiant", "ambient term"},
-            {"w", "maillage affiché / caché", "show / hide the mesh"}};
+            {"w", "maillage affiché / caché", "show / hide the mesh"},
+            {"d", "niveau de détail / tous les éléments", "level of detail / every element"}};
         for (const KeyHelp& w : walkKeyHelp()) k.push_back(w);
         return k;
     }

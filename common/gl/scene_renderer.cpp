@@ -5,6 +5,8 @@
 #include "gl/shader.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -14,48 +16,63 @@ namespace rad {
 namespace {
 
 // One program per (shading, output) pair, chosen by #defines, so that llvmpipe runs no branch
-// and no lookup it does not need. FLAT: the value is the element's, the same on its corners (a
-// flat varying, exact); else interpolated. OUTPUT: 0 linear radiance, 1 tone-mapped sRGB,
-// 2 false colour.
+// and no lookup it does not need. OUTPUT: 0 linear radiance, 1 tone-mapped sRGB, 2 false colour.
+// FLAT: the value is the element's, the same on its corners, so its colour is worked out once per
+// vertex and passed on as a flat varying (exact, and no per-fragment sRGB power for llvmpipe to
+// pay); else the radiance is interpolated and encoded per fragment.
+const char* sceneShade = R"(
+uniform float valueToRadiance, exposure, scaleLo, scaleHi;
+uniform int scaleLog;
+uniform sampler1D scaleTable;
+float srgb(float x) {
+    x = clamp(x, 0.0, 1.0);
+    return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
+}
+vec4 shade(vec3 value) {
+#if OUTPUT == 2
+    float l = dot(value, vec3(0.2126, 0.7152, 0.0722));
+    float t = scaleLog != 0 ? (l > 0.0 ? (log2(l) - log2(scaleLo)) / (log2(scaleHi) - log2(scaleLo)) : 0.0)
+                            : (l - scaleLo) / (scaleHi - scaleLo);
+    return vec4(textureLod(scaleTable, (clamp(t, 0.0, 1.0) * 255.0 + 0.5) / 256.0, 0.0).rgb, 1.0);
+#elif OUTPUT == 1
+    vec3 d = value * valueToRadiance * exposure;
+    return vec4(srgb(d.r), srgb(d.g), srgb(d.b), 1.0);
+#else
+    return vec4(value * valueToRadiance, 1.0);
+#endif
+}
+)";
+
 const char* sceneVs = R"(
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 vertexValue;
 uniform mat4 clipFromWorld;
 #if FLAT
-flat out vec3 value;
+flat out vec4 shaded;
 #else
 out vec3 value;
 #endif
 void main() {
+#if FLAT
+    shaded = shade(vertexValue);
+#else
     value = vertexValue;
+#endif
     gl_Position = clipFromWorld * vec4(position, 1.0);
 })";
 
 const char* sceneFs = R"(
 #if FLAT
-flat in vec3 value;
+flat in vec4 shaded;
 #else
 in vec3 value;
 #endif
-uniform float valueToRadiance, exposure, scaleLo, scaleHi;
-uniform int scaleLog;
-uniform sampler1D scaleTable;
 out vec4 colour;
-float srgb(float x) {
-    x = clamp(x, 0.0, 1.0);
-    return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
-}
 void main() {
-#if OUTPUT == 2
-    float l = dot(value, vec3(0.2126, 0.7152, 0.0722));
-    float t = scaleLog != 0 ? (l > 0.0 ? (log2(l) - log2(scaleLo)) / (log2(scaleHi) - log2(scaleLo)) : 0.0)
-                            : (l - scaleLo) / (scaleHi - scaleLo);
-    colour = vec4(texture(scaleTable, (clamp(t, 0.0, 1.0) * 255.0 + 0.5) / 256.0).rgb, 1.0);
-#elif OUTPUT == 1
-    vec3 d = value * valueToRadiance * exposure;
-    colour = vec4(srgb(d.r), srgb(d.g), srgb(d.b), 1.0);
+#if FLAT
+    colour = shaded;
 #else
-    colour = vec4(value * valueToRadiance, 1.0);
+    colour = shade(value);
 #endif
 })";
 
@@ -89,7 +106,7 @@ void attribute(GLuint index, GLuint buffer) {
 
 } // namespace
 
-SceneRenderer::SceneRenderer(const Mesh& mesh) {
+SceneRenderer::SceneRenderer(const Mesh& mesh) : lod_(mesh) {
     elementCount_ = int(mesh.elements.size());
     vertexCount_ = int(mesh.vertices.size());
     lineProgram_ = compileProgram(lineVs, lineFs, "scene wireframe");
@@ -105,9 +122,11 @@ SceneRenderer::SceneRenderer(const Mesh& mesh) {
     std::vector<float> cornerPositions;
     std::vector<GLuint> triangles, flatTriangles;
     std::vector<std::pair<GLuint, GLuint>> edges;
+    std::vector<GLuint> firstCorner(static_cast<size_t>(elementCount_));
     for (int e = 0; e < elementCount_; ++e) {
         const Element& el = mesh.elements[size_t(e)];
         GLuint first = GLuint(cornerElement_.size());
+        firstCorner[size_t(e)] = first;
         for (int k = 0; k < el.cornerCount; ++k) {
             const point3& p = mesh.vertices[size_t(el.corners[size_t(k)])];
             cornerPositions.insert(cornerPositions.end(), {float(p.x), float(p.y), float(p.z)});
@@ -132,6 +151,20 @@ SceneRenderer::SceneRenderer(const Mesh& mesh) {
     for (auto [a, b] : edges) edgeIndices.insert(edgeIndices.end(), {a, b});
     triangleCount_ = int(triangles.size() / 3);
     edgeCount_ = int(edges.size());
+    orderedStart_.reserve(lod_.order().size() + 1);
+    for (int e : lod_.order()) {
+        const Element& el = mesh.elements[size_t(e)];
+        orderedStart_.push_back(orderedShared_.size());
+        const GLuint first = firstCorner[size_t(e)];
+        for (int k = 1; k + 1 < el.cornerCount; ++k) {
+            orderedShared_.insert(orderedShared_.end(),
+                                  {GLuint(el.corners[0]), GLuint(el.corners[size_t(k)]),
+                                   GLuint(el.corners[size_t(k + 1)])});
+            orderedFlat_.insert(orderedFlat_.end(),
+                                {first, first + GLuint(k), first + GLuint(k + 1)});
+        }
+    }
+    orderedStart_.push_back(orderedShared_.size());
 
     const size_t floatBytes = sizeof(float);
     glGenVertexArrays(1, &sharedVao_);
@@ -157,6 +190,32 @@ SceneRenderer::SceneRenderer(const Mesh& mesh) {
     flatTriangles_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, flatTriangles.data(),
                                 flatTriangles.size() * sizeof(GLuint), GL_STATIC_DRAW);
 
+    // Level of detail: the same vertices, indices rewritten each frame; merged blocks carry their
+    // own positions and values (6 floats a vertex).
+    glGenBuffers(1, &lodIndices_);
+    glGenVertexArrays(1, &lodFlatVao_);
+    glBindVertexArray(lodFlatVao_);
+    attribute(0, cornerPositions_);
+    attribute(1, cornerValues_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodIndices_);
+    glGenVertexArrays(1, &lodSharedVao_);
+    glBindVertexArray(lodSharedVao_);
+    attribute(0, positions_);
+    attribute(1, vertexValues_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodIndices_);
+    glGenVertexArrays(1, &coarseVao_);
+    glBindVertexArray(coarseVao_);
+    glGenBuffers(1, &coarseVertices_);
+    glBindBuffer(GL_ARRAY_BUFFER, coarseVertices_);
+    const GLsizei stride = 6 * sizeof(float);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glGenBuffers(1, &coarseIndices_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coarseIndices_);
+
     glGenVertexArrays(1, &lineVao_);
     glBindVertexArray(lineVao_);
     attribute(0, positions_);
@@ -180,12 +239,13 @@ SceneRenderer::SceneRenderer(const Mesh& mesh) {
 }
 
 SceneRenderer::~SceneRenderer() {
-    GLuint buffers[] = {positions_,    vertexValues_,  triangles_, cornerPositions_,
-                        cornerValues_, flatTriangles_, edges_};
-    glDeleteBuffers(7, buffers);
+    GLuint buffers[] = {positions_,      vertexValues_,  triangles_, cornerPositions_,
+                        cornerValues_,   flatTriangles_, edges_,     lodIndices_,
+                        coarseVertices_, coarseIndices_};
+    glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
     glDeleteTextures(1, &scaleTexture_);
-    GLuint vaos[] = {sharedVao_, flatVao_, lineVao_};
-    glDeleteVertexArrays(3, vaos);
+    GLuint vaos[] = {sharedVao_, flatVao_, lineVao_, lodFlatVao_, lodSharedVao_, coarseVao_};
+    glDeleteVertexArrays(GLsizei(std::size(vaos)), vaos);
     for (auto& row : programs_)
         for (GLuint p : row)
             if (p) glDeleteProgram(p);
@@ -197,7 +257,8 @@ GLuint SceneRenderer::program(bool flat, int output) const {
     if (!p) {
         std::string head = "#version 330 core\n#define FLAT " + std::to_string(flat ? 1 : 0) +
                            "\n#define OUTPUT " + std::to_string(output) + "\n";
-        p = compileProgram((head + sceneVs).c_str(), (head + sceneFs).c_str(), "scene renderer");
+        p = compileProgram((head + sceneShade + sceneVs).c_str(),
+                           (head + sceneShade + sceneFs).c_str(), "scene renderer");
         glUseProgram(p);
         glUniform1i(glGetUniformLocation(p, "scaleTable"), 0);
     }
@@ -209,6 +270,7 @@ void SceneRenderer::setElementValues(const std::vector<Rgb>& values) {
         throw std::invalid_argument("scene renderer: " + std::to_string(values.size()) +
                                     " element values for " + std::to_string(elementCount_) +
                                     " elements");
+    lod_.setElementValues(values);
     std::vector<float> packed;
     packed.reserve(cornerElement_.size() * 3);
     for (int e : cornerElement_) {
@@ -225,6 +287,7 @@ void SceneRenderer::setVertexValues(const std::vector<Rgb>& values) {
         throw std::invalid_argument("scene renderer: " + std::to_string(values.size()) +
                                     " vertex values for " + std::to_string(vertexCount_) +
                                     " vertices");
+    lod_.setVertexValues(values);
     std::vector<float> packed;
     packed.reserve(values.size() * 3);
     for (const Rgb& v : values) packed.insert(packed.end(), {float(v.r), float(v.g), float(v.b)});
@@ -237,7 +300,13 @@ void SceneRenderer::drawFill(const glm::dmat4& clipFromWorld, const SceneStyle& 
                              int output) const {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE); // both sides: a wall seen from behind still shows its radiosity
+    if (style.cullBackFaces) { // counter-clockwise seen from the front, as the elements are
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
+    } else {
+        glDisable(GL_CULL_FACE); // both sides: a wall seen from behind still shows its radiosity
+    }
     glDisable(GL_BLEND);
     bool flat = style.shading == Shading::flat;
     GLuint p = program(flat, style.falseColour ? 2 : output);
@@ -255,9 +324,65 @@ void SceneRenderer::drawFill(const glm::dmat4& clipFromWorld, const SceneStyle& 
         glEnable(GL_POLYGON_OFFSET_FILL); // push the fill back so the outlines win the depth test
         glPolygonOffset(1.f, 1.f);
     }
-    glBindVertexArray(flat ? flatVao_ : sharedVao_);
-    glDrawElements(GL_TRIANGLES, GLsizei(triangleCount_ * 3), GL_UNSIGNED_INT, nullptr);
+    if (style.lodPixels > 0) {
+        drawLevelOfDetail(clipFromWorld, style);
+    } else {
+        glBindVertexArray(flat ? flatVao_ : sharedVao_);
+        glDrawElements(GL_TRIANGLES, GLsizei(triangleCount_ * 3), GL_UNSIGNED_INT, nullptr);
+        lastDraw_ = {triangleCount_, 0, 0, 0};
+    }
     glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_CULL_FACE);
+}
+
+void SceneRenderer::drawLevelOfDetail(const glm::dmat4& clipFromWorld,
+                                      const SceneStyle& style) const {
+    const bool flat = style.shading == Shading::flat;
+    GLint viewport[4] = {0, 0, 1, 1};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    LodOptions options;
+    options.pixels = style.lodPixels;
+    options.cullBackFaces = style.cullBackFaces;
+    options.flat = flat;
+    lod_.select({clipFromWorld, double(viewport[2]), double(viewport[3])}, options, frame_);
+
+    // The elements drawn as they are: their runs of indices, copied in the order given (nearest
+    // grids first).
+    const std::vector<GLuint>& source = flat ? orderedFlat_ : orderedShared_;
+    frameIndices_.clear();
+    for (const DisplayLod::Span& s : frame_.fine)
+        frameIndices_.insert(frameIndices_.end(),
+                             source.begin() + std::ptrdiff_t(orderedStart_[size_t(s.begin)]),
+                             source.begin() + std::ptrdiff_t(orderedStart_[size_t(s.end)]));
+    // Rewrites a buffer's start, growing its storage only when it is too small (a new storage
+    // every frame would cost llvmpipe fresh pages each time).
+    auto upload = [](GLenum target, size_t& capacity, const void* data, size_t bytes) {
+        if (bytes > capacity) {
+            capacity = bytes + bytes / 2;
+            glBufferData(target, GLsizeiptr(capacity), nullptr, GL_STREAM_DRAW);
+        }
+        glBufferSubData(target, 0, GLsizeiptr(bytes), data);
+    };
+    glBindVertexArray(flat ? lodFlatVao_ : lodSharedVao_);
+    if (!frameIndices_.empty()) {
+        upload(GL_ELEMENT_ARRAY_BUFFER, lodIndexCapacity_, frameIndices_.data(),
+               frameIndices_.size() * sizeof(GLuint));
+        glDrawElements(GL_TRIANGLES, GLsizei(frameIndices_.size()), GL_UNSIGNED_INT, nullptr);
+    }
+    // The merged blocks.
+    if (!frame_.coarseTriangles.empty()) {
+        glBindVertexArray(coarseVao_);
+        glBindBuffer(GL_ARRAY_BUFFER, coarseVertices_);
+        upload(GL_ARRAY_BUFFER, coarseVertexCapacity_, frame_.coarseVertices.data(),
+               frame_.coarseVertices.size() * sizeof(float));
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        upload(GL_ELEMENT_ARRAY_BUFFER, coarseIndexCapacity_, frame_.coarseTriangles.data(),
+               frame_.coarseTriangles.size() * sizeof(std::uint32_t));
+        glDrawElements(GL_TRIANGLES, GLsizei(frame_.coarseTriangles.size()), GL_UNSIGNED_INT,
+                       nullptr);
+    }
+    lastDraw_ = {int((frameIndices_.size() + frame_.coarseTriangles.size()) / 3),
+                 frame_.mergedElements, frame_.coarseBlocks, frame_.culledElements};
 }
 
 void SceneRenderer::draw(const glm::dmat4& clipFromWorld, const SceneStyle& style) const {

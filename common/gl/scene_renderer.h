@@ -15,6 +15,7 @@
 
 #include "core/camera.h"
 #include "core/colour_scale.h"
+#include "core/display_lod.h"
 #include "core/image.h"
 #include "core/mesh.h"
 #include "core/tonemap.h"
@@ -37,6 +38,13 @@ struct SceneStyle {
     ColourScale scale;        // the false-colour scale, in the values' units (W/m²)
     Tonemap tonemap;          // exposure for the ordinary display
     double valueToRadiance = 1 / pi; // radiance per unit value: B/pi for radiosities
+    // For walking through large scenes (core/display_lod). cullBackFaces leaves out the surfaces
+    // seen from behind: radiosity lives on a surface's front side, and in a closed interior the
+    // backs are never in sight. lodPixels > 0 draws a block of elements as one polygon when its
+    // sides span at most that many pixels, and leaves out the blocks outside the view. Both off
+    // by default: batch images and reference images draw every element, both sides.
+    bool cullBackFaces = false;
+    double lodPixels = 0;
 };
 
 class SceneRenderer {
@@ -65,9 +73,17 @@ class SceneRenderer {
     int vertexCount() const { return vertexCount_; }
     int triangleCount() const { return triangleCount_; }
 
+    // What the last draw sent to the Z-buffer: with the level of detail on, fewer triangles than
+    // triangleCount(), and the elements merged into blocks or left out.
+    struct DrawStats {
+        int triangles = 0, mergedElements = 0, coarseBlocks = 0, culledElements = 0;
+    };
+    const DrawStats& lastDraw() const { return lastDraw_; }
+
   private:
     GLuint program(bool flat, int output) const; // compiled on first use
     void drawFill(const glm::dmat4& clipFromWorld, const SceneStyle& style, int output) const;
+    void drawLevelOfDetail(const glm::dmat4& clipFromWorld, const SceneStyle& style) const;
 
     mutable GLuint programs_[2][3] = {{0, 0, 0}, {0, 0, 0}}; // [flat][output]
     GLuint lineProgram_ = 0;
@@ -76,6 +92,17 @@ class SceneRenderer {
     GLuint lineVao_ = 0, edges_ = 0;
     GLuint scaleTexture_ = 0;        // the false-colour table (1D, RGB)
     std::vector<int> cornerElement_; // flat layout: the element of each corner copy
+    // Level of detail: each element's triangles in lod_.order(), in both layouts; a frame copies
+    // the runs it draws into lodIndices_, and its merged blocks into coarseVertices_/Indices_.
+    DisplayLod lod_;
+    std::vector<GLuint> orderedFlat_, orderedShared_;
+    std::vector<size_t> orderedStart_; // where order()[k]'s indices start (one more at the end)
+    GLuint lodIndices_ = 0, lodFlatVao_ = 0, lodSharedVao_ = 0;
+    GLuint coarseVao_ = 0, coarseVertices_ = 0, coarseIndices_ = 0;
+    mutable size_t lodIndexCapacity_ = 0, coarseVertexCapacity_ = 0, coarseIndexCapacity_ = 0;
+    mutable DisplayLod::Frame frame_;
+    mutable std::vector<GLuint> frameIndices_;
+    mutable DrawStats lastDraw_;
     int elementCount_ = 0, vertexCount_ = 0, triangleCount_ = 0, edgeCount_ = 0;
     Bounds bounds_;
 };

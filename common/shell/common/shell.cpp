@@ -104,8 +104,13 @@ void Shell::render() {
     glViewport(0, 0, width_, height_);
     glClearColor(float(background.r), float(background.g), float(background.b), 1);
     glClearDepth(1);
+    glClearStencil(0);
     glDepthMask(GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glStencilMask(0xff);
+    // Stencil too, though no demo uses it: llvmpipe keeps depth and stencil in one 32-bit word,
+    // and clearing both is a plain fill where depth alone is a masked rewrite of every word
+    // (measured: 2.4 ms -> 1.0 ms a frame at 1280x720, bench_large_scene_display).
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     painter_->begin3D(clipFromWorld(Bounds{{-1, -1, -1}, {1, 1, 1}}), width_, height_);
     demo_->draw(*this);
     painter_->flush();
