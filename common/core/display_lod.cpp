@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace rad {
 
@@ -52,6 +54,28 @@ DisplayLod::DisplayLod(const Mesh& mesh) : vertices_(mesh.vertices) {
             const int v = e.corners[size_t(k)];
             if (v >= 0 && size_t(v) < users.size()) ++users[size_t(v)];
         }
+    // Vertices by place (rounded as the mesher rounds them): how many planes have one there.
+    Bounds box;
+    for (const point3& v : mesh.vertices) box.add(v);
+    const double quantum = std::max(1e-9, box.diagonal() * 1e-9);
+    std::map<std::tuple<long long, long long, long long>, int> placeIndex;
+    std::vector<int> vertexPlace(mesh.vertices.size(), -1), vertexPlane(mesh.vertices.size(), -1);
+    std::vector<int> placeUsers;
+    for (const Element& e : mesh.elements)
+        for (int k = 0; k < e.cornerCount; ++k) {
+            const int v = e.corners[size_t(k)];
+            if (v < 0 || size_t(v) >= mesh.vertices.size() || vertexPlane[size_t(v)] >= 0) continue;
+            vertexPlane[size_t(v)] = e.plane;
+            const point3& q = mesh.vertices[size_t(v)];
+            auto [it, added] =
+                placeIndex.try_emplace({std::llround(q.x / quantum), std::llround(q.y / quantum),
+                                        std::llround(q.z / quantum)},
+                                       int(placeUsers.size()));
+            if (added) placeUsers.push_back(0);
+            ++placeUsers[size_t(it->second)]; // one vertex of one plane (vertices are per plane)
+            vertexPlace[size_t(v)] = it->second;
+        }
+    auto placeOf = [&](int v) { return size_t(vertexPlace[size_t(v)]); };
     for (const MeshGrid& mg : mesh.grids) {
         // Still the uniform mesh's cells? (Each cell one unrefined quad on the grid's points,
         // no element in two grids.)
@@ -96,8 +120,9 @@ DisplayLod::DisplayLod(const Mesh& mesh) : vertices_(mesh.vertices) {
                 if (j < g.nv)
                     g.shortestSide = std::min(g.shortestSide, glm::length(at(i, j + 1) - at(i, j)));
             }
-        // Border points used by an element outside the grid: vertices are shared only within
-        // one flat piece, so that element is a coplanar neighbour meeting it there.
+        // Border points where another element meets the grid: one of its plane using the same
+        // vertex, or one of another plane (across a crease) with a vertex at the same place.
+        // Those stay on every merged block's outline, so both sides keep meeting vertex to vertex.
         g.sharedPoint.assign(g.points.size(), 0);
         for (int i = 0; i <= g.nu; ++i)
             for (int j = 0; j <= g.nv; ++j) {
@@ -105,8 +130,21 @@ DisplayLod::DisplayLod(const Mesh& mesh) : vertices_(mesh.vertices) {
                 const int inside = (i > 0 && j > 0) + (i < g.nu && j > 0) + (i > 0 && j < g.nv) +
                                    (i < g.nu && j < g.nv); // cells of the grid around it
                 const size_t p = size_t(i) * (nv + 1) + size_t(j);
-                g.sharedPoint[p] = users[size_t(g.points[p])] > inside;
+                const int v = g.points[p];
+                g.sharedPoint[p] = users[size_t(v)] > inside || placeUsers[placeOf(v)] > 1;
             }
+        // Kept points along each border line, as prefix counts (bottom, top, left, right).
+        for (int line = 0; line < 4; ++line) {
+            const bool alongI = line < 2;
+            const int n = alongI ? g.nu : g.nv, fixed = line == 1 ? g.nv : line == 3 ? g.nu : 0;
+            auto& prefix = g.keptPrefix[size_t(line)];
+            prefix.assign(size_t(n) + 2, 0);
+            for (int x = 0; x <= n; ++x) {
+                const size_t p = alongI ? size_t(x) * (nv + 1) + size_t(fixed)
+                                        : size_t(fixed) * (nv + 1) + size_t(x);
+                prefix[size_t(x) + 1] = prefix[size_t(x)] + g.sharedPoint[p];
+            }
+        }
         grids_.push_back(std::move(g));
     }
     restBegin_ = int(order_.size());
@@ -231,6 +269,16 @@ struct DisplayLod::Walk {
             }
         return any;
     }
+    // The points a block's outline must keep where it lies on the grid's border (corners left
+    // out).
+    int keptOnBorder(int i0, int j0, int i1, int j1) const {
+        auto inner = [&](int line, int lo, int hi) {
+            const auto& p = g->keptPrefix[size_t(line)];
+            return p[size_t(hi)] - p[size_t(lo) + 1];
+        };
+        return (j0 == 0 ? inner(0, i0, i1) : 0) + (j1 == g->nv ? inner(1, i0, i1) : 0) +
+               (i0 == 0 ? inner(2, j0, j1) : 0) + (i1 == g->nu ? inner(3, j0, j1) : 0);
+    }
     // Whether any point of [i0, i1] x [j0, j1] starts a short two-cell side.
     bool canMerge(int i0, int j0, int i1, int j1) const {
         const size_t stride = size_t(g->nv + 2);
@@ -261,6 +309,12 @@ struct DisplayLod::Walk {
             if (i1 - i0 == 1 && j1 - j0 == 1) { // one cell: itself
                 drawnBy[size_t(cellIndex(i0, j0))] = -2;
                 fine(g->first + cellIndex(i0, j0), g->first + cellIndex(i0, j0) + 1);
+            } else if (2 + keptOnBorder(i0, j0, i1, j1) >= 2 * (i1 - i0) * (j1 - j0)) {
+                // Its outline would keep so many border points that its polygon would need as
+                // many triangles as its cells: draw the cells.
+                for (int i = i0; i < i1; ++i)
+                    fine(g->first + cellIndex(i, j0), g->first + cellIndex(i, j1));
+                mark({i0, j0, i1, j1}, -2);
             } else { // small enough each way, or one cell wide that way: one polygon
                 blocks.push_back({i0, j0, i1, j1});
                 mark(blocks.back(), int(blocks.size()) - 1);

@@ -25,6 +25,7 @@
 
 #include "core/mesh.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -83,6 +84,7 @@ class DisplayLod {
         std::vector<double> sums;      // summed-area table of (value * area, area), 4 a point
         std::vector<char> sharedPoint; // per point on its border: met by another element there
         double shortestSide = 0;       // of its cells
+        std::array<std::vector<int>, 4> keptPrefix; // shared points along each border line
     };
     struct Walk; // one select() call's state
 

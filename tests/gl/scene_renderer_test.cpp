@@ -2,13 +2,16 @@
 // or vertex values, flat shading is constant per element, Gouraud reproduces an affine function
 // of position, a uniform surface shows no seam, and the window's tone map agrees with the CPU's.
 #include "core/camera_matrices.h"
+#include "core/large_scenes.h"
 #include "core/mesh.h"
 #include "gl/scene_renderer.h"
 #include "shell/offscreen/offscreen_context.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 using namespace rad;
 
@@ -238,4 +241,61 @@ TEST(SceneRenderer, RefusesValuesOfTheWrongSize) {
     SceneRenderer r(m);
     EXPECT_THROW(r.setElementValues(std::vector<Rgb>(3)), std::invalid_argument);
     EXPECT_THROW(r.setVertexValues(std::vector<Rgb>(m.vertices.size() + 1)), std::invalid_argument);
+}
+
+// The level of detail for walking through large scenes (core/display_lod), as drawn: from the
+// cathedral's own camera (cathedral:12, 54k elements, many under a pixel far down the nave), the
+// image with blocks of up to 3 pixels merged must be the full image but for pixel-sized detail,
+// and must have no hole. (Outlines that skip their neighbours' corners leave 2 holes here.)
+TEST(SceneRenderer, LevelOfDetailDrawsTheSameSurfaceWithFewerTriangles) {
+    const int w = 640, h = 360;
+    OffscreenContext ctx(w, h);
+    const Scene scene = cathedral(12);
+    const Mesh m = meshScene(scene, {0, 0.5});
+    SceneRenderer r(m);
+    std::vector<Rgb> ev(m.elements.size()), vv(m.vertices.size());
+    for (size_t i = 0; i < ev.size(); ++i) // positive everywhere, so a hole reads as zero
+        ev[i] = Rgb(2 + std::sin(m.elements[i].centre.x / 3),
+                    2 + std::cos(m.elements[i].centre.z / 5), 1);
+    for (size_t i = 0; i < vv.size(); ++i)
+        vv[i] = Rgb(2 + std::sin(m.vertices[i].x / 3), 2 + std::cos(m.vertices[i].z / 5), 1);
+    r.setElementValues(ev);
+    r.setVertexValues(vv);
+    for (Shading shading : {Shading::flat, Shading::gouraud}) {
+        SceneStyle full;
+        full.shading = shading;
+        SceneStyle lod = full;
+        lod.lodPixels = 3;
+        const ImageF a = renderRadiance(r, scene.viewCamera(), w, h, full);
+        const int all = r.lastDraw().triangles;
+        const ImageF b = renderRadiance(r, scene.viewCamera(), w, h, lod);
+        const int drawn = r.lastDraw().triangles;
+        EXPECT_LT(drawn, all * 9 / 10) << "the level of detail merged almost nothing";
+        EXPECT_GT(r.lastDraw().mergedElements, 0);
+        int holes = 0, far = 0;
+        double sum = 0, diff = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float* p = a.at(x, y);
+                const float* q = b.at(x, y);
+                const bool covered = p[0] > 0, coveredLod = q[0] > 0;
+                if (covered && !coveredLod) ++holes;
+                for (int c = 0; c < 3; ++c) {
+                    sum += p[c];
+                    diff += std::abs(q[c] - p[c]);
+                    if (std::abs(q[c] - p[c]) > 0.25 * p[c]) ++far;
+                }
+            }
+        std::printf("%s: %d of %d triangles, %d elements merged; holes %d, mean difference "
+                    "%.4f, values off by a quarter %d of %d\n",
+                    shading == Shading::flat ? "flat" : "Gouraud", drawn, all,
+                    r.lastDraw().mergedElements, holes, diff / sum, far, 3 * w * h);
+        // No pixel the full mesh covers is left empty: the merged outlines meet their
+        // neighbours vertex to vertex.
+        EXPECT_EQ(holes, 0);
+        // Blocks are at most 3 pixels a side, so only pixel-scale detail changes: on average
+        // under 1% of the radiance, and few values off by a quarter.
+        EXPECT_LT(diff / sum, 0.01);
+        EXPECT_LT(far, w * h * 3 / 100);
+    }
 }
