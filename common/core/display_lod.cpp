@@ -32,7 +32,7 @@ glm::dvec4 eyeOf(const glm::dmat4& m) {
 }
 
 // Which sides of the clip volume a point is outside of, one bit a side.
-int outcode(const glm::dvec4& c) {
+inline int outcode(const glm::dvec4& c) {
     int m = 0;
     if (c.x < -c.w) m |= 1;
     if (c.x > c.w) m |= 2;
@@ -112,6 +112,7 @@ DisplayLod::DisplayLod(const Mesh& mesh) : vertices_(mesh.vertices) {
         auto at = [&](int i, int j) {
             return mesh.vertices[size_t(g.points[size_t(i) * (nv + 1) + size_t(j)])];
         };
+        g.corners = {at(0, 0), at(g.nu, 0), at(g.nu, g.nv), at(0, g.nv)};
         g.shortestSide = 1e300;
         for (int i = 0; i <= g.nu; ++i)
             for (int j = 0; j <= g.nv; ++j) {
@@ -189,28 +190,44 @@ void DisplayLod::setVertexValues(const std::vector<Rgb>& values) {
 }
 
 // One select() call: the view's numbers, and the grid being walked.
+struct LodBlock {
+    int i0, j0, i1, j1; // cells [i0, i1) x [j0, j1)
+};
+
+// Per-grid working arrays, kept from call to call (they grow to the largest grid once).
+struct LodScratch {
+    // The current grid's points: outside which sides of the view (outcode), where on the
+    // screen (pixels), whether behind the eye; where short two-cell sides start (prefix counts).
+    std::vector<int> codeAt, mergeable;
+    std::vector<float> screenX, screenY;
+    std::vector<char> behind;
+    std::vector<std::pair<int, int>> outline;    // a merged block's outline
+    std::vector<LodBlock> blocks;                // the current grid's merged blocks
+    std::vector<int> drawnBy;                    // per cell: its block, -2 as it is, -1 not drawn
+    std::vector<int> side;                       // grid positions along one side of a block
+    std::vector<std::pair<double, int>> visible; // grids in view, by depth
+};
+
 struct DisplayLod::Walk {
-    Walk(const DisplayLod& l, const LodOptions& o, Frame& f, const LodView& view)
+    Walk(const DisplayLod& l, const LodOptions& o, Frame& f, const LodView& view, LodScratch& s)
         : lod(l), options(o), frame(f), clip(view.clipFromWorld), halfWidth(view.width / 2),
-          halfHeight(view.height / 2) {}
+          halfHeight(view.height / 2), codeAt(s.codeAt), mergeable(s.mergeable), screenX(s.screenX),
+          screenY(s.screenY), behind(s.behind), outline(s.outline), blocks(s.blocks),
+          drawnBy(s.drawnBy), side(s.side) {}
     const DisplayLod& lod;
     const LodOptions& options;
     Frame& frame;
     glm::dmat4 clip;
     double halfWidth = 1, halfHeight = 1; // NDC to pixels
     const Grid* g = nullptr;
-    // The current grid's points: outside which sides of the view (outcode), and where on the
-    // screen (pixels; NaN behind the eye).
-    std::vector<int> codeAt, mergeable;
-    std::vector<float> screenX, screenY;
-    std::vector<char> behind;
-    std::vector<std::pair<int, int>> outline; // scratch: a merged block's outline
-    struct Block {
-        int i0, j0, i1, j1;
-    };
-    std::vector<Block> blocks; // the current grid's merged blocks
-    std::vector<int> drawnBy;  // per cell: its block, or -2 drawn as it is, or -1 not drawn
-    std::vector<int> side;     // scratch: grid positions along one side of a block
+    std::vector<int>&codeAt, &mergeable;
+    std::vector<float>&screenX, &screenY;
+    std::vector<char>& behind;
+    std::vector<std::pair<int, int>>& outline;
+    using Block = LodBlock;
+    std::vector<Block>& blocks;
+    std::vector<int>& drawnBy;
+    std::vector<int>& side;
 
     size_t pointIndex(int i, int j) const { return size_t(i) * size_t(g->nv + 1) + size_t(j); }
     point3 at(int i, int j) const { return lod.vertices_[size_t(g->points[pointIndex(i, j)])]; }
@@ -219,7 +236,8 @@ struct DisplayLod::Walk {
     double pixels(int ia, int ja, int ib, int jb) const {
         const size_t a = pointIndex(ia, ja), b = pointIndex(ib, jb);
         if (behind[a] | behind[b]) return 1e300;
-        return std::hypot(screenX[b] - screenX[a], screenY[b] - screenY[a]);
+        const float dx = screenX[b] - screenX[a], dy = screenY[b] - screenY[a];
+        return std::sqrt(dx * dx + dy * dy);
     }
     bool within(size_t a, size_t b, float limit2) const { // at most sqrt(limit2) pixels apart
         const float dx = screenX[b] - screenX[a], dy = screenY[b] - screenY[a];
@@ -442,7 +460,8 @@ void DisplayLod::select(const LodView& view, const LodOptions& options, Frame& f
     frame.coarseTriangles.clear();
     frame.fineElements = frame.mergedElements = frame.coarseBlocks = frame.culledElements = 0;
 
-    Walk walk(*this, options, frame, view);
+    thread_local LodScratch scratch; // select() may run on several threads, not re-entrantly
+    Walk walk(*this, options, frame, view, scratch);
     const glm::dmat4& m = view.clipFromWorld;
 
     glm::dvec4 eye = eyeOf(m);
@@ -450,8 +469,8 @@ void DisplayLod::select(const LodView& view, const LodOptions& options, Frame& f
     if (perspective) eye /= eye.w;
 
     // The grids in view, nearest first (by the nearest corner's depth).
-    std::vector<std::pair<double, int>> visible;
-    visible.reserve(grids_.size());
+    std::vector<std::pair<double, int>>& visible = scratch.visible;
+    visible.clear();
     for (size_t k = 0; k < grids_.size(); ++k) {
         const Grid& g = grids_[k];
         const int count = g.nu * g.nv;
@@ -461,8 +480,7 @@ void DisplayLod::select(const LodView& view, const LodOptions& options, Frame& f
             continue;
         }
         walk.g = &g;
-        const point3 p[4] = {walk.at(0, 0), walk.at(g.nu, 0), walk.at(g.nu, g.nv),
-                             walk.at(0, g.nv)};
+        const std::array<point3, 4>& p = g.corners;
         int code = ~0;
         double wMin = 1e300;
         for (const point3& q : p) {
@@ -494,9 +512,7 @@ void DisplayLod::select(const LodView& view, const LodOptions& options, Frame& f
             const glm::dvec3 e(eye);
             const double h = std::abs(glm::dot(g.normal, e - g.origin));
             double far2 = 0;
-            for (const point3& q :
-                 {walk.at(0, 0), walk.at(g.nu, 0), walk.at(g.nu, g.nv), walk.at(0, g.nv)})
-                far2 = std::max(far2, glm::dot(q - e, q - e));
+            for (const point3& q : g.corners) far2 = std::max(far2, glm::dot(q - e, q - e));
             // Two cells, with a margin of 1.5 for the small-side approximation.
             tooNear = 2 * g.shortestSide * perUnit * h / far2 > 1.5 * options.pixels;
         } else if (options.pixels <= 0) {
