@@ -1,35 +1,21 @@
 // Jacobi on the full system: every element gathers from the previous sweep's values only,
 //   B_i(k+1) = E_i + rho_i sum_j F_ij B_j(k)
-// (a sweep is one multiplication by F). Kept to compare with Gauss-Seidel.
+// (a sweep is one multiplication by F). Kept to compare with Gauss-Seidel; the rest (start,
+// residual, history, stopping) is core/iterative_solver.h.
 #pragma once
 
-#include "core/radiosity_system.h"
+#include "core/iterative_solver.h"
 
 namespace rad {
 
-class Jacobi {
+class Jacobi : public IterativeSolver {
   public:
     // Starts from B = E.
-    explicit Jacobi(const RadiositySystem& system, IterativeOptions options = {});
+    explicit Jacobi(const RadiositySystem& system, IterativeOptions options = {})
+        : IterativeSolver(system, options, "jacobi") {}
 
-    void restart(std::vector<Radiosity> start); // a new starting B (e.g. after refinement)
-    double sweep();                             // one sweep; returns the residual after it
-    bool converged() const { return residual_ < options_.tolerance; }
-    // Sweeps until converged or maxIterations; returns the number of sweeps done by this call.
-    int solve(const ProgressCallback& progress = {});
-
-    const std::vector<Radiosity>& radiosity() const { return B_; }
-    double residual() const { return residual_; }
-    int iterations() const { return int(history_.size()); }
-    const std::vector<IterationRecord>& history() const { return history_; }
-    const IterativeOptions& options() const { return options_; }
-
-  private:
-    const RadiositySystem& system_;
-    IterativeOptions options_;
-    std::vector<Radiosity> B_;
-    double residual_;
-    std::vector<IterationRecord> history_;
+  protected:
+    void update(std::vector<Radiosity>& B) const override;
 };
 
 } // namespace rad
