@@ -166,15 +166,13 @@ void HemicubeRenderer::upload(const Bounds& bounds) {
                  GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-    glGenBuffers(1, &ibo_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_.id());
     glBindVertexArray(0);
-    glGenBuffers(1, &idBuffer_);
-    glBindBuffer(GL_TEXTURE_BUFFER, idBuffer_);
-    glBufferData(GL_TEXTURE_BUFFER, 4, nullptr, GL_STREAM_DRAW);
+    const uint32_t none = 0;
+    idBuffer_.upload(GL_TEXTURE_BUFFER, &none, sizeof none);
     glGenTextures(1, &idTexture_);
     glBindTexture(GL_TEXTURE_BUFFER, idTexture_);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, idBuffer_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, idBuffer_.id());
     glBindTexture(GL_TEXTURE_BUFFER, 0);
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTriangles_);
@@ -185,9 +183,7 @@ HemicubeRenderer::~HemicubeRenderer() {
     glDeleteFramebuffers(1, &fbo_);
     glDeleteRenderbuffers(1, &depth_);
     glDeleteTextures(1, &colour_);
-    glDeleteBuffers(1, &ibo_);
     glDeleteTextures(1, &idTexture_);
-    glDeleteBuffers(1, &idBuffer_);
     glDeleteBuffers(1, &vbo_);
     glDeleteVertexArrays(1, &vao_);
 }
@@ -271,12 +267,8 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
 
     glUseProgram(program_);
     glBindVertexArray(vao_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(all.size() * sizeof(uint32_t)), all.data(),
-                 GL_STREAM_DRAW);
-    glBindBuffer(GL_TEXTURE_BUFFER, idBuffer_);
-    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(std::max<size_t>(1, ids.size()) * sizeof(uint32_t)),
-                 ids.empty() ? nullptr : ids.data(), GL_STREAM_DRAW);
+    indexBuffer_.upload(GL_ELEMENT_ARRAY_BUFFER, all.data(), all.size() * sizeof(uint32_t));
+    idBuffer_.upload(GL_TEXTURE_BUFFER, ids.data(), ids.size() * sizeof(uint32_t));
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
     GLint previousTexture = 0, previousUnit = 0;
     glGetIntegerv(GL_ACTIVE_TEXTURE, &previousUnit);

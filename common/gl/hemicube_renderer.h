@@ -12,6 +12,7 @@
 #include "core/hemicube.h"
 #include "core/mesh.h"
 #include "gl/gl.h"
+#include "gl/stream_buffer.h"
 
 #include <cstdint>
 #include <memory>
@@ -90,8 +91,9 @@ class HemicubeRenderer {
     std::vector<uint32_t> outcodes_;                       // per vertex, this row
     std::vector<uint32_t> items_;
     size_t lastTriangles_ = 0;
-    GLuint program_ = 0, vao_ = 0, vbo_ = 0, ibo_ = 0, fbo_ = 0, colour_ = 0, depth_ = 0;
-    GLuint idBuffer_ = 0, idTexture_ = 0;
+    GLuint program_ = 0, vao_ = 0, vbo_ = 0, fbo_ = 0, colour_ = 0, depth_ = 0;
+    StreamBuffer indexBuffer_, idBuffer_; // this row's triangles and their ids, rewritten per row
+    GLuint idTexture_ = 0;
     GLint clipFromWorldLoc_ = -1, firstTriangleLoc_ = -1, maxTriangles_ = 0;
 };
 

@@ -192,29 +192,26 @@ SceneRenderer::SceneRenderer(const Mesh& mesh) : lod_(mesh) {
 
     // Level of detail: the same vertices, indices rewritten each frame; merged blocks carry their
     // own positions and values (6 floats a vertex).
-    glGenBuffers(1, &lodIndices_);
     glGenVertexArrays(1, &lodFlatVao_);
     glBindVertexArray(lodFlatVao_);
     attribute(0, cornerPositions_);
     attribute(1, cornerValues_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodIndices_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodIndices_.id());
     glGenVertexArrays(1, &lodSharedVao_);
     glBindVertexArray(lodSharedVao_);
     attribute(0, positions_);
     attribute(1, vertexValues_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodIndices_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodIndices_.id());
     glGenVertexArrays(1, &coarseVao_);
     glBindVertexArray(coarseVao_);
-    glGenBuffers(1, &coarseVertices_);
-    glBindBuffer(GL_ARRAY_BUFFER, coarseVertices_);
+    glBindBuffer(GL_ARRAY_BUFFER, coarseVertices_.id());
     const GLsizei stride = 6 * sizeof(float);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
                           reinterpret_cast<const void*>(3 * sizeof(float)));
-    glGenBuffers(1, &coarseIndices_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coarseIndices_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coarseIndices_.id());
 
     glGenVertexArrays(1, &lineVao_);
     glBindVertexArray(lineVao_);
@@ -239,9 +236,8 @@ SceneRenderer::SceneRenderer(const Mesh& mesh) : lod_(mesh) {
 }
 
 SceneRenderer::~SceneRenderer() {
-    GLuint buffers[] = {positions_,      vertexValues_,  triangles_, cornerPositions_,
-                        cornerValues_,   flatTriangles_, edges_,     lodIndices_,
-                        coarseVertices_, coarseIndices_};
+    GLuint buffers[] = {positions_,    vertexValues_,  triangles_, cornerPositions_,
+                        cornerValues_, flatTriangles_, edges_};
     glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
     glDeleteTextures(1, &scaleTexture_);
     GLuint vaos[] = {sharedVao_, flatVao_, lineVao_, lodFlatVao_, lodSharedVao_, coarseVao_};
@@ -354,30 +350,20 @@ void SceneRenderer::drawLevelOfDetail(const glm::dmat4& clipFromWorld,
         frameIndices_.insert(frameIndices_.end(),
                              source.begin() + std::ptrdiff_t(orderedStart_[size_t(s.begin)]),
                              source.begin() + std::ptrdiff_t(orderedStart_[size_t(s.end)]));
-    // Rewrites a buffer's start, growing its storage only when it is too small (a new storage
-    // every frame would cost llvmpipe fresh pages each time).
-    auto upload = [](GLenum target, size_t& capacity, const void* data, size_t bytes) {
-        if (bytes > capacity) {
-            capacity = bytes + bytes / 2;
-            glBufferData(target, GLsizeiptr(capacity), nullptr, GL_STREAM_DRAW);
-        }
-        glBufferSubData(target, 0, GLsizeiptr(bytes), data);
-    };
     glBindVertexArray(flat ? lodFlatVao_ : lodSharedVao_);
     if (!frameIndices_.empty()) {
-        upload(GL_ELEMENT_ARRAY_BUFFER, lodIndexCapacity_, frameIndices_.data(),
-               frameIndices_.size() * sizeof(GLuint));
+        lodIndices_.upload(GL_ELEMENT_ARRAY_BUFFER, frameIndices_.data(),
+                           frameIndices_.size() * sizeof(GLuint));
         glDrawElements(GL_TRIANGLES, GLsizei(frameIndices_.size()), GL_UNSIGNED_INT, nullptr);
     }
     // The merged blocks.
     if (!frame_.coarseTriangles.empty()) {
         glBindVertexArray(coarseVao_);
-        glBindBuffer(GL_ARRAY_BUFFER, coarseVertices_);
-        upload(GL_ARRAY_BUFFER, coarseVertexCapacity_, frame_.coarseVertices.data(),
-               frame_.coarseVertices.size() * sizeof(float));
+        coarseVertices_.upload(GL_ARRAY_BUFFER, frame_.coarseVertices.data(),
+                               frame_.coarseVertices.size() * sizeof(float));
         glBindBuffer(GL_ARRAY_BUFFER, 0);
-        upload(GL_ELEMENT_ARRAY_BUFFER, coarseIndexCapacity_, frame_.coarseTriangles.data(),
-               frame_.coarseTriangles.size() * sizeof(std::uint32_t));
+        coarseIndices_.upload(GL_ELEMENT_ARRAY_BUFFER, frame_.coarseTriangles.data(),
+                              frame_.coarseTriangles.size() * sizeof(std::uint32_t));
         glDrawElements(GL_TRIANGLES, GLsizei(frame_.coarseTriangles.size()), GL_UNSIGNED_INT,
                        nullptr);
     }

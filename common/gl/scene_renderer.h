@@ -20,6 +20,7 @@
 #include "core/mesh.h"
 #include "core/tonemap.h"
 #include "gl/gl.h"
+#include "gl/stream_buffer.h"
 
 #include <vector>
 
@@ -97,9 +98,8 @@ class SceneRenderer {
     DisplayLod lod_;
     std::vector<GLuint> orderedFlat_, orderedShared_;
     std::vector<size_t> orderedStart_; // where order()[k]'s indices start (one more at the end)
-    GLuint lodIndices_ = 0, lodFlatVao_ = 0, lodSharedVao_ = 0;
-    GLuint coarseVao_ = 0, coarseVertices_ = 0, coarseIndices_ = 0;
-    mutable size_t lodIndexCapacity_ = 0, coarseVertexCapacity_ = 0, coarseIndexCapacity_ = 0;
+    mutable StreamBuffer lodIndices_, coarseVertices_, coarseIndices_;
+    GLuint lodFlatVao_ = 0, lodSharedVao_ = 0, coarseVao_ = 0;
     mutable DisplayLod::Frame frame_;
     mutable std::vector<GLuint> frameIndices_;
     mutable DrawStats lastDraw_;
