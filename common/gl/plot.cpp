@@ -2,8 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace rad {
+
+std::vector<double> axisTicks(double lo, double hi, bool log) {
+    if (!log) return {lo, 0.5 * (lo + hi), hi};
+    std::vector<double> v{std::pow(10.0, lo)};
+    const double margin = 0.15 * (hi - lo); // inner labels clear of the ends
+    for (double k = std::ceil(lo); k < hi; k += 1)
+        if (k > lo + margin && k < hi - margin) v.push_back(std::pow(10.0, k));
+    if (v.size() == 1) { // no power of ten inside: the middle, rounded to 1, 2 or 5 x 10^k
+        const double mid = std::pow(10.0, 0.5 * (lo + hi)), e = std::floor(std::log10(mid));
+        const double m = mid / std::pow(10.0, e);
+        v.push_back((m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * std::pow(10.0, e));
+    }
+    v.push_back(std::pow(10.0, hi));
+    return v;
+}
 
 void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
               const std::function<std::string(double)>& format) {
@@ -37,15 +53,18 @@ void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
     t.add(plot.title, f.x + pad, f.y + pad + t.ascent(ts), ts, ink, Weight::bold);
     p.line({left, bottom, 0}, {right, bottom, 0}, ink, 1.5);
     p.line({left, bottom, 0}, {left, top, 0}, ink, 1.5);
-    // Ticks: both ends and the middle of each axis.
-    for (int k = 0; k <= 2; ++k) {
-        double a = x0 + (x1 - x0) * k / 2, b = y0 + (y1 - y0) * k / 2;
-        double xv = plot.logX ? std::pow(10.0, a) : a, yv = plot.logY ? std::pow(10.0, b) : b;
-        point3 xp = px({xv, plot.logY ? std::pow(10.0, y0) : y0}),
-               yp = px({plot.logX ? std::pow(10.0, x0) : x0, yv});
-        std::string xs = format(xv), ys = format(yv);
+    const double xEnd = plot.logX ? std::pow(10.0, x0) : x0,
+                 yEnd = plot.logY ? std::pow(10.0, y0) : y0;
+    for (double xv : axisTicks(x0, x1, plot.logX)) {
+        const point3 xp = px({xv, yEnd});
+        const std::string xs = format(xv);
         t.add(xs, xp.x - t.width(xs, ts * 0.85) / 2, bottom + t.lineHeight(ts * 0.85), ts * 0.85,
               ink);
+    }
+    const std::vector<double> yt = axisTicks(y0, y1, plot.logY);
+    for (size_t k = 0; k < yt.size(); ++k) {
+        const point3 yp = px({xEnd, yt[k]});
+        const std::string ys = format(yt[k]);
         t.add(ys, left - t.width(ys, ts * 0.85) - 6, yp.y + t.ascent(ts * 0.85) * 0.4, ts * 0.85,
               ink);
         if (k > 0) p.line({left, yp.y, 0}, {right, yp.y, 0}, faint, 1);

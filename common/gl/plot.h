@@ -29,6 +29,11 @@ struct PlotFrame {
     double textSize = 22;
 };
 
+// The tick values of an axis whose range is [lo, hi] in axis units (log10 of the values on a
+// logarithmic axis): both ends, and between them the middle (linear) or the powers of ten
+// (logarithmic; the middle rounded to 1, 2 or 5 x 10^k when the range holds none). In data units.
+std::vector<double> axisTicks(double lo, double hi, bool log);
+
 // Queues the plot: a dark panel, axes, ticks, series, marks. `format` writes tick values.
 void drawPlot(Painter& painter, TextRenderer& text, const Plot& plot, const PlotFrame& frame,
               const std::function<std::string(double)>& format);

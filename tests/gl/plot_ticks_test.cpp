@@ -1,0 +1,34 @@
+// The overlay plots' ticks (gl/plot): ends and middle on a linear axis; on a logarithmic one the
+// powers of ten between the ends, or a round middle, never an odd value such as 22.6.
+#include "gl/plot.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace rad;
+
+namespace {
+void expectTicks(const std::vector<double>& got, const std::vector<double>& want) {
+    ASSERT_EQ(got.size(), want.size());
+    for (size_t k = 0; k < want.size(); ++k) EXPECT_NEAR(got[k], want[k], 1e-9 * want[k]) << k;
+}
+} // namespace
+
+TEST(PlotTicks, LinearAxisHasItsEndsAndMiddle) {
+    expectTicks(axisTicks(0, 10, false), {0, 5, 10});
+}
+
+TEST(PlotTicks, LogAxisTicksThePowersOfTenInside) {
+    // Demo 4's hemicube resolutions, 2 to 256: 10 and 100 between the ends, not 22.6.
+    expectTicks(axisTicks(std::log10(2.0), std::log10(256.0), true), {2, 10, 100, 256});
+    expectTicks(axisTicks(-2, 0, true), {0.01, 0.1, 1});
+}
+
+TEST(PlotTicks, LogAxisWithoutAPowerOfTenGetsARoundMiddle) {
+    // 3 to 8: the geometric middle 4.9 is shown as 5.
+    expectTicks(axisTicks(std::log10(3.0), std::log10(8.0), true), {3, 5, 8});
+    // A power of ten too close to an end is left out (the labels would overlap): 9 to 200.
+    const auto t = axisTicks(std::log10(9.0), std::log10(200.0), true);
+    expectTicks(t, {9, 100, 200});
+}
