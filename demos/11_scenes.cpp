@@ -12,7 +12,8 @@
 // Walking through stays cheap however many elements there are: the back of every surface is
 // left out (a closed interior never shows it), and the elements far down the nave that cover a
 // pixel or less are drawn in blocks, each with the mean of its elements (core/display_lod). The
-// overlay counts the triangles drawn; d switches to drawing every element.
+// overlay counts the triangles drawn, the mesh overlay (w) outlines what is drawn (elements near,
+// blocks far), and d switches to drawing every element.
 //
 // Keys: space pause / resume the shooting, + a hundred shots now, c cathedral / factory,
 // a ambient term, w mesh overlay, d level of detail, ↑ ↓ ← → PgUp PgDn walk; and the shell's

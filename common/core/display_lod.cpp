@@ -429,11 +429,17 @@ struct DisplayLod::Walk {
         };
         const auto base = std::uint32_t(frame.coarseVertices.size() / 6);
         const auto n = std::uint32_t(outline.size());
+        auto outlineOf = [&](std::uint32_t first, std::uint32_t count) { // for the wireframe
+            for (std::uint32_t k = 0; k < count; ++k)
+                frame.coarseOutlines.insert(frame.coarseOutlines.end(),
+                                            {first + k, first + (k + 1) % count});
+        };
         // A fan from a corner whose two sides have no T-vertex covers every other side segment
         // with a triangle edge: n - 2 triangles. (Corner c starts side c and ends side c - 1.)
         for (int c = 0; c < 4; ++c)
             if (plain(c) && plain((c + 3) % 4)) {
                 for (auto [i, j] : outline) push(at(i, j), valueAt(i, j));
+                outlineOf(base, n);
                 const auto apex = std::uint32_t(sideStart[c]);
                 for (std::uint32_t k = 1; k + 1 < n; ++k)
                     frame.coarseTriangles.insert(
@@ -448,6 +454,7 @@ struct DisplayLod::Walk {
                                         valueAt(bl.i1, bl.j1) + valueAt(bl.i0, bl.j1));
         push(centre, centreValue);
         for (auto [i, j] : outline) push(at(i, j), valueAt(i, j));
+        outlineOf(base + 1, n);
         for (std::uint32_t k = 0; k < n; ++k)
             frame.coarseTriangles.insert(frame.coarseTriangles.end(),
                                          {base, base + 1 + k, base + 1 + (k + 1) % n});
@@ -458,6 +465,7 @@ void DisplayLod::select(const LodView& view, const LodOptions& options, Frame& f
     frame.fine.clear();
     frame.coarseVertices.clear();
     frame.coarseTriangles.clear();
+    frame.coarseOutlines.clear();
     frame.fineElements = frame.mergedElements = frame.coarseBlocks = frame.culledElements = 0;
 
     thread_local LodScratch scratch; // select() may run on several threads, not re-entrantly

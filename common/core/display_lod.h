@@ -66,9 +66,10 @@ class DisplayLod {
         // The merged blocks as indexed triangles: 6 floats a vertex (x, y, z, r, g, b).
         std::vector<float> coarseVertices;
         std::vector<std::uint32_t> coarseTriangles;
-        int fineElements = 0;   // drawn as they are
-        int mergedElements = 0; // drawn inside merged blocks
-        int coarseBlocks = 0;   // merged blocks
+        std::vector<std::uint32_t> coarseOutlines; // their outlines, as pairs (for a wireframe)
+        int fineElements = 0;                      // drawn as they are
+        int mergedElements = 0;                    // drawn inside merged blocks
+        int coarseBlocks = 0;                      // merged blocks
         int culledElements = 0; // left out (outside the view, or seen from behind)
     };
     // What to draw for this view, into `frame` (its storage is reused from call to call).

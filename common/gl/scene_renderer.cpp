@@ -9,6 +9,7 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 
 namespace rad {
@@ -165,6 +166,31 @@ SceneRenderer::SceneRenderer(const Mesh& mesh) : lod_(mesh) {
         }
     }
     orderedStart_.push_back(orderedShared_.size());
+    // Each edge belongs to one element (the first in the mesh that has it), which draws it: an
+    // edge is drawn once while both its elements are; when the other is merged into a block, the
+    // block's outline draws it.
+    std::vector<std::tuple<GLuint, GLuint, int>> owners;
+    for (int e = 0; e < elementCount_; ++e) {
+        const Element& el = mesh.elements[size_t(e)];
+        for (int k = 0; k < el.cornerCount; ++k) {
+            const GLuint a = GLuint(el.corners[size_t(k)]),
+                         b = GLuint(el.corners[size_t((k + 1) % el.cornerCount)]);
+            owners.emplace_back(std::min(a, b), std::max(a, b), e);
+        }
+    }
+    std::sort(owners.begin(), owners.end());
+    std::vector<std::vector<std::pair<GLuint, GLuint>>> owned(static_cast<size_t>(elementCount_));
+    for (size_t k = 0; k < owners.size(); ++k)
+        if (k == 0 || std::get<0>(owners[k]) != std::get<0>(owners[k - 1]) ||
+            std::get<1>(owners[k]) != std::get<1>(owners[k - 1]))
+            owned[size_t(std::get<2>(owners[k]))].push_back(
+                {std::get<0>(owners[k]), std::get<1>(owners[k])});
+    orderedEdgeStart_.reserve(lod_.order().size() + 1);
+    for (int e : lod_.order()) {
+        orderedEdgeStart_.push_back(orderedEdges_.size());
+        for (auto [a, b] : owned[size_t(e)]) orderedEdges_.insert(orderedEdges_.end(), {a, b});
+    }
+    orderedEdgeStart_.push_back(orderedEdges_.size());
 
     const size_t floatBytes = sizeof(float);
     glGenVertexArrays(1, &sharedVao_);
@@ -212,6 +238,16 @@ SceneRenderer::SceneRenderer(const Mesh& mesh) : lod_(mesh) {
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
                           reinterpret_cast<const void*>(3 * sizeof(float)));
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coarseIndices_.id());
+    glGenVertexArrays(1, &lodLineVao_);
+    glBindVertexArray(lodLineVao_);
+    attribute(0, positions_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodEdges_.id());
+    glGenVertexArrays(1, &coarseLineVao_);
+    glBindVertexArray(coarseLineVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, coarseVertices_.id());
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coarseOutlines_.id());
 
     glGenVertexArrays(1, &lineVao_);
     glBindVertexArray(lineVao_);
@@ -240,7 +276,8 @@ SceneRenderer::~SceneRenderer() {
                         cornerValues_, flatTriangles_, edges_};
     glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
     glDeleteTextures(1, &scaleTexture_);
-    GLuint vaos[] = {sharedVao_, flatVao_, lineVao_, lodFlatVao_, lodSharedVao_, coarseVao_};
+    GLuint vaos[] = {sharedVao_,    flatVao_,   lineVao_,    lodFlatVao_,
+                     lodSharedVao_, coarseVao_, lodLineVao_, coarseLineVao_};
     glDeleteVertexArrays(GLsizei(std::size(vaos)), vaos);
     for (auto& row : programs_)
         for (GLuint p : row)
@@ -381,12 +418,38 @@ void SceneRenderer::draw(const glm::dmat4& clipFromWorld, const SceneStyle& styl
         glUniform3f(glGetUniformLocation(lineProgram_, "lineColour"), float(style.wireColour.r),
                     float(style.wireColour.g), float(style.wireColour.b));
         glDepthFunc(GL_LEQUAL);
-        glBindVertexArray(lineVao_);
-        glDrawElements(GL_LINES, GLsizei(edgeCount_ * 2), GL_UNSIGNED_INT, nullptr);
+        if (style.lodPixels > 0) {
+            drawLevelOfDetailLines();
+        } else {
+            glBindVertexArray(lineVao_);
+            glDrawElements(GL_LINES, GLsizei(edgeCount_ * 2), GL_UNSIGNED_INT, nullptr);
+        }
         glDepthFunc(GL_LESS);
     }
     glBindVertexArray(0);
     glUseProgram(0);
+}
+
+void SceneRenderer::drawLevelOfDetailLines() const {
+    // The edges owned by the elements drawn as they are, then the merged blocks' outlines.
+    frameEdges_.clear();
+    for (const DisplayLod::Span& s : frame_.fine)
+        frameEdges_.insert(
+            frameEdges_.end(),
+            orderedEdges_.begin() + std::ptrdiff_t(orderedEdgeStart_[size_t(s.begin)]),
+            orderedEdges_.begin() + std::ptrdiff_t(orderedEdgeStart_[size_t(s.end)]));
+    if (!frameEdges_.empty()) {
+        glBindVertexArray(lodLineVao_);
+        lodEdges_.upload(GL_ELEMENT_ARRAY_BUFFER, frameEdges_.data(),
+                         frameEdges_.size() * sizeof(GLuint));
+        glDrawElements(GL_LINES, GLsizei(frameEdges_.size()), GL_UNSIGNED_INT, nullptr);
+    }
+    if (!frame_.coarseOutlines.empty()) {
+        glBindVertexArray(coarseLineVao_); // the block vertices drawLevelOfDetail() uploaded
+        coarseOutlines_.upload(GL_ELEMENT_ARRAY_BUFFER, frame_.coarseOutlines.data(),
+                               frame_.coarseOutlines.size() * sizeof(std::uint32_t));
+        glDrawElements(GL_LINES, GLsizei(frame_.coarseOutlines.size()), GL_UNSIGNED_INT, nullptr);
+    }
 }
 
 void SceneRenderer::drawRadiance(const glm::dmat4& clipFromWorld, const SceneStyle& style) const {

@@ -43,7 +43,8 @@ struct SceneStyle {
     // seen from behind: radiosity lives on a surface's front side, and in a closed interior the
     // backs are never in sight. lodPixels > 0 draws a block of elements as one polygon when its
     // sides span at most that many pixels, and leaves out the blocks outside the view. Both off
-    // by default: batch images and reference images draw every element, both sides.
+    // by default: batch images and reference images draw every element, both sides. With the
+    // level of detail on, the wireframe outlines what is drawn: elements, and merged blocks.
     bool cullBackFaces = false;
     double lodPixels = 0;
 };
@@ -85,6 +86,7 @@ class SceneRenderer {
     GLuint program(bool flat, int output) const; // compiled on first use
     void drawFill(const glm::dmat4& clipFromWorld, const SceneStyle& style, int output) const;
     void drawLevelOfDetail(const glm::dmat4& clipFromWorld, const SceneStyle& style) const;
+    void drawLevelOfDetailLines() const; // the last level-of-detail frame's wireframe
 
     mutable GLuint programs_[2][3] = {{0, 0, 0}, {0, 0, 0}}; // [flat][output]
     GLuint lineProgram_ = 0;
@@ -100,6 +102,13 @@ class SceneRenderer {
     std::vector<size_t> orderedStart_; // where order()[k]'s indices start (one more at the end)
     mutable StreamBuffer lodIndices_, coarseVertices_, coarseIndices_;
     GLuint lodFlatVao_ = 0, lodSharedVao_ = 0, coarseVao_ = 0;
+    // Its wireframe: the edges of the elements drawn as they are, and the merged blocks'
+    // outlines (so the overlay shows what is drawn).
+    std::vector<GLuint> orderedEdges_;     // each element's edges in lod_.order(), as pairs
+    std::vector<size_t> orderedEdgeStart_; // where order()[k]'s edges start (one more at the end)
+    mutable StreamBuffer lodEdges_, coarseOutlines_;
+    GLuint lodLineVao_ = 0, coarseLineVao_ = 0;
+    mutable std::vector<GLuint> frameEdges_;
     mutable DisplayLod::Frame frame_;
     mutable std::vector<GLuint> frameIndices_;
     mutable DrawStats lastDraw_;
