@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <tuple>
 
 using namespace rad;
@@ -131,22 +132,28 @@ class DisplayLodSurface : public ::testing::Test {
         options.pixels = 4;
         view = viewOf(camera, mesh);
     }
+    // The level of detail of this mesh with these values, and what it draws from `view`.
+    DisplayLod::Frame select() {
+        lod = std::make_unique<DisplayLod>(mesh);
+        lod->setElementValues(values);
+        DisplayLod::Frame f;
+        lod->select(view, options, f);
+        return f;
+    }
     Mesh mesh;
     std::vector<Rgb> values;
     LodOptions options;
     LodView view;
+    std::unique_ptr<DisplayLod> lod;
 };
 
 TEST_F(DisplayLodSurface, MixesLevelsAndKeepsTheAreaAndTheFlatPower) {
-    DisplayLod lod(mesh);
-    lod.setElementValues(values);
-    DisplayLod::Frame f;
-    lod.select(view, options, f);
+    const DisplayLod::Frame f = select();
     ASSERT_EQ(f.culledElements, 0);
     // Both kinds, or the test proves nothing.
     ASSERT_GT(f.mergedElements, int(mesh.elements.size()) / 10);
     ASSERT_GT(f.fineElements, int(mesh.elements.size()) / 10);
-    const Soup s = soupOf(mesh, lod, f, values);
+    const Soup s = soupOf(mesh, *lod, f, values);
     double a = 0;
     Rgb power{0, 0, 0}, exact{0, 0, 0};
     for (size_t t = 0; t < s.triangles.size(); ++t) {
@@ -160,12 +167,9 @@ TEST_F(DisplayLodSurface, MixesLevelsAndKeepsTheAreaAndTheFlatPower) {
 }
 
 TEST_F(DisplayLodSurface, HasNoCrackAndNoOverlap) {
-    DisplayLod lod(mesh);
-    lod.setElementValues(values);
-    DisplayLod::Frame f;
-    lod.select(view, options, f);
+    const DisplayLod::Frame f = select();
     ASSERT_GT(f.mergedElements, 0);
-    const Soup s = soupOf(mesh, lod, f, values);
+    const Soup s = soupOf(mesh, *lod, f, values);
     // Every edge is met by the triangles on its two sides, once each way, unless it lies on the
     // mesh's own boundary (a polygon's outline at a crease, or a free edge). A T-junction shows
     // as an edge met once inside a surface.
@@ -218,9 +222,7 @@ TEST_F(DisplayLodSurface, HasNoCrackAndNoOverlap) {
 }
 
 TEST_F(DisplayLodSurface, MergedBlocksAreSmallOnTheScreen) {
-    DisplayLod lod(mesh);
-    DisplayLod::Frame f;
-    lod.select(view, options, f);
+    const DisplayLod::Frame f = select();
     ASSERT_GT(f.coarseBlocks, 0);
     // Every merged triangle lies in a block whose sides span at most `pixels`: none of its edges
     // can be longer than the block's two sides put end to end.
