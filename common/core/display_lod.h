@@ -1,8 +1,8 @@
 // The display of large scenes (course step 11, with step 8's Z-buffer): a level of detail that
 // depends on the view. Once the radiosities are known, drawing costs the Z-buffer a fixed price
-// per triangle, and in a 100k-element interior most elements far down the nave cover less than a
-// pixel: a third of the cathedral's visible elements are under one pixel in area. Drawing them one
-// by one shows nothing more than drawing their block as one polygon.
+// per triangle, and in a 100k-element interior the elements far down the nave cover less than a
+// pixel: of the 71k cathedral:24 elements facing its camera in view, 34k are under one pixel in
+// area. Drawing them one by one shows nothing more than drawing their block as one polygon.
 //
 // So each grid of a quadrilateral polygon (Mesh::grids) is cut, for each view, into blocks of
 // cells: a block whose sides all project to at most `pixels` pixels is drawn as one polygon, in
