@@ -107,7 +107,6 @@ DisplayLod::DisplayLod(const Mesh& mesh) : vertices_(mesh.vertices) {
         g.points = mg.points, g.cells = mg.cells;
         g.first = int(order_.size());
         g.normal = mesh.elements[size_t(g.cells[0])].normal;
-        g.origin = mesh.vertices[size_t(g.points[0])];
         order_.insert(order_.end(), g.cells.begin(), g.cells.end()); // row by row
         auto at = [&](int i, int j) {
             return mesh.vertices[size_t(g.points[size_t(i) * (nv + 1) + size_t(j)])];
@@ -483,7 +482,7 @@ void DisplayLod::select(const LodView& view, const LodOptions& options, Frame& f
         const Grid& g = grids_[k];
         const int count = g.nu * g.nv;
         if (options.cullBackFaces && perspective &&
-            glm::dot(g.normal, glm::dvec3(eye) - g.origin) <= 0) {
+            glm::dot(g.normal, glm::dvec3(eye) - g.corners[0]) <= 0) {
             frame.culledElements += count;
             continue;
         }
@@ -518,7 +517,7 @@ void DisplayLod::select(const LodView& view, const LodOptions& options, Frame& f
         bool tooNear = false;
         if (perspective && options.pixels > 0) {
             const glm::dvec3 e(eye);
-            const double h = std::abs(glm::dot(g.normal, e - g.origin));
+            const double h = std::abs(glm::dot(g.normal, e - g.corners[0]));
             double far2 = 0;
             for (const point3& q : g.corners) far2 = std::max(far2, glm::dot(q - e, q - e));
             // Two cells, with a margin of 1.5 for the small-side approximation.

@@ -81,7 +81,6 @@ class DisplayLod {
         int first = 0;                  // where its cells start in order_
         std::vector<int> points, cells; // as in MeshGrid
         vec3 normal{0, 0, 0};
-        point3 origin{0, 0, 0};
         std::array<point3, 4> corners; // points (0, 0), (nu, 0), (nu, nv), (0, nv)
         std::vector<double> sums;      // summed-area table of (value * area, area), 4 a point
         std::vector<char> sharedPoint; // per point on its border: met by another element there
