@@ -5,9 +5,9 @@
 // that demo 11 uses. The camera turns a little every frame. Baselines in the same run: an empty
 // clear of the frame, and the draw of every element. The values are a smooth synthetic field
 // (the display's cost does not depend on them).
-#include "core/camera_matrices.h"
-#include "core/large_scenes.h"
-#include "core/mesh.h"
+#include "core/display/camera_matrices.h"
+#include "core/scene/large_scenes.h"
+#include "core/mesh/mesh.h"
 #include "gl/scene_renderer.h"
 #include "shell/offscreen/offscreen_context.h"
 

@@ -9,10 +9,10 @@
 //   data_MiB (the solver's own arrays: B, dB and a row for progressive; F for the matrix).
 // Baseline in the same run: the progressive case at 1k elements, patches of 4 elements' edge;
 // "vs_1k" = total_s / its total_s.
-#include "core/builtin_scenes.h"
-#include "core/gauss_seidel.h"
-#include "core/progressive.h"
-#include "core/radiosity_system.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/gauss_seidel.h"
+#include "core/solvers/progressive.h"
+#include "core/solvers/radiosity_system.h"
 #include "gl/hemicube_renderer.h"
 #include "shell/offscreen/offscreen_context.h"
 

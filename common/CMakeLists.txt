@@ -5,7 +5,7 @@
 #   rad_shell_offscreen OSMesa context   (provider: libOSMesa)
 # Files are collected by folder so that a new noun is a new file, not a CMake edit.
 
-file(GLOB RAD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+file(GLOB_RECURSE RAD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(rad_core STATIC ${RAD_CORE_SOURCES})
 target_include_directories(rad_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rad_core PUBLIC rad_options glm::glm

@@ -12,10 +12,10 @@
 //
 // Keys: ← → move j sideways, ↑ ↓ move j up / down, a / z tilt j, o occluder on / off,
 // + / - more / fewer sample rays, space a new sample pair; and the shell's keys (h lists them).
-#include "core/formfactor_analytic.h"
-#include "core/lambert.h"
-#include "core/montecarlo.h"
-#include "core/polygon_shapes.h"
+#include "core/formfactors/formfactor_analytic.h"
+#include "core/formfactors/lambert.h"
+#include "core/formfactors/montecarlo.h"
+#include "core/geometry/polygon_shapes.h"
 #include "shell/common/demo.h"
 
 #include <algorithm>

@@ -11,9 +11,9 @@
 //
 // Keys: space the next stage (hemisphere, disk, grid), ← → ↑ ↓ move j, a / z tilt j,
 // + / - grid resolution; and the shell's keys (h lists them).
-#include "core/hemisphere.h"
-#include "core/lambert.h"
-#include "core/polygon_shapes.h"
+#include "core/formfactors/hemisphere.h"
+#include "core/formfactors/lambert.h"
+#include "core/geometry/polygon_shapes.h"
 #include "shell/common/demo.h"
 
 #include <algorithm>

@@ -11,8 +11,8 @@
 //
 // Keys: u fold / unfold the hemicube into a cross, + / - resolution, c cell-centre or exact
 // table; and the shell's keys (h lists them).
-#include "core/colour_scale.h"
-#include "core/hemicube.h"
+#include "core/display/colour_scale.h"
+#include "core/formfactors/hemicube.h"
 #include "gl/hemicube_view.h"
 #include "gl/legend.h"
 #include "shell/common/demo.h"

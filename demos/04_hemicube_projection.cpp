@@ -8,8 +8,8 @@
 //
 // Keys: ← → ↑ ↓ move j, a / z tilt j, + / - resolution R, u fold / unfold the hemicube,
 // space a sub-cell step of j; and the shell's keys (h lists them).
-#include "core/lambert.h"
-#include "core/polygon_shapes.h"
+#include "core/formfactors/lambert.h"
+#include "core/geometry/polygon_shapes.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/hemicube_view.h"
 #include "gl/plot.h"

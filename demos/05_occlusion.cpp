@@ -9,8 +9,8 @@
 //
 // Keys: space projection alone / Z-buffer, ← → ↑ ↓ move the occluder, + / - resolution R,
 // u fold / unfold; and the shell's keys (h lists them).
-#include "core/lambert.h"
-#include "core/polygon_shapes.h"
+#include "core/formfactors/lambert.h"
+#include "core/geometry/polygon_shapes.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/hemicube_view.h"
 #include "shell/common/demo.h"

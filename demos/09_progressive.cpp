@@ -14,10 +14,10 @@
 //
 // Keys: space one shot, t ten shots, a ambient term, o largest-first / sequential order;
 // and the shell's keys (h lists them).
-#include "core/builtin_scenes.h"
-#include "core/camera_matrices.h"
-#include "core/progressive.h"
-#include "core/tonemap.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/display/camera_matrices.h"
+#include "core/solvers/progressive.h"
+#include "core/display/tonemap.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/image_quad.h"
 #include "gl/plot.h"

@@ -14,10 +14,10 @@
 //
 // Keys: space one subdivision pass, + / - threshold, w mesh overlay, g flat / Gouraud;
 // and the shell's keys (h lists them).
-#include "core/adaptive.h"
-#include "core/builtin_scenes.h"
-#include "core/camera_matrices.h"
-#include "core/progressive.h"
+#include "core/mesh/adaptive.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/display/camera_matrices.h"
+#include "core/solvers/progressive.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/radiosity_display.h"
 #include "shell/common/demo.h"

@@ -18,8 +18,8 @@
 // Keys: space pause / resume the shooting, + a hundred shots now, c cathedral / factory,
 // a ambient term, w mesh overlay, d level of detail, ↑ ↓ ← → PgUp PgDn walk; and the shell's
 // keys (h lists them).
-#include "core/large_scenes.h"
-#include "core/progressive.h"
+#include "core/scene/large_scenes.h"
+#include "core/solvers/progressive.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/radiosity_display.h"
 #include "shell/common/demo.h"
@@ -32,7 +32,7 @@ namespace {
 using namespace rad;
 
 struct Example {
-    const char* scene;     // its built-in name (core/large_scenes.h)
+    const char* scene;     // its built-in name (core/scene/large_scenes.h)
     const char *fr, *en;   // what it is called in the overlay
     double patch, element; // metres: patches shoot, elements receive
 };

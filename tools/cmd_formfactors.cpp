@@ -3,11 +3,11 @@
 // formula (no occlusion) or Monte Carlo (area to area, with occlusion).
 #include "commands.h"
 
-#include "core/builtin_scenes.h"
-#include "core/error.h"
-#include "core/formfactor_analytic.h"
-#include "core/montecarlo.h"
-#include "core/text_parse.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/base/error.h"
+#include "core/formfactors/formfactor_analytic.h"
+#include "core/formfactors/montecarlo.h"
+#include "core/io/text_parse.h"
 #include "gl/hemicube_renderer.h"
 #include "shell/offscreen/offscreen_context.h"
 

@@ -1,9 +1,9 @@
 // radiosity info SCENE: the surfaces of a scene, their areas and materials, the emitted power.
 #include "commands.h"
 
-#include "core/builtin_scenes.h"
-#include "core/error.h"
-#include "core/mesh.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/base/error.h"
+#include "core/mesh/mesh.h"
 
 #include <cstdio>
 #include <memory>

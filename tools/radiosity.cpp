@@ -5,7 +5,7 @@
 // Errors: one line naming what is wrong, a usage line for bad options, non-zero exit.
 #include "commands.h"
 
-#include "core/error.h"
+#include "core/base/error.h"
 #include "gl/context_check.h"
 
 #include <cstdio>

@@ -1,7 +1,7 @@
 #include "gl/hemicube_renderer.h"
 
-#include "core/error.h"
-#include "core/formfactor_analytic.h"
+#include "core/base/error.h"
+#include "core/formfactors/formfactor_analytic.h"
 #include "gl/context_check.h"
 #include "gl/shader.h"
 

@@ -4,13 +4,13 @@
 // dithering or sRGB), so each cell holds the nearest receiver seen through it. Reading the ids
 // back and adding the cells' delta form factors per id gives the whole row F(dA -> j).
 //
-// The five faces share one framebuffer, laid out as the unfolded cross of core/hemicube.h, and
+// The five faces share one framebuffer, laid out as the unfolded cross of core/formfactors/hemicube.h, and
 // are read back at once. Needs a current OpenGL 3.3 core context; creates none.
 #pragma once
 
-#include "core/formfactor_row.h"
-#include "core/hemicube.h"
-#include "core/mesh.h"
+#include "core/formfactors/formfactor_row.h"
+#include "core/formfactors/hemicube.h"
+#include "core/mesh/mesh.h"
 #include "gl/gl.h"
 #include "gl/stream_buffer.h"
 

@@ -1,9 +1,9 @@
 // Drawing a hemicube's cells for the demos of steps 3 to 6: every cell as a quad, on the cube
-// around the point (folded) or laid flat as the unfolded cross of core/hemicube.h (half size,
+// around the point (folded) or laid flat as the unfolded cross of core/formfactors/hemicube.h (half size,
 // centred on the point), each in the colour the caller gives it.
 #pragma once
 
-#include "core/hemicube.h"
+#include "core/formfactors/hemicube.h"
 #include "gl/painter.h"
 
 #include <functional>

@@ -3,7 +3,7 @@
 // square (nearest filtering), so a student can count cells. Needs a current GL 3.3 core context.
 #pragma once
 
-#include "core/image.h"
+#include "core/io/image.h"
 #include "gl/gl.h"
 
 namespace rad {

@@ -2,7 +2,7 @@
 // log scale), so a colour on the picture reads as a number. Same table as the scene renderer.
 #pragma once
 
-#include "core/colour_scale.h"
+#include "core/display/colour_scale.h"
 #include "gl/painter.h"
 #include "gl/text.h"
 

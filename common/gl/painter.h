@@ -4,7 +4,7 @@
 // Colours are display values (sRGB in [0,1]) with alpha. Needs a current GL 3.3 core context.
 #pragma once
 
-#include "core/math.h"
+#include "core/geometry/math.h"
 #include "gl/gl.h"
 
 #include <vector>

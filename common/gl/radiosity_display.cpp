@@ -1,7 +1,7 @@
 #include "gl/radiosity_display.h"
 
-#include "core/tonemap.h"
-#include "core/vertex_radiosity.h"
+#include "core/display/tonemap.h"
+#include "core/mesh/vertex_radiosity.h"
 
 namespace rad {
 

@@ -4,7 +4,7 @@
 // an automatic exposure hiding it.
 #pragma once
 
-#include "core/mesh.h"
+#include "core/mesh/mesh.h"
 #include "gl/scene_renderer.h"
 
 #include <vector>

@@ -1,6 +1,6 @@
 #include "gl/scene_renderer.h"
 
-#include "core/camera_matrices.h"
+#include "core/display/camera_matrices.h"
 #include "gl/context_check.h"
 #include "gl/shader.h"
 

@@ -13,12 +13,12 @@
 // per-fragment lookup is needed (llvmpipe pays for every one).
 #pragma once
 
-#include "core/camera.h"
-#include "core/colour_scale.h"
-#include "core/display_lod.h"
-#include "core/image.h"
-#include "core/mesh.h"
-#include "core/tonemap.h"
+#include "core/display/camera.h"
+#include "core/display/colour_scale.h"
+#include "core/display/display_lod.h"
+#include "core/io/image.h"
+#include "core/mesh/mesh.h"
+#include "core/display/tonemap.h"
 #include "gl/gl.h"
 #include "gl/stream_buffer.h"
 

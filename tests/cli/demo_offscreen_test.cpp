@@ -1,7 +1,7 @@
 // The offscreen twins as a user runs them: bad options and keys give one clear message and a
 // non-zero status, never a crash or an image; a good run writes a PNG of the asked size; the
 // language switch changes the overlay (the picture differs).
-#include "core/image.h"
+#include "core/io/image.h"
 #include "support/run_command.h"
 
 #include <gtest/gtest.h>

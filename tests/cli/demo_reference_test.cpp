@@ -8,7 +8,7 @@
 // between versions; a wrong colour moves more); the test fails when more than 0.25 % of the
 // pixels differ (about 1300 of 518400: a wrong number in the overlay, a missing shape or a moved
 // camera all exceed it; one-pixel edge shifts stay far below it).
-#include "core/image.h"
+#include "core/io/image.h"
 #include "support/run_command.h"
 
 #include <gtest/gtest.h>

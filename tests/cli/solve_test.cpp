@@ -2,7 +2,7 @@
 // show end to end (hemicube rows + solver), and one clear message for each bad option.
 #include "support/run_command.h"
 
-#include "core/image.h"
+#include "core/io/image.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -3,11 +3,11 @@
 // areas, and leaves T-vertices that the display interpolates so Gouraud shading has no crack.
 #include "test_rows.h"
 
-#include "core/adaptive.h"
-#include "core/builtin_scenes.h"
-#include "core/display_mesh.h"
-#include "core/progressive.h"
-#include "core/vertex_radiosity.h"
+#include "core/mesh/adaptive.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/mesh/display_mesh.h"
+#include "core/solvers/progressive.h"
+#include "core/mesh/vertex_radiosity.h"
 
 #include <gtest/gtest.h>
 

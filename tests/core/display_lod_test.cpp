@@ -1,11 +1,11 @@
 // The display's level of detail (core/display_lod): what it draws must be the same surface as the
 // full mesh (same area, no crack, no overlap), carry the same flat-shaded power, merge only what
 // is small on the screen, and leave out what is out of view or seen from behind.
-#include "core/builtin_scenes.h"
-#include "core/camera_matrices.h"
-#include "core/display_lod.h"
-#include "core/large_scenes.h"
-#include "core/mesh.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/display/camera_matrices.h"
+#include "core/display/display_lod.h"
+#include "core/scene/large_scenes.h"
+#include "core/mesh/mesh.h"
 
 #include <gtest/gtest.h>
 

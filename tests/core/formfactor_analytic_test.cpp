@@ -1,9 +1,9 @@
 // The closed forms of ANALYTIC.md §1 against their tables, Lambert's formula against B-3, and
 // the quadrature of Lambert's formula over a sending patch against C-11 and C-14.
-#include "core/formfactor_analytic.h"
+#include "core/formfactors/formfactor_analytic.h"
 
-#include "core/builtin_scenes.h"
-#include "core/lambert.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/formfactors/lambert.h"
 
 #include <gtest/gtest.h>
 

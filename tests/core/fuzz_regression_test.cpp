@@ -1,8 +1,8 @@
 // Inputs the fuzzer found crashing (tests/fuzz/regressions/), replayed through the loader and
 // the mesher: each must load or fail with an InputError, nothing else.
-#include "core/error.h"
-#include "core/mesh.h"
-#include "core/obj_loader.h"
+#include "core/base/error.h"
+#include "core/mesh/mesh.h"
+#include "core/scene/obj_loader.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Hemicube geometry and delta form factors against ANALYTIC.md §2.
-#include "core/hemicube.h"
+#include "core/formfactors/hemicube.h"
 
-#include "core/formfactor_analytic.h"
+#include "core/formfactors/formfactor_analytic.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // Nusselt's analogue: the projected area over pi is the exact point-to-polygon factor, and the
 // course's cell-counting estimate on the base disk converges to it.
-#include "core/hemisphere.h"
+#include "core/formfactors/hemisphere.h"
 
-#include "core/formfactor_analytic.h"
-#include "core/lambert.h"
+#include "core/formfactors/formfactor_analytic.h"
+#include "core/formfactors/lambert.h"
 
 #include <gtest/gtest.h>
 

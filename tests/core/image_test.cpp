@@ -1,6 +1,6 @@
 // PNG and PFM round trips, and the atomic write that never leaves half a file.
-#include "core/error.h"
-#include "core/image.h"
+#include "core/base/error.h"
+#include "core/io/image.h"
 
 #include <gtest/gtest.h>
 

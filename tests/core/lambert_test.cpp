@@ -1,5 +1,5 @@
 // Lambert's contour formula against the closed forms of ANALYTIC.md §1(a) and §1(e).
-#include "core/lambert.h"
+#include "core/formfactors/lambert.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // The large built-in scenes (cathedral, factory): sound polygons, no coplanar overlaps, closed
-// rooms whose surfaces face the light's side, sizes that grow as core/large_scenes.h says, and
+// rooms whose surfaces face the light's side, sizes that grow as core/scene/large_scenes.h says, and
 // emitted power equal to the window, skylight and lamp areas of their header comments.
-#include "core/builtin_scenes.h"
-#include "core/error.h"
-#include "core/lambert.h"
-#include "core/large_scenes.h"
-#include "core/mesh.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/base/error.h"
+#include "core/formfactors/lambert.h"
+#include "core/scene/large_scenes.h"
+#include "core/mesh/mesh.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Uniform meshing: areas are kept, patches own their elements, shared edges meet vertex to
 // vertex, and no vertex is shared across surfaces.
-#include "core/builtin_scenes.h"
-#include "core/mesh.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/mesh/mesh.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // The Monte-Carlo reference with occlusion against the closed forms (within 3 standard
 // errors: a correct estimator fails that about 3 times in 1000, and the seeds are fixed, so a
 // pass is reproducible), its closure in a box, occlusion, and reproducibility.
-#include "core/montecarlo.h"
+#include "core/formfactors/montecarlo.h"
 
-#include "core/builtin_scenes.h"
-#include "core/error.h"
-#include "core/formfactor_analytic.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/base/error.h"
+#include "core/formfactors/formfactor_analytic.h"
 
 #include <gtest/gtest.h>
 

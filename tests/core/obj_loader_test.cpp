@@ -1,8 +1,8 @@
 // OBJ + MTL loading: good files load with their names and materials; every bad-input case gives
 // an InputError naming the file and line.
-#include "core/error.h"
-#include "core/obj_loader.h"
-#include "core/builtin_scenes.h"
+#include "core/base/error.h"
+#include "core/scene/obj_loader.h"
+#include "core/scene/builtin_scenes.h"
 
 #include <gtest/gtest.h>
 

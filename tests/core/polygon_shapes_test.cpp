@@ -1,6 +1,6 @@
 // Demo shapes: a rectangle faces a x b and has the asked area; a segment crosses a square only
 // through its inside.
-#include "core/polygon_shapes.h"
+#include "core/geometry/polygon_shapes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The scene model: the built-in Cornell box against the published data (ANALYTIC.md §4.2),
 // polygon geometry, and the closed unit cube.
-#include "core/builtin_scenes.h"
-#include "core/polygon.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/geometry/polygon.h"
 
 #include <gtest/gtest.h>
 

@@ -3,12 +3,12 @@
 // emitted power in a closed scene (ANALYTIC.md §3.1).
 #include "test_rows.h"
 
-#include "core/builtin_scenes.h"
-#include "core/error.h"
-#include "core/gauss_seidel.h"
-#include "core/jacobi.h"
-#include "core/progressive.h"
-#include "core/radiosity_system.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/base/error.h"
+#include "core/solvers/gauss_seidel.h"
+#include "core/solvers/jacobi.h"
+#include "core/solvers/progressive.h"
+#include "core/solvers/radiosity_system.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // The closed unit cube with one emitting face (ANALYTIC.md §5): floor E = 1, rho = 0.5 everywhere.
 #include "test_rows.h"
 
-#include "core/builtin_scenes.h"
-#include "core/gauss_seidel.h"
-#include "core/jacobi.h"
-#include "core/progressive.h"
-#include "core/radiosity_system.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/gauss_seidel.h"
+#include "core/solvers/jacobi.h"
+#include "core/solvers/progressive.h"
+#include "core/solvers/radiosity_system.h"
 
 #include <gtest/gtest.h>
 

@@ -4,11 +4,11 @@
 // row sums in a closed convex box are 1 to rounding, so what is left is the solvers' own error.
 #include "test_rows.h"
 
-#include "core/builtin_scenes.h"
-#include "core/gauss_seidel.h"
-#include "core/jacobi.h"
-#include "core/progressive.h"
-#include "core/radiosity_system.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/gauss_seidel.h"
+#include "core/solvers/jacobi.h"
+#include "core/solvers/progressive.h"
+#include "core/solvers/radiosity_system.h"
 
 #include <gtest/gtest.h>
 

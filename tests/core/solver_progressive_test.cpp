@@ -3,8 +3,8 @@
 // al. 1988) brings the early display closer to the converged radiosity without changing it.
 #include "test_rows.h"
 
-#include "core/builtin_scenes.h"
-#include "core/progressive.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/progressive.h"
 
 #include <gtest/gtest.h>
 

@@ -5,10 +5,10 @@
 // §1(c)) for one element per face.
 #pragma once
 
-#include "core/formfactor_row.h"
-#include "core/lambert.h"
-#include "core/mesh.h"
-#include "core/scene.h"
+#include "core/formfactors/formfactor_row.h"
+#include "core/formfactors/lambert.h"
+#include "core/mesh/mesh.h"
+#include "core/scene/scene.h"
 
 #include <algorithm>
 #include <cmath>

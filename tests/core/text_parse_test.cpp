@@ -1,6 +1,6 @@
 // Option values: good ones parse exactly; bad ones name the option and quote the text.
-#include "core/error.h"
-#include "core/text_parse.h"
+#include "core/base/error.h"
+#include "core/io/text_parse.h"
 
 #include <gtest/gtest.h>
 

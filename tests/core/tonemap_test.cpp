@@ -1,7 +1,7 @@
 // Tone mapping: the sRGB curve of IEC 61966-2-1, exposure, clamping, and an automatic exposure
 // that puts a chosen percentile where asked.
-#include "core/colour_scale.h"
-#include "core/tonemap.h"
+#include "core/display/colour_scale.h"
+#include "core/display/tonemap.h"
 
 #include <gtest/gtest.h>
 

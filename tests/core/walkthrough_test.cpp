@@ -1,5 +1,5 @@
-// The walkthrough moves (core/walkthrough.h): claims of plain geometry, exact up to rounding.
-#include "core/walkthrough.h"
+// The walkthrough moves (core/display/walkthrough.h): claims of plain geometry, exact up to rounding.
+#include "core/display/walkthrough.h"
 
 #include <gtest/gtest.h>
 

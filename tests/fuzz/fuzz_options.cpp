@@ -1,7 +1,7 @@
 // Fuzzes the option-value parsers (vectors "x,y,z", sizes "WxH", whole numbers, numbers):
 // each line of the input is given to each parser. Only a value or an InputError may come back.
-#include "core/error.h"
-#include "core/text_parse.h"
+#include "core/base/error.h"
+#include "core/io/text_parse.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -2,9 +2,9 @@
 // optionally followed by a line "===MTL===" and the text of the MTL file the OBJ names.
 // Any outcome but a scene or an InputError (a crash, another exception, a sanitizer report,
 // a hang) is a bug.
-#include "core/error.h"
-#include "core/mesh.h"
-#include "core/obj_loader.h"
+#include "core/base/error.h"
+#include "core/mesh/mesh.h"
+#include "core/scene/obj_loader.h"
 
 #include <cstddef>
 #include <cstdint>

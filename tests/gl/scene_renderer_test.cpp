@@ -1,9 +1,9 @@
 // The display (course step 8): what the float target holds is the radiance B/pi of the element
 // or vertex values, flat shading is constant per element, Gouraud reproduces an affine function
 // of position, a uniform surface shows no seam, and the window's tone map agrees with the CPU's.
-#include "core/camera_matrices.h"
-#include "core/large_scenes.h"
-#include "core/mesh.h"
+#include "core/display/camera_matrices.h"
+#include "core/scene/large_scenes.h"
+#include "core/mesh/mesh.h"
 #include "gl/scene_renderer.h"
 #include "shell/offscreen/offscreen_context.h"
 

@@ -7,7 +7,7 @@
 // keeps it unbiased. Only the front of a polygon emits and reflects (as in the radiosity model).
 #pragma once
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 
 #include <algorithm>
 #include <cmath>

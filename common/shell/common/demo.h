@@ -13,7 +13,7 @@
 // drag goes to Demo::click.
 #pragma once
 
-#include "core/camera.h"
+#include "core/display/camera.h"
 #include "gl/painter.h"
 #include "gl/text.h"
 

@@ -1,7 +1,7 @@
 #include "shell/common/options.h"
 
-#include "core/error.h"
-#include "core/text_parse.h"
+#include "core/base/error.h"
+#include "core/io/text_parse.h"
 
 #include <filesystem>
 

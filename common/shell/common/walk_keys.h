@@ -1,8 +1,8 @@
 // The walkthrough keys shared by the demos that let the viewer walk through a solved scene:
-// ↑ / ↓ forward / back, ← / → turn, page up / page down rise / sink (core/walkthrough.h).
+// ↑ / ↓ forward / back, ← / → turn, page up / page down rise / sink (core/display/walkthrough.h).
 #pragma once
 
-#include "core/walkthrough.h"
+#include "core/display/walkthrough.h"
 #include "shell/common/demo.h"
 
 #include <vector>

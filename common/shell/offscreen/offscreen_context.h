@@ -1,7 +1,7 @@
 // An OSMesa OpenGL 3.3 core context drawing into memory: the headless provider (CI, batch work).
 #pragma once
 
-#include "core/image.h"
+#include "core/io/image.h"
 #include "gl/context_check.h"
 
 #include <memory>

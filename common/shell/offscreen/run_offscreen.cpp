@@ -1,7 +1,7 @@
 // The offscreen runner: NN_name-offscreen --out FILE.png [--size WxH] [--keys "KEYS"]
 // [--lang fr|en] replays the keys through the shell's handler, draws one frame, writes it.
 // Exit status: 0 written, 1 a file could not be written, 2 bad options or keys, 3 no GL context.
-#include "core/error.h"
+#include "core/base/error.h"
 #include "shell/common/options.h"
 #include "shell/common/shell.h"
 #include "shell/offscreen/offscreen_context.h"

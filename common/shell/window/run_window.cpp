@@ -1,7 +1,7 @@
 // The window runner: a freeglut window driving the shell. Redraws on input (and continuously
 // while the demo animates or a message shows); `n` / `p` replace this program by the next or
 // previous course step's (exec, keeping the language, the size and full screen).
-#include "core/error.h"
+#include "core/base/error.h"
 #include "shell/common/options.h"
 #include "shell/common/shell.h"
 #include "shell/window/window_context.h"

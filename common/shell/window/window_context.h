@@ -1,7 +1,7 @@
 // A freeglut window with an OpenGL 3.3 core context: the interactive provider (libGL).
 #pragma once
 
-#include "core/image.h"
+#include "core/io/image.h"
 #include "gl/context_check.h"
 
 #include <string>

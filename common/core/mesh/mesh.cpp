@@ -1,0 +1,230 @@
+#include "core/mesh/mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace rad {
+
+Polygon Mesh::elementPolygon(int e) const {
+    const Element& el = elements[size_t(e)];
+    Polygon p;
+    for (int k = 0; k < el.cornerCount; ++k) p.vertices.push_back(vertices[size_t(el.corners[size_t(k)])]);
+    p.init();
+    return p;
+}
+
+double Mesh::totalArea() const {
+    double a = 0;
+    for (auto& e : elements) a += e.area;
+    return a;
+}
+
+namespace {
+
+// A point rounded to a grid fine next to the scene, so that equal vertices compare equal.
+using Key = std::tuple<long long, long long, long long>;
+Key keyOf(const point3& p, double quantum) {
+    return {std::llround(p.x / quantum), std::llround(p.y / quantum), std::llround(p.z / quantum)};
+}
+
+int cutsFor(double length, double size) {
+    if (size <= 0) return 1;
+    return std::max(1, int(std::ceil(length / size - 1e-9)));
+}
+
+// Edge cut counts for every polygon of a group, equal on shared edges, equal on a quad's
+// opposite edges (a grid), equal on all three edges of a triangle (a triangular grid).
+std::vector<std::array<int, 4>> conformingCuts(const std::vector<const Polygon*>& polys, double size,
+                                               double quantum) {
+    std::vector<std::array<int, 4>> cuts(polys.size());
+    using EdgeKey = std::pair<Key, Key>;
+    auto edgeKey = [&](const Polygon& p, size_t k) {
+        Key a = keyOf(p.vertices[k], quantum), b = keyOf(p.vertices[(k + 1) % p.vertices.size()], quantum);
+        return a < b ? EdgeKey{a, b} : EdgeKey{b, a};
+    };
+    std::map<EdgeKey, int> shared;
+    for (size_t i = 0; i < polys.size(); ++i)
+        for (size_t k = 0; k < polys[i]->vertices.size(); ++k) {
+            const auto& v = polys[i]->vertices;
+            int c = cutsFor(glm::length(v[(k + 1) % v.size()] - v[k]), size);
+            auto& s = shared[edgeKey(*polys[i], k)];
+            s = std::max(s, c);
+        }
+    // Propagate to a fixed point: counts only grow, bounded by the largest, so this ends.
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (size_t i = 0; i < polys.size(); ++i) {
+            const Polygon& p = *polys[i];
+            size_t n = p.vertices.size();
+            if (n > 4) continue; // n-gons are fanned into triangles whole: nothing to tie
+            std::array<int*, 4> e{};
+            for (size_t k = 0; k < n; ++k) e[k] = &shared[edgeKey(p, k)];
+            auto tie = [&](std::initializer_list<size_t> ks) {
+                int m = 0;
+                for (size_t k : ks) m = std::max(m, *e[k]);
+                for (size_t k : ks)
+                    if (*e[k] != m) *e[k] = m, changed = true;
+            };
+            if (n == 4) tie({0, 2}), tie({1, 3});
+            else tie({0, 1, 2});
+        }
+    }
+    for (size_t i = 0; i < polys.size(); ++i)
+        for (size_t k = 0; k < std::min<size_t>(4, polys[i]->vertices.size()); ++k)
+            cuts[i][k] = shared[edgeKey(*polys[i], k)];
+    return cuts;
+}
+
+struct Builder {
+    Mesh& mesh;
+    double quantum;
+    std::map<std::pair<int, Key>, int> vertexOf; // (plane, position) -> vertex
+
+    int vertex(int plane, const point3& p) {
+        auto [it, inserted] = vertexOf.try_emplace({plane, keyOf(p, quantum)}, int(mesh.vertices.size()));
+        if (inserted) mesh.vertices.push_back(p);
+        return it->second;
+    }
+
+    void element(int patch, int surface, int plane, std::initializer_list<point3> corners) {
+        Element e;
+        e.patch = patch;
+        e.surface = surface;
+        e.plane = plane;
+        for (auto& c : corners) e.corners[size_t(e.cornerCount++)] = vertex(plane, c);
+        Polygon outline;
+        for (auto& c : corners) outline.vertices.push_back(c);
+        outline.init();
+        e.normal = outline.normal;
+        e.area = outline.area;
+        e.centre = outline.centroid;
+        mesh.elements.push_back(e);
+        mesh.patches[size_t(patch)].elements.push_back(int(mesh.elements.size()) - 1);
+    }
+
+    void patch(int surface, std::vector<point3> outline) {
+        Patch p;
+        p.surface = surface;
+        p.polygon.vertices = std::move(outline);
+        p.polygon.init();
+        mesh.patches.push_back(p);
+    }
+};
+
+} // namespace
+
+Mesh meshScene(const Scene& scene, const MeshOptions& options) {
+    Mesh mesh;
+    mesh.metresPerUnit = scene.metresPerUnit;
+    double quantum = std::max(1e-9, scene.bounds().diagonal() * 1e-9);
+    Builder b{mesh, quantum, {}};
+    int nextPlane = 0; // smooth pieces, numbered across all surfaces
+    double elementSize = options.elementSize > 0 ? options.elementSize : options.patchSize;
+    // How many element cuts make one patch cut.
+    int perPatch = 1;
+    if (options.patchSize > 0 && elementSize > 0)
+        perPatch = std::max(1, int(std::lround(options.patchSize / elementSize)));
+
+    for (size_t si = 0; si < scene.surfaces.size(); ++si) {
+        const Surface& surf = scene.surfaces[si];
+        mesh.surfaceRho.push_back(scene.materialOf(surf).rho);
+        mesh.surfaceEmission.push_back(scene.materialOf(surf).emission);
+        // Group the polygons into smooth pieces: polygons that share a vertex and whose normals
+        // differ by less than 5 degrees (a crease is sharper; the Cornell red wall's two
+        // triangles, 0.3 degrees apart, are one piece).
+        const size_t n = surf.polygons.size();
+        std::vector<size_t> root(n);
+        for (size_t i = 0; i < n; ++i) root[i] = i;
+        auto find = [&](size_t i) {
+            while (root[i] != i) i = root[i] = root[root[i]];
+            return i;
+        };
+        std::map<Key, std::vector<size_t>> byVertex;
+        for (size_t i = 0; i < n; ++i)
+            for (auto& v : surf.polygons[i].vertices) byVertex[keyOf(v, quantum)].push_back(i);
+        const double creaseCos = std::cos(5.0 * pi / 180.0);
+        for (auto& [key, polys] : byVertex)
+            for (size_t a : polys)
+                for (size_t c : polys)
+                    if (glm::dot(surf.polygons[a].normal, surf.polygons[c].normal) > creaseCos) root[find(a)] = find(c);
+        std::map<size_t, std::vector<const Polygon*>> pieces;
+        for (size_t i = 0; i < n; ++i) pieces[find(i)].push_back(&surf.polygons[i]);
+        std::vector<std::vector<const Polygon*>> planes;
+        for (auto& [r, group] : pieces) planes.push_back(group);
+        for (auto& group : planes) {
+            const int plane = nextPlane++; // unique over the whole mesh
+            auto cuts = conformingCuts(group, elementSize, quantum);
+            for (size_t gi = 0; gi < group.size(); ++gi) {
+                const auto& v = group[gi]->vertices;
+                if (v.size() == 4) {
+                    int nu = cuts[gi][0], nv = cuts[gi][1];
+                    auto at = [&](int i, int j) {
+                        double s = double(i) / nu, t = double(j) / nv;
+                        return (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] + (1 - s) * t * v[3];
+                    };
+                    MeshGrid grid;
+                    grid.nu = nu, grid.nv = nv;
+                    grid.cells.resize(size_t(nu) * size_t(nv));
+                    grid.points.resize(size_t(nu + 1) * size_t(nv + 1));
+                    // Patches: blocks of perPatch x perPatch elements (the last block may be smaller).
+                    for (int pi = 0; pi < nu; pi += perPatch)
+                        for (int pj = 0; pj < nv; pj += perPatch) {
+                            int pi1 = std::min(nu, pi + perPatch), pj1 = std::min(nv, pj + perPatch);
+                            b.patch(int(si), {at(pi, pj), at(pi1, pj), at(pi1, pj1), at(pi, pj1)});
+                            int patch = int(mesh.patches.size()) - 1;
+                            for (int i = pi; i < pi1; ++i)
+                                for (int j = pj; j < pj1; ++j) {
+                                    b.element(patch, int(si), plane, {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+                                    const Element& e = mesh.elements.back();
+                                    grid.cells[size_t(i) * size_t(nv) + size_t(j)] = int(mesh.elements.size()) - 1;
+                                    auto point = [&](int a, int c) -> int& { return grid.points[size_t(a) * size_t(nv + 1) + size_t(c)]; };
+                                    point(i, j) = e.corners[0], point(i + 1, j) = e.corners[1];
+                                    point(i + 1, j + 1) = e.corners[2], point(i, j + 1) = e.corners[3];
+                                }
+                        }
+                    if (nu * nv > 1) mesh.grids.push_back(std::move(grid));
+                } else if (v.size() == 3) {
+                    int n = cuts[gi][0];
+                    auto at = [&](int i, int j) {
+                        return v[0] + (double(i) / n) * (v[1] - v[0]) + (double(j) / n) * (v[2] - v[0]);
+                    };
+                    // Patches: the triangles of a coarse grid, m element cuts each (one patch
+                    // when the element cuts do not divide evenly).
+                    int m = (n % perPatch == 0) ? perPatch : n;
+                    int coarse = n / m;
+                    for (int I = 0; I < coarse; ++I)
+                        for (int J = 0; I + J < coarse; ++J)
+                            for (int inverted = 0; inverted < 2; ++inverted) {
+                                if (inverted && I + J + 1 >= coarse) continue;
+                                int i0 = I * m, j0 = J * m;
+                                // Local grid coordinates (a, c) of the block, a + c <= m, mapped
+                                // to the global grid keeping the orientation.
+                                auto Q = [&](int a, int c) {
+                                    return inverted ? at(i0 + m - c, j0 + a + c) : at(i0 + a, j0 + c);
+                                };
+                                b.patch(int(si), {Q(0, 0), Q(m, 0), Q(0, m)});
+                                int patch = int(mesh.patches.size()) - 1;
+                                for (int a = 0; a < m; ++a)
+                                    for (int c = 0; a + c < m; ++c) {
+                                        b.element(patch, int(si), plane, {Q(a, c), Q(a + 1, c), Q(a, c + 1)});
+                                        if (a + c + 1 < m)
+                                            b.element(patch, int(si), plane,
+                                                      {Q(a + 1, c), Q(a + 1, c + 1), Q(a, c + 1)});
+                                    }
+                            }
+                } else {
+                    // Other convex polygons (OBJ n-gons): one patch, fanned into triangle elements.
+                    b.patch(int(si), v);
+                    int patch = int(mesh.patches.size()) - 1;
+                    for (size_t f = 1; f + 1 < v.size(); ++f)
+                        b.element(patch, int(si), plane, {v[0], v[f], v[f + 1]});
+                }
+            }
+        }
+    }
+    return mesh;
+}
+
+} // namespace rad

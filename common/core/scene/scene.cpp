@@ -1,0 +1,107 @@
+#include "core/scene/scene.h"
+
+#include "core/base/error.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace rad {
+
+std::string located(const std::string& file, int line, const std::string& message) {
+    std::ostringstream os;
+    os << file;
+    if (line > 0) os << ':' << line;
+    os << ": " << message;
+    return os.str();
+}
+
+double Surface::area() const {
+    double a = 0;
+    for (auto& p : polygons) a += p.area;
+    return a;
+}
+
+Bounds Scene::bounds() const {
+    Bounds b;
+    for (auto& s : surfaces)
+        for (auto& p : s.polygons)
+            for (auto& v : p.vertices) b.add(v);
+    return b;
+}
+
+size_t Scene::polygonCount() const {
+    size_t n = 0;
+    for (auto& s : surfaces) n += s.polygons.size();
+    return n;
+}
+
+Rgb Scene::emittedPower() const {
+    Rgb p{0, 0, 0};
+    for (auto& s : surfaces) p += materialOf(s).emission * s.area();
+    return p * metresPerUnit * metresPerUnit;
+}
+
+double Scene::totalArea() const {
+    double a = 0;
+    for (auto& s : surfaces) a += s.area();
+    return a;
+}
+
+int Scene::addMaterial(const Material& m) {
+    materials.push_back(m);
+    return int(materials.size()) - 1;
+}
+
+int Scene::addSurface(const std::string& name, int material,
+                      const std::vector<std::vector<point3>>& loops) {
+    Surface s{name, material, {}};
+    int dropped = 0;
+    for (auto& loop : loops) {
+        Polygon whole{loop};
+        whole.init();
+        // A loop is degenerate when its area is negligible next to the square of its size.
+        Bounds b;
+        for (auto& v : loop) b.add(v);
+        double size = b.diagonal();
+        if (loop.size() < 3 || !(whole.area > 1e-12 * size * size)) {
+            ++dropped;
+            continue;
+        }
+        for (auto& piece : convexPieces(loop, 1e-6 * size)) s.polygons.push_back(piece);
+    }
+    if (!s.polygons.empty()) surfaces.push_back(std::move(s));
+    return dropped;
+}
+
+void Scene::validate() const {
+    for (auto& m : materials) {
+        for (int c = 0; c < 3; ++c) {
+            if (!std::isfinite(m.rho[c]) || m.rho[c] < 0 || m.rho[c] >= 1) {
+                std::ostringstream os;
+                os << "material '" << m.name << "': reflectance " << m.rho[c]
+                   << " is outside [0, 1) (rho >= 1 makes the radiosity system diverge)";
+                throw InputError(os.str());
+            }
+            if (!std::isfinite(m.emission[c]) || m.emission[c] < 0) {
+                std::ostringstream os;
+                os << "material '" << m.name << "': emission " << m.emission[c]
+                   << " W/m^2 must be finite and >= 0";
+                throw InputError(os.str());
+            }
+        }
+    }
+    if (surfaces.empty()) throw InputError("scene '" + name + "' has no surface with a non-zero area");
+}
+
+Camera fitCamera(const Bounds& box, double fovYDegrees) {
+    Camera c;
+    c.fovYDegrees = fovYDegrees;
+    c.target = box.centre();
+    double radius = 0.5 * box.diagonal();
+    double dist = radius / std::sin(0.5 * fovYDegrees * pi / 180.0);
+    c.eye = c.target + vec3{0, 0, dist};
+    c.up = {0, 1, 0};
+    return c;
+}
+
+} // namespace rad

@@ -1,0 +1,56 @@
+// The scene: named surfaces, each a list of convex planar polygons with one material.
+// Units (DESIGN.md): reflectance rho is a fraction in [0,1) per band, emission E is the
+// emitted radiosity (exitance) in W/m² per band. A camera sees radiance B/pi.
+#pragma once
+
+#include "core/display/camera.h"
+#include "core/geometry/polygon.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rad {
+
+struct Material {
+    std::string name;
+    Rgb rho{0.5, 0.5, 0.5}; // diffuse reflectance, each band in [0,1)
+    Rgb emission{0, 0, 0};  // emitted radiosity E, W/m², each band >= 0
+};
+
+struct Surface {
+    std::string name;              // from the OBJ object/group, or the built-in scene's table
+    int material = 0;              // index into Scene::materials
+    std::vector<Polygon> polygons; // convex and planar, each with its derived normal and area
+
+    double area() const;
+};
+
+struct Scene {
+    std::string name;
+    std::vector<Material> materials;
+    std::vector<Surface> surfaces;
+    double metresPerUnit = 1;      // scene units to metres (the Cornell box is in mm: 0.001)
+    std::optional<Camera> camera;  // a published or chosen camera; else fitCamera(bounds())
+    std::vector<std::string> warnings;
+
+    const Material& materialOf(const Surface& s) const { return materials[size_t(s.material)]; }
+    Bounds bounds() const;
+    Camera viewCamera() const { return camera ? *camera : fitCamera(bounds()); }
+    size_t polygonCount() const;
+    Rgb emittedPower() const; // sum of E·A in watts per band (areas converted to m²)
+    double totalArea() const;
+
+    // Adds a surface from raw vertex loops (any simple polygons): computes normals and areas,
+    // splits non-planar or concave loops into triangles, drops zero-area loops.
+    // Returns the number of loops dropped as degenerate.
+    int addSurface(const std::string& name, int material,
+                   const std::vector<std::vector<point3>>& loops);
+    int addMaterial(const Material& m);
+
+    // Throws InputError when a material breaks the units' rules (rho outside [0,1), E < 0,
+    // non-finite), or the scene has no surface.
+    void validate() const;
+};
+
+} // namespace rad

@@ -1,0 +1,82 @@
+// Progressive refinement (course step 9; Cohen, Chen, Wallace & Greenberg 1988): no matrix.
+// Two arrays, B (radiosity so far) and dB (received but not yet shot), both start at E. Each
+// step picks a patch, computes its one row of form factors to every element, and shoots:
+//   dR = rho_j dB_p F_pj A_p / A_j ;   dB_j += dR ;   B_j += dR ;   then dB_p = 0.
+// Patches shoot, elements receive. One shot is one step, so a demo can shoot once per frame.
+#pragma once
+
+#include "core/mesh/adaptive.h"
+#include "core/solvers/energy_balance.h"
+#include "core/formfactors/formfactor_row.h"
+#include "core/mesh/mesh.h"
+#include "core/solvers/solver_progress.h"
+
+#include <vector>
+
+namespace rad {
+
+enum class ShootingOrder {
+    LargestUnshot, // the patch with the most unshot power dB A (fastest)
+    Sequential,    // patches in turn, skipping those with nothing to shoot (to compare)
+};
+
+struct ProgressiveOptions {
+    ShootingOrder order = ShootingOrder::LargestUnshot; // which patch shoots next
+    double stopFraction = 0.01; // converged when the unshot power < this fraction of the emitted
+    int maxShots = 1000000;     // and never more shots than this
+    int samples = 1;            // k x k points on the shooting patch for its row
+};
+
+// One line of the history: after shot `shot`, patch `patch` shot, the unshot fraction left.
+struct ShotRecord {
+    int shot = 0;
+    int patch = -1;
+    double unshotFraction = 0;
+};
+
+class ProgressiveSolver {
+  public:
+    // `rows` has one receiver per element of `mesh`; both must outlive the solver.
+    ProgressiveSolver(const Mesh& mesh, FormFactorRow& rows, ProgressiveOptions options = {});
+
+    int nextShooter() const; // the patch that would shoot next, -1 when nothing is left
+    int shoot();             // one shot; returns the patch that shot, or -1
+    bool converged() const;
+    // Shoots until converged or maxShots; returns the number of shots done by this call.
+    int solve(const ProgressCallback& progress = {});
+
+    const std::vector<Radiosity>& radiosity() const { return B_; } // per element, W/m²
+    const std::vector<Radiosity>& unshotRadiosity() const { return dB_; }
+    // The ambient term (Cohen et al. 1988): the unshot radiosity spread evenly, reflected
+    // 1/(1 - mean rho) times. For display while converging, never added to the solution.
+    Rgb ambient() const;
+    std::vector<Radiosity> displayRadiosity() const; // B_j + rho_j x ambient
+    double unshotFraction() const;                   // unshot power / emitted power
+    EnergyBalance energy() const;                    // watts per band, after every shot
+    int shots() const { return int(history_.size()); }
+    const std::vector<ShotRecord>& history() const { return history_; }
+    const ProgressiveOptions& options() const { return options_; }
+
+    // Adaptive subdivision: after subdivide(mesh, ...) split elements, continue on the refined
+    // mesh. New elements inherit dB from their parent (the patches' unshot power is kept) and
+    // gather B from every patch's radiosity shot so far, one row from each new element
+    // (B_e = E_e + rho_e sum_p F_ep Bshot_p). `rows` is the source for the refined mesh.
+    void refine(const Refinement& refinement, FormFactorRow& rows,
+                const ProgressCallback& progress = {});
+
+  private:
+    double patchUnshotPower(int p) const;                 // sum over bands of dB A, scene units
+    std::vector<SamplePoint> shootingPoints(int p) const; // where patch p's unshot energy is
+    const Mesh& mesh_;
+    FormFactorRow* rows_;
+    ProgressiveOptions options_;
+    std::vector<Radiosity> B_, dB_;
+    std::vector<Radiosity> shotB_; // per patch: the radiosity it has shot so far
+    Rgb absorbed_{0, 0, 0};        // watts
+    double emittedSum_ = 0;        // sum over bands of E A, scene units
+    int lastSequential_ = -1;
+    std::vector<ShotRecord> history_;
+    std::vector<double> row_;
+};
+
+} // namespace rad
