@@ -1,4 +1,4 @@
-# The shared library of the suite, in layers (see DESIGN.md):
+# The shared library of the suite, in layers (see docs/DESIGN.md §2):
 #   rad_core            pure C++ + GLM, no GL header anywhere
 #   rad_gl              needs a current GL context, never creates one, links no GL provider
 #   rad_shell_window    freeglut window  (provider: libGL)

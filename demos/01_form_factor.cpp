@@ -1,5 +1,8 @@
 // Step 1 — the form factor between two surfaces.
 //
+// In the library: core/formfactors/lambert.h (pointToPolygon: F(dAi→Aj)); in the same folder,
+// formfactor_analytic.h (areaToAreaUnoccluded: Fij) and montecarlo.h (monteCarloAreaToArea: H).
+//
 // Two square patches, i on the floor and j above it, each with its normal. A sample pair of
 // points shows what the differential form factor depends on: the distance r and the angles θi,
 // θj between each normal and the segment joining the points:

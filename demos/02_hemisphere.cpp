@@ -1,5 +1,8 @@
 // Step 2 — projection on the hemisphere (Nusselt's analogue).
 //
+// In the library: core/formfactors/hemisphere.h (projectNusselt: the projection and its exact
+// area; nusseltGridEstimate: the count of the grid's cells).
+//
 // The unit hemisphere sits on the receiving point dAi. Patch j is projected onto it (the
 // orange cap: the directions in which dAi sees j), then that cap is dropped straight down onto
 // the base disk. The form factor is the area of the shadow on the disk divided by the disk's

@@ -1,5 +1,8 @@
 // Step 3 — the hemicube and its cells.
 //
+// In the library: core/formfactors/hemicube.h (Hemicube::init: the faces and the ΔF table;
+// cellCentreDelta; Hemicube::faceSum, Hemicube::totalSum).
+//
 // The hemisphere is replaced by the upper half of a cube centred on dAi: a top face and four
 // half side faces, cut into identical square cells. Each cell p carries its delta form factor
 //     ΔFp = cos θi cos θp / (π r²) · ΔA

@@ -1,5 +1,8 @@
 // Step 4 — a patch projected on the hemicube.
 //
+// In the library: gl/hemicube_renderer.h (HemicubeRenderer::render draws j into the faces,
+// addRow sums its cells); core/formfactors/hemicube.h (Hemicube::addRow, the faces' cameras).
+//
 // Patch j is projected onto the five faces of the hemicube around dAi (drawn with OpenGL into
 // each face: an item buffer); the cells it covers are lit, and the sum of their delta form
 // factors is the estimate of F(dAi→Aj). The overlay compares it with the exact value (Lambert).

@@ -1,5 +1,8 @@
 // Step 5 — occlusion: the Z-buffer item buffer.
 //
+// In the library: gl/hemicube_renderer.h (HemicubeRenderer::render: the Z-buffered item
+// buffer; HemicubeDraw::only draws j alone).
+//
 // An occluder lies between dAi and patch j. Projecting j alone onto the hemicube (stage 1)
 // ignores it and overestimates F(dAi→Aj). The fix (stage 2, space): draw the whole scene into
 // each face with the Z-buffer, every patch in its own colour (an item buffer); each cell keeps

@@ -1,5 +1,8 @@
 // Step 6 — one hemicube gives a whole row of form factors.
 //
+// In the library: gl/hemicube_renderer.h (HemicubeRow::computeRow: one hemicube, one row),
+// core/formfactors/hemicube.h (Hemicube::addRow: the ΔF of the cells summed per id).
+//
 // In the Cornell box, the hemicube at the centre of patch i draws the whole scene into its five
 // faces with the Z-buffer, every element in its own colour (the item buffer, shown unfolded in
 // the inset: one colour per element id). Summing, for every id found, the delta form factors of

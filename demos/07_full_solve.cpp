@@ -1,5 +1,8 @@
 // Step 7 — the linear system, solved by Gauss-Seidel.
 //
+// In the library: core/solvers/radiosity_system.h (RadiositySystem: F, gather, the residual),
+// core/solvers/gauss_seidel.h (GaussSeidel::update: one sweep), core/solvers/jacobi.h.
+//
 // The energy balance of every element i, with reciprocity A_i F_ij = A_j F_ji, gives n linear
 // equations in the n radiosities:
 //     B_i − ρ_i Σ_j F_ij B_j = E_i        (once per colour band: red, green, blue)

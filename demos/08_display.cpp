@@ -1,5 +1,8 @@
 // Step 8 — display: flat and Gouraud shading, colour bleeding.
 //
+// In the library: core/mesh/vertex_radiosity.h (vertexRadiosity: the area-weighted vertex
+// means), gl/scene_renderer.h (SceneRenderer::draw, Shading::flat and Shading::gouraud).
+//
 // The Cornell box is solved once, at the start (progressive radiosity with hemicubes, step 9).
 // Displaying the solution is an ordinary Z-buffer pass: flat shading gives each element its own
 // radiosity, so the mesh shows; Gouraud shading gives each vertex the area-weighted mean of

@@ -1,5 +1,8 @@
 // Step 9 — progressive radiosity.
 //
+// In the library: core/solvers/progressive.h (ProgressiveSolver::shoot: one shot;
+// nextShooter, ambient, displayRadiosity).
+//
 // No matrix: one row of form factors at a time, computed when it is used. Two arrays, B (the
 // radiosity so far) and ΔB (received but not yet shot), both start at E. Each `space` is one
 // shot: the patch p with the most unshot energy ΔB·A (outlined in pink, its bar pink in the chart

@@ -1,5 +1,8 @@
 // Examples and conclusion — large scenes.
 //
+// In the library: core/scene/large_scenes.h (cathedral, factory), core/solvers/progressive.h
+// (ProgressiveSolver::shoot), core/display/display_lod.h (DisplayLod::select: the blocks).
+//
 // The course's examples: a cathedral (a nave with aisles, columns, its windows as area lights)
 // and a factory (sawtooth roofs with skylights, machines, lamps), each meshed into thousands of
 // elements. No matrix could be stored for them comfortably, so progressive radiosity solves
@@ -11,7 +14,7 @@
 //
 // Walking through stays cheap however many elements there are: the back of every surface is
 // left out (a closed interior never shows it), and the elements far down the nave that cover a
-// pixel or less are drawn in blocks, each with the mean of its elements (core/display_lod). The
+// pixel or less are drawn in blocks, each with the mean of its elements (display_lod.h). The
 // overlay counts the triangles drawn, the mesh overlay (w) outlines what is drawn (elements near,
 // blocks far), and d switches to drawing every element.
 //

@@ -1,5 +1,5 @@
-// Checks that a freshly made context really draws: the libGL/libOSMesa trap (DESIGN.md) gives a
-// context whose glGetString returns NULL and whose draws silently vanish.
+// Checks that a freshly made context really draws: the libGL/libOSMesa trap (docs/DESIGN.md §5)
+// gives a context whose glGetString returns NULL and whose draws silently vanish.
 #pragma once
 
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // `radiosity formfactors`, run as a user would: the JSON shape of issue 3, the values of
-// ANALYTIC.md §1 by each method, and one clear message for each bad option.
+// docs/ANALYTIC.md §1 by each method, and one clear message for each bad option.
 #include "support/run_command.h"
 
 #include <nlohmann/json.hpp>
@@ -22,7 +22,7 @@ json runJson(const std::string& args) {
 } // namespace
 
 // Done when: the centre of the bottom square to the top square is 4 B3(0.5, 0.5, 1) =
-// 0.2394565 (ANALYTIC.md §1(a)); the hemicube must be within 0.5% at R = 256.
+// 0.2394565 (docs/ANALYTIC.md §1(a)); the hemicube must be within 0.5% at R = 256.
 TEST(CliFormFactors, HemicubeTwoSquaresMatchesTheCentreValue) {
     json j = runJson("two-squares --method hemicube --hemicube 256");
     EXPECT_EQ(j["method"], "hemicube");

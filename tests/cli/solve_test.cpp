@@ -48,7 +48,7 @@ TEST(CliSolve, CornellWritesImageHdrStatsAndPly) {
     for (const char* phase : {"mesh", "solve", "total"})
         EXPECT_TRUE(j["seconds"].contains(phase)) << phase;
     ASSERT_EQ(j["surfaces"].size(), 8u);
-    // Areas as published (ANALYTIC.md §4.2, mm²); the ceiling less the light's hole.
+    // Areas as published (docs/ANALYTIC.md §4.2, mm²); the ceiling less the light's hole.
     EXPECT_NEAR(surface(j, "floor")["area"].get<double>(), 308231.04, 1);
     EXPECT_NEAR(surface(j, "light")["area"].get<double>(), 13650, 1e-6);
     EXPECT_NEAR(surface(j, "ceiling")["area"].get<double>(), 310915.2 - 13650, 1);
@@ -108,7 +108,7 @@ TEST(CliSolve, CornellWritesImageHdrStatsAndPly) {
 }
 
 TEST(CliSolve, FurnaceGivesEOverOneMinusRhoWithEveryMethod) {
-    // Closed cube, rho = 0.5, E = 1: B = 2 (ANALYTIC.md §3.1). The hemicube's exact delta
+    // Closed cube, rho = 0.5, E = 1: B = 2 (docs/ANALYTIC.md §3.1). The hemicube's exact delta
     // factors sum to 1, so the per-face means are 2 up to the stop (unshot 1e-4: at most rho x
     // 1e-4 short) and the hemicube's aliasing on a closed box (far below 0.5%).
     for (const char* method : {"progressive", "gauss-seidel", "jacobi"}) {

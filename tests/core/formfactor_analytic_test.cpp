@@ -1,4 +1,4 @@
-// The closed forms of ANALYTIC.md §1 against their tables, Lambert's formula against B-3, and
+// The closed forms of docs/ANALYTIC.md §1 against their tables, Lambert's formula against B-3, and
 // the quadrature of Lambert's formula over a sending patch against C-11 and C-14.
 #include "core/formfactors/formfactor_analytic.h"
 
@@ -62,7 +62,7 @@ TEST(ClosedForms, LambertEqualsB3SuperpositionAnywhereInThePlane) {
         EXPECT_NEAR(pointToPolygon({0, 0, 0}, {0, 0, 1}, rect),
                     pointToParallelRectangle(r.x0, r.x1, r.y0, r.y1, r.c), 1e-9);
     }
-    // ANALYTIC.md §1(a) and §4.2.
+    // docs/ANALYTIC.md §1(a) and §4.2.
     EXPECT_NEAR(pointToParallelRectangle(-0.5, 0.5, -0.5, 0.5, 1), 0.2394564705, 1e-9);
     EXPECT_NEAR(pointToParallelRectangle(-1, 1, -1, 1, 1), 0.5541264240, 1e-9);
     EXPECT_NEAR(pointToParallelRectangle(113, 243, -223, -118, 548.8), 0.00992636, 5e-9);

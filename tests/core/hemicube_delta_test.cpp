@@ -1,4 +1,4 @@
-// Hemicube geometry and delta form factors against ANALYTIC.md §2.
+// Hemicube geometry and delta form factors against docs/ANALYTIC.md §2.
 #include "core/formfactors/hemicube.h"
 
 #include "core/formfactors/formfactor_analytic.h"
@@ -19,7 +19,7 @@ Hemicube makeCube(int R, DeltaRule rule) {
 }
 } // namespace
 
-// The cell-centre sums of ANALYTIC.md §2.1. The table's sums carry 10 digits and the excess 4:
+// The cell-centre sums of docs/ANALYTIC.md §2.1. The table's sums carry 10 digits and the excess 4:
 // tolerance half a unit of the last digit of each (5e-11 on the sums, 5e-9 relative on the excess).
 TEST(HemicubeDelta, CellCentreSumsReproduceTheTable) {
     struct Row {
@@ -41,7 +41,7 @@ TEST(HemicubeDelta, CellCentreSumsReproduceTheTable) {
 }
 
 // The exact table integrates the kernel over each cell: it sums to 1 up to rounding, for every
-// R, and each face to its B-3 total (ANALYTIC.md §2).
+// R, and each face to its B-3 total (docs/ANALYTIC.md §2).
 TEST(HemicubeDelta, ExactTableSumsToOneAndFacesToTheirTotals) {
     for (int R : {2, 8, 64, 128, 512}) {
         Hemicube h = makeCube(R, DeltaRule::exact);
@@ -51,7 +51,7 @@ TEST(HemicubeDelta, ExactTableSumsToOneAndFacesToTheirTotals) {
     }
 }
 
-// The example cells of ANALYTIC.md §2.1 at N = 64 (11 significant digits: 5e-15 absolute at
+// The example cells of docs/ANALYTIC.md §2.1 at N = 64 (11 significant digits: 5e-15 absolute at
 // these magnitudes would be too tight for 1e-4..1e-6 values, so 1e-9 relative).
 TEST(HemicubeDelta, ExampleCellsMatchMidpointAndExactColumns) {
     Hemicube mid = makeCube(64, DeltaRule::cellCentre), ex = makeCube(64, DeltaRule::exact);

@@ -12,7 +12,7 @@
 using namespace rad;
 
 namespace {
-// ANALYTIC.md §1(e): the tilted quad, reversed so that its front faces the origin.
+// docs/ANALYTIC.md §1(e): the tilted quad, listed so that its front faces the origin.
 std::vector<point3> tiltedQuad() {
     return {{-0.430537, 0.782085, 1.195071},
             {1.000156, 0.684324, 1.646250},

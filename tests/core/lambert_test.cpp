@@ -1,4 +1,4 @@
-// Lambert's contour formula against the closed forms of ANALYTIC.md §1(a) and §1(e).
+// Lambert's contour formula against the closed forms of docs/ANALYTIC.md §1(a) and §1(e).
 #include "core/formfactors/lambert.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +8,8 @@
 using namespace rad;
 
 namespace {
-// A polygon given as in ANALYTIC.md, reversed so that its front faces the point.
+// A polygon written with its back to the point (docs/ANALYTIC.md §1(e) lists it the other way
+// round), reversed so that its front faces the point.
 std::vector<point3> facing(std::vector<point3> v) {
     std::reverse(v.begin(), v.end());
     return v;

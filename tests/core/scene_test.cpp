@@ -1,4 +1,4 @@
-// The scene model: the built-in Cornell box against the published data (ANALYTIC.md §4.2),
+// The scene model: the built-in Cornell box against the published data (docs/ANALYTIC.md §4.2),
 // polygon geometry, and the closed unit cube.
 #include "core/scene/builtin_scenes.h"
 #include "core/geometry/polygon.h"
@@ -45,7 +45,7 @@ TEST(CornellBox, HasTheEightNamedSurfacesWithPublishedAreas) {
     std::map<std::string, double> areas;
     for (auto& surf : s.surfaces) areas[surf.name] = surf.area();
     ASSERT_EQ(areas.size(), 8u);
-    // ANALYTIC.md §4.2 areas, mm². The ceiling is published as 310 915.2 with the 13 650 light
+    // docs/ANALYTIC.md §4.2 areas, mm². The ceiling is published as 310 915.2 with the 13 650 light
     // overlapping it; here the light is cut out. Exact polygons: 1e-6 relative.
     EXPECT_NEAR(areas["light"], 13650.0, 1e-6);
     EXPECT_NEAR(areas["ceiling"], 310915.2 - 13650.0, 1e-6);

@@ -1,6 +1,6 @@
 // The three solvers on one mesh: Gauss-Seidel, Jacobi and progressive refinement agree, Gauss-
 // Seidel needs fewer sweeps than Jacobi, and at convergence the absorbed power equals the
-// emitted power in a closed scene (ANALYTIC.md §3.1).
+// emitted power in a closed scene (docs/ANALYTIC.md §3.1).
 #include "test_rows.h"
 
 #include "core/scene/builtin_scenes.h"

@@ -1,4 +1,5 @@
-// The closed unit cube with one emitting face (ANALYTIC.md §5): floor E = 1, rho = 0.5 everywhere.
+// The closed unit cube with one emitting face (docs/ANALYTIC.md §5): floor E = 1, rho = 0.5
+// everywhere.
 #include "test_rows.h"
 
 #include "core/scene/builtin_scenes.h"
@@ -27,7 +28,7 @@ void expectFaces(const std::vector<Rgb>& means, double emitter, double opposite,
 
 TEST(SolverCube, FinelySampledRowsApproachTheExactFaceToFaceValues) {
     // One element per face, each row averaged over 16 x 16 points of the face: the factors tend
-    // to the exact face-to-face ones (C-11, C-14), and the solution to the table's first row.
+    // to the exact face-to-face ones (C-11, C-14), and the solution to the table's row 1.
     // (At 16 x 16 the midpoint rule leaves 3e-4 on F_opp; the claim is 1%.)
     Mesh mesh = meshScene(emittingFloorCube(), {0, 0});
     ExactRow rows(mesh);
@@ -42,10 +43,11 @@ TEST(SolverCube, FinelySampledRowsApproachTheExactFaceToFaceValues) {
 }
 
 TEST(SolverCube, FineMeshKeepsTheUniformRhoEnergyIdentity) {
-    // A fine mesh lets radiosity vary across each face, which the one-value-per-face table does
-    // not (walls are brighter near the emitter, the ceiling sees their dim upper parts), so its
-    // face means need not match that table. What holds for any mesh (ANALYTIC.md §3.1, uniform
-    // rho, closed): sum A_i B_i = sum A_i E_i / (1 - rho) = 2. Centre-point rows are not exactly
+    // A fine mesh lets radiosity vary across each face, which the one-value-per-face rows 1 and 2
+    // of the table do not (walls are brighter near the emitter, the ceiling sees their dim upper
+    // parts), so its face means tend to row 3 instead (tests/gl/cornell_reference_test.cpp checks
+    // that). What holds for any mesh (docs/ANALYTIC.md §3.1, uniform rho, closed):
+    // sum A_i B_i = sum A_i E_i / (1 - rho) = 2. Centre-point rows are not exactly
     // reciprocal, which this identity needs: 0.5% allowed.
     Mesh mesh = meshScene(emittingFloorCube(), {0, 0.125});
     ExactRow rows(mesh);
@@ -115,7 +117,7 @@ TEST(SolverCube, JacobiAndGaussSeidelIteratesMatchTheTable) {
     const double sweep1[6] = {1, 0.09991245, 0.11001532, 0.12100722, 0.13312263, 0.14642324};
     for (size_t f = 0; f < 6; ++f) EXPECT_NEAR(B[f].r, sweep1[f], tol) << "face " << f;
 
-    // And converged: the exact row of the table.
+    // And converged: row 1 of the table.
     GaussSeidel converged(system, {1e-11, 500});
     converged.solve();
     expectFaces(surfaceMeans(mesh, converged.radiosity()), 1.09090910, 0.18174583, 0.18183627,

@@ -1,7 +1,8 @@
-// White furnace (ANALYTIC.md §3.1): in a closed enclosure every row of F sums to 1, so uniform rho
-// and E give B = E / (1 - rho) everywhere, and E_i = 1 - rho_i gives B = 1 everywhere, for any
-// mesh. Checked for every solver. The rows come from Lambert's exact formula (test_rows.h), whose
-// row sums in a closed convex box are 1 to rounding, so what is left is the solvers' own error.
+// White furnace (docs/ANALYTIC.md §3.1): in a closed enclosure every row of F sums to 1, so
+// uniform rho and E give B = E / (1 - rho) everywhere, and E_i = 1 - rho_i gives B = 1
+// everywhere, for any mesh. Checked for every solver. The rows come from Lambert's exact formula
+// (test_rows.h), whose row sums in a closed convex box are 1 to rounding, so what is left is the
+// solvers' own error.
 #include "test_rows.h"
 
 #include "core/scene/builtin_scenes.h"
@@ -65,7 +66,7 @@ TEST_P(Furnace, UniformRhoAndEmissionGiveEOverOneMinusRho) {
 }
 
 TEST_P(Furnace, EmissionOneMinusRhoGivesOneEverywhere) {
-    // Non-uniform rho per face (ANALYTIC.md §3.1's normalised furnace), per band too.
+    // Non-uniform rho per face (docs/ANALYTIC.md §3.1's normalised furnace), per band too.
     Scene s;
     s.name = "normalised-furnace";
     const double rhos[6] = {0.1, 0.3, 0.5, 0.7, 0.9, 0.95};

@@ -1,5 +1,5 @@
 // Form-factor rows for solver tests, independent of the program's own sources (hemicube,
-// Monte Carlo): Lambert's exact point-to-polygon factor (ANALYTIC.md §1(e)) averaged over the
+// Monte Carlo): Lambert's exact point-to-polygon factor (docs/ANALYTIC.md §1(e)) averaged over the
 // shooter's sample points, optionally with the visibility of each receiver's centre tested by a
 // ray against the scene's polygons; and the exact face-to-face factors of the unit cube (§1(b),
 // §1(c)) for one element per face.
@@ -81,7 +81,7 @@ inline std::vector<Polygon> allPolygons(const Scene& scene) {
     return out;
 }
 
-// Howell C-11 and C-14 for unit squares (ANALYTIC.md §1(b), §1(c)).
+// Howell C-11 and C-14 for unit squares (docs/ANALYTIC.md §1(b), §1(c)).
 inline double opposedUnitSquares() {
     const double X = 1, Y = 1;
     return 2 / (pi * X * Y) *

@@ -53,9 +53,10 @@ TEST(CornellReference, ProgressiveHemicubeSolveMatchesPathTracedSurfaceMeans) {
     }
 }
 
-// ANALYTIC.md §5's closed cube with an emitting floor: a fine mesh converges to the true
-// per-face means (which the path tracer measures), not to the one-element-per-face values of the
-// table (1.0909 / 0.1817 / 0.1818), because radiosity varies across each face.
+// docs/ANALYTIC.md §5's closed cube with an emitting floor: a fine mesh converges to the true
+// per-face means (the table's row 3, which the path tracer measures), not to the
+// one-element-per-face values of its row 1 (1.0909 / 0.1817 / 0.1818), because radiosity varies
+// across each face.
 TEST(CubeReference, FineMeshMatchesPathTracedFaceMeans) {
     OffscreenContext ctx(16, 16);
     Scene scene = emittingFloorCube();

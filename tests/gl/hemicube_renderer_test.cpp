@@ -1,4 +1,4 @@
-// The item-buffer hemicube against exact point values (ANALYTIC.md §1, §4.2), its rules (the
+// The item-buffer hemicube against exact point values (docs/ANALYTIC.md §1, §4.2), its rules (the
 // shooter is not drawn, back faces occlude but receive nothing, ids are exact) and closure.
 #include "gl/hemicube_renderer.h"
 
@@ -36,7 +36,7 @@ double hemicubeValue(HemicubeRenderer& r, const point3& p, const vec3& n, int re
     return row[size_t(receiver)];
 }
 
-// The configurations of ANALYTIC.md §1: parallel (centred and corner), perpendicular, tilted.
+// The configurations of docs/ANALYTIC.md §1: parallel (centred and corner), perpendicular, tilted.
 struct Config {
     const char* name;
     point3 p;
@@ -143,7 +143,7 @@ TEST(HemicubeRenderer, CornellFloorPointSeesTheLight) {
 
 // In a closed box every cell sees some element: each row sums to the table's total, 1 for the
 // exact table (up to the 1e-12 of the table and of the sums) and 1 + 3.308e-5 for the
-// cell-centre table at R = 128 (ANALYTIC.md §2.1).
+// cell-centre table at R = 128 (docs/ANALYTIC.md §2.1).
 TEST(HemicubeRenderer, ClosedBoxRowsSumToTheTableTotal) {
     OffscreenContext ctx(16, 16);
     Mesh mesh = meshScene(furnaceCube(), {0.5, 0.25});

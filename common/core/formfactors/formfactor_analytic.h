@@ -1,4 +1,4 @@
-// Exact form factors to test against (course step 1; ANALYTIC.md §1): the catalogue's closed
+// Exact form factors to test against (course step 1; docs/ANALYTIC.md §1): the catalogue's closed
 // forms, the area-to-area factor by Gauss-Legendre quadrature of Lambert's point-to-polygon
 // formula over the sending patch (no occlusion), and the analytic row for the solvers.
 #pragma once

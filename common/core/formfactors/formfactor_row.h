@@ -1,7 +1,7 @@
-// The interface between form factors and the solvers (DESIGN.md): "the row of form factors from
-// one shooting patch to every receiving element". The hemicube renderer is one implementation;
-// the exact point-to-polygon formula (no occlusion) and Monte Carlo (with occlusion) are others.
-// A solver sees nothing else, so it is tested without any GL context.
+// The interface between form factors and the solvers (docs/DESIGN.md §2): "the row of form
+// factors from one shooting patch to every receiving element". The hemicube renderer is one
+// implementation; the exact point-to-polygon formula (no occlusion) and Monte Carlo (with
+// occlusion) are others. A solver sees nothing else, so it is tested without any GL context.
 #pragma once
 
 #include "core/geometry/polygon.h"

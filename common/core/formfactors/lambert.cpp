@@ -33,7 +33,8 @@ double pointToPolygon(const point3& p, const vec3& n, const std::vector<point3>&
         double beta = std::atan2(len, glm::dot(r0, r1));
         sum += beta * glm::dot(n, c) / len;
     }
-    // The sum is positive for vertices clockwise as seen from p, which a polygon facing p has.
+    // The sum is positive for vertices clockwise as seen from p; a polygon whose front faces p
+    // runs counter-clockwise seen from p, so its sum is negative (docs/ANALYTIC.md §1(e)).
     return -sum / (2 * pi);
 }
 

@@ -1,4 +1,4 @@
-// The exact point-to-polygon form factor, by Lambert's contour formula (ANALYTIC.md §1(e)):
+// The exact point-to-polygon form factor, by Lambert's contour formula (docs/ANALYTIC.md §1(e)):
 //   F(dA -> A) = 1/(2 pi) * sum_k  n . Gamma_k,   Gamma_k = beta_k * unit(R_k x R_k+1)
 // No occlusion. The polygon is first clipped to the half-space in front of the point.
 #pragma once

@@ -1,4 +1,4 @@
-// Images: 8-bit RGBA for PNG, linear float RGB for PFM (HDR: radiance B/pi, per DESIGN.md).
+// Images: 8-bit RGBA for PNG, linear float RGB for PFM (HDR: radiance B/pi, per docs/DESIGN.md §4).
 // Rows run top to bottom in memory. Writes go to a temporary file renamed at the end, so a
 // failure never leaves a half-written image.
 #pragma once

@@ -10,7 +10,7 @@ namespace rad {
 
 using Loop = std::vector<point3>;
 
-// The Cornell box (ANALYTIC.md §4): the published millimetre coordinates and camera, McGuire's
+// The Cornell box (docs/ANALYTIC.md §4): the published millimetre coordinates and camera, McGuire's
 // RGB reflectances, and the light cut out of the ceiling so that no two polygons overlap.
 Scene cornellBox() {
     Scene s;

@@ -1,5 +1,5 @@
 // The scene: named surfaces, each a list of convex planar polygons with one material.
-// Units (DESIGN.md): reflectance rho is a fraction in [0,1) per band, emission E is the
+// Units (docs/DESIGN.md §4): reflectance rho is a fraction in [0,1) per band, emission E is the
 // emitted radiosity (exitance) in W/m² per band. A camera sees radiance B/pi.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Energy bookkeeping of a solution (ANALYTIC.md §3.1): in a closed scene, at convergence, the
+// Energy bookkeeping of a solution (docs/ANALYTIC.md §3.1): in a closed scene, at convergence, the
 // power absorbed by the surfaces equals the power emitted. Watts per colour band (areas are
 // converted from scene units with Scene::metresPerUnit).
 #pragma once
