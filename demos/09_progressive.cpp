@@ -196,11 +196,7 @@ class ProgressiveDemo : public Demo {
         const double s = app.uiScale();
         paint.rect(x, y, w, h, Rgba(0, 0, 0, 0.65f));
         std::vector<double> unshot(mesh_.patches.size(), 0.0);
-        for (size_t p = 0; p < unshot.size(); ++p)
-            for (int e : mesh_.patches[p].elements) {
-                const Radiosity& dB = solver_->unshotRadiosity()[size_t(e)];
-                unshot[p] += (dB.r + dB.g + dB.b) * mesh_.elements[size_t(e)].area;
-            }
+        for (size_t p = 0; p < unshot.size(); ++p) unshot[p] = solver_->patchUnshotPower(int(p));
         const double largest = *std::max_element(unshot.begin(), unshot.end());
         const int next = solver_->nextShooter();
         const double pad = 10 * s, barW = (w - 2 * pad) / double(unshot.size());

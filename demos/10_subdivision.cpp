@@ -14,10 +14,9 @@
 //
 // Keys: space one subdivision pass, + / - threshold, w mesh overlay, g flat / Gouraud;
 // and the shell's keys (h lists them).
-#include "core/mesh/adaptive.h"
-#include "core/scene/builtin_scenes.h"
 #include "core/display/camera_matrices.h"
-#include "core/solvers/progressive.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/radiosity_display.h"
 #include "shell/common/demo.h"
@@ -45,14 +44,16 @@ class SubdivisionDemo : public Demo {
         style_.shading = Shading::gouraud;
         style_.wireframe = true;
         style_.wireColour = Rgb(0.15);
-        // The coarse start: one element per patch.
-        solver_.reset();
-        mesh_ = meshScene(scene_, {patchSize, patchSize});
-        uniformElements_ = mesh_.elements.size();
-        rows_ = std::make_unique<HemicubeRow>(mesh_);
-        solver_ = std::make_unique<ProgressiveSolver>(mesh_, *rows_);
-        solver_->solve();
-        style_.tonemap.exposure = equilibriumExposure(mesh_);
+        // The coarse start: one element per patch, solved.
+        pipeline_.reset();
+        PipelineOptions options;
+        options.mesh = {patchSize, patchSize};
+        pipeline_ = std::make_unique<SolvePipeline>(
+            scene_, options, [](const Mesh& m) { return std::make_unique<HemicubeRow>(m); });
+        pipeline_->start();
+        pipeline_->solve();
+        uniformElements_ = pipeline_->mesh().elements.size();
+        style_.tonemap.exposure = equilibriumExposure(pipeline_->mesh());
         upload();
     }
 
@@ -61,16 +62,10 @@ class SubdivisionDemo : public Demo {
         AdaptiveOptions options;
         options.threshold = threshold_;
         options.minSize = minSize;
-        Refinement refinement = subdivide(mesh_, solver_->radiosity(), options);
-        lastSplit_ = refinement.split;
+        lastSplit_ = pipeline_->adaptivePass(options).split;
         ++passes_;
         uniformElements_ *= 4;
-        if (refinement.split == 0) return;
-        auto rows = std::make_unique<HemicubeRow>(mesh_);
-        solver_->refine(refinement, *rows);
-        rows_ = std::move(rows);
-        solver_->solve();
-        upload();
+        if (lastSplit_ > 0) upload();
     }
 
     bool key(App&, int k) override {
@@ -98,13 +93,15 @@ class SubdivisionDemo : public Demo {
                 app.tr("   passes : ", "   passes: ") + std::to_string(passes_) +
                 app.tr(", dernière : ", ", last: ") + std::to_string(lastSplit_) +
                 app.tr(" éléments divisés", " elements split"));
-        o.value(std::to_string(mesh_.elements.size()) +
+        const Mesh& mesh = pipeline_->mesh();
+        o.value(std::to_string(mesh.elements.size()) +
                 app.tr(" éléments (uniforme aussi fin : ", " elements (uniform as fine: ") +
                 std::to_string(uniformElements_) + app.tr("), ", "), ") +
-                std::to_string(mesh_.hanging.size()) + app.tr(" sommets en T", " T-vertices"));
-        o.value(app.tr("solution : ", "solution: ") + std::to_string(solver_->shots()) +
+                std::to_string(mesh.hanging.size()) + app.tr(" sommets en T", " T-vertices"));
+        const Solver& solver = pipeline_->solver();
+        o.value(app.tr("solution : ", "solution: ") + std::to_string(solver.iterations()) +
                 app.tr(" tirs, énergie non émise ", " shots, unshot energy ") +
-                app.number(100 * solver_->unshotFraction(), 2) + " %");
+                app.number(100 * solver.measure(), 2) + " %");
     }
 
     std::vector<KeyHelp> keys() const override {
@@ -116,14 +113,12 @@ class SubdivisionDemo : public Demo {
 
   private:
     void upload() {
-        renderer_ = std::make_unique<SceneRenderer>(mesh_);
-        showRadiosity(*renderer_, mesh_, solver_->radiosity());
+        renderer_ = std::make_unique<SceneRenderer>(pipeline_->mesh());
+        showRadiosity(*renderer_, pipeline_->mesh(), pipeline_->solver().radiosity());
     }
 
     Scene scene_ = cornellBox();
-    Mesh mesh_;
-    std::unique_ptr<HemicubeRow> rows_;
-    std::unique_ptr<ProgressiveSolver> solver_;
+    std::unique_ptr<SolvePipeline> pipeline_; // progressive radiosity, refined pass by pass
     std::unique_ptr<SceneRenderer> renderer_;
     SceneStyle style_;
     double threshold_ = 0.45;

@@ -19,7 +19,7 @@
 // a ambient term, w mesh overlay, d level of detail, ↑ ↓ ← → PgUp PgDn walk; and the shell's
 // keys (h lists them).
 #include "core/scene/large_scenes.h"
-#include "core/solvers/progressive.h"
+#include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/radiosity_display.h"
 #include "shell/common/demo.h"
@@ -58,7 +58,7 @@ class ScenesDemo : public Demo {
 
     bool key(App& app, int k) override {
         if (k == '+')
-            for (int i = 0; i < 100; ++i) solver_->shoot();
+            pipeline_->step(100);
         else if (k == 'c')
             load(app, 1 - example_);
         else if (k == 'a')
@@ -75,11 +75,10 @@ class ScenesDemo : public Demo {
 
     void draw(App& app) override {
         // Shoot between frames (the window only: an offscreen image is one frame after its keys).
-        const bool live = running_ && !app.offscreen() && !solver_->converged();
+        const bool live = running_ && !app.offscreen() && !pipeline_->solver().converged();
         int shots = 0;
         if (live) {
-            const double start = app.now();
-            while (app.now() - start < frameBudget && solver_->shoot() >= 0) ++shots;
+            shots = pipeline_->solveFor(frameBudget);
             shown_ = false;
         }
         // Shots and frames per second of the wall clock, smoothed over about ten frames.
@@ -90,28 +89,31 @@ class ScenesDemo : public Demo {
         }
         lastFrame_ = t;
         app.animate(live);
+        const Solver& solver = pipeline_->solver();
         if (!shown_)
-            showRadiosity(*renderer_, mesh_,
-                          ambient_ ? solver_->displayRadiosity() : solver_->radiosity());
+            showRadiosity(*renderer_, pipeline_->mesh(),
+                          ambient_ ? solver.displayRadiosity() : solver.radiosity());
         shown_ = true;
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
     }
 
     void overlay(App& app, Overlay& o) override {
         const Example& ex = examples[example_];
+        const Mesh& mesh = pipeline_->mesh();
+        const Solver& solver = pipeline_->solver();
         o.value(app.tr(ex.fr, ex.en) + " (" + ex.scene + ")" + app.tr(" : ", ": ") +
-                std::to_string(mesh_.patches.size()) + app.tr(" patchs, ", " patches, ") +
-                std::to_string(mesh_.elements.size()) + app.tr(" éléments", " elements"));
+                std::to_string(mesh.patches.size()) + app.tr(" patchs, ", " patches, ") +
+                std::to_string(mesh.elements.size()) + app.tr(" éléments", " elements"));
         std::string state =
-            solver_->converged() ? app.tr("  convergé", "  converged")
-            : app.offscreen()    ? app.tr("  (hors écran : + tire)", "  (offscreen: + shoots)")
+            solver.converged() ? app.tr("  convergé", "  converged")
+            : app.offscreen()  ? app.tr("  (hors écran : + tire)", "  (offscreen: + shoots)")
             : !running_
                 ? app.tr("  en pause", "  paused")
                 : "  " + app.number(shotsPerSecond_, 3) + app.tr(" tirs/s, ", " shots/s, ") +
                       app.number(framesPerSecond_, 3) + app.tr(" images/s", " frames/s");
-        o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver_->shots()) +
+        o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver.iterations()) +
                 app.tr(", énergie non émise ", ", unshot energy ") +
-                app.number(100 * solver_->unshotFraction(), 3) + " %" + state);
+                app.number(100 * solver.measure(), 3) + " %" + state);
         const std::string drawn = std::to_string(renderer_->lastDraw().triangles),
                           all = std::to_string(renderer_->triangleCount());
         o.note(style_.lodPixels > 0
@@ -145,14 +147,16 @@ class ScenesDemo : public Demo {
         example_ = example;
         const Example& ex = examples[example];
         Scene scene = *largeSceneArgument(ex.scene);
-        solver_.reset(), rows_.reset(), renderer_.reset();
-        mesh_ = meshScene(scene, {ex.patch, ex.element});
-        rows_ = std::make_unique<HemicubeRow>(mesh_);
-        ProgressiveOptions options;
-        options.stopFraction = 0.001;
-        solver_ = std::make_unique<ProgressiveSolver>(mesh_, *rows_, options);
-        renderer_ = std::make_unique<SceneRenderer>(mesh_);
-        style_.tonemap.exposure = equilibriumExposure(mesh_);
+        pipeline_.reset(), renderer_.reset();
+        // Progressive radiosity, started but not solved: it shoots between frames
+        PipelineOptions options;
+        options.mesh = {ex.patch, ex.element};
+        options.progressive.stopFraction = 0.001;
+        pipeline_ = std::make_unique<SolvePipeline>(
+            scene, options, [](const Mesh& m) { return std::make_unique<HemicubeRow>(m); });
+        pipeline_->start();
+        renderer_ = std::make_unique<SceneRenderer>(pipeline_->mesh());
+        style_.tonemap.exposure = equilibriumExposure(pipeline_->mesh());
         style_.wireColour = Rgb(0.2);
         app.camera() = scene.viewCamera();
         shotsPerSecond_ = framesPerSecond_ = lastFrame_ = 0;
@@ -160,9 +164,7 @@ class ScenesDemo : public Demo {
     }
 
     int example_ = 0;
-    Mesh mesh_;
-    std::unique_ptr<HemicubeRow> rows_;
-    std::unique_ptr<ProgressiveSolver> solver_;
+    std::unique_ptr<SolvePipeline> pipeline_;
     std::unique_ptr<SceneRenderer> renderer_;
     SceneStyle style_;
     bool running_ = true, ambient_ = true, shown_ = false;

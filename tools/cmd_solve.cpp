@@ -1,21 +1,19 @@
 // radiosity solve SCENE: mesh the scene, compute form factors with the item-buffer hemicube,
-// solve (progressive refinement, Gauss-Seidel or Jacobi), optionally refine adaptively, and write
-// the results: a tone-mapped PNG, an HDR image of radiance B/pi, a PLY mesh, a JSON summary.
+// solve (progressive refinement, Gauss-Seidel or Jacobi), optionally refine adaptively (all in
+// core/solvers/pipeline.h), and write the results: a tone-mapped PNG, an HDR image of radiance
+// B/pi, a PLY mesh, a JSON summary.
 #include "commands.h"
 
-#include "core/mesh/adaptive.h"
-#include "core/scene/builtin_scenes.h"
-#include "core/mesh/display_mesh.h"
 #include "core/base/error.h"
-#include "core/solvers/gauss_seidel.h"
-#include "core/io/image.h"
-#include "core/solvers/jacobi.h"
-#include "core/io/ply.h"
-#include "core/solvers/progressive.h"
-#include "core/solvers/radiosity_system.h"
-#include "core/io/text_parse.h"
 #include "core/display/tonemap.h"
+#include "core/io/image.h"
+#include "core/io/ply.h"
+#include "core/io/text_parse.h"
+#include "core/mesh/display_mesh.h"
+#include "core/mesh/surface_means.h"
 #include "core/mesh/vertex_radiosity.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/scene_renderer.h"
 #include "shell/offscreen/offscreen_context.h"
@@ -124,34 +122,23 @@ double positive(const std::string& text, const std::string& option, const std::s
 
 // What the run will do, checked.
 struct SolvePlan {
-    enum class Method { progressive, gaussSeidel, jacobi } method = Method::progressive;
-    MeshOptions mesh;
+    PipelineOptions solve;
     HemicubeSettings hemicube;
-    ProgressiveOptions progressive;
-    IterativeOptions iterative;
-    SystemOptions system;
-    std::optional<AdaptiveOptions> adaptive;
-    int adaptivePasses = 2;
     ImageSize size{512, 512};
     Camera camera;
     Shading shading = Shading::gouraud;
     std::optional<double> exposure;
 };
 
-const char* methodName(SolvePlan::Method m) {
-    return m == SolvePlan::Method::progressive   ? "progressive"
-           : m == SolvePlan::Method::gaussSeidel ? "gauss-seidel"
-                                                 : "jacobi";
-}
-
-SolvePlan check(const SolveArgs& a, const Scene& scene) {
-    SolvePlan p;
+// The mesh, the method, its stopping rule and the adaptive subdivision.
+PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
+    PipelineOptions p;
     if (a.method == "progressive")
-        p.method = SolvePlan::Method::progressive;
+        p.method = SolveMethod::progressive;
     else if (a.method == "gauss-seidel")
-        p.method = SolvePlan::Method::gaussSeidel;
+        p.method = SolveMethod::gaussSeidel;
     else if (a.method == "jacobi")
-        p.method = SolvePlan::Method::jacobi;
+        p.method = SolveMethod::jacobi;
     else
         throw InputError("--method: expected progressive, gauss-seidel or jacobi, got '" +
                          a.method + "'");
@@ -161,13 +148,6 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
         p.progressive.order = ShootingOrder::Sequential;
     else
         throw InputError("--order: expected largest or sequential, got '" + a.order + "'");
-
-    const long r = parseInteger(a.hemicube, "--hemicube", 2, HemicubeSettings::maxResolution);
-    if (r % 2 != 0)
-        throw InputError(
-            "--hemicube: expected an even resolution (the side faces are R x R/2 cells), got '" +
-            a.hemicube + "'");
-    p.hemicube.resolution = int(r);
 
     // Mesh sizes: by default elements of 1/20 of the scene's diagonal, patches twice that
     const double diagonal = scene.bounds().diagonal();
@@ -211,7 +191,11 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
         p.adaptive = ao;
         p.adaptivePasses = int(parseInteger(a.adaptivePasses, "--adaptive-passes", 1, 20));
     }
+    return p;
+}
 
+// The image: its size, the camera, the shading and the exposure.
+void checkView(const SolveArgs& a, const Scene& scene, SolvePlan& p) {
     p.size = parseImageSize(a.size, "--size", OffscreenContext::maxSize);
     p.camera = scene.viewCamera();
     if (!a.eye.empty()) p.camera.eye = parseVector3(a.eye, "--eye");
@@ -235,33 +219,71 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
     else
         throw InputError("--shading: expected flat or gouraud, got '" + a.shading + "'");
     if (!a.exposure.empty()) p.exposure = positive(a.exposure, "--exposure", "an exposure");
+}
+
+SolvePlan check(const SolveArgs& a, const Scene& scene) {
+    SolvePlan p;
+    p.solve = checkSolve(a, scene);
+    const long r = parseInteger(a.hemicube, "--hemicube", 2, HemicubeSettings::maxResolution);
+    if (r % 2 != 0)
+        throw InputError(
+            "--hemicube: expected an even resolution (the side faces are R x R/2 cells), got '" +
+            a.hemicube + "'");
+    p.hemicube.resolution = int(r);
+    checkView(a, scene, p);
     return p;
+}
+
+// Outputs are checked before the work, not after it.
+void checkOutputFolders(const SolveArgs& args) {
+    for (const std::string* path : {&args.image, &args.hdr, &args.stats, &args.exportPly})
+        if (!path->empty()) {
+            std::string dir =
+                path->find('/') == std::string::npos ? "." : path->substr(0, path->rfind('/') + 1);
+            if (dir.empty()) dir = "/";
+            if (access(dir.c_str(), W_OK) != 0)
+                throw InputError(*path + ": cannot write in folder '" + dir + "'");
+        }
+}
+
+nlohmann::json rgbJson(const Rgb& c) {
+    return {c.r, c.g, c.b};
 }
 
 // Area-weighted mean radiosity of each named surface.
 nlohmann::json surfaceSummary(const Scene& scene, const Mesh& mesh,
                               const std::vector<Radiosity>& B) {
-    std::vector<Rgb> sum(scene.surfaces.size(), Rgb(0.0));
-    std::vector<double> area(scene.surfaces.size(), 0.0);
-    for (size_t i = 0; i < mesh.elements.size(); ++i) {
-        const size_t s = size_t(mesh.elements[i].surface);
-        sum[s] += B[i] * mesh.elements[i].area;
-        area[s] += mesh.elements[i].area;
-    }
+    const std::vector<double> area = surfaceAreas(mesh);
+    const std::vector<Rgb> mean = surfaceMeans(mesh, B);
     nlohmann::json out = nlohmann::json::array();
-    for (size_t s = 0; s < scene.surfaces.size(); ++s) {
-        const Rgb mean = area[s] > 0 ? sum[s] / area[s] : Rgb(0.0);
+    for (size_t s = 0; s < scene.surfaces.size(); ++s)
         out.push_back({{"name", scene.surfaces[s].name},
                        {"area", area[s]},
                        {"area_m2", area[s] * mesh.squareMetresPerUnit()},
-                       {"mean_radiosity", {mean.r, mean.g, mean.b}},
-                       {"mean_radiance", {mean.r / pi, mean.g / pi, mean.b / pi}}});
-    }
+                       {"mean_radiosity", rgbJson(mean[s])},
+                       {"mean_radiance", rgbJson(mean[s] / pi)}});
     return out;
 }
 
-nlohmann::json rgbJson(const Rgb& c) {
-    return {c.r, c.g, c.b};
+// How the solver ended: steps, its measure, convergence, the history, the tolerance.
+nlohmann::json solutionSummary(const Solver& solver, const SolvePlan& plan, const SolveArgs& args) {
+    const bool progressive = plan.solve.method == SolveMethod::progressive;
+    nlohmann::json out;
+    out["iterations"] = solver.iterations();
+    out[progressive ? "unshot_fraction" : "residual"] = solver.measure();
+    out["converged"] = solver.converged();
+    if (progressive) out["order"] = args.order;
+    nlohmann::json history = nlohmann::json::array();
+    for (const StepRecord& h : solver.stepHistory())
+        history.push_back(progressive
+                              ? nlohmann::json{{"shot", h.step},
+                                               {"patch", h.patch},
+                                               {"unshot_fraction", h.measure}}
+                              : nlohmann::json{{"iteration", h.step}, {"residual", h.measure}});
+    out["history"] = history;
+    out["tolerance"] =
+        progressive ? plan.solve.progressive.stopFraction : plan.solve.iterative.tolerance;
+    return out;
 }
 
 // An exposure that shows the lit surfaces well: the 95th percentile of the non-emitting
@@ -276,217 +298,158 @@ double automaticExposure(const Mesh& mesh, const std::vector<Radiosity>& B) {
     return autoExposure(lum, 0.95, 0.9);
 }
 
+// What the camera sees of each surface: its pixels and their mean radiance (for a path tracer).
+struct CameraSurfaces {
+    std::vector<long> pixels;
+    std::vector<Rgb> meanRadiance;
+};
+
+// An id image: each element drawn flat in (its surface + 1), read back as floats; the radiance
+// image's pixels summed per id.
+CameraSurfaces cameraSurfaces(SceneRenderer& renderer, const DisplayMesh& display,
+                              const SolvePlan& plan, const ImageF& radiance, size_t surfaces) {
+    std::vector<Rgb> ids(display.mesh.elements.size());
+    for (size_t i = 0; i < ids.size(); ++i)
+        ids[i] = Rgb(double(display.mesh.elements[i].surface + 1));
+    renderer.setElementValues(ids);
+    SceneStyle idStyle;
+    idStyle.shading = Shading::flat;
+    idStyle.valueToRadiance = 1;
+    const int w = plan.size.width, h = plan.size.height;
+    ImageF idImage = renderRadiance(renderer, plan.camera, w, h, idStyle);
+    CameraSurfaces seen{std::vector<long>(surfaces, 0), std::vector<Rgb>(surfaces, Rgb(0.0))};
+    for (size_t p = 0; p < size_t(w) * size_t(h); ++p) {
+        const long id = std::lround(idImage.rgb[3 * p]) - 1;
+        if (id < 0 || id >= long(surfaces)) continue;
+        seen.meanRadiance[size_t(id)] +=
+            Rgb(radiance.rgb[3 * p], radiance.rgb[3 * p + 1], radiance.rgb[3 * p + 2]);
+        ++seen.pixels[size_t(id)];
+    }
+    for (size_t k = 0; k < surfaces; ++k)
+        if (seen.pixels[k] > 0) seen.meanRadiance[k] /= double(seen.pixels[k]);
+    return seen;
+}
+
+// The HDR radiance and the tone-mapped PNG; returns what the camera saw of each surface.
+CameraSurfaces writeImages(const SolveArgs& args, const SolvePlan& plan, const Scene& scene,
+                           const DisplayMesh& display, const Mesh& mesh,
+                           const std::vector<Radiosity>& B, const std::vector<Radiosity>& vertexB,
+                           double exposure) {
+    SceneRenderer renderer(display.mesh);
+    renderer.setElementValues(display.elementValues(B));
+    renderer.setVertexValues(display.vertexValues(vertexB, mesh));
+    SceneStyle style;
+    style.shading = plan.shading;
+    style.tonemap.exposure = exposure;
+    ImageF radiance =
+        renderRadiance(renderer, plan.camera, plan.size.width, plan.size.height, style);
+    if (!args.hdr.empty()) writePfm(args.hdr, radiance);
+    if (!args.image.empty()) writePng(args.image, tonemapImage(radiance, style.tonemap));
+    return cameraSurfaces(renderer, display, plan, radiance, scene.surfaces.size());
+}
+
+// The JSON summary: the run's settings, the solution, the energy balance, per surface means.
+void writeStats(const SolveArgs& args, const SolvePlan& plan, const Scene& scene,
+                const SolvePipeline& pipeline, const nlohmann::json& seconds, double exposure,
+                const std::optional<CameraSurfaces>& seen) {
+    const Mesh& mesh = pipeline.mesh();
+    nlohmann::json j;
+    j["scene"] = scene.name;
+    j["method"] = methodName(plan.solve.method);
+    j["form_factors"] = pipeline.rows().name();
+    j["hemicube"] = plan.hemicube.resolution;
+    j["samples"] = plan.solve.system.samples;
+    j["patch_size"] = plan.solve.mesh.patchSize;
+    j["element_size"] = plan.solve.mesh.elementSize;
+    j["elements"] = mesh.elements.size();
+    j["patches"] = mesh.patches.size();
+    if (const auto& adaptive = plan.solve.adaptive)
+        j["adaptive"] = {{"threshold", adaptive->threshold},
+                         {"min_element_size", adaptive->minSize},
+                         {"elements_before", pipeline.stats().uniformElements},
+                         {"t_vertices", mesh.hanging.size()}};
+    const nlohmann::json solution = solutionSummary(pipeline.solver(), plan, args);
+    for (auto& [k, v] : solution.items()) j[k] = v;
+    j["seconds"] = seconds;
+    j["exposure"] = exposure;
+    j["metres_per_unit"] = scene.metresPerUnit;
+    const EnergyBalance energy = pipeline.solver().energy();
+    j["energy_watts"] = {{"emitted", rgbJson(energy.emitted)},
+                         {"absorbed", rgbJson(energy.absorbed)},
+                         {"unshot", rgbJson(energy.unshot)},
+                         {"escaped", rgbJson(energy.escaped())}};
+    j["units"] = {{"radiosity", "W/m^2"}, {"radiance", "W/(m^2 sr)"}, {"area", "scene units^2"}};
+    j["surfaces"] = surfaceSummary(scene, mesh, pipeline.solver().radiosity());
+    if (seen)
+        for (size_t k = 0; k < scene.surfaces.size(); ++k) {
+            j["surfaces"][k]["camera_pixels"] = seen->pixels[k];
+            j["surfaces"][k]["camera_mean_radiance"] = rgbJson(seen->meanRadiance[k]);
+        }
+    writeFileAtomically(args.stats, j.dump(2) + "\n");
+}
+
 void runSolve(const SolveArgs& args) {
     Clock clock;
     ProgressLine progress(args.quiet, clock);
-    nlohmann::json seconds;
 
     Scene scene = loadSceneArgument(args.scene);
     scene.validate();
     const SolvePlan plan = check(args, scene);
-    // Outputs are checked before the work, not after it
-    for (const std::string* path : {&args.image, &args.hdr, &args.stats, &args.exportPly})
-        if (!path->empty()) {
-            std::string dir =
-                path->find('/') == std::string::npos ? "." : path->substr(0, path->rfind('/') + 1);
-            if (dir.empty()) dir = "/";
-            if (access(dir.c_str(), W_OK) != 0)
-                throw InputError(*path + ": cannot write in folder '" + dir + "'");
-        }
+    checkOutputFolders(args);
 
-    // Mesh
-    double t0 = clock.seconds();
-    Mesh mesh = meshScene(scene, plan.mesh);
-    seconds["mesh"] = clock.seconds() - t0;
+    // The hemicube draws in a GL context: made before the rows, given back after them
+    OffscreenContext context(64, 64);
+    SolvePipeline pipeline(scene, plan.solve, [&](const Mesh& m) {
+        return std::make_unique<HemicubeRow>(m, plan.hemicube);
+    });
+    const Mesh& mesh = pipeline.mesh();
     if (mesh.elements.empty()) throw InputError(args.scene + ": the mesh has no elements");
-    if (plan.method != SolvePlan::Method::progressive)
-        checkMatrixMemory(mesh.elements.size(), plan.system);
     progress.note("radiosity solve: " + scene.name + ", " + std::to_string(mesh.patches.size()) +
                   " patches, " + std::to_string(mesh.elements.size()) + " elements, " +
-                  methodName(plan.method) + ", hemicube " +
+                  methodName(plan.solve.method) + ", hemicube " +
                   std::to_string(plan.hemicube.resolution));
-
     if (luminance(scene.emittedPower()) <= 0)
         progress.note("warning: the scene emits no light: every radiosity is 0");
-    OffscreenContext context(64, 64);
-    auto rows = std::make_unique<HemicubeRow>(mesh, plan.hemicube);
-    auto cb = [&](const SolverProgress& p) { progress(p); };
 
-    nlohmann::json result;
-    std::vector<Radiosity> B;
-    EnergyBalance energy;
-    double tMatrix = 0, tSolve = 0, tAdaptive = 0;
-    size_t refinedFrom = mesh.elements.size();
-    if (plan.method == SolvePlan::Method::progressive) {
-        ProgressiveSolver solver(mesh, *rows, plan.progressive);
-        t0 = clock.seconds();
-        solver.solve(cb);
-        tSolve += clock.seconds() - t0;
-        for (int pass = 0; plan.adaptive && pass < plan.adaptivePasses; ++pass) {
-            t0 = clock.seconds();
-            Refinement r = subdivide(mesh, solver.radiosity(), *plan.adaptive);
-            if (r.split == 0) break;
-            progress.note("adaptive pass " + std::to_string(pass + 1) + ": split " +
-                          std::to_string(r.split) + " elements, now " +
-                          std::to_string(mesh.elements.size()));
-            rows = std::make_unique<HemicubeRow>(mesh, plan.hemicube);
-            solver.refine(r, *rows, cb);
-            tAdaptive += clock.seconds() - t0;
-            t0 = clock.seconds();
-            solver.solve(cb);
-            tSolve += clock.seconds() - t0;
-        }
-        B = solver.radiosity();
-        energy = solver.energy();
-        result["iterations"] = solver.shots();
-        result["unshot_fraction"] = solver.unshotFraction();
-        result["converged"] = solver.converged();
-        result["order"] = args.order;
-        nlohmann::json history = nlohmann::json::array();
-        for (auto& h : solver.history())
-            history.push_back(
-                {{"shot", h.shot}, {"patch", h.patch}, {"unshot_fraction", h.unshotFraction}});
-        result["history"] = history;
-        result["tolerance"] = plan.progressive.stopFraction;
-    } else {
-        std::vector<Radiosity> start;
-        nlohmann::json history = nlohmann::json::array();
-        int sweeps = 0;
-        double residual = 0;
-        bool converged = false;
-        for (int pass = 0;; ++pass) {
-            t0 = clock.seconds();
-            RadiositySystem system(mesh, *rows, plan.system, cb);
-            tMatrix += clock.seconds() - t0;
-            t0 = clock.seconds();
-            auto run = [&](auto& solver) {
-                if (!start.empty()) solver.restart(start);
-                solver.solve(cb);
-                for (auto& h : solver.history())
-                    history.push_back(
-                        {{"iteration", sweeps + h.iteration}, {"residual", h.residual}});
-                sweeps += solver.iterations();
-                residual = solver.residual();
-                converged = solver.converged();
-                B = solver.radiosity();
-            };
-            if (plan.method == SolvePlan::Method::gaussSeidel) {
-                GaussSeidel gs(system, plan.iterative);
-                run(gs);
-            } else {
-                Jacobi jacobi(system, plan.iterative);
-                run(jacobi);
-            }
-            tSolve += clock.seconds() - t0;
-            energy = system.energy(B);
-            if (!plan.adaptive || pass >= plan.adaptivePasses) break;
-            t0 = clock.seconds();
-            Refinement r = subdivide(mesh, B, *plan.adaptive);
-            tAdaptive += clock.seconds() - t0;
-            if (r.split == 0) break;
-            progress.note("adaptive pass " + std::to_string(pass + 1) + ": split " +
-                          std::to_string(r.split) + " elements, now " +
-                          std::to_string(mesh.elements.size()));
-            start = inheritRadiosity(B, r);
-            rows = std::make_unique<HemicubeRow>(mesh, plan.hemicube);
-        }
-        result["iterations"] = sweeps;
-        result["residual"] = residual;
-        result["converged"] = converged;
-        result["history"] = history;
-        result["tolerance"] = plan.iterative.tolerance;
-    }
+    // Solve, subdivide, solve again
+    pipeline.run([&](const SolverProgress& p) { progress(p); },
+                 [&](const PassRecord& r) {
+                     progress.note("adaptive pass " + std::to_string(r.pass) + ": split " +
+                                   std::to_string(r.split) + " elements, now " +
+                                   std::to_string(r.elements));
+                 });
     progress.end();
-    seconds["matrix"] = tMatrix;
-    seconds["solve"] = tSolve;
-    if (plan.adaptive) seconds["adaptive"] = tAdaptive;
+    const Solver& solver = pipeline.solver();
+    const PipelineStats& stats = pipeline.stats();
+    nlohmann::json seconds = {{"mesh", stats.meshSeconds},
+                              {"matrix", stats.matrixSeconds},
+                              {"solve", stats.solveSeconds}};
+    if (plan.solve.adaptive) seconds["adaptive"] = stats.adaptiveSeconds;
 
     // Display and files
-    t0 = clock.seconds();
+    const double t0 = clock.seconds();
+    const std::vector<Radiosity>& B = solver.radiosity();
     const std::vector<Radiosity> vertexB = vertexRadiosity(mesh, B);
     const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
     // T-vertices (adaptive) are drawn through: no pixel cracks
     const DisplayMesh display = conformingDisplayMesh(mesh);
-    // What the camera sees of each surface: mean radiance over its pixels (for a path tracer)
-    std::vector<Rgb> seenSum(scene.surfaces.size(), Rgb(0.0));
-    std::vector<long> seenPixels(scene.surfaces.size(), 0);
-    if (!args.image.empty() || !args.hdr.empty()) {
-        SceneRenderer renderer(display.mesh);
-        renderer.setElementValues(display.elementValues(B));
-        renderer.setVertexValues(display.vertexValues(vertexB, mesh));
-        SceneStyle style;
-        style.shading = plan.shading;
-        style.tonemap.exposure = exposure;
-        const int w = plan.size.width, h = plan.size.height;
-        ImageF radiance = renderRadiance(renderer, plan.camera, w, h, style);
-        if (!args.hdr.empty()) writePfm(args.hdr, radiance);
-        if (!args.image.empty()) writePng(args.image, tonemapImage(radiance, style.tonemap));
-        // An id image: each element drawn flat in (its surface + 1), read back as floats
-        std::vector<Rgb> ids(display.mesh.elements.size());
-        for (size_t i = 0; i < ids.size(); ++i)
-            ids[i] = Rgb(double(display.mesh.elements[i].surface + 1));
-        renderer.setElementValues(ids);
-        SceneStyle idStyle;
-        idStyle.shading = Shading::flat;
-        idStyle.valueToRadiance = 1;
-        ImageF idImage = renderRadiance(renderer, plan.camera, w, h, idStyle);
-        for (size_t p = 0; p < size_t(w) * size_t(h); ++p) {
-            const long id = std::lround(idImage.rgb[3 * p]) - 1;
-            if (id < 0 || id >= long(scene.surfaces.size())) continue;
-            seenSum[size_t(id)] +=
-                Rgb(radiance.rgb[3 * p], radiance.rgb[3 * p + 1], radiance.rgb[3 * p + 2]);
-            ++seenPixels[size_t(id)];
-        }
-    }
+    std::optional<CameraSurfaces> seen;
+    if (!args.image.empty() || !args.hdr.empty())
+        seen = writeImages(args, plan, scene, display, mesh, B, vertexB, exposure);
     if (!args.exportPly.empty())
         writePly(args.exportPly, display.mesh, display.vertexValues(vertexB, mesh), exposure);
     seconds["output"] = clock.seconds() - t0;
     seconds["total"] = clock.seconds();
+    if (!args.stats.empty()) writeStats(args, plan, scene, pipeline, seconds, exposure, seen);
 
-    if (!args.stats.empty()) {
-        nlohmann::json j;
-        j["scene"] = scene.name;
-        j["method"] = methodName(plan.method);
-        j["form_factors"] = rows->name();
-        j["hemicube"] = plan.hemicube.resolution;
-        j["samples"] = plan.system.samples;
-        j["patch_size"] = plan.mesh.patchSize;
-        j["element_size"] = plan.mesh.elementSize;
-        j["elements"] = mesh.elements.size();
-        j["patches"] = mesh.patches.size();
-        if (plan.adaptive) {
-            j["adaptive"] = {{"threshold", plan.adaptive->threshold},
-                             {"min_element_size", plan.adaptive->minSize},
-                             {"elements_before", refinedFrom},
-                             {"t_vertices", mesh.hanging.size()}};
-        }
-        for (auto& [k, v] : result.items()) j[k] = v;
-        j["seconds"] = seconds;
-        j["exposure"] = exposure;
-        j["metres_per_unit"] = scene.metresPerUnit;
-        j["energy_watts"] = {{"emitted", rgbJson(energy.emitted)},
-                             {"absorbed", rgbJson(energy.absorbed)},
-                             {"unshot", rgbJson(energy.unshot)},
-                             {"escaped", rgbJson(energy.escaped())}};
-        j["units"] = {
-            {"radiosity", "W/m^2"}, {"radiance", "W/(m^2 sr)"}, {"area", "scene units^2"}};
-        j["surfaces"] = surfaceSummary(scene, mesh, B);
-        if (!args.image.empty() || !args.hdr.empty())
-            for (size_t k = 0; k < scene.surfaces.size(); ++k) {
-                const Rgb mean = seenPixels[k] > 0 ? seenSum[k] / double(seenPixels[k]) : Rgb(0.0);
-                j["surfaces"][k]["camera_pixels"] = seenPixels[k];
-                j["surfaces"][k]["camera_mean_radiance"] = rgbJson(mean);
-            }
-        writeFileAtomically(args.stats, j.dump(2) + "\n");
-    }
-    if (!result["converged"].get<bool>())
+    if (!solver.converged())
         progress.note("warning: stopped after --max-iterations " +
-                      std::to_string(int(result["iterations"])) + " before reaching --tolerance");
+                      std::to_string(solver.iterations()) + " before reaching --tolerance");
     if (!args.quiet) {
         std::string line = "done in " + std::to_string(clock.seconds()).substr(0, 5) +
                            " s: " + std::to_string(mesh.elements.size()) + " elements, " +
-                           std::to_string(int(result["iterations"])) +
-                           (plan.method == SolvePlan::Method::progressive ? " shots" : " sweeps");
+                           std::to_string(solver.iterations()) +
+                           (plan.solve.method == SolveMethod::progressive ? " shots" : " sweeps");
         std::fprintf(stderr, "%s\n", line.c_str());
     }
 }

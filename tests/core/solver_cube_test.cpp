@@ -1,6 +1,7 @@
 // The closed unit cube with one emitting face (ANALYTIC.md §5): floor E = 1, rho = 0.5 everywhere.
 #include "test_rows.h"
 
+#include "core/mesh/surface_means.h"
 #include "core/scene/builtin_scenes.h"
 #include "core/solvers/gauss_seidel.h"
 #include "core/solvers/jacobi.h"

@@ -121,16 +121,4 @@ class CubeFaceRow : public FormFactorRow {
     const Mesh& mesh_;
 };
 
-// Area-weighted mean radiosity of each surface.
-inline std::vector<Rgb> surfaceMeans(const Mesh& mesh, const std::vector<Radiosity>& B) {
-    std::vector<Rgb> sum(mesh.surfaceRho.size(), Rgb(0.0));
-    std::vector<double> area(mesh.surfaceRho.size(), 0.0);
-    for (size_t i = 0; i < mesh.elements.size(); ++i) {
-        sum[size_t(mesh.elements[i].surface)] += B[i] * mesh.elements[i].area;
-        area[size_t(mesh.elements[i].surface)] += mesh.elements[i].area;
-    }
-    for (size_t s = 0; s < sum.size(); ++s) sum[s] /= area[s];
-    return sum;
-}
-
 } // namespace radtest

@@ -3,6 +3,7 @@
 // the area-mean radiosity of every named surface must agree.
 #include "core/scene/builtin_scenes.h"
 #include "core/mesh/mesh.h"
+#include "core/mesh/surface_means.h"
 #include "core/solvers/progressive.h"
 #include "gl/hemicube_renderer.h"
 #include "shell/offscreen/offscreen_context.h"
@@ -26,18 +27,12 @@ TEST(CornellReference, ProgressiveHemicubeSolveMatchesPathTracedSurfaceMeans) {
     ProgressiveSolver solver(mesh, rows, po);
     solver.solve();
 
-    std::vector<Rgb> sum(scene.surfaces.size(), Rgb(0));
-    std::vector<double> area(scene.surfaces.size(), 0);
-    for (size_t e = 0; e < mesh.elements.size(); ++e) {
-        const Element& el = mesh.elements[e];
-        sum[size_t(el.surface)] += solver.radiosity()[e] * el.area;
-        area[size_t(el.surface)] += el.area;
-    }
+    const std::vector<Rgb> means = surfaceMeans(mesh, solver.radiosity());
     radtest::PathTracer tracer(scene);
     for (size_t s = 0; s < scene.surfaces.size(); ++s) {
         Rgb mean, err;
         tracer.surfaceMean(int(s), 40000, 1234 + s, mean, err);
-        Rgb solved = sum[s] / area[s];
+        const Rgb& solved = means[s];
         for (int c = 0; c < 3; ++c) {
             // Tolerance: 4 standard errors of the path tracer, plus 3% for the discretisation.
             // Measured here: within 0.8% on every surface but the tall block (+2.6%, about
@@ -65,18 +60,14 @@ TEST(CubeReference, FineMeshMatchesPathTracedFaceMeans) {
     po.stopFraction = 1e-4;
     ProgressiveSolver solver(mesh, rows, po);
     solver.solve();
-    std::vector<double> sum(6, 0), area(6, 0);
-    for (size_t e = 0; e < mesh.elements.size(); ++e) {
-        sum[size_t(mesh.elements[e].surface)] += solver.radiosity()[e].r * mesh.elements[e].area;
-        area[size_t(mesh.elements[e].surface)] += mesh.elements[e].area;
-    }
+    const std::vector<Rgb> means = surfaceMeans(mesh, solver.radiosity());
     radtest::PathTracer tracer(scene);
     for (size_t s = 0; s < 6; ++s) {
         Rgb mean, err;
         tracer.surfaceMean(int(s), 100000, 99 + s, mean, err);
         // 4 standard errors of the tracer plus 1% for the mesh (1/16 of a face per element).
-        EXPECT_NEAR(sum[s] / area[s], mean.r, 4 * err.r + 0.01 * mean.r) << scene.surfaces[s].name;
+        EXPECT_NEAR(means[s].r, mean.r, 4 * err.r + 0.01 * mean.r) << scene.surfaces[s].name;
     }
     // And the floor is clearly above the table's constant-per-face 1.0909.
-    EXPECT_GT(sum[0] / area[0], 1.0909 + 0.005);
+    EXPECT_GT(means[0].r, 1.0909 + 0.005);
 }

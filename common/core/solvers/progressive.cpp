@@ -142,6 +142,12 @@ int ProgressiveSolver::solve(const ProgressCallback& progress) {
     return done;
 }
 
+std::vector<StepRecord> ProgressiveSolver::stepHistory() const {
+    std::vector<StepRecord> out;
+    for (const ShotRecord& h : history_) out.push_back({h.shot, h.patch, h.unshotFraction});
+    return out;
+}
+
 Rgb ProgressiveSolver::ambient() const {
     // Ambient = R x (area-weighted mean unshot radiosity), R = 1 / (1 - area-weighted mean rho)
     Rgb unshot{0, 0, 0}, rho{0, 0, 0};

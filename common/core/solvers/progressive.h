@@ -2,14 +2,11 @@
 // Two arrays, B (radiosity so far) and dB (received but not yet shot), both start at E. Each
 // step picks a patch, computes its one row of form factors to every element, and shoots:
 //   dR = rho_j dB_p F_pj A_p / A_j ;   dB_j += dR ;   B_j += dR ;   then dB_p = 0.
-// Patches shoot, elements receive. One shot is one step, so a demo can shoot once per frame.
+// Patches shoot, elements receive. One shot is one step (core/solvers/solver.h), so a demo can
+// shoot once per frame.
 #pragma once
 
-#include "core/mesh/adaptive.h"
-#include "core/solvers/energy_balance.h"
-#include "core/formfactors/formfactor_row.h"
-#include "core/mesh/mesh.h"
-#include "core/solvers/solver_progress.h"
+#include "core/solvers/solver.h"
 
 #include <vector>
 
@@ -34,38 +31,46 @@ struct ShotRecord {
     double unshotFraction = 0;
 };
 
-class ProgressiveSolver {
+class ProgressiveSolver : public Solver {
   public:
     // `rows` has one receiver per element of `mesh`; both must outlive the solver.
     ProgressiveSolver(const Mesh& mesh, FormFactorRow& rows, ProgressiveOptions options = {});
 
     int nextShooter() const; // the patch that would shoot next, -1 when nothing is left
     int shoot();             // one shot; returns the patch that shot, or -1
-    bool converged() const;
+    bool converged() const override;
     // Shoots until converged or maxShots; returns the number of shots done by this call.
-    int solve(const ProgressCallback& progress = {});
+    int solve(const ProgressCallback& progress = {}) override;
 
-    const std::vector<Radiosity>& radiosity() const { return B_; } // per element, W/m²
+    const std::vector<Radiosity>& radiosity() const override { return B_; } // per element, W/m²
     const std::vector<Radiosity>& unshotRadiosity() const { return dB_; }
+    double patchUnshotPower(int p) const; // patch p's unshot dB A, summed over bands (scene units)
     // The ambient term (Cohen et al. 1988): the unshot radiosity spread evenly, reflected
     // 1/(1 - mean rho) times. For display while converging, never added to the solution.
     Rgb ambient() const;
-    std::vector<Radiosity> displayRadiosity() const; // B_j + rho_j x ambient
-    double unshotFraction() const;                   // unshot power / emitted power
-    EnergyBalance energy() const;                    // watts per band, after every shot
+    std::vector<Radiosity> displayRadiosity() const override; // B_j + rho_j x ambient
+    double unshotFraction() const;                            // unshot power / emitted power
+    EnergyBalance energy() const override;                    // watts per band, after every shot
     int shots() const { return int(history_.size()); }
     const std::vector<ShotRecord>& history() const { return history_; }
     const ProgressiveOptions& options() const { return options_; }
+
+    // The solver's interface (core/solvers/solver.h): a step is a shot, the measure the unshot
+    // fraction.
+    const char* method() const override { return "progressive"; }
+    bool step() override { return shoot() >= 0; }
+    int iterations() const override { return shots(); }
+    double measure() const override { return unshotFraction(); }
+    std::vector<StepRecord> stepHistory() const override;
 
     // Adaptive subdivision: after subdivide(mesh, ...) split elements, continue on the refined
     // mesh. New elements inherit dB from their parent (the patches' unshot power is kept) and
     // gather B from every patch's radiosity shot so far, one row from each new element
     // (B_e = E_e + rho_e sum_p F_ep Bshot_p). `rows` is the source for the refined mesh.
     void refine(const Refinement& refinement, FormFactorRow& rows,
-                const ProgressCallback& progress = {});
+                const ProgressCallback& progress = {}) override;
 
   private:
-    double patchUnshotPower(int p) const;                 // sum over bands of dB A, scene units
     std::vector<SamplePoint> shootingPoints(int p) const; // where patch p's unshot energy is
     const Mesh& mesh_;
     FormFactorRow* rows_;

@@ -1,0 +1,112 @@
+#include "core/solvers/pipeline.h"
+
+#include "core/solvers/matrix_solver.h"
+
+#include <chrono>
+#include <utility>
+
+namespace rad {
+
+namespace {
+
+// Seconds since it was made.
+class Stopwatch {
+  public:
+    double seconds() const {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+  private:
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+} // namespace
+
+const char* methodName(SolveMethod method) {
+    return method == SolveMethod::progressive   ? "progressive"
+           : method == SolveMethod::gaussSeidel ? "gauss-seidel"
+                                                : "jacobi";
+}
+
+SolvePipeline::SolvePipeline(const Scene& scene, const PipelineOptions& options, RowsFactory rows)
+    : options_(options), makeRows_(std::move(rows)) {
+    // Mesh: patches shoot, elements receive
+    const Stopwatch clock;
+    mesh_ = meshScene(scene, options_.mesh);
+    stats_.meshSeconds = clock.seconds();
+    stats_.uniformElements = mesh_.elements.size();
+    // A full matrix is refused before any of it is computed
+    if (options_.method != SolveMethod::progressive)
+        checkMatrixMemory(mesh_.elements.size(), options_.system);
+}
+
+Solver& SolvePipeline::start(const ProgressCallback& progress) {
+    const Stopwatch clock;
+    rows_ = makeRows_(mesh_);
+    if (options_.method == SolveMethod::progressive) {
+        solver_ = std::make_unique<ProgressiveSolver>(mesh_, *rows_, options_.progressive);
+        return *solver_;
+    }
+    // The full matrix, row by row
+    const Sweep sweep =
+        options_.method == SolveMethod::gaussSeidel ? Sweep::gaussSeidel : Sweep::jacobi;
+    solver_ = std::make_unique<MatrixSolver>(mesh_, *rows_, sweep, options_.system,
+                                             options_.iterative, progress);
+    stats_.matrixSeconds += clock.seconds();
+    return *solver_;
+}
+
+int SolvePipeline::solve(const ProgressCallback& progress) {
+    const Stopwatch clock;
+    const int done = solver_->solve(progress);
+    stats_.solveSeconds += clock.seconds();
+    return done;
+}
+
+int SolvePipeline::step(int count) {
+    const Stopwatch clock;
+    int done = 0;
+    while (done < count && solver_->step()) ++done;
+    stats_.solveSeconds += clock.seconds();
+    return done;
+}
+
+int SolvePipeline::solveFor(double seconds) {
+    const Stopwatch clock;
+    int done = 0;
+    while (!solver_->converged() && clock.seconds() < seconds && solver_->step()) ++done;
+    stats_.solveSeconds += clock.seconds();
+    return done;
+}
+
+PassRecord SolvePipeline::adaptivePass(const AdaptiveOptions& adaptive,
+                                       const ProgressCallback& progress,
+                                       const PassCallback& passDone) {
+    // Split the neighbours whose radiosities differ by more than the threshold
+    Stopwatch clock;
+    const Refinement refinement = subdivide(mesh_, solver_->radiosity(), adaptive);
+    stats_.adaptiveSeconds += clock.seconds();
+    const PassRecord record{++passesTried_, refinement.split, mesh_.elements.size()};
+    if (refinement.split == 0) return record;
+    stats_.passes.push_back(record);
+    if (passDone) passDone(record);
+    // Continue the solution on the refined mesh: the progressive solver regathers the new
+    // elements, a full-matrix one assembles the new system and starts from the inherited B
+    clock = Stopwatch();
+    std::unique_ptr<FormFactorRow> rows = makeRows_(mesh_);
+    solver_->refine(refinement, *rows, progress);
+    rows_ = std::move(rows);
+    (options_.method == SolveMethod::progressive ? stats_.adaptiveSeconds : stats_.matrixSeconds) +=
+        clock.seconds();
+    solve(progress);
+    return record;
+}
+
+void SolvePipeline::run(const ProgressCallback& progress, const PassCallback& passDone) {
+    start(progress);
+    solve(progress);
+    for (int pass = 0; options_.adaptive && pass < options_.adaptivePasses; ++pass)
+        if (adaptivePass(*options_.adaptive, progress, passDone).split == 0) break;
+}
+
+} // namespace rad
