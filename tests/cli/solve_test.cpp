@@ -140,6 +140,31 @@ TEST(CliSolve, AdaptiveSubdivisionAddsElements) {
     EXPECT_TRUE(j["seconds"].contains("adaptive"));
 }
 
+TEST(CliSolve, FullMatrixWithAdaptiveSubdivisionContinuesItsSolution) {
+    // The closed cube (ANALYTIC.md §5), one element per 0.5 patch, two passes of subdivision,
+    // the matrix assembled again after each and the sweeps continued.
+    for (const char* method : {"gauss-seidel", "jacobi"}) {
+        auto r = runCommand(exe + " solve cube --method " + method +
+                            " --element-size 0.5 --adaptive 0.08 --min-element-size 0.05 --stats " +
+                            out + "m.json");
+        ASSERT_EQ(r.status, 0) << method << ": " << r.err;
+        EXPECT_NE(r.err.find("adaptive pass 1: split"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("adaptive pass 2: split"), std::string::npos) << r.err;
+        auto j = readJson(out + "m.json");
+        EXPECT_EQ(j["adaptive"]["elements_before"].get<int>(), 24);
+        EXPECT_GT(j["elements"].get<int>(), 24);
+        EXPECT_TRUE(j["converged"].get<bool>()) << method;
+        // One history over the passes, its sweeps numbered on
+        ASSERT_EQ(j["history"].size(), j["iterations"].get<size_t>());
+        for (size_t k = 0; k < j["history"].size(); ++k)
+            EXPECT_EQ(j["history"][k]["iteration"].get<size_t>(), k + 1);
+        // Closed: nothing escapes but the hemicube rows' want of reciprocity between unequal
+        // elements (each row from one element's centre): 0.09% measured, 0.5% allowed.
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(j["energy_watts"]["escaped"][c].get<double>(), 0, 0.005) << method;
+    }
+}
+
 TEST(CliSolve, BadOptionsGetOneClearMessage) {
     struct Case {
         std::string args, names;

@@ -139,7 +139,8 @@ TEST_P(PipelineMatrix, ConservesEnergyAndApproachesTheTrueFaceMeans) {
     const EnergyBalance e = solver.energy();
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(e.absorbed[c], e.emitted[c], 1e-3 * e.emitted[c]);
     // Refinement lets the radiosity vary across each face: the face means move towards the true
-    // ones from the coarse solution (measured: floor -0.50% -> -0.15%, ceiling +1.9% -> +0.8%).
+    // ones from the coarse solution (measured: floor -0.50% -> -0.15%, ceiling +1.9% -> +0.8%,
+    // walls within the true range), and stay within about twice those errors.
     const CubeRun coarse = runCube(GetParam(), false);
     const std::vector<Rgb> refined = surfaceMeans(r.pipeline->mesh(), solver.radiosity());
     const std::vector<Rgb> start =
@@ -155,9 +156,9 @@ TEST_P(PipelineMatrix, ConservesEnergyAndApproachesTheTrueFaceMeans) {
 
 INSTANTIATE_TEST_SUITE_P(GaussSeidelAndJacobi, PipelineMatrix,
                          ::testing::Values(SolveMethod::gaussSeidel, SolveMethod::jacobi),
-                         [](const auto& info) {
-                             return info.param == SolveMethod::gaussSeidel ? "GaussSeidel"
-                                                                           : "Jacobi";
+                         [](const auto& param) {
+                             return param.param == SolveMethod::gaussSeidel ? "GaussSeidel"
+                                                                            : "Jacobi";
                          });
 
 TEST(Pipeline, GaussSeidelAndJacobiRefineAlikeAndAgree) {

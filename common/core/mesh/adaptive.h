@@ -1,7 +1,8 @@
 // Adaptive subdivision (course step 10): after a solution, split the elements where neighbouring
 // elements differ in radiosity by more than a threshold relative to their local level, down to a
-// minimum size, then continue the solution on the refined mesh (ProgressiveSolver::refine, or a
-// new RadiositySystem started from inheritRadiosity()).
+// minimum size, then continue the solution on the refined mesh (Solver::refine: progressive
+// regathering, or a new system started from inheritRadiosity(); the loop is SolvePipeline's in
+// core/solvers/pipeline.h).
 // Splits are into four (quads by their edge midpoints and centre, triangles by their edge
 // midpoints), so a neighbour left whole gets a T-vertex on its edge: subdivide() lists those in
 // Mesh::hanging, and vertexRadiosity() interpolates them along the edge, so the display has no
