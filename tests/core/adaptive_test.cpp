@@ -6,7 +6,7 @@
 #include "core/mesh/adaptive.h"
 #include "core/scene/builtin_scenes.h"
 #include "core/mesh/display_mesh.h"
-#include "core/solvers/progressive.h"
+#include "core/solvers/pipeline.h"
 #include "core/mesh/vertex_radiosity.h"
 
 #include <gtest/gtest.h>
@@ -36,30 +36,29 @@ double distanceToOutline(double x, double z, const std::vector<vec2>& outline) {
 }
 
 // The Cornell box, solved progressively with occlusion (rows: Lambert's formula, each receiver's
-// centre tested by a ray), then subdivided `passes` times, the solution continued each time.
+// centre tested by a ray), then subdivided `passes` times, the solution continued each time
+// (core/solvers/pipeline.h).
 struct AdaptiveCornell {
     Scene scene = cornellBox();
     Mesh mesh;
     std::vector<Radiosity> B;
     size_t uniformElements = 0;
     AdaptiveCornell(int passes) {
-        mesh = meshScene(scene, {140, 70});
-        uniformElements = mesh.elements.size();
-        auto rows = std::make_unique<ExactRow>(mesh, allPolygons(scene));
-        ProgressiveOptions po;
-        po.stopFraction = 0.01;
-        ProgressiveSolver solver(mesh, *rows, po);
-        solver.solve();
+        PipelineOptions o;
+        o.mesh = {140, 70};
+        o.progressive.stopFraction = 0.01;
         AdaptiveOptions ao;
         ao.threshold = 0.3;
         ao.minSize = 8;
-        for (int pass = 0; pass < passes; ++pass) {
-            Refinement r = subdivide(mesh, solver.radiosity(), ao);
-            rows = std::make_unique<ExactRow>(mesh, allPolygons(scene));
-            solver.refine(r, *rows);
-            solver.solve();
-        }
-        B = solver.radiosity();
+        o.adaptive = ao;
+        o.adaptivePasses = passes;
+        SolvePipeline pipeline(scene, o, [this](const Mesh& m) {
+            return std::make_unique<ExactRow>(m, allPolygons(scene));
+        });
+        pipeline.run();
+        mesh = pipeline.mesh();
+        B = pipeline.solver().radiosity();
+        uniformElements = pipeline.stats().uniformElements;
     }
 };
 
