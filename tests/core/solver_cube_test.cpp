@@ -2,6 +2,7 @@
 // everywhere.
 #include "test_rows.h"
 
+#include "core/mesh/surface_means.h"
 #include "core/scene/builtin_scenes.h"
 #include "core/solvers/gauss_seidel.h"
 #include "core/solvers/jacobi.h"
