@@ -4,6 +4,7 @@
 
 #include "core/scene/builtin_scenes.h"
 #include "core/formfactors/lambert.h"
+#include "support/polygon.h"
 
 #include <gtest/gtest.h>
 
@@ -12,11 +13,7 @@
 using namespace rad;
 
 namespace {
-Polygon polygon(std::vector<point3> v) {
-    Polygon p{std::move(v)};
-    p.init();
-    return p;
-}
+using radtest::polygon;
 } // namespace
 
 // The tables carry 7 to 10 significant digits: compare to half a unit of the last one.

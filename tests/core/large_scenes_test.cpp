@@ -4,6 +4,7 @@
 #include "core/scene/builtin_scenes.h"
 #include "core/base/error.h"
 #include "core/formfactors/lambert.h"
+#include "core/geometry/ray_polygon.h"
 #include "core/scene/large_scenes.h"
 #include "core/mesh/mesh.h"
 
@@ -50,21 +51,10 @@ struct Hit {
 Hit castRay(const Scene& s, const point3& o, const vec3& d) {
     Hit best;
     for (auto& surf : s.surfaces)
-        for (auto& p : surf.polygons) {
-            double den = glm::dot(d, p.normal);
-            if (std::abs(den) < 1e-12) continue;
-            double t = glm::dot(p.vertices[0] - o, p.normal) / den;
-            if (t <= 1e-9 || t >= best.t) continue;
-            point3 x = o + t * d;
-            bool inside = true;
-            for (size_t k = 0; k < p.vertices.size() && inside; ++k) {
-                const point3& a = p.vertices[k];
-                const point3& b = p.vertices[(k + 1) % p.vertices.size()];
-                // Edges count as inside (1 µm): a ray through a shared edge hits one of the two.
-                inside = glm::dot(glm::cross(b - a, x - a), p.normal) >= -1e-6 * glm::length(b - a);
-            }
-            if (inside) best = {&p, &surf, t, den};
-        }
+        for (auto& p : surf.polygons)
+            // Edges count as inside (1 µm): a ray through a shared edge hits one of the two.
+            if (auto t = rayHitsConvexPolygon(p, o, d, 1e-9, best.t, 1e-6))
+                best = {&p, &surf, *t, glm::dot(d, p.normal)};
     return best;
 }
 

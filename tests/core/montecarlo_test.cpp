@@ -6,6 +6,7 @@
 #include "core/scene/builtin_scenes.h"
 #include "core/base/error.h"
 #include "core/formfactors/formfactor_analytic.h"
+#include "support/polygon.h"
 
 #include <gtest/gtest.h>
 
@@ -15,11 +16,7 @@
 using namespace rad;
 
 namespace {
-Polygon polygon(std::vector<point3> v) {
-    Polygon p{std::move(v)};
-    p.init();
-    return p;
-}
+using radtest::polygon;
 std::vector<Polygon> polygonsOf(const Scene& s) {
     std::vector<Polygon> out;
     for (auto& surf : s.surfaces)

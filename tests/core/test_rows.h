@@ -1,12 +1,13 @@
 // Form-factor rows for solver tests, independent of the program's own sources (hemicube,
 // Monte Carlo): Lambert's exact point-to-polygon factor (ANALYTIC.md §1(e)) averaged over the
 // shooter's sample points, optionally with the visibility of each receiver's centre tested by a
-// ray against the scene's polygons; and the exact face-to-face factors of the unit cube (§1(b),
-// §1(c)) for one element per face.
+// segment against the scene's polygons (the library's ray test, core/geometry/ray_polygon.h);
+// and the exact face-to-face factors of the unit cube (§1(b), §1(c)) for one element per face.
 #pragma once
 
 #include "core/formfactors/formfactor_row.h"
 #include "core/formfactors/lambert.h"
+#include "core/geometry/polygon_shapes.h"
 #include "core/mesh/mesh.h"
 #include "core/scene/scene.h"
 
@@ -17,23 +18,6 @@
 namespace radtest {
 
 using namespace rad;
-
-// True when the open segment a -> b crosses a convex polygon.
-inline bool segmentHits(const point3& a, const point3& b, const Polygon& poly) {
-    const vec3 d = b - a;
-    const double denom = glm::dot(poly.normal, d);
-    if (std::abs(denom) < 1e-15) return false;
-    const double t = glm::dot(poly.normal, poly.vertices[0] - a) / denom;
-    if (t <= 1e-9 || t >= 1 - 1e-9) return false;
-    const point3 x = a + t * d;
-    const size_t n = poly.vertices.size();
-    for (size_t k = 0; k < n; ++k) {
-        const point3& p = poly.vertices[k];
-        const point3& q = poly.vertices[(k + 1) % n];
-        if (glm::dot(glm::cross(q - p, x - p), poly.normal) < 0) return false;
-    }
-    return true;
-}
 
 class ExactRow : public FormFactorRow {
   public:
@@ -60,7 +44,7 @@ class ExactRow : public FormFactorRow {
                     const point3 from = sp.position + lift * shooter.polygon.normal;
                     const point3 to = e.centre + lift * e.normal;
                     for (const Polygon& o : occluders_)
-                        if (segmentHits(from, to, o)) {
+                        if (segmentCrossesPolygon(from, to, o)) {
                             f = 0;
                             break;
                         }

@@ -8,6 +8,7 @@
 #include "core/formfactors/lambert.h"
 #include "core/mesh/mesh.h"
 #include "shell/offscreen/offscreen_context.h"
+#include "support/polygon.h"
 
 #include <gtest/gtest.h>
 
@@ -16,11 +17,7 @@
 using namespace rad;
 
 namespace {
-Polygon polygon(std::vector<point3> v) {
-    Polygon p{std::move(v)};
-    p.init();
-    return p;
-}
+using radtest::polygon;
 
 HemicubeSettings at(int R) {
     HemicubeSettings s;

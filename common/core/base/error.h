@@ -1,4 +1,5 @@
-// Errors the user can fix (bad scene, bad option, missing file). Invariants use assert instead.
+// Errors the user can fix (bad scene, bad option, missing file). Invariants of the program use
+// RAD_CHECK (core/base/check.h) instead, which aborts in every build.
 #pragma once
 
 #include <stdexcept>

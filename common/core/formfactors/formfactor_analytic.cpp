@@ -1,9 +1,9 @@
 #include "core/formfactors/formfactor_analytic.h"
 
+#include "core/base/check.h"
 #include "core/formfactors/lambert.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 
 namespace rad {
@@ -77,7 +77,7 @@ void legendre(int n, double x, double& p, double& dp) {
 } // namespace
 
 void gaussLegendre(int n, std::vector<double>& nodes, std::vector<double>& weights) {
-    assert(n >= 1);
+    RAD_CHECK(n >= 1, "Gauss-Legendre needs at least one node");
     nodes.assign(size_t(n), 0);
     weights.assign(size_t(n), 0);
     // The roots of P_n by Newton's method from cos(pi (i + 3/4) / (n + 1/2)).

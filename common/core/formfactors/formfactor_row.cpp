@@ -1,6 +1,6 @@
 #include "core/formfactors/formfactor_row.h"
 
-#include <cassert>
+#include "core/base/check.h"
 
 namespace rad {
 
@@ -27,7 +27,7 @@ std::vector<SamplePoint> shooterPoints(const Shooter& shooter) {
 }
 
 std::vector<SamplePoint> samplePoints(const Polygon& polygon, int k) {
-    assert(k >= 1);
+    RAD_CHECK(k >= 1, "at least one sample point");
     const auto& v = polygon.vertices;
     if (k == 1) return {{polygon.centroid, 1.0}};
     std::vector<SamplePoint> pts;

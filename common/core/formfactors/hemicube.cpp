@@ -1,10 +1,10 @@
 #include "core/formfactors/hemicube.h"
 
+#include "core/base/check.h"
 #include "core/formfactors/formfactor_analytic.h"
 #include "core/formfactors/lambert.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 
 namespace rad {
@@ -16,7 +16,7 @@ double cellCentreDelta(const vec3& d, double dA) {
 
 void Hemicube::init() {
     const int R = resolution;
-    assert(R >= 2 && R % 2 == 0);
+    RAD_CHECK(R >= 2 && R % 2 == 0, "the hemicube resolution is even and at least 2");
     const int h = R / 2;
     // The five faces: eye frame, extent on the plane at distance 1, place in the cross image.
     faces[size_t(HemicubeFace::top)] = {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}, -1, 1, -1, 1, h, h, R, R};
@@ -60,7 +60,7 @@ void Hemicube::init() {
 
 size_t Hemicube::cellIndex(HemicubeFace f, int i, int j) const {
     const HemicubeFaceFrame& F = faces[size_t(f)];
-    assert(i >= 0 && i < F.width && j >= 0 && j < F.height);
+    RAD_CHECK(i >= 0 && i < F.width && j >= 0 && j < F.height, "a cell of the face");
     return size_t(F.y0 + j) * size_t(imageSize()) + size_t(F.x0 + i);
 }
 
@@ -116,7 +116,8 @@ void Hemicube::addRowFromFaces(const std::array<std::vector<uint32_t>, hemicubeF
                                double weight, std::vector<double>& row) const {
     for (int f = 0; f < hemicubeFaceCount; ++f) {
         const HemicubeFaceFrame& F = faces[size_t(f)];
-        assert(items[size_t(f)].size() == size_t(F.width) * size_t(F.height));
+        RAD_CHECK(items[size_t(f)].size() == size_t(F.width) * size_t(F.height),
+                  "one item per cell of the face");
         for (int j = 0; j < F.height; ++j)
             for (int i = 0; i < F.width; ++i) {
                 uint32_t id = items[size_t(f)][size_t(j) * size_t(F.width) + size_t(i)];

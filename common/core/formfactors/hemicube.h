@@ -55,7 +55,7 @@ struct Hemicube {
     std::array<HemicubeFaceFrame, hemicubeFaceCount> faces{};
     std::vector<double> delta; // (2R)^2 delta form factors, cross layout, 0 outside the faces
 
-    void init(); // builds the face frames and the delta table; asserts R even and >= 2
+    void init(); // builds the face frames and the delta table; checks R even and >= 2
 
     int imageSize() const { return 2 * resolution; } // the cross image is imageSize^2 cells
     const HemicubeFaceFrame& face(HemicubeFace f) const { return faces[size_t(f)]; }

@@ -2,34 +2,12 @@
 
 #include "core/formfactors/lambert.h"
 #include "core/geometry/polygon.h"
+#include "core/geometry/ray_polygon.h"
 
 #include <cmath>
+#include <limits>
 
 namespace rad {
-
-vec3 TangentFrame::toLocal(const point3& world) const {
-    vec3 d = world - origin;
-    return {glm::dot(d, u), glm::dot(d, v), glm::dot(d, n)};
-}
-
-point3 TangentFrame::toWorld(const vec3& local) const {
-    return origin + local.x * u + local.y * v + local.z * n;
-}
-
-TangentFrame tangentFrame(const point3& p, const vec3& normal, double angle) {
-    TangentFrame f;
-    f.origin = p;
-    f.n = glm::normalize(normal);
-    vec3 a = std::abs(f.n.x) <= std::abs(f.n.y) && std::abs(f.n.x) <= std::abs(f.n.z)
-                 ? vec3{1, 0, 0}
-             : std::abs(f.n.y) <= std::abs(f.n.z) ? vec3{0, 1, 0}
-                                                  : vec3{0, 0, 1};
-    vec3 u = glm::normalize(a - glm::dot(a, f.n) * f.n);
-    vec3 v = glm::cross(f.n, u);
-    f.u = std::cos(angle) * u + std::sin(angle) * v;
-    f.v = glm::cross(f.n, f.u);
-    return f;
-}
 
 NusseltProjection projectNusselt(const TangentFrame& frame, const std::vector<point3>& polygon,
                                  int pointsPerEdge) {
@@ -75,12 +53,10 @@ double nusseltGridEstimate(const TangentFrame& frame, const std::vector<point3>&
     double len = glm::length(normal);
     if (len == 0 || glm::dot(normal, frame.origin - polygon[0]) <= 0) return 0;
     normal /= len;
-    // The polygon in the local frame, for the ray test.
+    // The polygon in the local frame, for the ray test from the point (the origin there).
     std::vector<vec3> local;
     for (const point3& p : polygon) local.push_back(frame.toLocal(p));
     vec3 ln{glm::dot(normal, frame.u), glm::dot(normal, frame.v), glm::dot(normal, frame.n)};
-    double planeOffset =
-        glm::dot(ln, local[0]); // the plane: dot(ln, x) = planeOffset (< 0: faces us)
     double cell = 2.0 / N, covered = 0;
     for (int i = 0; i < N; ++i)
         for (int j = 0; j < N; ++j) {
@@ -89,18 +65,9 @@ double nusseltGridEstimate(const TangentFrame& frame, const std::vector<point3>&
             if (r2 >= 1) continue;
             // Lift the cell centre to the hemisphere: that is the direction it stands for.
             vec3 d{x, y, std::sqrt(1 - r2)};
-            double denom = glm::dot(ln, d);
-            if (denom >= 0) continue; // parallel, or the back of the polygon
-            double t = planeOffset / denom;
-            if (t <= 0) continue;
-            vec3 hit = t * d;
-            // Inside a convex polygon: on the inner side of every edge.
-            bool inside = true;
-            for (size_t k = 0; k < local.size() && inside; ++k) {
-                const vec3 &a = local[k], &b = local[(k + 1) % local.size()];
-                inside = glm::dot(glm::cross(b - a, hit - a), ln) >= 0;
-            }
-            if (inside) covered += cell * cell;
+            if (glm::dot(ln, d) >= 0) continue; // parallel, or the back of the polygon
+            if (rayHitsConvexPolygon(local, ln, {0, 0, 0}, d, 0, std::numeric_limits<double>::infinity()))
+                covered += cell * cell;
         }
     return covered / pi;
 }

@@ -3,39 +3,13 @@
 #include "core/display/camera.h"
 #include "core/base/error.h"
 #include "core/formfactors/formfactor_analytic.h"
-#include "core/formfactors/hemisphere.h"
+#include "core/geometry/tangent_frame.h"
 
 #include <cmath>
 #include <cstring>
 #include <random>
 
 namespace rad {
-
-int firstHit(const std::vector<Polygon>& polygons, const point3& o, const vec3& d, double tMin,
-             double& hitT, const std::vector<char>& ignore) {
-    int best = -1;
-    hitT = 1e300;
-    for (size_t k = 0; k < polygons.size(); ++k) {
-        if (!ignore.empty() && ignore[k]) continue;
-        const Polygon& p = polygons[k];
-        // The ray meets the polygon's plane at t ...
-        double denom = glm::dot(p.normal, d);
-        if (denom == 0) continue;
-        double t = glm::dot(p.normal, p.vertices[0] - o) / denom;
-        if (t <= tMin || t >= hitT) continue;
-        // ... inside the polygon: on the inner side of every edge (counter-clockwise about n).
-        point3 x = o + t * d;
-        bool inside = true;
-        const size_t n = p.vertices.size();
-        for (size_t e = 0; e < n && inside; ++e) {
-            const point3& a = p.vertices[e];
-            const point3& b = p.vertices[(e + 1) % n];
-            inside = glm::dot(glm::cross(b - a, x - a), p.normal) >= 0;
-        }
-        if (inside) best = int(k), hitT = t;
-    }
-    return best;
-}
 
 point3 uniformPointOn(const Polygon& polygon, double u1, double u2, double u3) {
     // Pick a triangle of the fan by area (u1), then a uniform point in it (u2, u3).

@@ -8,6 +8,7 @@
 #include "core/formfactors/formfactor_row.h"
 #include "core/mesh/mesh.h"
 #include "core/geometry/polygon.h"
+#include "core/geometry/ray_polygon.h" // firstHit, the visibility of every ray
 
 #include <cstdint>
 #include <vector>
@@ -24,11 +25,6 @@ struct MonteCarloOptions {
     long long rays = 1000000; // rays per row (per sending patch)
     uint64_t seed = 1;        // with the shooter's vertices, seeds the row's generator
 };
-
-// The first polygon a ray o + t d (t > tMin) hits, or -1; `hitT` gets its distance. Polygons
-// flagged in `ignore` (may be empty) are not tested.
-int firstHit(const std::vector<Polygon>& polygons, const point3& o, const vec3& d, double tMin,
-             double& hitT, const std::vector<char>& ignore = {});
 
 // A uniformly distributed point of a convex polygon, from two uniform numbers in [0, 1).
 point3 uniformPointOn(const Polygon& polygon, double u1, double u2, double u3);

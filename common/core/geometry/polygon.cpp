@@ -1,6 +1,7 @@
 #include "core/geometry/polygon.h"
 
-#include <cassert>
+#include "core/base/check.h"
+
 #include <cmath>
 
 namespace rad {
@@ -18,7 +19,7 @@ vec3 newellNormal(const std::vector<point3>& v) {
 }
 
 void Polygon::init() {
-    assert(vertices.size() >= 3);
+    RAD_CHECK(vertices.size() >= 3, "a polygon has at least 3 vertices");
     vec3 n = newellNormal(vertices);
     double len = glm::length(n);
     area = 0.5 * len;

@@ -1,5 +1,7 @@
 #include "core/geometry/polygon_shapes.h"
 
+#include "core/geometry/ray_polygon.h"
+
 namespace rad {
 
 Polygon makeRectangle(const point3& c, const vec3& a, const vec3& b, double wa, double wb) {
@@ -11,15 +13,7 @@ Polygon makeRectangle(const point3& c, const vec3& a, const vec3& b, double wa, 
 }
 
 bool segmentCrossesPolygon(const point3& p, const point3& q, const Polygon& poly) {
-    double dp = glm::dot(p - poly.centroid, poly.normal),
-           dq = glm::dot(q - poly.centroid, poly.normal);
-    if (dp * dq >= 0) return false; // both ends on one side of the plane
-    point3 x = p + (q - p) * (dp / (dp - dq));
-    for (size_t k = 0; k < poly.vertices.size(); ++k) {
-        const point3 &a = poly.vertices[k], &b = poly.vertices[(k + 1) % poly.vertices.size()];
-        if (glm::dot(glm::cross(b - a, x - a), poly.normal) < 0) return false;
-    }
-    return true;
+    return rayHitsConvexPolygon(poly, p, q - p, 0, 1).has_value();
 }
 
 } // namespace rad

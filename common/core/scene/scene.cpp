@@ -57,13 +57,17 @@ int Scene::addSurface(const std::string& name, int material,
     Surface s{name, material, {}};
     int dropped = 0;
     for (auto& loop : loops) {
+        if (loop.size() < 3) {
+            ++dropped;
+            continue;
+        }
         Polygon whole{loop};
         whole.init();
         // A loop is degenerate when its area is negligible next to the square of its size.
         Bounds b;
         for (auto& v : loop) b.add(v);
         double size = b.diagonal();
-        if (loop.size() < 3 || !(whole.area > 1e-12 * size * size)) {
+        if (!(whole.area > 1e-12 * size * size)) {
             ++dropped;
             continue;
         }
