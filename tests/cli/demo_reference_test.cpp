@@ -93,9 +93,8 @@ TEST_P(DemoReference, MatchesTheCommittedImage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(States, DemoReference, testing::ValuesIn(states()),
-                         [](const testing::TestParamInfo<State>& info) {
-                             std::string n =
-                                 info.param.name(); // test names allow [A-Za-z0-9_] only
+                         [](const testing::TestParamInfo<State>& p) { // not `info`: the macro's
+                             std::string n = p.param.name(); // names allow [A-Za-z0-9_] only
                              std::replace(n.begin(), n.end(), '-', '_');
                              return n;
                          });

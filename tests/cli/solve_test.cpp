@@ -79,10 +79,10 @@ TEST(CliSolve, CornellWritesImageHdrStatsAndPly) {
     EXPECT_NEAR(surface(j, "light")["mean_radiance"][0].get<double>(), brightest, 0.05);
     // Colour bleeding seen: the floor's left part (next to the red wall) is redder than its right.
     auto redness = [&](int x0, int x1) {
-        double r = 0, g = 0;
+        double sumR = 0, sumG = 0;
         for (int y = 115; y < 125; ++y)
-            for (int x = x0; x < x1; ++x) r += hdr.at(x, y)[0], g += hdr.at(x, y)[1];
-        return r / g;
+            for (int x = x0; x < x1; ++x) sumR += hdr.at(x, y)[0], sumG += hdr.at(x, y)[1];
+        return sumR / sumG;
     };
     EXPECT_GT(redness(8, 20), 1.05 * redness(108, 120));
 

@@ -85,3 +85,42 @@ TEST(Mesh, OnePatchPerPolygonByDefault) {
     EXPECT_EQ(fine.patches.size(), 6u * 4);
     EXPECT_EQ(fine.elements.size(), 6u * 64);
 }
+
+TEST(Mesh, TrianglesAreCutIntoPatchesEvenWhenTheCutsDoNotDivide) {
+    // A right triangle with legs 3: element size 1 gives 3, 3 and 5 cuts (the hypotenuse is
+    // 4.24), tied to 5 on every edge, so 5² = 25 elements with legs 0.6. Patch size 2 asks for
+    // blocks of 2 element cuts: a coarse grid of ceil(5 / 2) = 3 cuts, 3² = 9 coarse triangles,
+    // those along the hypotenuse cut short by it. Upright blocks of 2 cuts hold 4 elements (3 of
+    // them), of 1 cut 1 element (3); inverted ones 4 elements (1) or, cut short into a trapezium,
+    // 3 elements (2).
+    Scene s;
+    s.addMaterial({});
+    s.addSurface("triangle", 0, {{{0, 0, 0}, {3, 0, 0}, {0, 3, 0}}});
+    Mesh m = meshScene(s, {2, 1});
+    ASSERT_EQ(m.elements.size(), 25u);
+    ASSERT_EQ(m.patches.size(), 9u);
+    std::multiset<size_t> sizes;
+    double total = 0;
+    for (auto& p : m.patches) {
+        sizes.insert(p.elements.size());
+        total += p.polygon.area;
+        double sum = 0;
+        for (int e : p.elements) sum += m.elements[size_t(e)].area;
+        EXPECT_NEAR(sum, p.polygon.area, 1e-12);
+        // Every patch edge is at most the patch size (the whole triangle's would be 4.24).
+        const auto& v = p.polygon.vertices;
+        for (size_t k = 0; k < v.size(); ++k)
+            EXPECT_LE(glm::length(v[(k + 1) % v.size()] - v[k]), 2.0);
+        // Its elements lie inside it: every corner on the inner side of every edge.
+        for (int e : p.elements)
+            for (int c = 0; c < m.elements[size_t(e)].cornerCount; ++c) {
+                point3 x = m.vertices[size_t(m.elements[size_t(e)].corners[size_t(c)])];
+                for (size_t k = 0; k < v.size(); ++k)
+                    EXPECT_GE(glm::dot(glm::cross(v[(k + 1) % v.size()] - v[k], x - v[k]),
+                                       p.polygon.normal),
+                              -1e-12);
+            }
+    }
+    EXPECT_NEAR(total, 4.5, 1e-12);
+    EXPECT_EQ(sizes, (std::multiset<size_t>{1, 1, 1, 3, 3, 4, 4, 4, 4}));
+}

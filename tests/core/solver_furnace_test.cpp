@@ -91,8 +91,8 @@ TEST_P(Furnace, EmissionOneMinusRhoGivesOneEverywhere) {
 INSTANTIATE_TEST_SUITE_P(EverySolver, Furnace,
                          ::testing::Values(Method::GaussSeidel, Method::Jacobi,
                                            Method::Progressive),
-                         [](const auto& info) {
-                             return std::string(info.param == Method::GaussSeidel ? "GaussSeidel"
-                                                : info.param == Method::Jacobi    ? "Jacobi"
-                                                                                  : "Progressive");
+                         [](const auto& p) { // not `info`: the macro's own parameter
+                             return std::string(p.param == Method::GaussSeidel ? "GaussSeidel"
+                                                : p.param == Method::Jacobi    ? "Jacobi"
+                                                                               : "Progressive");
                          });

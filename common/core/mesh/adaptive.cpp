@@ -170,16 +170,16 @@ Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity,
             child.cornerCount = int(children[k].size());
             for (size_t q = 0; q < children[k].size(); ++q) child.corners[q] = children[k][q];
             setOutline(mesh, child);
-            int index = int(i);
+            int childIndex = int(i);
             if (k == 0)
                 mesh.elements[i] = child;
             else {
-                index = int(mesh.elements.size());
+                childIndex = int(mesh.elements.size());
                 mesh.elements.push_back(child);
-                patchElements.push_back(index);
+                patchElements.push_back(childIndex);
                 r.parentOf.push_back(int(i));
             }
-            r.changed.push_back(index);
+            r.changed.push_back(childIndex);
         }
         ++r.split;
     }

@@ -169,13 +169,13 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
                     grid.cells.resize(size_t(nu) * size_t(nv));
                     grid.points.resize(size_t(nu + 1) * size_t(nv + 1));
                     // Patches: blocks of perPatch x perPatch elements (the last block may be smaller).
-                    for (int pi = 0; pi < nu; pi += perPatch)
-                        for (int pj = 0; pj < nv; pj += perPatch) {
-                            int pi1 = std::min(nu, pi + perPatch), pj1 = std::min(nv, pj + perPatch);
-                            b.patch(int(si), {at(pi, pj), at(pi1, pj), at(pi1, pj1), at(pi, pj1)});
+                    for (int bi = 0; bi < nu; bi += perPatch)
+                        for (int bj = 0; bj < nv; bj += perPatch) {
+                            int bi1 = std::min(nu, bi + perPatch), bj1 = std::min(nv, bj + perPatch);
+                            b.patch(int(si), {at(bi, bj), at(bi1, bj), at(bi1, bj1), at(bi, bj1)});
                             int patch = int(mesh.patches.size()) - 1;
-                            for (int i = pi; i < pi1; ++i)
-                                for (int j = pj; j < pj1; ++j) {
+                            for (int i = bi; i < bi1; ++i)
+                                for (int j = bj; j < bj1; ++j) {
                                     b.element(patch, int(si), plane, {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
                                     const Element& e = mesh.elements.back();
                                     grid.cells[size_t(i) * size_t(nv) + size_t(j)] = int(mesh.elements.size()) - 1;
@@ -186,30 +186,42 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
                         }
                     if (nu * nv > 1) mesh.grids.push_back(std::move(grid));
                 } else if (v.size() == 3) {
-                    int n = cuts[gi][0];
+                    const int edgeCuts = cuts[gi][0];
                     auto at = [&](int i, int j) {
-                        return v[0] + (double(i) / n) * (v[1] - v[0]) + (double(j) / n) * (v[2] - v[0]);
+                        return v[0] + (double(i) / edgeCuts) * (v[1] - v[0]) +
+                               (double(j) / edgeCuts) * (v[2] - v[0]);
                     };
-                    // Patches: the triangles of a coarse grid, m element cuts each (one patch
-                    // when the element cuts do not divide evenly).
-                    int m = (n % perPatch == 0) ? perPatch : n;
-                    int coarse = n / m;
+                    // Patches: the triangles of a coarse grid, perPatch element cuts each. When
+                    // the cuts do not divide evenly, the coarse triangles along the edge v1-v2
+                    // are cut short by it (the last block is smaller, as on a quad).
+                    const int m = perPatch;
+                    const int coarse = (edgeCuts + m - 1) / m;
                     for (int I = 0; I < coarse; ++I)
                         for (int J = 0; I + J < coarse; ++J)
                             for (int inverted = 0; inverted < 2; ++inverted) {
-                                if (inverted && I + J + 1 >= coarse) continue;
+                                // How far the block reaches before the edge v1-v2 (i + j = edgeCuts).
+                                int r = edgeCuts - (I + J + inverted) * m;
+                                if (r <= 0) continue;
+                                r = std::min(r, m);
                                 int i0 = I * m, j0 = J * m;
                                 // Local grid coordinates (a, c) of the block, a + c <= m, mapped
-                                // to the global grid keeping the orientation.
+                                // to the global grid keeping the orientation; an inverted block's
+                                // a runs towards the edge v1-v2 and stops at a = r.
                                 auto Q = [&](int a, int c) {
                                     return inverted ? at(i0 + m - c, j0 + a + c) : at(i0 + a, j0 + c);
                                 };
-                                b.patch(int(si), {Q(0, 0), Q(m, 0), Q(0, m)});
+                                if (!inverted)
+                                    b.patch(int(si), {Q(0, 0), Q(r, 0), Q(0, r)});
+                                else if (r == m)
+                                    b.patch(int(si), {Q(0, 0), Q(m, 0), Q(0, m)});
+                                else // the inverted block cut short: a trapezium
+                                    b.patch(int(si), {Q(0, 0), Q(r, 0), Q(r, m - r), Q(0, m)});
                                 int patch = int(mesh.patches.size()) - 1;
-                                for (int a = 0; a < m; ++a)
-                                    for (int c = 0; a + c < m; ++c) {
+                                const int reach = inverted ? m : r; // a + c < reach, a < r
+                                for (int a = 0; a < r; ++a)
+                                    for (int c = 0; a + c < reach; ++c) {
                                         b.element(patch, int(si), plane, {Q(a, c), Q(a + 1, c), Q(a, c + 1)});
-                                        if (a + c + 1 < m)
+                                        if (a + c + 1 < reach)
                                             b.element(patch, int(si), plane,
                                                       {Q(a + 1, c), Q(a + 1, c + 1), Q(a, c + 1)});
                                     }

@@ -52,9 +52,9 @@ int Scene::addMaterial(const Material& m) {
     return int(materials.size()) - 1;
 }
 
-int Scene::addSurface(const std::string& name, int material,
+int Scene::addSurface(const std::string& surfaceName, int material,
                       const std::vector<std::vector<point3>>& loops) {
-    Surface s{name, material, {}};
+    Surface s{surfaceName, material, {}};
     int dropped = 0;
     for (auto& loop : loops) {
         if (loop.size() < 3) {

@@ -44,7 +44,7 @@ struct Scene {
     // Adds a surface from raw vertex loops (any simple polygons): computes normals and areas,
     // splits non-planar or concave loops into triangles, drops zero-area loops.
     // Returns the number of loops dropped as degenerate.
-    int addSurface(const std::string& name, int material,
+    int addSurface(const std::string& surfaceName, int material,
                    const std::vector<std::vector<point3>>& loops);
     int addMaterial(const Material& m);
 
