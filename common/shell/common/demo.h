@@ -19,6 +19,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rad {
@@ -63,9 +64,10 @@ class App {
     // Overlay sizes are given for a 1080-pixel-high screen and multiplied by this.
     double uiScale() const;
     Language language() const { return language_; }
-    // The French or the English text, by the current language.
-    const std::string& tr(const std::string& fr, const std::string& en) const {
-        return language_ == Language::fr ? fr : en;
+    // The French or the English text, by the current language. A copy: either may be a
+    // temporary that ends with the caller's expression.
+    std::string tr(std::string_view fr, std::string_view en) const {
+        return std::string(language_ == Language::fr ? fr : en);
     }
     // A number with `digits` significant digits (fixed or scientific, whichever is shorter),
     // with a decimal comma in French.

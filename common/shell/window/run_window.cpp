@@ -45,10 +45,11 @@ void switchStep(int delta) {
                                       size.c_str()};
         if (fullscreen) args.push_back("--fullscreen");
         args.push_back(nullptr);
+        const std::string self = shell->program(); // for the message: the shell goes first
         shell.reset();
         std::fflush(stdout);
         execv(nextPath.c_str(), const_cast<char* const*>(args.data()));
-        std::fprintf(stderr, "%s: cannot start %s\n", options.keys.c_str(), nextPath.c_str());
+        std::fprintf(stderr, "%s: cannot start %s\n", self.c_str(), nextPath.c_str());
         std::exit(1);
     }
     shell->message(
