@@ -2,13 +2,17 @@
 // matches its committed reference image. On failure the actual image and a diff image (the
 // differing pixels in red on a dimmed copy) are written under the build's test-output folder.
 //
-// Tolerance: the references come from the same program on Mesa's llvmpipe, so identical pixels
-// are expected; another Mesa version may move polygon and glyph edges by a pixel. A pixel
-// differs when one channel is off by more than 48 (edge antialiasing moves less than that
-// between versions; a wrong colour moves more); the test fails when more than 0.25 % of the
-// pixels differ (about 1300 of 518400: a wrong number in the overlay, a missing shape or a moved
-// camera all exceed it; one-pixel edge shifts stay far below it).
+// Tolerance (support/image_compare.h): the references come from the same program on Mesa's
+// llvmpipe, so identical pixels are expected; another Mesa version may move polygon and glyph
+// edges by a pixel. A pixel differs when one channel is off by more than 48 (edge antialiasing
+// moves less than that between versions; a wrong colour moves more); the test fails when more
+// than 0.25 % of the pixels differ (about 1300 of 518400: a wrong number in the overlay, a
+// missing shape or a moved camera all exceed it; one-pixel edge shifts stay far below it). It
+// also fails when the picture's brightness moves: a mean |difference| over one level in a
+// channel, or a mean luminance off by more than 2 % (a picture 20 % darker stays under the
+// per-pixel threshold everywhere, and fails these).
 #include "core/io/image.h"
+#include "support/image_compare.h"
 #include "support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -67,27 +71,11 @@ TEST_P(DemoReference, MatchesTheCommittedImage) {
     rad::Image8 actual = rad::readPng(out), expected = rad::readPng(ref);
     ASSERT_EQ(actual.width, expected.width);
     ASSERT_EQ(actual.height, expected.height);
-    rad::Image8 diff(actual.width, actual.height);
-    size_t differing = 0;
-    for (int y = 0; y < actual.height; ++y)
-        for (int x = 0; x < actual.width; ++x) {
-            const auto *a = actual.at(x, y), *e = expected.at(x, y);
-            int worst = 0;
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(a[c]) - int(e[c])));
-            auto* d = diff.at(x, y);
-            bool off = worst > 48;
-            differing += off;
-            d[0] = off ? 255 : std::uint8_t(e[0] / 3);
-            d[1] = off ? 0 : std::uint8_t(e[1] / 3);
-            d[2] = off ? 0 : std::uint8_t(e[2] / 3);
-            d[3] = 255;
-        }
-    double fraction = double(differing) / (double(actual.width) * actual.height);
-    if (fraction > 0.0025) {
+    const radtest::ImageComparison c = radtest::compareImages(actual, expected);
+    if (!c.pass()) {
         std::string diffPath = std::string(RAD_TEST_OUT) + "/" + s.name() + "-diff.png";
-        rad::writePng(diffPath, diff);
-        ADD_FAILURE() << s.name() << ": " << differing << " pixels differ (" << 100 * fraction
-                      << " %, allowed 0.25 %)\n  actual:    " << out
+        rad::writePng(diffPath, c.diff);
+        ADD_FAILURE() << s.name() << ": " << c.summary() << "\n  actual:    " << out
                       << "\n  diff:      " << diffPath << "\n  reference: " << ref;
     }
 }
