@@ -18,10 +18,14 @@ option(RAD_BUILD_TESTS "Build the tests" ON)
 option(RAD_BUILD_BENCH "Build the benchmarks" ON)
 option(RAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(RAD_STRICT "Warnings are errors, -Wshadow added (CI's strict build)" OFF)
 
 # Warnings (and sanitizers) travel to every target through this INTERFACE target.
 add_library(rad_options INTERFACE)
 target_compile_options(rad_options INTERFACE -Wall -Wextra -Wpedantic)
+if(RAD_STRICT)
+  target_compile_options(rad_options INTERFACE -Wshadow -Werror)
+endif()
 if(RAD_FUZZ)
   # Instrument every library for libFuzzer; only the fuzz targets are built in this preset.
   target_compile_options(rad_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
