@@ -8,7 +8,7 @@
 #include "core/display/camera_matrices.h"
 #include "core/scene/large_scenes.h"
 #include "core/mesh/mesh.h"
-#include "gl/scene_renderer.h"
+#include "gl/large_scene_renderer.h"
 #include "shell/offscreen/offscreen_context.h"
 
 #include <benchmark/benchmark.h>
@@ -22,11 +22,11 @@ namespace {
 
 struct Fixture {
     Mesh mesh;
-    std::unique_ptr<SceneRenderer> renderer;
+    std::unique_ptr<LargeSceneRenderer> renderer;
     Camera camera;
     Fixture(const Scene& scene, double elementSize) {
         mesh = meshScene(scene, {0, elementSize});
-        renderer = std::make_unique<SceneRenderer>(mesh);
+        renderer = std::make_unique<LargeSceneRenderer>(mesh);
         camera = scene.viewCamera();
         std::vector<Rgb> ev(mesh.elements.size()), vv(mesh.vertices.size());
         for (size_t i = 0; i < ev.size(); ++i) ev[i] = Rgb(1 + std::sin(mesh.elements[i].centre.x));
@@ -58,7 +58,7 @@ enum class Mode { every, culled, lod };
 constexpr double lodPixels = 2; // as demo 11
 
 void frames(Fixture& f, Shading shading, bool wireframe, Mode mode, benchmark::State& state) {
-    SceneStyle style;
+    LargeSceneStyle style;
     style.shading = shading;
     style.wireframe = wireframe;
     style.cullBackFaces = mode != Mode::every;

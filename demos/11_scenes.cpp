@@ -21,6 +21,7 @@
 #include "core/scene/large_scenes.h"
 #include "core/solvers/progressive.h"
 #include "gl/hemicube_renderer.h"
+#include "gl/large_scene_renderer.h"
 #include "gl/radiosity_display.h"
 #include "shell/common/demo.h"
 #include "shell/common/walk_keys.h"
@@ -151,7 +152,7 @@ class ScenesDemo : public Demo {
         ProgressiveOptions options;
         options.stopFraction = 0.001;
         solver_ = std::make_unique<ProgressiveSolver>(mesh_, *rows_, options);
-        renderer_ = std::make_unique<SceneRenderer>(mesh_);
+        renderer_ = std::make_unique<LargeSceneRenderer>(mesh_);
         style_.tonemap.exposure = equilibriumExposure(mesh_);
         style_.wireColour = Rgb(0.2);
         app.camera() = scene.viewCamera();
@@ -163,8 +164,8 @@ class ScenesDemo : public Demo {
     Mesh mesh_;
     std::unique_ptr<HemicubeRow> rows_;
     std::unique_ptr<ProgressiveSolver> solver_;
-    std::unique_ptr<SceneRenderer> renderer_;
-    SceneStyle style_;
+    std::unique_ptr<LargeSceneRenderer> renderer_;
+    LargeSceneStyle style_;
     bool running_ = true, ambient_ = true, shown_ = false;
     double shotsPerSecond_ = 0, framesPerSecond_ = 0, lastFrame_ = 0;
 };

@@ -9,8 +9,6 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
-#include <tuple>
-#include <utility>
 
 namespace rad {
 
@@ -107,156 +105,60 @@ void attribute(GLuint index, GLuint buffer) {
 
 } // namespace
 
-SceneRenderer::SceneRenderer(const Mesh& mesh) : lod_(mesh) {
-    elementCount_ = int(mesh.elements.size());
-    vertexCount_ = int(mesh.vertices.size());
+SceneRenderer::SceneRenderer(const Mesh& mesh) : SceneRenderer(sceneIndices(mesh)) {}
+
+SceneRenderer::SceneRenderer(const SceneIndices& indices)
+    : cornerElement_(indices.cornerElement), elementCount_(int(indices.firstCorner.size())),
+      vertexCount_(int(indices.positions.size() / 3)), triangleCount_(indices.triangleCount()),
+      edgeCount_(indices.edgeCount()), bounds_(indices.bounds) {
     lineProgram_ = compileProgram(lineVs, lineFs, "scene wireframe");
+    uploadSharedLayout(indices);
+    uploadFlatLayout(indices);
+    uploadWireframe(indices);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    uploadScaleTable();
+    checkGlError("scene renderer upload");
+}
 
-    // Shared layout: the mesh's vertices, and each element as a fan of triangles over its corners.
-    std::vector<float> positions;
-    positions.reserve(mesh.vertices.size() * 3);
-    for (const point3& p : mesh.vertices) {
-        bounds_.add(p);
-        positions.insert(positions.end(), {float(p.x), float(p.y), float(p.z)});
-    }
-    // Flat layout: a copy of every element's corners, so each can carry the element's value.
-    std::vector<float> cornerPositions;
-    std::vector<GLuint> triangles, flatTriangles;
-    std::vector<std::pair<GLuint, GLuint>> edges;
-    std::vector<GLuint> firstCorner(static_cast<size_t>(elementCount_));
-    for (int e = 0; e < elementCount_; ++e) {
-        const Element& el = mesh.elements[size_t(e)];
-        GLuint first = GLuint(cornerElement_.size());
-        firstCorner[size_t(e)] = first;
-        for (int k = 0; k < el.cornerCount; ++k) {
-            const point3& p = mesh.vertices[size_t(el.corners[size_t(k)])];
-            cornerPositions.insert(cornerPositions.end(), {float(p.x), float(p.y), float(p.z)});
-            cornerElement_.push_back(e);
-        }
-        for (int k = 1; k + 1 < el.cornerCount; ++k) {
-            triangles.insert(triangles.end(), {GLuint(el.corners[0]), GLuint(el.corners[size_t(k)]),
-                                               GLuint(el.corners[size_t(k + 1)])});
-            flatTriangles.insert(flatTriangles.end(),
-                                 {first, first + GLuint(k), first + GLuint(k + 1)});
-        }
-        for (int k = 0; k < el.cornerCount; ++k) {
-            GLuint a = GLuint(el.corners[size_t(k)]),
-                   b = GLuint(el.corners[size_t((k + 1) % el.cornerCount)]);
-            edges.emplace_back(std::min(a, b), std::max(a, b));
-        }
-    }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    std::vector<GLuint> edgeIndices;
-    edgeIndices.reserve(edges.size() * 2);
-    for (auto [a, b] : edges) edgeIndices.insert(edgeIndices.end(), {a, b});
-    triangleCount_ = int(triangles.size() / 3);
-    edgeCount_ = int(edges.size());
-    orderedStart_.reserve(lod_.order().size() + 1);
-    for (int e : lod_.order()) {
-        const Element& el = mesh.elements[size_t(e)];
-        orderedStart_.push_back(orderedShared_.size());
-        const GLuint first = firstCorner[size_t(e)];
-        for (int k = 1; k + 1 < el.cornerCount; ++k) {
-            orderedShared_.insert(orderedShared_.end(),
-                                  {GLuint(el.corners[0]), GLuint(el.corners[size_t(k)]),
-                                   GLuint(el.corners[size_t(k + 1)])});
-            orderedFlat_.insert(orderedFlat_.end(),
-                                {first, first + GLuint(k), first + GLuint(k + 1)});
-        }
-    }
-    orderedStart_.push_back(orderedShared_.size());
-    // Each edge belongs to one element (the first in the mesh that has it), which draws it: an
-    // edge is drawn once while both its elements are; when the other is merged into a block, the
-    // block's outline draws it.
-    std::vector<std::tuple<GLuint, GLuint, int>> owners;
-    for (int e = 0; e < elementCount_; ++e) {
-        const Element& el = mesh.elements[size_t(e)];
-        for (int k = 0; k < el.cornerCount; ++k) {
-            const GLuint a = GLuint(el.corners[size_t(k)]),
-                         b = GLuint(el.corners[size_t((k + 1) % el.cornerCount)]);
-            owners.emplace_back(std::min(a, b), std::max(a, b), e);
-        }
-    }
-    std::sort(owners.begin(), owners.end());
-    std::vector<std::vector<std::pair<GLuint, GLuint>>> owned(static_cast<size_t>(elementCount_));
-    for (size_t k = 0; k < owners.size(); ++k)
-        if (k == 0 || std::get<0>(owners[k]) != std::get<0>(owners[k - 1]) ||
-            std::get<1>(owners[k]) != std::get<1>(owners[k - 1]))
-            owned[size_t(std::get<2>(owners[k]))].push_back(
-                {std::get<0>(owners[k]), std::get<1>(owners[k])});
-    orderedEdgeStart_.reserve(lod_.order().size() + 1);
-    for (int e : lod_.order()) {
-        orderedEdgeStart_.push_back(orderedEdges_.size());
-        for (auto [a, b] : owned[size_t(e)]) orderedEdges_.insert(orderedEdges_.end(), {a, b});
-    }
-    orderedEdgeStart_.push_back(orderedEdges_.size());
-
-    const size_t floatBytes = sizeof(float);
+void SceneRenderer::uploadSharedLayout(const SceneIndices& indices) {
+    // Gouraud: the mesh's vertices, their values (zero until set), the elements' fans.
+    const std::vector<float> zeros(indices.positions.size(), 0.f);
     glGenVertexArrays(1, &sharedVao_);
     glBindVertexArray(sharedVao_);
-    positions_ = makeBuffer(GL_ARRAY_BUFFER, positions.data(), positions.size() * floatBytes,
-                            GL_STATIC_DRAW);
-    attribute(0, positions_);
-    std::vector<float> zeros(std::max(positions.size(), cornerPositions.size()), 0.f);
+    positions_ = makeBuffer(GL_ARRAY_BUFFER, indices.positions.data(),
+                            indices.positions.size() * sizeof(float), GL_STATIC_DRAW);
     vertexValues_ =
-        makeBuffer(GL_ARRAY_BUFFER, zeros.data(), positions.size() * floatBytes, GL_DYNAMIC_DRAW);
-    attribute(1, vertexValues_);
-    triangles_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, triangles.data(),
-                            triangles.size() * sizeof(GLuint), GL_STATIC_DRAW);
+        makeBuffer(GL_ARRAY_BUFFER, zeros.data(), zeros.size() * sizeof(float), GL_DYNAMIC_DRAW);
+    attachVertices(false);
+    triangles_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.triangles.data(),
+                            indices.triangles.size() * sizeof(GLuint), GL_STATIC_DRAW);
+}
 
+void SceneRenderer::uploadFlatLayout(const SceneIndices& indices) {
+    // Flat: every element's copy of its corners, their values, the same fans over them.
+    const std::vector<float> zeros(indices.cornerPositions.size(), 0.f);
     glGenVertexArrays(1, &flatVao_);
     glBindVertexArray(flatVao_);
-    cornerPositions_ = makeBuffer(GL_ARRAY_BUFFER, cornerPositions.data(),
-                                  cornerPositions.size() * floatBytes, GL_STATIC_DRAW);
-    attribute(0, cornerPositions_);
-    cornerValues_ = makeBuffer(GL_ARRAY_BUFFER, zeros.data(), cornerPositions.size() * floatBytes,
-                               GL_DYNAMIC_DRAW);
-    attribute(1, cornerValues_);
-    flatTriangles_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, flatTriangles.data(),
-                                flatTriangles.size() * sizeof(GLuint), GL_STATIC_DRAW);
+    cornerPositions_ = makeBuffer(GL_ARRAY_BUFFER, indices.cornerPositions.data(),
+                                  indices.cornerPositions.size() * sizeof(float), GL_STATIC_DRAW);
+    cornerValues_ =
+        makeBuffer(GL_ARRAY_BUFFER, zeros.data(), zeros.size() * sizeof(float), GL_DYNAMIC_DRAW);
+    attachVertices(true);
+    flatTriangles_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.flatTriangles.data(),
+                                indices.flatTriangles.size() * sizeof(GLuint), GL_STATIC_DRAW);
+}
 
-    // Level of detail: the same vertices, indices rewritten each frame; merged blocks carry their
-    // own positions and values (6 floats a vertex).
-    glGenVertexArrays(1, &lodFlatVao_);
-    glBindVertexArray(lodFlatVao_);
-    attribute(0, cornerPositions_);
-    attribute(1, cornerValues_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodIndices_.id());
-    glGenVertexArrays(1, &lodSharedVao_);
-    glBindVertexArray(lodSharedVao_);
-    attribute(0, positions_);
-    attribute(1, vertexValues_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodIndices_.id());
-    glGenVertexArrays(1, &coarseVao_);
-    glBindVertexArray(coarseVao_);
-    glBindBuffer(GL_ARRAY_BUFFER, coarseVertices_.id());
-    const GLsizei stride = 6 * sizeof(float);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(3 * sizeof(float)));
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coarseIndices_.id());
-    glGenVertexArrays(1, &lodLineVao_);
-    glBindVertexArray(lodLineVao_);
-    attribute(0, positions_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodEdges_.id());
-    glGenVertexArrays(1, &coarseLineVao_);
-    glBindVertexArray(coarseLineVao_);
-    glBindBuffer(GL_ARRAY_BUFFER, coarseVertices_.id());
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coarseOutlines_.id());
-
+void SceneRenderer::uploadWireframe(const SceneIndices& indices) {
+    // The element outlines, every edge once, over the shared vertices.
     glGenVertexArrays(1, &lineVao_);
     glBindVertexArray(lineVao_);
     attribute(0, positions_);
-    edges_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIndices.data(),
-                        edgeIndices.size() * sizeof(GLuint), GL_STATIC_DRAW);
-    glBindVertexArray(0);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    edges_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.edges.data(),
+                        indices.edges.size() * sizeof(GLuint), GL_STATIC_DRAW);
+}
 
+void SceneRenderer::uploadScaleTable() {
     // The false-colour table, the same one the legend draws (core/colour_scale).
     std::vector<float> table;
     for (const Rgb& c : scaleTable(256))
@@ -268,7 +170,11 @@ SceneRenderer::SceneRenderer(const Mesh& mesh) : lod_(mesh) {
     glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glBindTexture(GL_TEXTURE_1D, 0);
-    checkGlError("scene renderer upload");
+}
+
+void SceneRenderer::attachVertices(bool flat) const {
+    attribute(0, flat ? cornerPositions_ : positions_);
+    attribute(1, flat ? cornerValues_ : vertexValues_);
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -276,8 +182,7 @@ SceneRenderer::~SceneRenderer() {
                         cornerValues_, flatTriangles_, edges_};
     glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
     glDeleteTextures(1, &scaleTexture_);
-    GLuint vaos[] = {sharedVao_,    flatVao_,   lineVao_,    lodFlatVao_,
-                     lodSharedVao_, coarseVao_, lodLineVao_, coarseLineVao_};
+    GLuint vaos[] = {sharedVao_, flatVao_, lineVao_};
     glDeleteVertexArrays(GLsizei(std::size(vaos)), vaos);
     for (auto& row : programs_)
         for (GLuint p : row)
@@ -285,11 +190,11 @@ SceneRenderer::~SceneRenderer() {
     glDeleteProgram(lineProgram_);
 }
 
-GLuint SceneRenderer::program(bool flat, int output) const {
-    GLuint& p = programs_[flat ? 1 : 0][output];
+GLuint SceneRenderer::program(bool flat, Output output) const {
+    GLuint& p = programs_[flat ? 1 : 0][int(output)];
     if (!p) {
         std::string head = "#version 330 core\n#define FLAT " + std::to_string(flat ? 1 : 0) +
-                           "\n#define OUTPUT " + std::to_string(output) + "\n";
+                           "\n#define OUTPUT " + std::to_string(int(output)) + "\n";
         p = compileProgram((head + sceneShade + sceneVs).c_str(),
                            (head + sceneShade + sceneFs).c_str(), "scene renderer");
         glUseProgram(p);
@@ -303,13 +208,7 @@ void SceneRenderer::setElementValues(const std::vector<Rgb>& values) {
         throw std::invalid_argument("scene renderer: " + std::to_string(values.size()) +
                                     " element values for " + std::to_string(elementCount_) +
                                     " elements");
-    lod_.setElementValues(values);
-    std::vector<float> packed;
-    packed.reserve(cornerElement_.size() * 3);
-    for (int e : cornerElement_) {
-        const Rgb& v = values[size_t(e)];
-        packed.insert(packed.end(), {float(v.r), float(v.g), float(v.b)});
-    }
+    const std::vector<float> packed = flatCornerValues(cornerElement_, values);
     glBindBuffer(GL_ARRAY_BUFFER, cornerValues_);
     glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(packed.size() * sizeof(float)), packed.data());
     glBindBuffer(GL_ARRAY_BUFFER, 0);
@@ -320,20 +219,17 @@ void SceneRenderer::setVertexValues(const std::vector<Rgb>& values) {
         throw std::invalid_argument("scene renderer: " + std::to_string(values.size()) +
                                     " vertex values for " + std::to_string(vertexCount_) +
                                     " vertices");
-    lod_.setVertexValues(values);
-    std::vector<float> packed;
-    packed.reserve(values.size() * 3);
-    for (const Rgb& v : values) packed.insert(packed.end(), {float(v.r), float(v.g), float(v.b)});
+    const std::vector<float> packed = packValues(values);
     glBindBuffer(GL_ARRAY_BUFFER, vertexValues_);
     glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(packed.size() * sizeof(float)), packed.data());
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void SceneRenderer::drawFill(const glm::dmat4& clipFromWorld, const SceneStyle& style,
-                             int output) const {
+void SceneRenderer::beginFill(const glm::dmat4& clipFromWorld, const SceneStyle& style,
+                              Output output, bool cullBackFaces) const {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    if (style.cullBackFaces) { // counter-clockwise seen from the front, as the elements are
+    if (cullBackFaces) { // counter-clockwise seen from the front, as the elements are
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
         glFrontFace(GL_CCW);
@@ -341,8 +237,8 @@ void SceneRenderer::drawFill(const glm::dmat4& clipFromWorld, const SceneStyle& 
         glDisable(GL_CULL_FACE); // both sides: a wall seen from behind still shows its radiosity
     }
     glDisable(GL_BLEND);
-    bool flat = style.shading == Shading::flat;
-    GLuint p = program(flat, style.falseColour ? 2 : output);
+    const bool flat = style.shading == Shading::flat;
+    GLuint p = program(flat, style.falseColour ? Output::falseColour : output);
     glUseProgram(p);
     glm::mat4 m = toFloat(clipFromWorld);
     glUniformMatrix4fv(glGetUniformLocation(p, "clipFromWorld"), 1, GL_FALSE, &m[0][0]);
@@ -357,103 +253,54 @@ void SceneRenderer::drawFill(const glm::dmat4& clipFromWorld, const SceneStyle& 
         glEnable(GL_POLYGON_OFFSET_FILL); // push the fill back so the outlines win the depth test
         glPolygonOffset(1.f, 1.f);
     }
-    if (style.lodPixels > 0) {
-        drawLevelOfDetail(clipFromWorld, style);
-    } else {
-        glBindVertexArray(flat ? flatVao_ : sharedVao_);
-        glDrawElements(GL_TRIANGLES, GLsizei(triangleCount_ * 3), GL_UNSIGNED_INT, nullptr);
-        lastDraw_ = {triangleCount_, 0, 0, 0};
-    }
+}
+
+void SceneRenderer::endFill() const {
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDisable(GL_CULL_FACE);
 }
 
-void SceneRenderer::drawLevelOfDetail(const glm::dmat4& clipFromWorld,
-                                      const SceneStyle& style) const {
-    const bool flat = style.shading == Shading::flat;
-    GLint viewport[4] = {0, 0, 1, 1};
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    LodOptions options;
-    options.pixels = style.lodPixels;
-    options.cullBackFaces = style.cullBackFaces;
-    options.flat = flat;
-    lod_.select({clipFromWorld, double(viewport[2]), double(viewport[3])}, options, frame_);
-
-    // The elements drawn as they are: their runs of indices, copied in the order given (nearest
-    // grids first).
-    const std::vector<GLuint>& source = flat ? orderedFlat_ : orderedShared_;
-    frameIndices_.clear();
-    for (const DisplayLod::Span& s : frame_.fine)
-        frameIndices_.insert(frameIndices_.end(),
-                             source.begin() + std::ptrdiff_t(orderedStart_[size_t(s.begin)]),
-                             source.begin() + std::ptrdiff_t(orderedStart_[size_t(s.end)]));
-    glBindVertexArray(flat ? lodFlatVao_ : lodSharedVao_);
-    if (!frameIndices_.empty()) {
-        lodIndices_.upload(GL_ELEMENT_ARRAY_BUFFER, frameIndices_.data(),
-                           frameIndices_.size() * sizeof(GLuint));
-        glDrawElements(GL_TRIANGLES, GLsizei(frameIndices_.size()), GL_UNSIGNED_INT, nullptr);
-    }
-    // The merged blocks.
-    if (!frame_.coarseTriangles.empty()) {
-        glBindVertexArray(coarseVao_);
-        coarseVertices_.upload(GL_ARRAY_BUFFER, frame_.coarseVertices.data(),
-                               frame_.coarseVertices.size() * sizeof(float));
-        glBindBuffer(GL_ARRAY_BUFFER, 0);
-        coarseIndices_.upload(GL_ELEMENT_ARRAY_BUFFER, frame_.coarseTriangles.data(),
-                              frame_.coarseTriangles.size() * sizeof(std::uint32_t));
-        glDrawElements(GL_TRIANGLES, GLsizei(frame_.coarseTriangles.size()), GL_UNSIGNED_INT,
-                       nullptr);
-    }
-    lastDraw_ = {int((frameIndices_.size() + frame_.coarseTriangles.size()) / 3),
-                 frame_.mergedElements, frame_.coarseBlocks, frame_.culledElements};
+void SceneRenderer::drawAllTriangles(bool flat) const {
+    glBindVertexArray(flat ? flatVao_ : sharedVao_);
+    glDrawElements(GL_TRIANGLES, GLsizei(triangleCount_ * 3), GL_UNSIGNED_INT, nullptr);
 }
 
+void SceneRenderer::beginLines(const glm::dmat4& clipFromWorld, const SceneStyle& style) const {
+    glUseProgram(lineProgram_);
+    glm::mat4 m = toFloat(clipFromWorld);
+    glUniformMatrix4fv(glGetUniformLocation(lineProgram_, "clipFromWorld"), 1, GL_FALSE, &m[0][0]);
+    glUniform3f(glGetUniformLocation(lineProgram_, "lineColour"), float(style.wireColour.r),
+                float(style.wireColour.g), float(style.wireColour.b));
+    glDepthFunc(GL_LEQUAL);
+}
+
+void SceneRenderer::endLines() const {
+    glDepthFunc(GL_LESS);
+}
+
+void SceneRenderer::drawAllEdges() const {
+    glBindVertexArray(lineVao_);
+    glDrawElements(GL_LINES, GLsizei(edgeCount_ * 2), GL_UNSIGNED_INT, nullptr);
+}
+
+// Course step 8: the Z-buffer pass of every element, then its outlines.
 void SceneRenderer::draw(const glm::dmat4& clipFromWorld, const SceneStyle& style) const {
-    drawFill(clipFromWorld, style, 1);
+    beginFill(clipFromWorld, style, Output::display, false);
+    drawAllTriangles(style.shading == Shading::flat);
+    endFill();
     if (style.wireframe) {
-        glUseProgram(lineProgram_);
-        glm::mat4 m = toFloat(clipFromWorld);
-        glUniformMatrix4fv(glGetUniformLocation(lineProgram_, "clipFromWorld"), 1, GL_FALSE,
-                           &m[0][0]);
-        glUniform3f(glGetUniformLocation(lineProgram_, "lineColour"), float(style.wireColour.r),
-                    float(style.wireColour.g), float(style.wireColour.b));
-        glDepthFunc(GL_LEQUAL);
-        if (style.lodPixels > 0) {
-            drawLevelOfDetailLines();
-        } else {
-            glBindVertexArray(lineVao_);
-            glDrawElements(GL_LINES, GLsizei(edgeCount_ * 2), GL_UNSIGNED_INT, nullptr);
-        }
-        glDepthFunc(GL_LESS);
+        beginLines(clipFromWorld, style);
+        drawAllEdges();
+        endLines();
     }
     glBindVertexArray(0);
     glUseProgram(0);
 }
 
-void SceneRenderer::drawLevelOfDetailLines() const {
-    // The edges owned by the elements drawn as they are, then the merged blocks' outlines.
-    frameEdges_.clear();
-    for (const DisplayLod::Span& s : frame_.fine)
-        frameEdges_.insert(
-            frameEdges_.end(),
-            orderedEdges_.begin() + std::ptrdiff_t(orderedEdgeStart_[size_t(s.begin)]),
-            orderedEdges_.begin() + std::ptrdiff_t(orderedEdgeStart_[size_t(s.end)]));
-    if (!frameEdges_.empty()) {
-        glBindVertexArray(lodLineVao_);
-        lodEdges_.upload(GL_ELEMENT_ARRAY_BUFFER, frameEdges_.data(),
-                         frameEdges_.size() * sizeof(GLuint));
-        glDrawElements(GL_LINES, GLsizei(frameEdges_.size()), GL_UNSIGNED_INT, nullptr);
-    }
-    if (!frame_.coarseOutlines.empty()) {
-        glBindVertexArray(coarseLineVao_); // the block vertices drawLevelOfDetail() uploaded
-        coarseOutlines_.upload(GL_ELEMENT_ARRAY_BUFFER, frame_.coarseOutlines.data(),
-                               frame_.coarseOutlines.size() * sizeof(std::uint32_t));
-        glDrawElements(GL_LINES, GLsizei(frame_.coarseOutlines.size()), GL_UNSIGNED_INT, nullptr);
-    }
-}
-
 void SceneRenderer::drawRadiance(const glm::dmat4& clipFromWorld, const SceneStyle& style) const {
-    drawFill(clipFromWorld, style, 0);
+    beginFill(clipFromWorld, style, Output::radiance, false);
+    drawAllTriangles(style.shading == Shading::flat);
+    endFill();
     glBindVertexArray(0);
     glUseProgram(0);
 }

@@ -8,19 +8,19 @@
 // (RGBA32F) receives that linear radiance exactly, for HDR (PFM) output; renderImage() tone-maps
 // it with core/tonemap for PNG. Needs a current OpenGL 3.3 core context.
 //
-// Two vertex layouts: Gouraud draws the mesh's shared vertices with their values; flat draws each
-// element's own copy of its corners, all holding the element's value (a flat varying), so no
-// per-fragment lookup is needed (llvmpipe pays for every one).
+// Two vertex layouts (core/display/scene_indices.h, built there without GL): Gouraud draws the
+// mesh's shared vertices with their values; flat draws each element's own copy of its corners,
+// all holding the element's value (a flat varying), so no per-fragment lookup is needed. Large
+// scenes add a level of detail on top of this renderer: gl/large_scene_renderer.h.
 #pragma once
 
 #include "core/display/camera.h"
 #include "core/display/colour_scale.h"
-#include "core/display/display_lod.h"
+#include "core/display/scene_indices.h"
+#include "core/display/tonemap.h"
 #include "core/io/image.h"
 #include "core/mesh/mesh.h"
-#include "core/display/tonemap.h"
 #include "gl/gl.h"
-#include "gl/stream_buffer.h"
 
 #include <vector>
 
@@ -39,29 +39,21 @@ struct SceneStyle {
     ColourScale scale;        // the false-colour scale, in the values' units (W/m²)
     Tonemap tonemap;          // exposure for the ordinary display
     double valueToRadiance = 1 / pi; // radiance per unit value: B/pi for radiosities
-    // For walking through large scenes (core/display_lod). cullBackFaces leaves out the surfaces
-    // seen from behind: radiosity lives on a surface's front side, and in a closed interior the
-    // backs are never in sight. lodPixels > 0 draws a block of elements as one polygon when its
-    // sides span at most that many pixels, and leaves out the blocks outside the view. Both off
-    // by default: batch images and reference images draw every element, both sides. With the
-    // level of detail on, the wireframe outlines what is drawn: elements, and merged blocks.
-    bool cullBackFaces = false;
-    double lodPixels = 0;
 };
 
 class SceneRenderer {
   public:
     // Uploads the mesh (positions, triangles, edges). The values start at zero.
     explicit SceneRenderer(const Mesh& mesh);
-    ~SceneRenderer();
+    virtual ~SceneRenderer();
     SceneRenderer(const SceneRenderer&) = delete;
     SceneRenderer& operator=(const SceneRenderer&) = delete;
 
     // One value per element (Mesh::elements), for flat shading. Throws std::invalid_argument on a
     // size mismatch.
-    void setElementValues(const std::vector<Rgb>& values);
+    virtual void setElementValues(const std::vector<Rgb>& values);
     // One value per vertex (Mesh::vertices), for Gouraud shading (core/vertex_radiosity).
-    void setVertexValues(const std::vector<Rgb>& values);
+    virtual void setVertexValues(const std::vector<Rgb>& values);
 
     // Draws into the bound framebuffer and viewport with the depth test; does not clear.
     // Colours are display values (tone-mapped and sRGB-encoded, or false colour).
@@ -75,18 +67,33 @@ class SceneRenderer {
     int vertexCount() const { return vertexCount_; }
     int triangleCount() const { return triangleCount_; }
 
-    // What the last draw sent to the Z-buffer: with the level of detail on, fewer triangles than
-    // triangleCount(), and the elements merged into blocks or left out.
-    struct DrawStats {
-        int triangles = 0, mergedElements = 0, coarseBlocks = 0, culledElements = 0;
-    };
-    const DrawStats& lastDraw() const { return lastDraw_; }
+  protected:
+    // Uploads what core/display/scene_indices.h built.
+    explicit SceneRenderer(const SceneIndices& indices);
+
+    // The steps of a draw, for a renderer that draws other triangles of the same mesh with the
+    // same shading (gl/large_scene_renderer.h).
+    enum class Output { radiance = 0, display = 1, falseColour = 2 };
+    // The depth test, the sides drawn, the shading program and its uniforms, and the polygon
+    // offset that lets a wireframe win the depth test.
+    void beginFill(const glm::dmat4& clipFromWorld, const SceneStyle& style, Output output,
+                   bool cullBackFaces) const;
+    void endFill() const;
+    void drawAllTriangles(bool flat) const;
+    // The wireframe's program and colour, drawn where it ties with the fill.
+    void beginLines(const glm::dmat4& clipFromWorld, const SceneStyle& style) const;
+    void endLines() const;
+    void drawAllEdges() const;
+    // Attaches one layout's vertex buffers (attribute 0 positions, 1 values) to the bound vertex
+    // array.
+    void attachVertices(bool flat) const;
 
   private:
-    GLuint program(bool flat, int output) const; // compiled on first use
-    void drawFill(const glm::dmat4& clipFromWorld, const SceneStyle& style, int output) const;
-    void drawLevelOfDetail(const glm::dmat4& clipFromWorld, const SceneStyle& style) const;
-    void drawLevelOfDetailLines() const; // the last level-of-detail frame's wireframe
+    void uploadSharedLayout(const SceneIndices& indices);
+    void uploadFlatLayout(const SceneIndices& indices);
+    void uploadWireframe(const SceneIndices& indices);
+    void uploadScaleTable();
+    GLuint program(bool flat, Output output) const; // compiled on first use
 
     mutable GLuint programs_[2][3] = {{0, 0, 0}, {0, 0, 0}}; // [flat][output]
     GLuint lineProgram_ = 0;
@@ -95,23 +102,6 @@ class SceneRenderer {
     GLuint lineVao_ = 0, edges_ = 0;
     GLuint scaleTexture_ = 0;        // the false-colour table (1D, RGB)
     std::vector<int> cornerElement_; // flat layout: the element of each corner copy
-    // Level of detail: each element's triangles in lod_.order(), in both layouts; a frame copies
-    // the runs it draws into lodIndices_, and its merged blocks into coarseVertices_/Indices_.
-    DisplayLod lod_;
-    std::vector<GLuint> orderedFlat_, orderedShared_;
-    std::vector<size_t> orderedStart_; // where order()[k]'s indices start (one more at the end)
-    mutable StreamBuffer lodIndices_, coarseVertices_, coarseIndices_;
-    GLuint lodFlatVao_ = 0, lodSharedVao_ = 0, coarseVao_ = 0;
-    // Its wireframe: the edges of the elements drawn as they are, and the merged blocks'
-    // outlines (so the overlay shows what is drawn).
-    std::vector<GLuint> orderedEdges_;     // each element's edges in lod_.order(), as pairs
-    std::vector<size_t> orderedEdgeStart_; // where order()[k]'s edges start (one more at the end)
-    mutable StreamBuffer lodEdges_, coarseOutlines_;
-    GLuint lodLineVao_ = 0, coarseLineVao_ = 0;
-    mutable std::vector<GLuint> frameEdges_;
-    mutable DisplayLod::Frame frame_;
-    mutable std::vector<GLuint> frameIndices_;
-    mutable DrawStats lastDraw_;
     int elementCount_ = 0, vertexCount_ = 0, triangleCount_ = 0, edgeCount_ = 0;
     Bounds bounds_;
 };

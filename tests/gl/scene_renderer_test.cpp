@@ -4,6 +4,7 @@
 #include "core/display/camera_matrices.h"
 #include "core/scene/large_scenes.h"
 #include "core/mesh/mesh.h"
+#include "gl/large_scene_renderer.h"
 #include "gl/scene_renderer.h"
 #include "shell/offscreen/offscreen_context.h"
 
@@ -252,7 +253,7 @@ TEST(SceneRenderer, LevelOfDetailDrawsTheSameSurfaceWithFewerTriangles) {
     OffscreenContext ctx(w, h);
     const Scene scene = cathedral(12);
     const Mesh m = meshScene(scene, {0, 0.5});
-    SceneRenderer r(m);
+    LargeSceneRenderer r(m);
     std::vector<Rgb> ev(m.elements.size()), vv(m.vertices.size());
     for (size_t i = 0; i < ev.size(); ++i) // positive everywhere, so a hole reads as zero
         ev[i] = Rgb(2 + std::sin(m.elements[i].centre.x / 3),
@@ -262,9 +263,9 @@ TEST(SceneRenderer, LevelOfDetailDrawsTheSameSurfaceWithFewerTriangles) {
     r.setElementValues(ev);
     r.setVertexValues(vv);
     for (Shading shading : {Shading::flat, Shading::gouraud}) {
-        SceneStyle full;
+        LargeSceneStyle full;
         full.shading = shading;
-        SceneStyle lod = full;
+        LargeSceneStyle lod = full;
         lod.lodPixels = 3;
         const ImageF a = renderRadiance(r, scene.viewCamera(), w, h, full);
         const int all = r.lastDraw().triangles;
