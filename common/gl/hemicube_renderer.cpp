@@ -8,9 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
-#include <array>
-#include <map>
 #include <string>
+#include <utility>
 
 namespace rad {
 
@@ -31,21 +30,6 @@ uniform int firstTriangle;
 layout(location = 0) out uint item;
 void main() { item = gl_FrontFacing ? texelFetch(triangleIds, firstTriangle + gl_PrimitiveID).r : 0u; })";
 
-// Shared vertices of a list of polygons: equal positions (exactly) become one vertex.
-void shareVertices(const std::vector<Polygon>& polygons, std::vector<point3>& positions,
-                   std::vector<uint32_t>& corners, std::vector<uint32_t>& firstCorner) {
-    std::map<std::array<double, 3>, uint32_t> index;
-    for (const Polygon& p : polygons) {
-        firstCorner.push_back(uint32_t(corners.size()));
-        for (const point3& v : p.vertices) {
-            auto [it, added] = index.try_emplace({v.x, v.y, v.z}, uint32_t(positions.size()));
-            if (added) positions.push_back(v);
-            corners.push_back(it->second);
-        }
-    }
-    firstCorner.push_back(uint32_t(corners.size()));
-}
-
 } // namespace
 
 void checkItemIdCapacity(size_t count) {
@@ -57,34 +41,42 @@ void checkItemIdCapacity(size_t count) {
 HemicubeRenderer::HemicubeRenderer(const std::vector<Polygon>& receivers,
                                    const HemicubeSettings& settings)
     : settings_(settings), rng_(settings.seed) {
-    std::vector<point3> positions;
-    std::vector<uint32_t> corners, firstCorner;
-    shareVertices(receivers, positions, corners, firstCorner);
-    init(positions, corners, firstCorner);
+    init(receiversOf(receivers));
 }
 
 HemicubeRenderer::HemicubeRenderer(const Mesh& mesh, const HemicubeSettings& settings)
     : settings_(settings), rng_(settings.seed) {
-    // The mesh's own shared vertices; each element's corners in order.
-    std::vector<uint32_t> corners, firstCorner;
-    for (const Element& e : mesh.elements) {
-        firstCorner.push_back(uint32_t(corners.size()));
-        for (int c = 0; c < e.cornerCount; ++c) corners.push_back(uint32_t(e.corners[size_t(c)]));
-    }
-    firstCorner.push_back(uint32_t(corners.size()));
-    init(mesh.vertices, corners, firstCorner);
+    init(receiversOf(mesh)); // the mesh's own shared vertices; each element's corners in order
 }
 
-void HemicubeRenderer::init(const std::vector<point3>& positions,
-                            const std::vector<uint32_t>& corners,
-                            const std::vector<uint32_t>& firstCorner) {
-    const size_t receiverCount = firstCorner.size() - 1;
-    const HemicubeSettings& settings = settings_;
-    const int R = settings.resolution;
+void HemicubeRenderer::init(HemicubeReceivers receivers) {
+    checkSettings(receivers.count());
+    cube_.resolution = settings_.resolution;
+    cube_.rule = settings_.rule;
+    cube_.init();
+    frame_ = tangentFrame({0, 0, 0}, {0, 0, 1});
+
+    Bounds bounds;
+    for (uint32_t c : receivers.corners) bounds.add(receivers.positions[c]);
+    if (receivers.corners.empty()) bounds.add({0, 0, 0}), bounds.add({1, 1, 1});
+    double diagonal = std::max(bounds.diagonal(), 1e-30);
+    // Near: small next to the smallest gap between elements that matters; far: past the scene.
+    near_ = settings_.nearFraction * diagonal;
+    far_ = 2 * diagonal;
+    receiverCount_ = receivers.count();
+    receivers_ = std::move(receivers);
+    upload(bounds);
+    makeItemBuffer();
+    makeProgram();
+    checkGlError("hemicube renderer setup");
+}
+
+void HemicubeRenderer::checkSettings(size_t receiverCount) const {
+    const int R = settings_.resolution;
     if (R < 2 || R % 2 != 0 || R > HemicubeSettings::maxResolution)
         throw InputError("hemicube resolution " + std::to_string(R) + ": must be even, from 2 to " +
                          std::to_string(HemicubeSettings::maxResolution));
-    if (!(settings.nearFraction > 0 && settings.nearFraction < 1))
+    if (!(settings_.nearFraction > 0 && settings_.nearFraction < 1))
         throw InputError("hemicube near fraction must be in (0, 1)");
     checkItemIdCapacity(receiverCount);
     GLint maxSize = 0;
@@ -95,24 +87,9 @@ void HemicubeRenderer::init(const std::vector<point3>& positions,
         throw GlContextError("hemicube resolution " + std::to_string(R) + " needs a " +
                              std::to_string(2 * R) + "^2 target; this OpenGL allows " +
                              std::to_string(std::min(maxSize, maxTexture)));
-    cube_.resolution = R;
-    cube_.rule = settings.rule;
-    cube_.init();
-    frame_ = tangentFrame({0, 0, 0}, {0, 0, 1});
+}
 
-    Bounds bounds;
-    for (uint32_t c : corners) bounds.add(positions[c]);
-    if (corners.empty()) bounds.add({0, 0, 0}), bounds.add({1, 1, 1});
-    double diagonal = std::max(bounds.diagonal(), 1e-30);
-    // Near: small next to the smallest gap between elements that matters; far: past the scene.
-    near_ = settings.nearFraction * diagonal;
-    far_ = 2 * diagonal;
-    receiverCount_ = receiverCount;
-    positions_ = positions;
-    corners_ = corners;
-    firstCorner_ = firstCorner;
-    upload(bounds);
-
+void HemicubeRenderer::makeItemBuffer() {
     // One framebuffer for the five faces: an R32UI colour texture and a depth buffer, 2R x 2R.
     const int n = cube_.imageSize();
     GLint previous = 0;
@@ -135,15 +112,16 @@ void HemicubeRenderer::init(const std::vector<point3>& positions,
     if (status != GL_FRAMEBUFFER_COMPLETE)
         throw GlContextError("hemicube framebuffer incomplete (status 0x" + std::to_string(status) +
                              ")");
+    items_.assign(size_t(n) * size_t(n), 0u);
+}
 
+void HemicubeRenderer::makeProgram() {
     program_ = compileProgram(vertexSource, fragmentSource, "hemicube item buffer");
     clipFromWorldLoc_ = glGetUniformLocation(program_, "clipFromWorld");
     firstTriangleLoc_ = glGetUniformLocation(program_, "firstTriangle");
     glUseProgram(program_);
     glUniform1i(glGetUniformLocation(program_, "triangleIds"), 0);
     glUseProgram(0);
-    items_.assign(size_t(n) * size_t(n), 0u);
-    checkGlError("hemicube renderer setup");
 }
 
 void HemicubeRenderer::upload(const Bounds& bounds) {
@@ -151,12 +129,11 @@ void HemicubeRenderer::upload(const Bounds& bounds) {
     // and triangle-id lists are filled per row.
     origin_ = bounds.centre();
     std::vector<float> vertices;
-    vertices.reserve(positions_.size() * 3);
-    for (const point3& v : positions_) {
+    vertices.reserve(receivers_.positions.size() * 3);
+    for (const point3& v : receivers_.positions) {
         point3 local = v - origin_;
         vertices.insert(vertices.end(), {float(local.x), float(local.y), float(local.z)});
     }
-    outcodes_.assign(positions_.size(), 0u);
 
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
@@ -193,57 +170,20 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
     double angle = 0;
     if (settings_.randomRotation) angle = std::uniform_real_distribution<double>(0, 2 * pi)(rng_);
     frame_ = tangentFrame(point, normal, angle);
-
-    // Which receivers are drawn: all, or only those asked; never the skipped ones.
-    std::vector<char> drawn(receiverCount_, draw.only.empty() ? 1 : 0);
-    for (int k : draw.only)
-        if (k >= 0 && size_t(k) < receiverCount_) drawn[size_t(k)] = 1;
-    for (int k : draw.skip)
-        if (k >= 0 && size_t(k) < receiverCount_) drawn[size_t(k)] = 0;
-
-    // Cull: each receiver goes only to the faces whose pyramid it may enter (never below the
-    // horizon).
-    for (auto& list : indices_) list.clear();
-    for (auto& list : triangleIds_) list.clear();
-    if (settings_.cullFaces) {
-        for (size_t v = 0; v < positions_.size(); ++v)
-            outcodes_[v] = hemicubeOutcode(frame_.toLocal(positions_[v]), cube_);
-    }
-    for (size_t k = 0; k < receiverCount_; ++k) {
-        if (!drawn[k]) continue;
-        const uint32_t first = firstCorner_[k], end = firstCorner_[k + 1];
-        unsigned faces = 31u;
-        if (settings_.cullFaces) {
-            uint32_t all = ~0u;
-            for (uint32_t c = first; c < end; ++c) all &= outcodes_[corners_[c]];
-            faces = facesFromOutcode(all);
-        }
-        // A fan of triangles per convex receiver, each carrying the receiver's id k + 1.
-        for (int f = 0; f < hemicubeFaceCount; ++f) {
-            if (!(faces & (1u << f))) continue;
-            for (uint32_t c = first + 1; c + 1 < end; ++c) {
-                indices_[f].insert(indices_[f].end(),
-                                   {corners_[first], corners_[c], corners_[c + 1]});
-                triangleIds_[f].push_back(uint32_t(k + 1));
-            }
-        }
-    }
-    std::vector<uint32_t> all, ids;
-    size_t offsets[hemicubeFaceCount + 1] = {0};
-    for (int f = 0; f < hemicubeFaceCount; ++f) offsets[f + 1] = offsets[f] + indices_[f].size();
-    all.reserve(offsets[hemicubeFaceCount]);
-    ids.reserve(offsets[hemicubeFaceCount] / 3);
-    for (int f = 0; f < hemicubeFaceCount; ++f) {
-        all.insert(all.end(), indices_[f].begin(), indices_[f].end());
-        ids.insert(ids.end(), triangleIds_[f].begin(), triangleIds_[f].end());
-    }
-    lastTriangles_ = ids.size();
-    if (ids.size() > size_t(maxTriangles_))
-        throw GlContextError("hemicube: " + std::to_string(ids.size()) +
+    // Which triangles each face may see (on the CPU): every receiver asked for, in the faces
+    // whose pyramid it may enter, never below the horizon.
+    list_.build(receivers_, drawnReceivers(receiverCount_, draw.only, draw.skip), cube_, frame_,
+                settings_.cullFaces);
+    lastTriangles_ = list_.triangleCount();
+    if (lastTriangles_ > size_t(maxTriangles_))
+        throw GlContextError("hemicube: " + std::to_string(lastTriangles_) +
                              " triangles in one row exceed this OpenGL's texture buffer size " +
                              std::to_string(maxTriangles_));
+    // Draw them with the Z-buffer into the five faces, and read the ids back.
+    drawFaces(draw.readBack);
+}
 
-    // Draw the whole scene with the Z-buffer into the five faces of one framebuffer.
+void HemicubeRenderer::drawFaces(bool readBack) {
     GLint previousFbo = 0, viewport[4];
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFbo);
     glGetIntegerv(GL_VIEWPORT, viewport);
@@ -265,9 +205,12 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
     const GLfloat farthest = 1.0f;
     glClearBufferfv(GL_DEPTH, 0, &farthest);
 
+    // The whole list in one index buffer, the ids in a texture buffer read by the fragments.
     glUseProgram(program_);
     glBindVertexArray(vao_);
-    indexBuffer_.upload(GL_ELEMENT_ARRAY_BUFFER, all.data(), all.size() * sizeof(uint32_t));
+    const std::vector<uint32_t>& indices = list_.indices();
+    const std::vector<uint32_t>& ids = list_.ids();
+    indexBuffer_.upload(GL_ELEMENT_ARRAY_BUFFER, indices.data(), indices.size() * sizeof(uint32_t));
     idBuffer_.upload(GL_TEXTURE_BUFFER, ids.data(), ids.size() * sizeof(uint32_t));
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
     GLint previousTexture = 0, previousUnit = 0;
@@ -275,22 +218,23 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
     glActiveTexture(GL_TEXTURE0);
     glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &previousTexture);
     glBindTexture(GL_TEXTURE_BUFFER, idTexture_);
-    // The vertices are relative to origin_: world = origin_ + local.
+    // Each face through its own camera into its part of the cross. The vertices are relative to
+    // origin_: world = origin_ + local.
     glm::dmat4 worldFromLocal = glm::translate(glm::dmat4(1.0), origin_);
     glm::dmat4 hemicubeFromLocal = hemicubeFromWorld(frame_) * worldFromLocal;
     for (int f = 0; f < hemicubeFaceCount; ++f) {
-        size_t count = offsets[f + 1] - offsets[f];
+        const size_t begin = list_.faceBegin(f), count = list_.faceBegin(f + 1) - begin;
         if (count == 0) continue;
         const HemicubeFaceFrame& F = cube_.faces[size_t(f)];
         glViewport(F.x0, F.y0, F.width, F.height);
         glm::mat4 clip(clipFromEye(F, near_, far_) * eyeFromHemicube(F) * hemicubeFromLocal);
         glUniformMatrix4fv(clipFromWorldLoc_, 1, GL_FALSE, &clip[0][0]);
-        glUniform1i(firstTriangleLoc_, GLint(offsets[f] / 3));
+        glUniform1i(firstTriangleLoc_, GLint(begin / 3));
         glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
-                       reinterpret_cast<void*>(offsets[f] * sizeof(uint32_t)));
+                       reinterpret_cast<void*>(begin * sizeof(uint32_t)));
     }
 
-    if (draw.readBack) {
+    if (readBack) {
         // Read the five faces back at once: the cross image of ids.
         glPixelStorei(GL_PACK_ALIGNMENT, 4);
         glReadPixels(0, 0, n, n, GL_RED_INTEGER, GL_UNSIGNED_INT, items_.data());

@@ -4,12 +4,15 @@
 // dithering or sRGB), so each cell holds the nearest receiver seen through it. Reading the ids
 // back and adding the cells' delta form factors per id gives the whole row F(dA -> j).
 //
-// The five faces share one framebuffer, laid out as the unfolded cross of core/formfactors/hemicube.h, and
-// are read back at once. Needs a current OpenGL 3.3 core context; creates none.
+// The five faces share one framebuffer, laid out as the unfolded cross of
+// core/formfactors/hemicube.h, and are read back at once. Which triangles each face draws is worked
+// out on the CPU, without GL (core/formfactors/hemicube_draw_list.h). Needs a current OpenGL 3.3
+// core context; creates none.
 #pragma once
 
 #include "core/formfactors/formfactor_row.h"
 #include "core/formfactors/hemicube.h"
+#include "core/formfactors/hemicube_draw_list.h"
 #include "core/mesh/mesh.h"
 #include "gl/gl.h"
 #include "gl/stream_buffer.h"
@@ -72,9 +75,12 @@ class HemicubeRenderer {
     size_t lastTriangleCount() const { return lastTriangles_; }
 
   private:
-    void init(const std::vector<point3>& positions, const std::vector<uint32_t>& corners,
-              const std::vector<uint32_t>& firstCorner);
+    void init(HemicubeReceivers receivers);
+    void checkSettings(size_t receiverCount) const; // throws as the constructors say
+    void makeItemBuffer(); // the 2R x 2R integer target and its depth buffer
+    void makeProgram();
     void upload(const Bounds& bounds);
+    void drawFaces(bool readBack); // the draw list into the five faces, then the ids read back
 
     HemicubeSettings settings_;
     Hemicube cube_;
@@ -82,13 +88,9 @@ class HemicubeRenderer {
     std::mt19937_64 rng_;
     size_t receiverCount_ = 0;
     double near_ = 0, far_ = 0;
-    point3 origin_{0, 0, 0};        // vertex positions are uploaded relative to the scene's centre
-    std::vector<point3> positions_; // shared vertices, world coordinates
-    std::vector<uint32_t> corners_; // receiver k: corners_[firstCorner_[k] .. firstCorner_[k+1])
-    std::vector<uint32_t> firstCorner_;                    // receiverCount_ + 1 entries
-    std::vector<uint32_t> indices_[hemicubeFaceCount];     // this row's triangles per face
-    std::vector<uint32_t> triangleIds_[hemicubeFaceCount]; // their receivers' ids
-    std::vector<uint32_t> outcodes_;                       // per vertex, this row
+    point3 origin_{0, 0, 0}; // vertex positions are uploaded relative to the scene's centre
+    HemicubeReceivers receivers_;
+    HemicubeDrawList list_; // this row's triangles per face and their receivers' ids
     std::vector<uint32_t> items_;
     size_t lastTriangles_ = 0;
     GLuint program_ = 0, vao_ = 0, vbo_ = 0, fbo_ = 0, colour_ = 0, depth_ = 0;
