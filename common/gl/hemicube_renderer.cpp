@@ -32,12 +32,6 @@ void main() { item = gl_FrontFacing ? texelFetch(triangleIds, firstTriangle + gl
 
 } // namespace
 
-void checkItemIdCapacity(size_t count) {
-    if (count > size_t(0xFFFFFFFEu))
-        throw InputError("too many receivers for 32-bit hemicube item ids: " +
-                         std::to_string(count) + " (at most 4294967294)");
-}
-
 HemicubeRenderer::HemicubeRenderer(const std::vector<Polygon>& receivers,
                                    const HemicubeSettings& settings)
     : settings_(settings), rng_(settings.seed) {

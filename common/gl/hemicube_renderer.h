@@ -119,8 +119,4 @@ class HemicubeRow : public FormFactorRow {
     HemicubeRenderer* renderer_;
 };
 
-// Throws InputError unless `count` receivers fit in 32-bit item ids (k + 1 <= 2^32 - 1; 0 is
-// reserved for "nothing").
-void checkItemIdCapacity(size_t count);
-
 } // namespace rad

@@ -1,5 +1,7 @@
 #include "gl/legend.h"
 
+#include "core/display/axis_ticks.h"
+
 #include <cmath>
 
 namespace rad {
@@ -15,16 +17,7 @@ void drawLegend(Painter& p, TextRenderer& t, const ColourScale& scale, const std
     }
     p.frame(s.x - 1, s.y - 1, s.width + 2, s.height + 2, Rgba(0.9f, 0.9f, 0.9f), 1);
     // Tick values: whole decades on a log scale, evenly spaced values on a linear one.
-    std::vector<double> values;
-    if (scale.log) {
-        for (int e = int(std::ceil(std::log10(scale.lo) - 1e-9));
-             e <= int(std::floor(std::log10(scale.hi) + 1e-9)); ++e)
-            values.push_back(std::pow(10.0, e));
-        if (values.size() < 2) values = {scale.lo, scale.hi};
-    } else {
-        for (int k = 0; k < s.ticks; ++k)
-            values.push_back(scale.valueAt(double(k) / (s.ticks - 1)));
-    }
+    const std::vector<double> values = scaleTicks(scale, s.ticks);
     const Rgba ink{0.92f, 0.92f, 0.92f};
     for (double v : values) {
         double y = s.y + s.height * (1 - scale.position(v));

@@ -6,21 +6,6 @@
 
 namespace rad {
 
-std::vector<double> axisTicks(double lo, double hi, bool log) {
-    if (!log) return {lo, 0.5 * (lo + hi), hi};
-    std::vector<double> v{std::pow(10.0, lo)};
-    const double margin = 0.15 * (hi - lo); // inner labels clear of the ends
-    for (double k = std::ceil(lo); k < hi; k += 1)
-        if (k > lo + margin && k < hi - margin) v.push_back(std::pow(10.0, k));
-    if (v.size() == 1) { // no power of ten inside: the middle, rounded to 1, 2 or 5 x 10^k
-        const double mid = std::pow(10.0, 0.5 * (lo + hi)), e = std::floor(std::log10(mid));
-        const double m = mid / std::pow(10.0, e);
-        v.push_back((m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * std::pow(10.0, e));
-    }
-    v.push_back(std::pow(10.0, hi));
-    return v;
-}
-
 void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
               const std::function<std::string(double)>& format) {
     const Rgba ink{0.9f, 0.9f, 0.9f}, faint{0.5f, 0.5f, 0.55f, 0.6f};

@@ -1,7 +1,9 @@
 // A small 2D plot for the overlay: series of (x, y) points as polylines with dots, axes with a
-// few labelled ticks, optional log axes. Coordinates of the frame are pixels (2D layer).
+// few labelled ticks (core/display/axis_ticks.h), optional log axes. Coordinates of the frame
+// are pixels (2D layer).
 #pragma once
 
+#include "core/display/axis_ticks.h"
 #include "gl/painter.h"
 #include "gl/text.h"
 
@@ -28,11 +30,6 @@ struct PlotFrame {
     double x = 0, y = 0, width = 400, height = 260; // the whole plot, pixels
     double textSize = 22;
 };
-
-// The tick values of an axis whose range is [lo, hi] in axis units (log10 of the values on a
-// logarithmic axis): both ends, and between them the middle (linear) or the powers of ten
-// (logarithmic; the middle rounded to 1, 2 or 5 x 10^k when the range holds none). In data units.
-std::vector<double> axisTicks(double lo, double hi, bool log);
 
 // Queues the plot: a dark panel, axes, ticks, series, marks. `format` writes tick values.
 void drawPlot(Painter& painter, TextRenderer& text, const Plot& plot, const PlotFrame& frame,

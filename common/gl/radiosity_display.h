@@ -1,9 +1,9 @@
 // Showing a solution while it changes (steps 7 to 11): the element values for flat shading and
 // the vertex values for Gouraud go to the scene renderer together, and the exposure stays fixed
-// while the solver runs, so a student sees the picture brighten as the light bounces instead of
-// an automatic exposure hiding it.
+// while the solver runs (core/display/equilibrium_exposure.h).
 #pragma once
 
+#include "core/display/equilibrium_exposure.h"
 #include "core/mesh/mesh.h"
 #include "gl/scene_renderer.h"
 
@@ -13,10 +13,5 @@ namespace rad {
 
 // Element radiosities to the renderer: as they are (flat) and averaged at the vertices (Gouraud).
 void showRadiosity(SceneRenderer& renderer, const Mesh& mesh, const std::vector<Radiosity>& B);
-
-// An exposure for the converged solution, known before solving: the mean radiosity of a closed
-// room at equilibrium, B ≈ (Σ E A / Σ A) / (1 − ρ̄) (ρ̄ the area-weighted mean reflectance, the
-// same estimate as the progressive solver's ambient term), shown at display value `grey`.
-double equilibriumExposure(const Mesh& mesh, double grey = 0.3);
 
 } // namespace rad

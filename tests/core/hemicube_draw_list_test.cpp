@@ -4,6 +4,8 @@
 // by sampling points of random triangles and finding their cells with Hemicube::cellOf). No GL.
 #include "core/formfactors/hemicube_draw_list.h"
 
+#include "core/base/error.h"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -91,6 +93,12 @@ TEST(HemicubeDrawList, OnlyAndSkipChooseTheReceivers) {
     EXPECT_EQ(drawnReceivers(4, {}, {}), (std::vector<char>{1, 1, 1, 1}));
     EXPECT_EQ(drawnReceivers(4, {}, {1, 7, -2}), (std::vector<char>{1, 0, 1, 1}));
     EXPECT_EQ(drawnReceivers(4, {2, 3, 9}, {3}), (std::vector<char>{0, 0, 1, 0}));
+}
+
+// Ids are k + 1 in 32 bits, 0 meaning nothing: at most 2^32 - 2 receivers.
+TEST(HemicubeDrawList, IdsMustFitIn32Bits) {
+    EXPECT_THROW(checkItemIdCapacity(size_t(0xFFFFFFFFu)), InputError);
+    EXPECT_NO_THROW(checkItemIdCapacity(size_t(0xFFFFFFFEu)));
 }
 
 TEST(HemicubeDrawList, ReceiversShareExactlyEqualVertices) {

@@ -1,8 +1,17 @@
 #include "core/formfactors/hemicube_draw_list.h"
 
+#include "core/base/error.h"
+
 #include <map>
+#include <string>
 
 namespace rad {
+
+void checkItemIdCapacity(size_t count) {
+    if (count > size_t(0xFFFFFFFEu))
+        throw InputError("too many receivers for 32-bit hemicube item ids: " +
+                         std::to_string(count) + " (at most 4294967294)");
+}
 
 HemicubeReceivers receiversOf(const std::vector<Polygon>& polygons) {
     HemicubeReceivers r;

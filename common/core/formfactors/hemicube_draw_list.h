@@ -29,6 +29,10 @@ struct HemicubeReceivers {
     size_t count() const { return firstCorner.empty() ? 0 : firstCorner.size() - 1; }
 };
 
+// Throws InputError unless `count` receivers fit in 32-bit item ids (k + 1 <= 2^32 - 1; 0 is
+// reserved for "nothing").
+void checkItemIdCapacity(size_t count);
+
 // Convex polygons as receivers: equal positions (exactly) become one vertex.
 HemicubeReceivers receiversOf(const std::vector<Polygon>& polygons);
 // A mesh's elements as receivers, over the mesh's own shared vertices.

@@ -1,6 +1,7 @@
-// The overlay plots' ticks (gl/plot): ends and middle on a linear axis; on a logarithmic one the
-// powers of ten between the ends, or a round middle, never an odd value such as 22.6.
-#include "gl/plot.h"
+// The overlay plots' ticks (core/display/axis_ticks, drawn by gl/plot): ends and middle on a
+// linear axis; on a logarithmic one the powers of ten between the ends, or a round middle, never
+// an odd value such as 22.6. The legend's: the decades of a log scale, even steps of a linear one.
+#include "core/display/axis_ticks.h"
 
 #include <gtest/gtest.h>
 
@@ -31,4 +32,22 @@ TEST(PlotTicks, LogAxisWithoutAPowerOfTenGetsARoundMiddle) {
     // A power of ten too close to an end is left out (the labels would overlap): 9 to 200.
     const auto t = axisTicks(std::log10(9.0), std::log10(200.0), true);
     expectTicks(t, {9, 100, 200});
+}
+
+TEST(ScaleTicks, ALogScaleIsLabelledAtItsDecades) {
+    ColourScale s;
+    s.lo = 0.05, s.hi = 200, s.log = true;
+    expectTicks(scaleTicks(s, 5), {0.1, 1, 10, 100});
+    // Ends on a decade are kept despite rounding (log10(1e-3) is not exactly -3).
+    s.lo = 1e-3, s.hi = 1;
+    expectTicks(scaleTicks(s, 5), {1e-3, 1e-2, 1e-1, 1});
+    // Less than two decades inside: the ends.
+    s.lo = 2, s.hi = 30;
+    expectTicks(scaleTicks(s, 5), {2, 30});
+}
+
+TEST(ScaleTicks, ALinearScaleIsLabelledInEvenSteps) {
+    ColourScale s;
+    s.lo = 10, s.hi = 20, s.log = false;
+    expectTicks(scaleTicks(s, 5), {10, 12.5, 15, 17.5, 20});
 }

@@ -1,0 +1,36 @@
+#include "core/display/axis_ticks.h"
+
+#include <cmath>
+
+namespace rad {
+
+std::vector<double> axisTicks(double lo, double hi, bool log) {
+    if (!log) return {lo, 0.5 * (lo + hi), hi};
+    std::vector<double> v{std::pow(10.0, lo)};
+    const double margin = 0.15 * (hi - lo); // inner labels clear of the ends
+    for (double k = std::ceil(lo); k < hi; k += 1)
+        if (k > lo + margin && k < hi - margin) v.push_back(std::pow(10.0, k));
+    if (v.size() == 1) { // no power of ten inside: the middle, rounded to 1, 2 or 5 x 10^k
+        const double mid = std::pow(10.0, 0.5 * (lo + hi)), e = std::floor(std::log10(mid));
+        const double m = mid / std::pow(10.0, e);
+        v.push_back((m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * std::pow(10.0, e));
+    }
+    v.push_back(std::pow(10.0, hi));
+    return v;
+}
+
+std::vector<double> scaleTicks(const ColourScale& scale, int linearTicks) {
+    std::vector<double> values;
+    if (scale.log) {
+        for (int e = int(std::ceil(std::log10(scale.lo) - 1e-9));
+             e <= int(std::floor(std::log10(scale.hi) + 1e-9)); ++e)
+            values.push_back(std::pow(10.0, e));
+        if (values.size() < 2) values = {scale.lo, scale.hi};
+    } else {
+        for (int k = 0; k < linearTicks; ++k)
+            values.push_back(scale.valueAt(double(k) / (linearTicks - 1)));
+    }
+    return values;
+}
+
+} // namespace rad
