@@ -18,7 +18,7 @@
 #include "core/mesh/mesh.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/shader.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <benchmark/benchmark.h>
 
@@ -29,9 +29,9 @@ using namespace rad;
 
 namespace {
 
-OffscreenContext& context() {
-    static OffscreenContext ctx(16, 16);
-    return ctx;
+HeadlessContext& context() {
+    static const auto ctx = makeHeadlessContext(16, 16);
+    return *ctx;
 }
 
 const Mesh& cornellMesh(double elementSize) {

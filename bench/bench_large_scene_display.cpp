@@ -9,7 +9,7 @@
 #include "core/scene/large_scenes.h"
 #include "core/mesh/mesh.h"
 #include "gl/large_scene_renderer.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <benchmark/benchmark.h>
 
@@ -36,9 +36,9 @@ struct Fixture {
     }
 };
 
-OffscreenContext& context() {
-    static OffscreenContext ctx{1280, 720};
-    return ctx;
+HeadlessContext& context() {
+    static const auto ctx = makeHeadlessContext(1280, 720);
+    return *ctx;
 }
 
 Fixture& cathedralFixture() { // cathedral:24 at 0.5 m: 103 788 elements

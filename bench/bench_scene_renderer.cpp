@@ -5,7 +5,7 @@
 #include "core/display/camera_matrices.h"
 #include "core/mesh/mesh.h"
 #include "gl/scene_renderer.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <benchmark/benchmark.h>
 
@@ -16,7 +16,7 @@ using namespace rad;
 namespace {
 
 struct Fixture {
-    OffscreenContext ctx{1280, 720};
+    std::unique_ptr<HeadlessContext> ctx = makeHeadlessContext(1280, 720);
     Mesh mesh = meshScene(cornellBox(), {0, 5.4}); // 5.4 mm elements: about 100k of them
     SceneRenderer renderer{mesh};
     Camera camera = cornellBox().viewCamera();

@@ -14,7 +14,7 @@
 #include "core/solvers/progressive.h"
 #include "core/solvers/radiosity_system.h"
 #include "gl/hemicube_renderer.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <benchmark/benchmark.h>
 
@@ -47,9 +47,9 @@ double residentMiB(const char* which = "VmRSS:") {
     return 0;
 }
 
-OffscreenContext& context() {
-    static OffscreenContext c(64, 64);
-    return c;
+HeadlessContext& context() {
+    static const auto c = makeHeadlessContext(64, 64);
+    return *c;
 }
 
 // Element sizes (mm) that give about 1k, 4k and 16k elements.

@@ -9,7 +9,7 @@
 #include "core/formfactors/montecarlo.h"
 #include "core/io/text_parse.h"
 #include "gl/hemicube_renderer.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <nlohmann/json.hpp>
 
@@ -53,7 +53,7 @@ void run(const FormFactorsOptions& o) {
         throw InputError("--method: '" + o.method +
                          "' is not one of hemicube, analytic, montecarlo");
     const long maxR =
-        std::min<long>(HemicubeSettings::maxResolution, OffscreenContext::maxSize / 2);
+        std::min<long>(HemicubeSettings::maxResolution, maxHeadlessSize() / 2);
     long R = parseInteger(o.resolution, "--hemicube", 2, maxR);
     if (R % 2 != 0)
         throw InputError("--hemicube: " + o.resolution +
@@ -71,7 +71,7 @@ void run(const FormFactorsOptions& o) {
     // One row per sending patch.
     std::vector<std::vector<double>> F(n), errors;
     if (o.method == "hemicube") {
-        OffscreenContext context(16, 16);
+        const auto context = makeHeadlessContext(16, 16);
         HemicubeSettings settings;
         settings.resolution = int(R);
         HemicubeRenderer renderer(polygons, settings);

@@ -18,7 +18,7 @@
 #include "core/mesh/vertex_radiosity.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/scene_renderer.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <nlohmann/json.hpp>
 
@@ -212,7 +212,7 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
         p.adaptivePasses = int(parseInteger(a.adaptivePasses, "--adaptive-passes", 1, 20));
     }
 
-    p.size = parseImageSize(a.size, "--size", OffscreenContext::maxSize);
+    p.size = parseImageSize(a.size, "--size", maxHeadlessSize());
     p.camera = scene.viewCamera();
     if (!a.eye.empty()) p.camera.eye = parseVector3(a.eye, "--eye");
     if (!a.target.empty()) p.camera.target = parseVector3(a.target, "--target");
@@ -308,7 +308,7 @@ void runSolve(const SolveArgs& args) {
 
     if (luminance(scene.emittedPower()) <= 0)
         progress.note("warning: the scene emits no light: every radiosity is 0");
-    OffscreenContext context(64, 64);
+    const auto context = makeHeadlessContext(64, 64);
     auto rows = std::make_unique<HemicubeRow>(mesh, plan.hemicube);
     auto cb = [&](const SolverProgress& p) { progress(p); };
 

@@ -5,7 +5,7 @@
 #include "core/mesh/mesh.h"
 #include "core/solvers/progressive.h"
 #include "gl/hemicube_renderer.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 #include "support/path_tracer.h"
 
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@
 using namespace rad;
 
 TEST(CornellReference, ProgressiveHemicubeSolveMatchesPathTracedSurfaceMeans) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Scene scene = cornellBox();
     ProgressiveOptions po;
     Mesh mesh = meshScene(scene, {100, 25}); // 100 mm patches shoot, 25 mm elements receive
@@ -57,7 +57,7 @@ TEST(CornellReference, ProgressiveHemicubeSolveMatchesPathTracedSurfaceMeans) {
 // per-face means (which the path tracer measures), not to the one-element-per-face values of the
 // table (1.0909 / 0.1817 / 0.1818), because radiosity varies across each face.
 TEST(CubeReference, FineMeshMatchesPathTracedFaceMeans) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Scene scene = emittingFloorCube();
     Mesh mesh = meshScene(scene, {0.25, 0.0625});
     HemicubeRow rows(mesh, {});

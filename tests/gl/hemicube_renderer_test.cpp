@@ -7,7 +7,7 @@
 #include "core/formfactors/formfactor_analytic.h"
 #include "core/formfactors/lambert.h"
 #include "core/mesh/mesh.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <gtest/gtest.h>
 
@@ -74,7 +74,7 @@ std::vector<Config> configs() {
 // below 0.5% at R = 256 for these large targets (F from 0.03 to 0.24), and the error at R = 512
 // at least 2x smaller than at R = 64 (a single resolution can be lucky; a factor 8 cannot).
 TEST(HemicubeRenderer, ConvergesToTheExactPointValue) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     std::vector<Config> cs = configs();
     std::vector<Polygon> targets;
     for (const Config& c : cs) targets.push_back(c.target);
@@ -105,7 +105,7 @@ TEST(HemicubeRenderer, ConvergesToTheExactPointValue) {
 // hemicube is then exact, up to rounding (1e-12). The unit square centred at distance 1 is one
 // (its edges at +-0.5 fall on cell edges for R divisible by 4).
 TEST(HemicubeRenderer, OutlineOnCellEdgesIsExactWithTheExactTable) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Polygon square = polygon({{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}});
     for (int R : {8, 64, 256}) {
         HemicubeRenderer r({square}, at(R));
@@ -115,7 +115,7 @@ TEST(HemicubeRenderer, OutlineOnCellEdgesIsExactWithTheExactTable) {
 }
 
 TEST(HemicubeRenderer, CornellFloorPointSeesTheLight) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Scene cornell = cornellBox();
     std::vector<Polygon> receivers;
     int light = -1;
@@ -145,7 +145,7 @@ TEST(HemicubeRenderer, CornellFloorPointSeesTheLight) {
 // exact table (up to the 1e-12 of the table and of the sums) and 1 + 3.308e-5 for the
 // cell-centre table at R = 128 (ANALYTIC.md §2.1).
 TEST(HemicubeRenderer, ClosedBoxRowsSumToTheTableTotal) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Mesh mesh = meshScene(furnaceCube(), {0.5, 0.25});
     for (DeltaRule rule : {DeltaRule::exact, DeltaRule::cellCentre}) {
         HemicubeSettings s = at(128);
@@ -165,7 +165,7 @@ TEST(HemicubeRenderer, ClosedBoxRowsSumToTheTableTotal) {
 }
 
 TEST(HemicubeRenderer, BackFacesOccludeButReceiveNothing) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Polygon target = polygon({{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}});
     // A square between the point and the target, turned away from the point.
     // (turned by 30 degrees, so that its outline does not run along the cell grid; its corners
@@ -203,7 +203,7 @@ TEST(HemicubeRenderer, BackFacesOccludeButReceiveNothing) {
 // a square's edge (by 2% of a square, far more than the rasteriser's subpixel snapping) holds
 // exactly the id of the square above its centre.
 TEST(HemicubeRenderer, IdsAreExactBeyond16Bits) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     const int n = 300;
     std::vector<Polygon> squares;
     for (int iy = 0; iy < n; ++iy)
@@ -235,7 +235,7 @@ TEST(HemicubeRenderer, IdsAreExactBeyond16Bits) {
 }
 
 TEST(HemicubeRenderer, RejectsBadResolutionsAndRotationIsSeeded) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Polygon target = polygon({{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}});
     for (int R : {0, 3, -2, HemicubeSettings::maxResolution + 2})
         EXPECT_THROW(HemicubeRenderer({target}, at(R)), InputError);
@@ -254,7 +254,7 @@ TEST(HemicubeRenderer, RejectsBadResolutionsAndRotationIsSeeded) {
 // the exact point value to the whole wall (Lambert) within the outline error, 0.5% at R = 256.
 // The elements of one surface share edges exactly, so no cell falls between them.
 TEST(HemicubeRenderer, AdjacentElementsAreSeenWhole) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Scene scene = perpendicularSquares();
     Mesh mesh = meshScene(scene, {0.125, 0.125});
     HemicubeRenderer r(mesh, at(256));

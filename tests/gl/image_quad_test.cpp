@@ -1,7 +1,7 @@
 // The image inset (gl/image_quad.h): a picture lands on the pixels asked, upright (its top row
 // at the top), each image pixel a sharp square of one colour (nearest filtering).
 #include "gl/image_quad.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@ using namespace rad;
 namespace {
 
 TEST(ImageQuad, DrawsThePictureUprightOnTheRectangleAsked) {
-    OffscreenContext ctx(64, 32);
+    const auto ctx = makeHeadlessContext(64, 32);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     // 2 x 2 picture: red, green on the top row; blue, white below.
@@ -24,7 +24,7 @@ TEST(ImageQuad, DrawsThePictureUprightOnTheRectangleAsked) {
     quad.set(picture);
     quad.draw(16, 8, 32, 16, 64, 32); // x 16..48, y 8..24: each image pixel 16 x 8 screen pixels
     glFinish();
-    Image8 shot = ctx.readPixels(); // top row first
+    Image8 shot = ctx->readPixels(); // top row first
     // Inside each quarter, away from its edges (a pixel either side of an edge may round
     // either way): exactly the image pixel's colour.
     for (int i = 0; i < 4; ++i) {

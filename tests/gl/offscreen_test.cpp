@@ -1,6 +1,6 @@
-// The OSMesa shell: a 3.3 core context that really draws. A known triangle covers the pixels
-// inside it and none outside.
-#include "shell/offscreen/offscreen_context.h"
+// The headless context (shell/common/headless.h, OSMesa here): a 3.3 core context that really
+// draws. A known triangle covers the pixels inside it and none outside.
+#include "shell/common/headless.h"
 
 #include "gl/gl.h"
 #include "gl/shader.h"
@@ -10,9 +10,9 @@
 using namespace rad;
 
 TEST(Offscreen, ContextIsCoreProfile33AndNamed) {
-    OffscreenContext ctx(64, 48);
-    EXPECT_FALSE(ctx.info().version.empty());
-    EXPECT_FALSE(ctx.info().renderer.empty());
+    const auto ctx = makeHeadlessContext(64, 48);
+    EXPECT_FALSE(ctx->info().version.empty());
+    EXPECT_FALSE(ctx->info().renderer.empty());
     GLint major = 0, minor = 0, mask = 0;
     glGetIntegerv(GL_MAJOR_VERSION, &major);
     glGetIntegerv(GL_MINOR_VERSION, &minor);
@@ -23,7 +23,7 @@ TEST(Offscreen, ContextIsCoreProfile33AndNamed) {
 
 TEST(Offscreen, DrawsAKnownTriangle) {
     const int w = 100, h = 80;
-    OffscreenContext ctx(w, h);
+    const auto ctx = makeHeadlessContext(w, h);
     GLuint prog = compileProgram(R"(#version 330 core
 layout(location = 0) in vec2 p;
 void main() { gl_Position = vec4(p, 0.0, 1.0); })",
@@ -47,7 +47,7 @@ void main() { c = vec4(0.0, 1.0, 0.0, 1.0); })",
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glFinish();
     checkGlError("triangle draw");
-    Image8 img = ctx.readPixels(); // top row first
+    Image8 img = ctx->readPixels(); // top row first
     const auto* in = img.at(10, h - 10);   // near the bottom-left corner: inside
     const auto* out = img.at(w - 10, 10);  // near the top-right corner: outside
     EXPECT_EQ(in[1], 255);
@@ -65,8 +65,8 @@ void main() { c = vec4(0.0, 1.0, 0.0, 1.0); })",
 }
 
 TEST(Offscreen, RefusesAbsurdSizes) {
-    EXPECT_THROW(OffscreenContext(0, 10), GlContextError);
-    EXPECT_THROW(OffscreenContext(10, OffscreenContext::maxSize + 1), GlContextError);
+    EXPECT_THROW(makeHeadlessContext(0, 10), GlContextError);
+    EXPECT_THROW(makeHeadlessContext(10, maxHeadlessSize() + 1), GlContextError);
 }
 
 // The tests run with RAD_GL_DEBUG=1 (tests/CMakeLists.txt): a GL error must abort the program
@@ -76,7 +76,7 @@ TEST(OffscreenDeathTest, AGlErrorAbortsUnderRadGlDebug) {
     EXPECT_DEATH(
         {
             setenv("RAD_GL_DEBUG", "1", 1);
-            OffscreenContext ctx(8, 8);
+            const auto ctx = makeHeadlessContext(8, 8);
             glEnable(GLenum(0x7fff)); // not a capability: GL_INVALID_ENUM
         },
         "OpenGL error");

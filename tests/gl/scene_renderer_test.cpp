@@ -6,7 +6,7 @@
 #include "core/mesh/mesh.h"
 #include "gl/large_scene_renderer.h"
 #include "gl/scene_renderer.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <gtest/gtest.h>
 
@@ -57,7 +57,7 @@ constexpr double margin = 0.03;
 } // namespace
 
 TEST(SceneRenderer, UniformQuadReadsBackExactRadianceInTheFloatTarget) {
-    OffscreenContext ctx(W, H);
+    const auto ctx = makeHeadlessContext(W, H);
     Mesh m = unitSquare(4);
     SceneRenderer r(m);
     const Rgb B{3.0, 1.5, 0.75}; // W/m²
@@ -92,7 +92,7 @@ TEST(SceneRenderer, UniformQuadReadsBackExactRadianceInTheFloatTarget) {
 TEST(SceneRenderer, GouraudReproducesAnAffineFunctionOfPosition) {
     // Values that are affine in position (B = x + 2y per band) are reproduced exactly by linear
     // interpolation over any triangulation, so every pixel reads (x + 2y)/pi at its hit point.
-    OffscreenContext ctx(W, H);
+    const auto ctx = makeHeadlessContext(W, H);
     Mesh m = unitSquare(3);
     SceneRenderer r(m);
     std::vector<Rgb> v;
@@ -113,7 +113,7 @@ TEST(SceneRenderer, GouraudReproducesAnAffineFunctionOfPosition) {
 }
 
 TEST(SceneRenderer, FlatIsConstantPerElementWhereGouraudIsContinuous) {
-    OffscreenContext ctx(W, H);
+    const auto ctx = makeHeadlessContext(W, H);
     Mesh m = unitSquare(2);
     ASSERT_EQ(m.elements.size(), 4u);
     SceneRenderer r(m);
@@ -162,7 +162,7 @@ TEST(SceneRenderer, FlatIsConstantPerElementWhereGouraudIsContinuous) {
 }
 
 TEST(SceneRenderer, WindowToneMapAgreesWithTheCpuToneMap) {
-    OffscreenContext ctx(W, H);
+    const auto ctx = makeHeadlessContext(W, H);
     Mesh m = unitSquare(3);
     SceneRenderer r(m);
     std::vector<Rgb> ev;
@@ -179,7 +179,7 @@ TEST(SceneRenderer, WindowToneMapAgreesWithTheCpuToneMap) {
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     r.draw(clipFromWorld(c, double(W) / H, depthRangeFor(c, r.bounds())), style);
-    Image8 gpu = ctx.readPixels();
+    Image8 gpu = ctx->readPixels();
     int worst = 0;
     for (size_t i = 0; i < gpu.rgba.size(); ++i)
         worst = std::max(worst, std::abs(int(gpu.rgba[i]) - int(cpu.rgba[i])));
@@ -190,7 +190,7 @@ TEST(SceneRenderer, WindowToneMapAgreesWithTheCpuToneMap) {
 }
 
 TEST(SceneRenderer, FalseColourShowsTheScaleColourOfTheValue) {
-    OffscreenContext ctx(W, H);
+    const auto ctx = makeHeadlessContext(W, H);
     Mesh m = unitSquare(2);
     SceneRenderer r(m);
     r.setElementValues(std::vector<Rgb>(m.elements.size(), Rgb(0.1)));
@@ -206,7 +206,7 @@ TEST(SceneRenderer, FalseColourShowsTheScaleColourOfTheValue) {
 }
 
 TEST(SceneRenderer, WireframeDrawsTheElementOutlines) {
-    OffscreenContext ctx(W, H);
+    const auto ctx = makeHeadlessContext(W, H);
     Mesh m = unitSquare(2);
     SceneRenderer r(m);
     Camera c = frontCamera();
@@ -216,7 +216,7 @@ TEST(SceneRenderer, WireframeDrawsTheElementOutlines) {
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     r.draw(clipFromWorld(c, double(W) / H, depthRangeFor(c, r.bounds())), style);
-    Image8 img = ctx.readPixels();
+    Image8 img = ctx->readPixels();
     // The values are zero, so the fill is black; the vertical middle edge x = 0.5 is white, and
     // so is some pixel within one of the middle column on each row of the square (away from the
     // horizontal middle edge y = 0.5, the rest of a row stays black).
@@ -237,7 +237,7 @@ TEST(SceneRenderer, WireframeDrawsTheElementOutlines) {
 }
 
 TEST(SceneRenderer, RefusesValuesOfTheWrongSize) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Mesh m = unitSquare(2);
     SceneRenderer r(m);
     EXPECT_THROW(r.setElementValues(std::vector<Rgb>(3)), std::invalid_argument);
@@ -250,7 +250,7 @@ TEST(SceneRenderer, RefusesValuesOfTheWrongSize) {
 // and must have no hole. (Outlines that skip their neighbours' corners leave 2 holes here.)
 TEST(SceneRenderer, LevelOfDetailDrawsTheSameSurfaceWithFewerTriangles) {
     const int w = 640, h = 360;
-    OffscreenContext ctx(w, h);
+    const auto ctx = makeHeadlessContext(w, h);
     const Scene scene = cathedral(12);
     const Mesh m = meshScene(scene, {0, 0.5});
     LargeSceneRenderer r(m);

@@ -2,14 +2,14 @@
 // as tall as their size says (readable on a projector: >= 24 px at 1080p), widths scale with the
 // size, and malformed UTF-8 does not crash.
 #include "gl/text.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <gtest/gtest.h>
 
 using namespace rad;
 
 TEST(Text, FontHasTheCourseCharacters) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     TextRenderer t;
     const std::string used = "ÉÈÀÇÔéèêëàâçîïôûùœ’«»—–·×−±°²³⁻⁴θπΔΣ∑∫≈≤≥→←↑↓ᵢⱼ√∞ΓφΩ";
     EXPECT_EQ(t.missingGlyphs(used), U"");
@@ -26,14 +26,14 @@ TEST(Text, Utf8DecodesAccentsAndRejectsBadBytes) {
 
 TEST(Text, LettersAreAsTallAsTheirSizeAndWidthsScale) {
     const int w = 200, h = 120;
-    OffscreenContext ctx(w, h);
+    const auto ctx = makeHeadlessContext(w, h);
     TextRenderer t;
     EXPECT_NEAR(t.width("Étape 1", 48), 2 * t.width("Étape 1", 24), 1e-9);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     t.add("É", 20, 90, 48, Rgba(1, 1, 1));
     t.flush(w, h);
-    Image8 img = ctx.readPixels();
+    Image8 img = ctx->readPixels();
     int top = h, bottom = -1;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)

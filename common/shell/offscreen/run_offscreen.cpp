@@ -2,9 +2,9 @@
 // [--lang fr|en] replays the keys through the shell's handler, draws one frame, writes it.
 // Exit status: 0 written, 1 a file could not be written, 2 bad options or keys, 3 no GL context.
 #include "core/base/error.h"
+#include "shell/common/headless.h"
 #include "shell/common/options.h"
 #include "shell/common/shell.h"
-#include "shell/offscreen/offscreen_context.h"
 
 #include <cstdio>
 
@@ -25,7 +25,7 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         return 0;
     }
     try {
-        OffscreenContext context(options.width, options.height);
+        const auto context = makeHeadlessContext(options.width, options.height);
         Shell shell(make(), program, options.language, true);
         shell.start(options.width, options.height);
         try {
@@ -41,7 +41,7 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         shell.render();
         glFinish();
         checkGlError("offscreen frame");
-        writePng(options.out, context.readPixels());
+        writePng(options.out, context->readPixels());
         return 0;
     } catch (const GlContextError& e) {
         std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());

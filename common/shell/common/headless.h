@@ -1,0 +1,34 @@
+// A headless OpenGL 3.3 core context drawing into memory: what the command line, the tests, the
+// benchmarks and the offscreen twins of the demos draw into (CI, batch work). They ask for one
+// here and never name its provider. Each provider library defines makeHeadlessContext and
+// maxHeadlessSize once: rad_shell_offscreen with OSMesa (shell/offscreen/offscreen_context.cpp).
+// A second provider (EGL) is one more such file in its own library, never linked beside another
+// (the GL provider trap, DESIGN.md: two providers in one program and one draws nothing).
+#pragma once
+
+#include "core/io/image.h"
+#include "gl/context_check.h"
+
+#include <memory>
+
+namespace rad {
+
+class HeadlessContext {
+  public:
+    virtual ~HeadlessContext() = default;
+
+    virtual void resize(int width, int height) = 0; // keeps the context, resizes its framebuffer
+    virtual Image8 readPixels() const = 0;          // the default framebuffer, top row first
+    virtual int width() const = 0;
+    virtual int height() const = 0;
+    virtual const GlInfo& info() const = 0; // what verifyContext found
+};
+
+// Creates a context of width x height pixels, makes it current and checks that it draws
+// (gl/context_check.h); throws GlContextError, also for a size outside 1 .. maxHeadlessSize().
+std::unique_ptr<HeadlessContext> makeHeadlessContext(int width, int height);
+
+// The largest side this provider's context takes, pixels.
+int maxHeadlessSize();
+
+} // namespace rad
