@@ -3,6 +3,7 @@
 // is small on the screen, and leave out what is out of view or seen from behind.
 #include "core/scene/builtin_scenes.h"
 #include "core/display/camera_matrices.h"
+#include "core/display/display_grids.h"
 #include "core/display/display_lod.h"
 #include "core/scene/large_scenes.h"
 #include "core/mesh/mesh.h"
@@ -27,7 +28,7 @@ LodView viewOf(const Camera& camera, const Mesh& mesh, double width = 1280, doub
 
 int gridElements(const Mesh& mesh) {
     int n = 0;
-    for (const MeshGrid& g : mesh.grids) n += g.nu * g.nv;
+    for (const DisplayGrid& g : displayGrids(mesh)) n += g.nu * g.nv;
     return n;
 }
 
@@ -74,12 +75,13 @@ Key key(const glm::vec3& p) {
 
 TEST(DisplayLod, OrderHoldsEveryElementOnceAndSkipsAlteredGrids) {
     Mesh mesh = meshScene(cathedral(2), {0, 0.5});
-    ASSERT_GT(mesh.grids.size(), 10u);
+    const std::vector<DisplayGrid> grids = displayGrids(mesh);
+    ASSERT_GT(grids.size(), 10u);
     // Alter one grid's cell as an adaptive pass would (a refined element): that grid is no
     // longer merged, its elements are still drawn.
-    mesh.elements[size_t(mesh.grids[3].cells[0])].level = 1;
+    mesh.elements[size_t(grids[3].cells[0])].level = 1;
     DisplayLod lod(mesh);
-    EXPECT_EQ(lod.gridCount(), int(mesh.grids.size()) - 1);
+    EXPECT_EQ(lod.gridCount(), int(grids.size()) - 1);
     std::vector<int> seen(mesh.elements.size(), 0);
     for (int e : lod.order()) ++seen[size_t(e)];
     EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));

@@ -1,5 +1,7 @@
 #include "core/display/display_lod.h"
 
+#include "core/display/display_grids.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -76,7 +78,7 @@ DisplayLod::DisplayLod(const Mesh& mesh) : vertices_(mesh.vertices) {
             vertexPlace[size_t(v)] = it->second;
         }
     auto placeOf = [&](int v) { return size_t(vertexPlace[size_t(v)]); };
-    for (const MeshGrid& mg : mesh.grids) {
+    for (const DisplayGrid& mg : displayGrids(mesh)) {
         // Still the uniform mesh's cells? (Each cell one unrefined quad on the grid's points,
         // no element in two grids.)
         const size_t nu = size_t(std::max(mg.nu, 0)), nv = size_t(std::max(mg.nv, 0));

@@ -4,7 +4,7 @@
 // pixel: of the 71k cathedral:24 elements facing its camera in view, 34k are under one pixel in
 // area. Drawing them one by one shows nothing more than drawing their block as one polygon.
 //
-// So each grid of a quadrilateral polygon (Mesh::grids) is cut, for each view, into blocks of
+// So each grid of a quadrilateral polygon (core/display/display_grids.h) is cut, for each view, into blocks of
 // cells: a block whose sides all project to at most `pixels` pixels is drawn as one polygon, in
 // flat shading with the area-weighted mean of its elements' radiosities (what its pixel would
 // average), in Gouraud shading with the vertex radiosities along its outline. A block may be long
@@ -79,7 +79,7 @@ class DisplayLod {
     struct Grid {
         int nu = 0, nv = 0;             // cells
         int first = 0;                  // where its cells start in order_
-        std::vector<int> points, cells; // as in MeshGrid
+        std::vector<int> points, cells; // as in DisplayGrid
         vec3 normal{0, 0, 0};
         std::array<point3, 4> corners; // points (0, 0), (nu, 0), (nu, nv), (0, nv)
         std::vector<double> sums;      // summed-area table of (value * area, area), 4 a point

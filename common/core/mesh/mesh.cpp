@@ -81,6 +81,7 @@ struct Builder {
     Mesh& mesh;
     double quantum;
     std::map<std::pair<int, Key>, int> vertexOf; // (plane, position) -> vertex
+    int polygon = -1;                            // of the surface, being cut
 
     int vertex(int plane, const point3& p) {
         auto [it, inserted] = vertexOf.try_emplace({plane, keyOf(p, quantum)}, int(mesh.vertices.size()));
@@ -93,6 +94,7 @@ struct Builder {
         e.patch = patch;
         e.surface = surface;
         e.plane = plane;
+        e.polygon = polygon;
         for (auto& c : corners) e.corners[size_t(e.cornerCount++)] = vertex(plane, c);
         Polygon outline;
         for (auto& c : corners) outline.vertices.push_back(c);
@@ -157,6 +159,7 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
             const int plane = nextPlane++; // unique over the whole mesh
             auto cuts = conformingCuts(group, elementSize, quantum);
             for (size_t gi = 0; gi < group.size(); ++gi) {
+                b.polygon = int(group[gi] - surf.polygons.data());
                 const auto& v = group[gi]->vertices;
                 if (v.size() == 4) {
                     int nu = cuts[gi][0], nv = cuts[gi][1];
@@ -164,10 +167,6 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
                         double s = double(i) / nu, t = double(j) / nv;
                         return (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] + (1 - s) * t * v[3];
                     };
-                    MeshGrid grid;
-                    grid.nu = nu, grid.nv = nv;
-                    grid.cells.resize(size_t(nu) * size_t(nv));
-                    grid.points.resize(size_t(nu + 1) * size_t(nv + 1));
                     // Patches: blocks of perPatch x perPatch elements (the last block may be smaller).
                     for (int pi = 0; pi < nu; pi += perPatch)
                         for (int pj = 0; pj < nv; pj += perPatch) {
@@ -177,14 +176,8 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
                             for (int i = pi; i < pi1; ++i)
                                 for (int j = pj; j < pj1; ++j) {
                                     b.element(patch, int(si), plane, {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
-                                    const Element& e = mesh.elements.back();
-                                    grid.cells[size_t(i) * size_t(nv) + size_t(j)] = int(mesh.elements.size()) - 1;
-                                    auto point = [&](int a, int c) -> int& { return grid.points[size_t(a) * size_t(nv + 1) + size_t(c)]; };
-                                    point(i, j) = e.corners[0], point(i + 1, j) = e.corners[1];
-                                    point(i + 1, j + 1) = e.corners[2], point(i, j + 1) = e.corners[3];
                                 }
                         }
-                    if (nu * nv > 1) mesh.grids.push_back(std::move(grid));
                 } else if (v.size() == 3) {
                     int n = cuts[gi][0];
                     auto at = [&](int i, int j) {

@@ -23,6 +23,7 @@ struct Element {
     double area = 0;
     point3 centre{0, 0, 0};
     int level = 0;                    // subdivision depth (0 = from the uniform mesh)
+    int polygon = -1;                 // the polygon of its surface it was cut from
 };
 
 struct Patch {
@@ -41,16 +42,6 @@ struct HangingVertex {
     double t = 0.5;   // position along the edge: (1 - t) * from + t * to
 };
 
-// A quadrilateral polygon's grid as meshScene cut it: cell (i, j), 0 <= i < nu, 0 <= j < nv, is
-// one element whose corners are the grid points (i, j), (i+1, j), (i+1, j+1), (i, j+1). Only the
-// display's level of detail (core/display_lod) reads it, to merge blocks of distant cells; it
-// checks that the cells are still those elements (adaptive subdivision replaces some).
-struct MeshGrid {
-    int nu = 0, nv = 0;
-    std::vector<int> cells;  // the element of cell (i, j), at i * nv + j
-    std::vector<int> points; // the vertex at grid point (i, j), at i * (nv + 1) + j
-};
-
 struct MeshOptions {
     double patchSize = 0;   // largest patch edge, scene units; 0: one patch per polygon
     double elementSize = 0; // largest element edge; 0: one element per patch
@@ -64,7 +55,6 @@ struct Mesh {
     std::vector<Rgb> surfaceEmission; // per surface, W/m²
     double metresPerUnit = 1;         // from the scene: areas in watts need (metres/unit)²
     std::vector<HangingVertex> hanging; // T-vertices (empty for a uniform mesh)
-    std::vector<MeshGrid> grids;        // the quad grids of more than one cell (display only)
 
     const Rgb& rho(const Element& e) const { return surfaceRho[size_t(e.surface)]; }
     const Rgb& emission(const Element& e) const { return surfaceEmission[size_t(e.surface)]; }
