@@ -24,6 +24,7 @@
 #include "core/scene/large_scenes.h"
 #include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
+#include "gl/large_scene_renderer.h"
 #include "gl/radiosity_display.h"
 #include "shell/common/demo.h"
 #include "shell/common/walk_keys.h"
@@ -158,7 +159,7 @@ class ScenesDemo : public Demo {
         pipeline_ = std::make_unique<SolvePipeline>(
             scene, options, [](const Mesh& m) { return std::make_unique<HemicubeRow>(m); });
         pipeline_->start();
-        renderer_ = std::make_unique<SceneRenderer>(pipeline_->mesh());
+        renderer_ = std::make_unique<LargeSceneRenderer>(pipeline_->mesh());
         style_.tonemap.exposure = equilibriumExposure(pipeline_->mesh());
         style_.wireColour = Rgb(0.2);
         app.camera() = scene.viewCamera();
@@ -168,8 +169,8 @@ class ScenesDemo : public Demo {
 
     int example_ = 0;
     std::unique_ptr<SolvePipeline> pipeline_;
-    std::unique_ptr<SceneRenderer> renderer_;
-    SceneStyle style_;
+    std::unique_ptr<LargeSceneRenderer> renderer_;
+    LargeSceneStyle style_;
     bool running_ = true, ambient_ = true, shown_ = false;
     double shotsPerSecond_ = 0, framesPerSecond_ = 0, lastFrame_ = 0;
 };

@@ -16,7 +16,7 @@
 #include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/scene_renderer.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 
 #include <nlohmann/json.hpp>
 
@@ -196,7 +196,7 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
 
 // The image: its size, the camera, the shading and the exposure.
 void checkView(const SolveArgs& a, const Scene& scene, SolvePlan& p) {
-    p.size = parseImageSize(a.size, "--size", OffscreenContext::maxSize);
+    p.size = parseImageSize(a.size, "--size", maxHeadlessSize());
     p.camera = scene.viewCamera();
     if (!a.eye.empty()) p.camera.eye = parseVector3(a.eye, "--eye");
     if (!a.target.empty()) p.camera.target = parseVector3(a.target, "--target");
@@ -398,7 +398,7 @@ void runSolve(const SolveArgs& args) {
     checkOutputFolders(args);
 
     // The hemicube draws in a GL context: made before the rows, given back after them
-    OffscreenContext context(64, 64);
+    const auto context = makeHeadlessContext(64, 64);
     SolvePipeline pipeline(scene, plan.solve, [&](const Mesh& m) {
         return std::make_unique<HemicubeRow>(m, plan.hemicube);
     });

@@ -6,7 +6,7 @@
 #include "core/mesh/surface_means.h"
 #include "core/solvers/progressive.h"
 #include "gl/hemicube_renderer.h"
-#include "shell/offscreen/offscreen_context.h"
+#include "shell/common/headless.h"
 #include "support/path_tracer.h"
 
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@
 using namespace rad;
 
 TEST(CornellReference, ProgressiveHemicubeSolveMatchesPathTracedSurfaceMeans) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Scene scene = cornellBox();
     ProgressiveOptions po;
     Mesh mesh = meshScene(scene, {100, 25}); // 100 mm patches shoot, 25 mm elements receive
@@ -53,7 +53,7 @@ TEST(CornellReference, ProgressiveHemicubeSolveMatchesPathTracedSurfaceMeans) {
 // one-element-per-face values of its row 1 (1.0909 / 0.1817 / 0.1818), because radiosity varies
 // across each face.
 TEST(CubeReference, FineMeshMatchesPathTracedFaceMeans) {
-    OffscreenContext ctx(16, 16);
+    const auto ctx = makeHeadlessContext(16, 16);
     Scene scene = emittingFloorCube();
     Mesh mesh = meshScene(scene, {0.25, 0.0625});
     HemicubeRow rows(mesh, {});
