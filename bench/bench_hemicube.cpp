@@ -13,9 +13,9 @@
 // Rows cycle over the mesh's patch centres. Arguments: element size (tenths of a mm), R. Times
 // and rows/s are wall-clock; the CPU column is the whole process's (llvmpipe rasterises on its
 // own threads), a steadier measure of the work on a loaded machine.
-#include "core/scene/builtin_scenes.h"
 #include "core/formfactors/formfactor_analytic.h"
 #include "core/mesh/mesh.h"
+#include "core/scene/builtin_scenes.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/shader.h"
 #include "shell/common/headless.h"

@@ -6,8 +6,8 @@
 // clear of the frame, and the draw of every element. The values are a smooth synthetic field
 // (the display's cost does not depend on them).
 #include "core/display/camera_matrices.h"
-#include "core/scene/large_scenes.h"
 #include "core/mesh/mesh.h"
+#include "core/scene/large_scenes.h"
 #include "gl/large_scene_renderer.h"
 #include "shell/common/headless.h"
 
@@ -53,7 +53,7 @@ Fixture& factoryFixture() { // factory:10 at 0.5 m: about 100k elements
 }
 
 // What the walkthrough of demo 11 turns on: surfaces seen from behind left out, blocks of
-// elements at most 2 pixels a side merged (core/display_lod).
+// elements at most 2 pixels a side merged (core/display/display_lod.h).
 enum class Mode { every, culled, lod };
 constexpr double lodPixels = 2; // as demo 11
 

@@ -1,9 +1,9 @@
 // The display's speed (course step 8: "once solved, moving the viewer costs one Z-buffer pass"):
 // a Cornell box meshed into about 100k elements drawn at 1280x720, flat and Gouraud, plus the
 // cost of new values (buffer sub-data). Baseline in the same run: an empty clear of the frame.
-#include "core/scene/builtin_scenes.h"
 #include "core/display/camera_matrices.h"
 #include "core/mesh/mesh.h"
+#include "core/scene/builtin_scenes.h"
 #include "gl/scene_renderer.h"
 #include "shell/common/headless.h"
 

@@ -86,7 +86,13 @@ class HemicubeProjectionDemo : public Demo {
         // The error against R, on log axes.
         double s = app.uiScale();
         paint.begin2D(app.width(), app.height());
-        Plot plot{app.tr("erreur relative selon R", "relative error against R"), "R", "", true, true, {}, {}};
+        Plot plot{app.tr("erreur relative selon R", "relative error against R"),
+                  "R",
+                  "",
+                  true,
+                  true,
+                  {},
+                  {}};
         plot.series.push_back({errors_, Rgba(0.5f, 0.8f, 1.0f), ""});
         for (const vec2& e : errors_)
             if (int(e.x) == resolution_) plot.marks.push_back(e);

@@ -13,13 +13,13 @@
 //
 // Keys: ← → previous / next patch (or click a surface), + / - resolution R; and the shell's
 // keys (h lists them).
-#include "core/scene/builtin_scenes.h"
 #include "core/display/camera_matrices.h"
 #include "core/formfactors/formfactor_analytic.h"
 #include "core/formfactors/lambert.h"
-#include "core/mesh/mesh.h"
 #include "core/formfactors/montecarlo.h"
 #include "core/geometry/polygon_shapes.h"
+#include "core/mesh/mesh.h"
+#include "core/scene/builtin_scenes.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/hemicube_view.h"
 #include "gl/legend.h"

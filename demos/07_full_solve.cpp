@@ -15,12 +15,12 @@
 //
 // Keys: space one sweep, j Gauss-Seidel / Jacobi (each keeps its own solution and curve),
 // c all bands / red / green / blue; and the shell's keys (h lists them).
-#include "core/scene/builtin_scenes.h"
 #include "core/display/camera_matrices.h"
 #include "core/display/colour_scale.h"
+#include "core/formfactors/recorded_rows.h"
+#include "core/scene/builtin_scenes.h"
 #include "core/solvers/gauss_seidel.h"
 #include "core/solvers/jacobi.h"
-#include "core/formfactors/recorded_rows.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/image_quad.h"
 #include "gl/plot.h"

@@ -14,10 +14,10 @@
 //
 // Keys: g flat / Gouraud, w wireframe, b coloured / grey walls (colour bleeding),
 // ↑ ↓ ← → PgUp PgDn walk through the box; and the shell's keys (h lists them).
-#include "core/scene/builtin_scenes.h"
 #include "core/display/camera_matrices.h"
-#include "core/solvers/progressive.h"
 #include "core/display/tonemap.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/progressive.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/radiosity_display.h"
 #include "shell/common/demo.h"

@@ -17,10 +17,10 @@
 //
 // Keys: space one shot, t ten shots, a ambient term, o largest-first / sequential order;
 // and the shell's keys (h lists them).
-#include "core/scene/builtin_scenes.h"
 #include "core/display/camera_matrices.h"
-#include "core/solvers/progressive.h"
 #include "core/display/tonemap.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/progressive.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/image_quad.h"
 #include "gl/plot.h"

@@ -1,7 +1,7 @@
 // Step 10 — adaptive discretisation.
 //
 // In the library: core/mesh/adaptive.h (subdivide: the criterion and the split),
-// core/solvers/progressive.h (ProgressiveSolver::refine: the solution continued).
+// core/solvers/pipeline.h (SolvePipeline::adaptivePass: split, then the solution continued).
 //
 // A uniform mesh is too coarse where the light changes fast (shadow edges, the corners under
 // the light) and needlessly fine elsewhere. Start coarse, solve (progressive radiosity), then

@@ -1,7 +1,8 @@
 // Examples and conclusion — large scenes.
 //
-// In the library: core/scene/large_scenes.h (cathedral, factory), core/solvers/progressive.h
-// (ProgressiveSolver::shoot), core/display/display_lod.h (DisplayLod::select: the blocks).
+// In the library: core/scene/large_scenes.h (cathedral, factory), core/solvers/pipeline.h
+// (SolvePipeline::solveFor: shots between frames), core/display/display_lod.h (DisplayLod::select:
+// the blocks), gl/large_scene_renderer.h (LargeSceneRenderer).
 //
 // The course's examples: a cathedral (a nave with aisles, columns, its windows as area lights)
 // and a factory (sawtooth roofs with skylights, machines, lamps), each meshed into thousands of

@@ -3,11 +3,11 @@
 // formula (no occlusion) or Monte Carlo (area to area, with occlusion).
 #include "commands.h"
 
-#include "core/scene/builtin_scenes.h"
 #include "core/base/error.h"
 #include "core/formfactors/formfactor_analytic.h"
 #include "core/formfactors/montecarlo.h"
 #include "core/io/text_parse.h"
+#include "core/scene/builtin_scenes.h"
 #include "gl/hemicube_renderer.h"
 #include "shell/common/headless.h"
 
@@ -52,8 +52,7 @@ void run(const FormFactorsOptions& o) {
     if (o.method != "hemicube" && o.method != "analytic" && o.method != "montecarlo")
         throw InputError("--method: '" + o.method +
                          "' is not one of hemicube, analytic, montecarlo");
-    const long maxR =
-        std::min<long>(HemicubeSettings::maxResolution, maxHeadlessSize() / 2);
+    const long maxR = std::min<long>(HemicubeSettings::maxResolution, maxHeadlessSize() / 2);
     long R = parseInteger(o.resolution, "--hemicube", 2, maxR);
     if (R % 2 != 0)
         throw InputError("--hemicube: " + o.resolution +

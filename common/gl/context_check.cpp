@@ -17,12 +17,14 @@ std::string str(GLenum name) {
 GlInfo verifyContext(const std::string& shell) {
     GlInfo info{str(GL_VERSION), str(GL_RENDERER), str(GL_VENDOR)};
     if (info.version.empty() || info.renderer.empty())
-        throw GlContextError(shell + ": the OpenGL context answers no GL_VERSION/GL_RENDERER: it would "
+        throw GlContextError(shell +
+                             ": the OpenGL context answers no GL_VERSION/GL_RENDERER: it would "
                              "draw nothing (is another GL provider linked into this program?)");
     int major = 0, minor = 0;
     std::sscanf(info.version.c_str(), "%d.%d", &major, &minor);
     if (major * 10 + minor < 33)
-        throw GlContextError(shell + ": OpenGL " + info.version + " is older than the 3.3 this suite needs");
+        throw GlContextError(shell + ": OpenGL " + info.version +
+                             " is older than the 3.3 this suite needs");
     // A clear colour must read back: the cheapest proof that this context reaches its pixels.
     glClearColor(0.25f, 0.5f, 0.75f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -30,8 +32,8 @@ GlInfo verifyContext(const std::string& shell) {
     glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
     auto near = [](int a, int b) { return std::abs(a - b) <= 2; };
     if (!near(px[0], 64) || !near(px[1], 128) || !near(px[2], 191))
-        throw GlContextError(shell + ": a cleared pixel reads back as (" + std::to_string(px[0]) + ", " +
-                             std::to_string(px[1]) + ", " + std::to_string(px[2]) +
+        throw GlContextError(shell + ": a cleared pixel reads back as (" + std::to_string(px[0]) +
+                             ", " + std::to_string(px[1]) + ", " + std::to_string(px[2]) +
                              ") instead of (64, 128, 191): this context does not draw");
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -48,7 +50,8 @@ void checkGlError(const char* where) {
         std::snprintf(buf, sizeof buf, "%s0x%04x", errors.empty() ? "" : ", ", e);
         errors += buf;
     }
-    if (!errors.empty()) throw GlContextError(std::string("OpenGL error at ") + where + ": " + errors);
+    if (!errors.empty())
+        throw GlContextError(std::string("OpenGL error at ") + where + ": " + errors);
 }
 
 } // namespace rad

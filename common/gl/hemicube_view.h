@@ -1,6 +1,6 @@
 // Drawing a hemicube's cells for the demos of steps 3 to 6: every cell as a quad, on the cube
-// around the point (folded) or laid flat as the unfolded cross of core/formfactors/hemicube.h (half size,
-// centred on the point), each in the colour the caller gives it.
+// around the point (folded) or laid flat as the unfolded cross of core/formfactors/hemicube.h (half
+// size, centred on the point), each in the colour the caller gives it.
 #pragma once
 
 #include "core/formfactors/hemicube.h"

@@ -191,7 +191,8 @@ void Painter::flush(const FlushOptions& options) {
     }
     glDepthMask(options.depthWrite ? GL_TRUE : GL_FALSE);
     glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE); // keep the target opaque
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO,
+                        GL_ONE); // keep the target opaque
     glDisable(GL_CULL_FACE);
     glUseProgram(program_);
     glBindVertexArray(vao_);

@@ -6,7 +6,7 @@
 //
 // Values are radiosities B in W/m² per band: the display shows radiance B/pi. A FloatTarget
 // (RGBA32F) receives that linear radiance exactly, for HDR (PFM) output; renderImage() tone-maps
-// it with core/tonemap for PNG. Needs a current OpenGL 3.3 core context.
+// it with core/display/tonemap.h for PNG. Needs a current OpenGL 3.3 core context.
 //
 // Two vertex layouts (core/display/scene_indices.h, built there without GL): Gouraud draws the
 // mesh's shared vertices with their values; flat draws each element's own copy of its corners,
@@ -128,7 +128,7 @@ class FloatTarget {
 // The radiance B/pi seen by the camera, linear (for PFM). Rebinds framebuffer 0 afterwards.
 ImageF renderRadiance(const SceneRenderer& renderer, const Camera& camera, int width, int height,
                       const SceneStyle& style);
-// The same image tone-mapped for a PNG (through core/tonemap), or in false colour.
+// The same image tone-mapped for a PNG (through core/display/tonemap.h), or in false colour.
 Image8 renderImage(const SceneRenderer& renderer, const Camera& camera, int width, int height,
                    const SceneStyle& style);
 

@@ -18,7 +18,8 @@ GLuint compileStage(GLenum stage, const char* source, const char* name) {
         glGetShaderInfoLog(s, sizeof log, nullptr, log);
         glDeleteShader(s);
         throw GlContextError(std::string("shader '") + name + "' (" +
-                             (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") + ") does not compile: " + log);
+                             (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                             ") does not compile: " + log);
     }
     return s;
 }

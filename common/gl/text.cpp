@@ -229,7 +229,8 @@ double TextRenderer::add(const std::string& utf8, double x, double y, double siz
 void TextRenderer::flush(int width, int height) {
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE); // keep the target opaque
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO,
+                        GL_ONE); // keep the target opaque
     glUseProgram(program_);
     glUniform2f(glGetUniformLocation(program_, "viewport"), float(width), float(height));
     glUniform1i(glGetUniformLocation(program_, "atlas"), 0);

@@ -13,8 +13,8 @@ const std::string exe = binary("radiosity");
 TEST(CliInfo, CornellListsEightSurfacesWithAreas) {
     auto r = runCommand(exe + " info cornell");
     ASSERT_EQ(r.status, 0) << r.err;
-    for (const char* name : {"floor", "ceiling", "back_wall", "left_wall", "right_wall", "light", "short_block",
-                             "tall_block"})
+    for (const char* name : {"floor", "ceiling", "back_wall", "left_wall", "right_wall", "light",
+                             "short_block", "tall_block"})
         EXPECT_NE(r.out.find(name), std::string::npos) << name;
     EXPECT_NE(r.out.find("13650"), std::string::npos);  // light area, mm²
     EXPECT_NE(r.out.find("308231"), std::string::npos); // floor area
@@ -33,7 +33,8 @@ TEST(CliInfo, BadInputGetsOneMessageAndNonZeroExit) {
     EXPECT_EQ(missing.status, 1);
     EXPECT_NE(missing.err.find("/no/such/file.obj"), std::string::npos) << missing.err;
 
-    auto bad = writeTestFile("bad_rho.obj", "mtllib bad_rho.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl a\nf 1 2 3\n");
+    auto bad = writeTestFile("bad_rho.obj",
+                             "mtllib bad_rho.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl a\nf 1 2 3\n");
     writeTestFile("bad_rho.mtl", "newmtl a\nKd 1.2 0.5 0.5\n");
     auto rho = runCommand(exe + " info " + bad);
     EXPECT_EQ(rho.status, 1);

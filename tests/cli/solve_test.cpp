@@ -141,7 +141,7 @@ TEST(CliSolve, AdaptiveSubdivisionAddsElements) {
 }
 
 TEST(CliSolve, FullMatrixWithAdaptiveSubdivisionContinuesItsSolution) {
-    // The closed cube (ANALYTIC.md §5), one element per 0.5 patch, two passes of subdivision,
+    // The closed cube (docs/ANALYTIC.md §5), one element per 0.5 patch, two passes of subdivision,
     // the matrix assembled again after each and the sweeps continued.
     for (const char* method : {"gauss-seidel", "jacobi"}) {
         auto r = runCommand(exe + " solve cube --method " + method +

@@ -4,10 +4,10 @@
 #include "test_rows.h"
 
 #include "core/mesh/adaptive.h"
-#include "core/scene/builtin_scenes.h"
 #include "core/mesh/display_mesh.h"
-#include "core/solvers/pipeline.h"
 #include "core/mesh/vertex_radiosity.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/pipeline.h"
 
 #include <gtest/gtest.h>
 

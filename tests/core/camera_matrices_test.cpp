@@ -1,7 +1,7 @@
 // Camera matrices: the eye goes to the view origin, the target onto the view axis (-z) and to
 // the centre of the image; the depth range encloses the box; orbit and zoom keep the target.
-#include "core/display/camera_matrices.h"
 #include "core/base/error.h"
+#include "core/display/camera_matrices.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-// The display's level of detail (core/display_lod): what it draws must be the same surface as the
+// The display's level of detail (core/display/display_lod.h): what it draws must be the same surface as the
 // full mesh (same area, no crack, no overlap), carry the same flat-shaded power, merge only what
 // is small on the screen, and leave out what is out of view or seen from behind.
-#include "core/scene/builtin_scenes.h"
 #include "core/display/camera_matrices.h"
 #include "core/display/display_grids.h"
 #include "core/display/display_lod.h"
-#include "core/scene/large_scenes.h"
 #include "core/mesh/mesh.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/scene/large_scenes.h"
 
 #include <gtest/gtest.h>
 

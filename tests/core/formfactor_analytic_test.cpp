@@ -2,8 +2,8 @@
 // the quadrature of Lambert's formula over a sending patch against C-11 and C-14.
 #include "core/formfactors/formfactor_analytic.h"
 
-#include "core/scene/builtin_scenes.h"
 #include "core/formfactors/lambert.h"
+#include "core/scene/builtin_scenes.h"
 #include "support/polygon.h"
 
 #include <gtest/gtest.h>

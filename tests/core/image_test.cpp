@@ -13,7 +13,8 @@ TEST(Image, PngRoundTripIsExact) {
     for (int y = 0; y < 5; ++y)
         for (int x = 0; x < 7; ++x) {
             auto* p = img.at(x, y);
-            p[0] = std::uint8_t(x * 30), p[1] = std::uint8_t(y * 50), p[2] = std::uint8_t(x * y), p[3] = 255;
+            p[0] = std::uint8_t(x * 30), p[1] = std::uint8_t(y * 50), p[2] = std::uint8_t(x * y),
+            p[3] = 255;
         }
     std::string path = std::string(RAD_TEST_OUT) + "/roundtrip.png";
     writePng(path, img);
@@ -32,7 +33,8 @@ TEST(Image, PfmRoundTripIsExactAndTopRowFirst) {
     ASSERT_EQ(back.width, 4);
     ASSERT_EQ(back.height, 3);
     EXPECT_EQ(back.rgb, img.rgb);
-    EXPECT_EQ(std::filesystem::file_size(path), std::string("PF\n4 3\n-1.0\n").size() + 4 * 3 * 3 * 4);
+    EXPECT_EQ(std::filesystem::file_size(path),
+              std::string("PF\n4 3\n-1.0\n").size() + 4 * 3 * 3 * 4);
 }
 
 TEST(Image, WriteIntoMissingFolderFailsCleanly) {

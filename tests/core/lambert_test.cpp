@@ -19,15 +19,19 @@ std::vector<point3> facing(std::vector<point3> v) {
 // Tolerance 1e-9: the formula is exact; the table's values carry 10 significant digits.
 TEST(Lambert, MatchesB3AndTheAnalyticTable) {
     point3 o{0, 0, 0};
-    EXPECT_NEAR(pointToPolygon(o, {0, 0, 1}, facing({{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}})), 0.1385316060, 1e-9);
-    EXPECT_NEAR(pointToPolygon(o, {0, 0, 1}, facing({{0.2, -0.3, 1.0}, {1.5, 0.4, 1.3}, {-0.4, 0.9, 0.8}})),
-                0.1580665199, 1e-9);
+    EXPECT_NEAR(pointToPolygon(o, {0, 0, 1}, facing({{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}})),
+                0.1385316060, 1e-9);
+    EXPECT_NEAR(
+        pointToPolygon(o, {0, 0, 1}, facing({{0.2, -0.3, 1.0}, {1.5, 0.4, 1.3}, {-0.4, 0.9, 0.8}})),
+        0.1580665199, 1e-9);
     // 4·B3(0.5, 0.5, 1): unit square centred above the point.
-    EXPECT_NEAR(pointToPolygon(o, {0, 0, 1}, {{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}}),
+    EXPECT_NEAR(pointToPolygon(o, {0, 0, 1},
+                               {{-0.5, -0.5, 1}, {-0.5, 0.5, 1}, {0.5, 0.5, 1}, {0.5, -0.5, 1}}),
                 0.2394564705, 1e-9);
     // Perpendicular wall in the plane y = 2, listed facing the point (table value: 6 digits).
-    EXPECT_NEAR(pointToPolygon(o, {0, 0, 1}, {{-0.7, 2, 0}, {0.9, 2, 0}, {0.9, 2, 1.3}, {-0.7, 2, 1.3}}),
-                0.0346487, 1e-7);
+    EXPECT_NEAR(
+        pointToPolygon(o, {0, 0, 1}, {{-0.7, 2, 0}, {0.9, 2, 0}, {0.9, 2, 1.3}, {-0.7, 2, 1.3}}),
+        0.0346487, 1e-7);
 }
 
 TEST(Lambert, BackFacingAndBehindGiveZeroAndClippingIsExact) {

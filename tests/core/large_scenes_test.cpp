@@ -1,12 +1,12 @@
 // The large built-in scenes (cathedral, factory): sound polygons, no coplanar overlaps, closed
-// rooms whose surfaces face the light's side, sizes that grow as core/scene/large_scenes.h says, and
-// emitted power equal to the window, skylight and lamp areas of their header comments.
-#include "core/scene/builtin_scenes.h"
+// rooms whose surfaces face the light's side, sizes that grow as core/scene/large_scenes.h says,
+// and emitted power equal to the window, skylight and lamp areas of their header comments.
 #include "core/base/error.h"
 #include "core/formfactors/lambert.h"
 #include "core/geometry/ray_polygon.h"
-#include "core/scene/large_scenes.h"
 #include "core/mesh/mesh.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/scene/large_scenes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Uniform meshing: areas are kept, patches own their elements, shared edges meet vertex to
 // vertex, and no vertex is shared across surfaces.
-#include "core/scene/builtin_scenes.h"
 #include "core/mesh/mesh.h"
+#include "core/scene/builtin_scenes.h"
 
 #include <gtest/gtest.h>
 
@@ -58,7 +58,9 @@ TEST(Mesh, CeilingPiecesAndTrianglesMeetVertexToVertex) {
         }
         for (auto& [edge, n] : uses) {
             EXPECT_LE(n, 2);
-            if (n == 1) boundary += glm::length(m.vertices[size_t(edge.first)] - m.vertices[size_t(edge.second)]);
+            if (n == 1)
+                boundary +=
+                    glm::length(m.vertices[size_t(edge.first)] - m.vertices[size_t(edge.second)]);
         }
         // The boundary length is the outline of the surface: the ceiling's outer rectangle plus
         // the light's hole; the red wall's quad outline.
@@ -72,7 +74,8 @@ TEST(Mesh, NoVertexIsSharedAcrossSurfacesOrCreases) {
     Mesh m = meshScene(cornellBox(), {0, 60});
     std::map<int, std::set<std::pair<int, int>>> users; // vertex -> (surface, plane)
     for (auto& e : m.elements)
-        for (int k = 0; k < e.cornerCount; ++k) users[e.corners[size_t(k)]].insert({e.surface, e.plane});
+        for (int k = 0; k < e.cornerCount; ++k)
+            users[e.corners[size_t(k)]].insert({e.surface, e.plane});
     for (auto& [v, who] : users) EXPECT_EQ(who.size(), 1u) << "vertex " << v;
 }
 

@@ -3,9 +3,9 @@
 // pass is reproducible), its closure in a box, occlusion, and reproducibility.
 #include "core/formfactors/montecarlo.h"
 
-#include "core/scene/builtin_scenes.h"
 #include "core/base/error.h"
 #include "core/formfactors/formfactor_analytic.h"
+#include "core/scene/builtin_scenes.h"
 #include "support/polygon.h"
 
 #include <gtest/gtest.h>

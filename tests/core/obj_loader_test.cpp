@@ -1,8 +1,8 @@
 // OBJ + MTL loading: good files load with their names and materials; every bad-input case gives
 // an InputError naming the file and line.
 #include "core/base/error.h"
-#include "core/scene/obj_loader.h"
 #include "core/scene/builtin_scenes.h"
+#include "core/scene/obj_loader.h"
 
 #include <gtest/gtest.h>
 
@@ -20,12 +20,14 @@ const char* quadObj = "mtllib box.mtl\n"
 const char* goodMtl = "newmtl white\nKd 0.7 0.7 0.7\nnewmtl lamp\nKd 0.5 0.5 0.5\nKe 10 10 10\n";
 
 // Expects loading to fail with a message that contains every fragment.
-void expectError(const std::string& obj, const std::string& mtl, std::initializer_list<const char*> fragments) {
+void expectError(const std::string& obj, const std::string& mtl,
+                 std::initializer_list<const char*> fragments) {
     try {
         loadObjText(obj, "scene.obj", mtl, true);
         ADD_FAILURE() << "no error for:\n" << obj;
     } catch (const InputError& e) {
-        for (auto* f : fragments) EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+        for (auto* f : fragments)
+            EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
     }
 }
 
@@ -76,7 +78,8 @@ TEST(ObjLoader, BadMaterialsNameTheMtlLine) {
 }
 
 TEST(ObjLoader, DegenerateFacesAreDroppedAndCounted) {
-    std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 0 0\nusemtl a\nf 1 2 3\nf 1 2 4\nf 1 4 2\n";
+    std::string obj =
+        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 0 0\nusemtl a\nf 1 2 3\nf 1 2 4\nf 1 4 2\n";
     Scene s = loadObjText(obj, "scene.obj", "newmtl a\nKd 0.5 0.5 0.5\nKe 1 1 1\n", true);
     ASSERT_EQ(s.surfaces.size(), 1u);
     EXPECT_EQ(s.surfaces[0].polygons.size(), 1u);

@@ -1,7 +1,7 @@
 // The solve pipeline (core/solvers/pipeline.h) with adaptive subdivision, for the full-matrix
 // solvers as for progressive refinement, without GL: the rows come from Lambert's exact
 // point-to-polygon formula (test_rows.h) through the factory a caller supplies. The scene is
-// ANALYTIC.md §5's closed unit cube (floor E = 1, rho = 0.5 everywhere), convex, so unoccluded
+// docs/ANALYTIC.md §5's closed unit cube (floor E = 1, rho = 0.5 everywhere), convex, so unoccluded
 // rows are exact up to the sampling of the shooter, and its true per-face area means are known
 // (§5, third row: floor 1.1044, ceiling 0.1708, walls 0.1807–0.1813, each ±0.0002).
 #include "test_rows.h"

@@ -1,9 +1,10 @@
-// Rows recorded earlier (core/formfactors/recorded_rows.h) assemble the same system as the rows computed on
-// the spot: the exact point-to-polygon rows of two opposed squares, recorded, then replayed.
-#include "core/scene/builtin_scenes.h"
+// Rows recorded earlier (core/formfactors/recorded_rows.h) assemble the same system as the rows
+// computed on the spot: the exact point-to-polygon rows of two opposed squares, recorded, then
+// replayed.
 #include "core/formfactors/formfactor_analytic.h"
-#include "core/solvers/radiosity_system.h"
 #include "core/formfactors/recorded_rows.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/radiosity_system.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The scene model: the built-in Cornell box against the published data (docs/ANALYTIC.md §4.2),
 // polygon geometry, and the closed unit cube.
-#include "core/scene/builtin_scenes.h"
 #include "core/geometry/polygon.h"
+#include "core/scene/builtin_scenes.h"
 
 #include <gtest/gtest.h>
 
@@ -73,7 +73,8 @@ TEST(CornellBox, NonPlanarRedWallIsSplitAndNormalsPointIn) {
         int n = 0;
         for (auto& p : byName(s, block).polygons) c += p.centroid, ++n;
         c /= double(n);
-        for (auto& p : byName(s, block).polygons) EXPECT_GT(glm::dot(p.normal, p.centroid - c), 0) << block;
+        for (auto& p : byName(s, block).polygons)
+            EXPECT_GT(glm::dot(p.normal, p.centroid - c), 0) << block;
     }
 }
 
@@ -96,7 +97,8 @@ TEST(UnitCube, IsClosedWithInwardNormals) {
         EXPECT_NEAR(s.totalArea(), 6.0, 1e-12);
         for (auto& surf : s.surfaces)
             for (auto& p : surf.polygons)
-                EXPECT_GT(glm::dot(p.normal, point3(0.5) - p.centroid), 0.49) << surf.name; // faces the centre
+                EXPECT_GT(glm::dot(p.normal, point3(0.5) - p.centroid), 0.49)
+                    << surf.name; // faces the centre
     }
 }
 
@@ -104,5 +106,6 @@ TEST(BuiltinScenes, EveryOneValidatesAndTwoSquaresFaceEachOther) {
     for (auto& b : builtinScenes()) EXPECT_NO_THROW(b.make().validate()) << b.name;
     Scene s = twoSquares();
     ASSERT_EQ(s.surfaces.size(), 2u);
-    EXPECT_NEAR(glm::dot(s.surfaces[0].polygons[0].normal, s.surfaces[1].polygons[0].normal), -1, 1e-15);
+    EXPECT_NEAR(glm::dot(s.surfaces[0].polygons[0].normal, s.surfaces[1].polygons[0].normal), -1,
+                1e-15);
 }

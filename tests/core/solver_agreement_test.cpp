@@ -3,8 +3,8 @@
 // emitted power in a closed scene (docs/ANALYTIC.md §3.1).
 #include "test_rows.h"
 
-#include "core/scene/builtin_scenes.h"
 #include "core/base/error.h"
+#include "core/scene/builtin_scenes.h"
 #include "core/solvers/gauss_seidel.h"
 #include "core/solvers/jacobi.h"
 #include "core/solvers/progressive.h"

@@ -1,4 +1,5 @@
-// The walkthrough moves (core/display/walkthrough.h): claims of plain geometry, exact up to rounding.
+// The walkthrough moves (core/display/walkthrough.h): claims of plain geometry, exact up to
+// rounding.
 #include "core/display/walkthrough.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // The Cornell box solved by progressive refinement with hemicubes, against an independent Monte
 // Carlo path tracer (tests/support/path_tracer.h) that uses no mesh, no form factor and no GL:
 // the area-mean radiosity of every named surface must agree.
-#include "core/scene/builtin_scenes.h"
 #include "core/mesh/mesh.h"
 #include "core/mesh/surface_means.h"
+#include "core/scene/builtin_scenes.h"
 #include "core/solvers/progressive.h"
 #include "gl/hemicube_renderer.h"
 #include "shell/common/headless.h"

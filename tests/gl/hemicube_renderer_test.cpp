@@ -2,11 +2,11 @@
 // shooter is not drawn, back faces occlude but receive nothing, ids are exact) and closure.
 #include "gl/hemicube_renderer.h"
 
-#include "core/scene/builtin_scenes.h"
 #include "core/base/error.h"
 #include "core/formfactors/formfactor_analytic.h"
 #include "core/formfactors/lambert.h"
 #include "core/mesh/mesh.h"
+#include "core/scene/builtin_scenes.h"
 #include "shell/common/headless.h"
 #include "support/polygon.h"
 

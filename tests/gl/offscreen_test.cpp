@@ -47,9 +47,9 @@ void main() { c = vec4(0.0, 1.0, 0.0, 1.0); })",
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glFinish();
     checkGlError("triangle draw");
-    Image8 img = ctx->readPixels(); // top row first
-    const auto* in = img.at(10, h - 10);   // near the bottom-left corner: inside
-    const auto* out = img.at(w - 10, 10);  // near the top-right corner: outside
+    Image8 img = ctx->readPixels();       // top row first
+    const auto* in = img.at(10, h - 10);  // near the bottom-left corner: inside
+    const auto* out = img.at(w - 10, 10); // near the top-right corner: outside
     EXPECT_EQ(in[1], 255);
     EXPECT_EQ(in[0], 0);
     EXPECT_EQ(out[0], 128);

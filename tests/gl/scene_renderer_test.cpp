@@ -2,8 +2,8 @@
 // or vertex values, flat shading is constant per element, Gouraud reproduces an affine function
 // of position, a uniform surface shows no seam, and the window's tone map agrees with the CPU's.
 #include "core/display/camera_matrices.h"
-#include "core/scene/large_scenes.h"
 #include "core/mesh/mesh.h"
+#include "core/scene/large_scenes.h"
 #include "gl/large_scene_renderer.h"
 #include "gl/scene_renderer.h"
 #include "shell/common/headless.h"
@@ -184,7 +184,7 @@ TEST(SceneRenderer, WindowToneMapAgreesWithTheCpuToneMap) {
     for (size_t i = 0; i < gpu.rgba.size(); ++i)
         worst = std::max(worst, std::abs(int(gpu.rgba[i]) - int(cpu.rgba[i])));
     EXPECT_LE(worst, 1); // the same formula, float against double: one 8-bit step at most
-    // And the CPU tone map is the sRGB curve: a mid element reads what core/tonemap says.
+    // And the CPU tone map is the sRGB curve: a mid element reads what core/display/tonemap.h says.
     const std::uint8_t* mid = cpu.at(W / 2, H / 2);
     EXPECT_EQ(mid[2], toByte(1.0 / pi, style.tonemap));
 }
@@ -244,7 +244,7 @@ TEST(SceneRenderer, RefusesValuesOfTheWrongSize) {
     EXPECT_THROW(r.setVertexValues(std::vector<Rgb>(m.vertices.size() + 1)), std::invalid_argument);
 }
 
-// The level of detail for walking through large scenes (core/display_lod), as drawn: from the
+// The level of detail for walking through large scenes (core/display/display_lod.h), as drawn: from the
 // cathedral's own camera (cathedral:12, 54k elements, many under a pixel far down the nave), the
 // image with blocks of up to 3 pixels merged must be the full image but for pixel-sized detail,
 // and must have no hole. (Outlines that skip their neighbours' corners leave 2 holes here.)

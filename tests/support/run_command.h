@@ -17,7 +17,9 @@ struct CommandResult {
     std::string out, err;
 };
 
-inline std::string binary(const std::string& name) { return std::string(RAD_BIN_DIR) + "/" + name; }
+inline std::string binary(const std::string& name) {
+    return std::string(RAD_BIN_DIR) + "/" + name;
+}
 
 inline std::string slurp(const std::string& path) {
     std::ifstream in(path, std::ios::binary);

@@ -47,11 +47,11 @@ void display() {
         rad::Image8 img = rad::readWindowPixels(w, h);
         const unsigned char* inside = img.at(w / 2, h / 2);
         const unsigned char* outside = img.at(5, 5);
-        bool ok = inside[0] > 240 && inside[1] > 100 && inside[1] < 150 && inside[2] < 10 && outside[0] < 10 &&
-                  outside[2] > 40;
+        bool ok = inside[0] > 240 && inside[1] > 100 && inside[1] < 150 && inside[2] < 10 &&
+                  outside[0] < 10 && outside[2] > 40;
         if (outPath) rad::writePng(outPath, img);
-        std::printf("window %dx%d: centre (%d,%d,%d), corner (%d,%d,%d): %s\n", w, h, inside[0], inside[1],
-                    inside[2], outside[0], outside[1], outside[2], ok ? "ok" : "WRONG");
+        std::printf("window %dx%d: centre (%d,%d,%d), corner (%d,%d,%d): %s\n", w, h, inside[0],
+                    inside[1], inside[2], outside[0], outside[1], outside[2], ok ? "ok" : "WRONG");
         std::exit(ok ? 0 : 1);
     }
     glutSwapBuffers();

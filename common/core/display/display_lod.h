@@ -4,12 +4,12 @@
 // pixel: of the 71k cathedral:24 elements facing its camera in view, 34k are under one pixel in
 // area. Drawing them one by one shows nothing more than drawing their block as one polygon.
 //
-// So each grid of a quadrilateral polygon (core/display/display_grids.h) is cut, for each view, into blocks of
-// cells: a block whose sides all project to at most `pixels` pixels is drawn as one polygon, in
-// flat shading with the area-weighted mean of its elements' radiosities (what its pixel would
-// average), in Gouraud shading with the vertex radiosities along its outline. A block may be long
-// and thin: far down the nave a floor element is six pixels wide and a fifth of a pixel deep, so
-// five of them in depth make one polygon one pixel deep, six wide. Blocks are halved (in the
+// So each grid of a quadrilateral polygon (core/display/display_grids.h) is cut, for each view,
+// into blocks of cells: a block whose sides all project to at most `pixels` pixels is drawn as one
+// polygon, in flat shading with the area-weighted mean of its elements' radiosities (what its pixel
+// would average), in Gouraud shading with the vertex radiosities along its outline. A block may be
+// long and thin: far down the nave a floor element is six pixels wide and a fifth of a pixel deep,
+// so five of them in depth make one polygon one pixel deep, six wide. Blocks are halved (in the
 // direction that is too long) until they are small enough or single cells, which are drawn as
 // they are.
 //

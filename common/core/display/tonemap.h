@@ -4,8 +4,8 @@
 // here (read-backs), so the two agree to the quantisation step.
 #pragma once
 
-#include "core/io/image.h"
 #include "core/geometry/math.h"
+#include "core/io/image.h"
 
 #include <cstdint>
 #include <vector>

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "core/formfactors/formfactor_row.h"
-#include "core/mesh/mesh.h"
 #include "core/geometry/polygon.h"
+#include "core/mesh/mesh.h"
 
 #include <vector>
 

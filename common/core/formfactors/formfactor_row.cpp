@@ -17,7 +17,8 @@ void sampleTriangle(const point3& a, const point3& b, const point3& c, int k, do
     for (int i = 0; i < k; ++i)
         for (int j = 0; i + j < k; ++j) {
             out.push_back({(at(i, j) + at(i + 1, j) + at(i, j + 1)) / 3.0, w});
-            if (i + j + 1 < k) out.push_back({(at(i + 1, j) + at(i + 1, j + 1) + at(i, j + 1)) / 3.0, w});
+            if (i + j + 1 < k)
+                out.push_back({(at(i + 1, j) + at(i + 1, j + 1) + at(i, j + 1)) / 3.0, w});
         }
 }
 } // namespace
@@ -33,12 +34,14 @@ std::vector<SamplePoint> samplePoints(const Polygon& polygon, int k) {
     std::vector<SamplePoint> pts;
     if (v.size() == 4) {
         auto at = [&](double s, double t) {
-            return (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] + (1 - s) * t * v[3];
+            return (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] +
+                   (1 - s) * t * v[3];
         };
         double total = 0;
         for (int i = 0; i < k; ++i)
             for (int j = 0; j < k; ++j) {
-                double s0 = double(i) / k, s1 = double(i + 1) / k, t0 = double(j) / k, t1 = double(j + 1) / k;
+                double s0 = double(i) / k, s1 = double(i + 1) / k, t0 = double(j) / k,
+                       t1 = double(j + 1) / k;
                 point3 c00 = at(s0, t0), c10 = at(s1, t0), c11 = at(s1, t1), c01 = at(s0, t1);
                 double area = triangleArea(c00, c10, c11) + triangleArea(c00, c11, c01);
                 pts.push_back({at(0.5 * (s0 + s1), 0.5 * (t0 + t1)), area});

@@ -66,7 +66,8 @@ double nusseltGridEstimate(const TangentFrame& frame, const std::vector<point3>&
             // Lift the cell centre to the hemisphere: that is the direction it stands for.
             vec3 d{x, y, std::sqrt(1 - r2)};
             if (glm::dot(ln, d) >= 0) continue; // parallel, or the back of the polygon
-            if (rayHitsConvexPolygon(local, ln, {0, 0, 0}, d, 0, std::numeric_limits<double>::infinity()))
+            if (rayHitsConvexPolygon(local, ln, {0, 0, 0}, d, 0,
+                                     std::numeric_limits<double>::infinity()))
                 covered += cell * cell;
         }
     return covered / pi;

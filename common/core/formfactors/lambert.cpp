@@ -6,7 +6,8 @@
 
 namespace rad {
 
-std::vector<point3> clipToHalfSpace(const std::vector<point3>& poly, const point3& p, const vec3& n) {
+std::vector<point3> clipToHalfSpace(const std::vector<point3>& poly, const point3& p,
+                                    const vec3& n) {
     std::vector<point3> out;
     for (size_t i = 0; i < poly.size(); ++i) {
         const point3& a = poly[i];

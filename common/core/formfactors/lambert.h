@@ -14,6 +14,7 @@ namespace rad {
 double pointToPolygon(const point3& p, const vec3& n, const std::vector<point3>& polygon);
 
 // Clips a polygon to the half-space dot(x - p, n) >= 0 (Sutherland-Hodgman, one plane).
-std::vector<point3> clipToHalfSpace(const std::vector<point3>& polygon, const point3& p, const vec3& n);
+std::vector<point3> clipToHalfSpace(const std::vector<point3>& polygon, const point3& p,
+                                    const vec3& n);
 
 } // namespace rad

@@ -1,7 +1,7 @@
 #include "core/formfactors/montecarlo.h"
 
-#include "core/display/camera.h"
 #include "core/base/error.h"
+#include "core/display/camera.h"
 #include "core/formfactors/formfactor_analytic.h"
 #include "core/geometry/tangent_frame.h"
 

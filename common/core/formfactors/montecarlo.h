@@ -6,9 +6,9 @@
 #pragma once
 
 #include "core/formfactors/formfactor_row.h"
-#include "core/mesh/mesh.h"
 #include "core/geometry/polygon.h"
 #include "core/geometry/ray_polygon.h" // firstHit, the visibility of every ray
+#include "core/mesh/mesh.h"
 
 #include <cstdint>
 #include <vector>

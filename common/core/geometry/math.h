@@ -7,8 +7,8 @@
 
 namespace rad {
 
-using vec3 = glm::dvec3;      // a direction or displacement, in scene units
-using point3 = glm::dvec3;    // a position, in scene units
+using vec3 = glm::dvec3;   // a direction or displacement, in scene units
+using point3 = glm::dvec3; // a position, in scene units
 using vec2 = glm::dvec2;
 using Rgb = glm::dvec3;       // one value per colour band (red, green, blue)
 using Radiosity = glm::dvec3; // W/m² per band

@@ -75,8 +75,8 @@ namespace {
 // Is p inside (or on) triangle abc, all seen along the normal n?
 bool insideTriangle(const point3& p, const point3& a, const point3& b, const point3& c,
                     const vec3& n) {
-    return glm::dot(glm::cross(b - a, p - a), n) >= 0 && glm::dot(glm::cross(c - b, p - b), n) >= 0 &&
-           glm::dot(glm::cross(a - c, p - c), n) >= 0;
+    return glm::dot(glm::cross(b - a, p - a), n) >= 0 &&
+           glm::dot(glm::cross(c - b, p - b), n) >= 0 && glm::dot(glm::cross(a - c, p - c), n) >= 0;
 }
 
 } // namespace
@@ -109,7 +109,8 @@ std::vector<int> triangulate(const std::vector<point3>& v) {
         }
         if (!clipped) break; // degenerate leftovers: fall back to a fan below
     }
-    for (size_t k = 1; k + 1 < left.size(); ++k) out.insert(out.end(), {left[0], left[k], left[k + 1]});
+    for (size_t k = 1; k + 1 < left.size(); ++k)
+        out.insert(out.end(), {left[0], left[k], left[k + 1]});
     return out;
 }
 

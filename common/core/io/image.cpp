@@ -32,7 +32,8 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
     fs::path target(path);
     fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) throw InputError(path + ": folder '" + dir.string() + "' does not exist");
+    if (!fs::is_directory(dir, ec))
+        throw InputError(path + ": folder '" + dir.string() + "' does not exist");
     // A hidden name beside the target, unique to this process, so the rename is atomic.
     std::string tmpName = ".";
     tmpName += target.filename().string();
@@ -65,8 +66,8 @@ void appendBytes(void* context, void* data, int size) {
 
 void writePng(const std::string& path, const Image8& image) {
     std::string bytes;
-    if (!stbi_write_png_to_func(appendBytes, &bytes, image.width, image.height, 4, image.rgba.data(),
-                                image.width * 4))
+    if (!stbi_write_png_to_func(appendBytes, &bytes, image.width, image.height, 4,
+                                image.rgba.data(), image.width * 4))
         throw InputError(path + ": PNG encoding failed");
     writeFileAtomically(path, bytes);
 }
@@ -74,7 +75,8 @@ void writePng(const std::string& path, const Image8& image) {
 Image8 readPng(const std::string& path) {
     int w = 0, h = 0, n = 0;
     unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
-    if (!data) throw InputError(path + ": cannot read PNG (" + std::string(stbi_failure_reason()) + ")");
+    if (!data)
+        throw InputError(path + ": cannot read PNG (" + std::string(stbi_failure_reason()) + ")");
     Image8 img(w, h);
     std::memcpy(img.rgba.data(), data, img.rgba.size());
     stbi_image_free(data);
@@ -88,7 +90,8 @@ void writePfm(const std::string& path, const ImageF& image) {
     std::string bytes = os.str();
     size_t row = size_t(image.width) * 3;
     for (int y = image.height - 1; y >= 0; --y)
-        bytes.append(reinterpret_cast<const char*>(&image.rgb[size_t(y) * row]), row * sizeof(float));
+        bytes.append(reinterpret_cast<const char*>(&image.rgb[size_t(y) * row]),
+                     row * sizeof(float));
     writeFileAtomically(path, bytes);
 }
 
@@ -105,7 +108,8 @@ ImageF readPfm(const std::string& path) {
     ImageF img(w, h);
     size_t row = size_t(w) * 3;
     for (int y = h - 1; y >= 0; --y)
-        in.read(reinterpret_cast<char*>(&img.rgb[size_t(y) * row]), std::streamsize(row * sizeof(float)));
+        in.read(reinterpret_cast<char*>(&img.rgb[size_t(y) * row]),
+                std::streamsize(row * sizeof(float)));
     if (!in) throw InputError(path + ": truncated PFM");
     return img;
 }

@@ -10,7 +10,8 @@ namespace rad {
 Polygon Mesh::elementPolygon(int e) const {
     const Element& el = elements[size_t(e)];
     Polygon p;
-    for (int k = 0; k < el.cornerCount; ++k) p.vertices.push_back(vertices[size_t(el.corners[size_t(k)])]);
+    for (int k = 0; k < el.cornerCount; ++k)
+        p.vertices.push_back(vertices[size_t(el.corners[size_t(k)])]);
     p.init();
     return p;
 }
@@ -36,12 +37,13 @@ int cutsFor(double length, double size) {
 
 // Edge cut counts for every polygon of a group, equal on shared edges, equal on a quad's
 // opposite edges (a grid), equal on all three edges of a triangle (a triangular grid).
-std::vector<std::array<int, 4>> conformingCuts(const std::vector<const Polygon*>& polys, double size,
-                                               double quantum) {
+std::vector<std::array<int, 4>> conformingCuts(const std::vector<const Polygon*>& polys,
+                                               double size, double quantum) {
     std::vector<std::array<int, 4>> cuts(polys.size());
     using EdgeKey = std::pair<Key, Key>;
     auto edgeKey = [&](const Polygon& p, size_t k) {
-        Key a = keyOf(p.vertices[k], quantum), b = keyOf(p.vertices[(k + 1) % p.vertices.size()], quantum);
+        Key a = keyOf(p.vertices[k], quantum),
+            b = keyOf(p.vertices[(k + 1) % p.vertices.size()], quantum);
         return a < b ? EdgeKey{a, b} : EdgeKey{b, a};
     };
     std::map<EdgeKey, int> shared;
@@ -67,8 +69,10 @@ std::vector<std::array<int, 4>> conformingCuts(const std::vector<const Polygon*>
                 for (size_t k : ks)
                     if (*e[k] != m) *e[k] = m, changed = true;
             };
-            if (n == 4) tie({0, 2}), tie({1, 3});
-            else tie({0, 1, 2});
+            if (n == 4)
+                tie({0, 2}), tie({1, 3});
+            else
+                tie({0, 1, 2});
         }
     }
     for (size_t i = 0; i < polys.size(); ++i)
@@ -84,7 +88,8 @@ struct Builder {
     int polygon = -1;                            // of the surface, being cut
 
     int vertex(int plane, const point3& p) {
-        auto [it, inserted] = vertexOf.try_emplace({plane, keyOf(p, quantum)}, int(mesh.vertices.size()));
+        auto [it, inserted] =
+            vertexOf.try_emplace({plane, keyOf(p, quantum)}, int(mesh.vertices.size()));
         if (inserted) mesh.vertices.push_back(p);
         return it->second;
     }
@@ -150,7 +155,8 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
         for (auto& [key, polys] : byVertex)
             for (size_t a : polys)
                 for (size_t c : polys)
-                    if (glm::dot(surf.polygons[a].normal, surf.polygons[c].normal) > creaseCos) root[find(a)] = find(c);
+                    if (glm::dot(surf.polygons[a].normal, surf.polygons[c].normal) > creaseCos)
+                        root[find(a)] = find(c);
         std::map<size_t, std::vector<const Polygon*>> pieces;
         for (size_t i = 0; i < n; ++i) pieces[find(i)].push_back(&surf.polygons[i]);
         std::vector<std::vector<const Polygon*>> planes;
@@ -165,17 +171,22 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
                     int nu = cuts[gi][0], nv = cuts[gi][1];
                     auto at = [&](int i, int j) {
                         double s = double(i) / nu, t = double(j) / nv;
-                        return (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] + (1 - s) * t * v[3];
+                        return (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] +
+                               (1 - s) * t * v[3];
                     };
-                    // Patches: blocks of perPatch x perPatch elements (the last block may be smaller).
+                    // Patches: blocks of perPatch x perPatch elements (the last block may be
+                    // smaller).
                     for (int bi = 0; bi < nu; bi += perPatch)
                         for (int bj = 0; bj < nv; bj += perPatch) {
-                            int bi1 = std::min(nu, bi + perPatch), bj1 = std::min(nv, bj + perPatch);
+                            int bi1 = std::min(nu, bi + perPatch),
+                                bj1 = std::min(nv, bj + perPatch);
                             b.patch(int(si), {at(bi, bj), at(bi1, bj), at(bi1, bj1), at(bi, bj1)});
                             int patch = int(mesh.patches.size()) - 1;
                             for (int i = bi; i < bi1; ++i)
                                 for (int j = bj; j < bj1; ++j) {
-                                    b.element(patch, int(si), plane, {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+                                    b.element(
+                                        patch, int(si), plane,
+                                        {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
                                 }
                         }
                 } else if (v.size() == 3) {
@@ -192,7 +203,8 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
                     for (int I = 0; I < coarse; ++I)
                         for (int J = 0; I + J < coarse; ++J)
                             for (int inverted = 0; inverted < 2; ++inverted) {
-                                // How far the block reaches before the edge v1-v2 (i + j = edgeCuts).
+                                // How far the block reaches before the edge v1-v2 (i + j =
+                                // edgeCuts).
                                 int r = edgeCuts - (I + J + inverted) * m;
                                 if (r <= 0) continue;
                                 r = std::min(r, m);
@@ -201,7 +213,8 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
                                 // to the global grid keeping the orientation; an inverted block's
                                 // a runs towards the edge v1-v2 and stops at a = r.
                                 auto Q = [&](int a, int c) {
-                                    return inverted ? at(i0 + m - c, j0 + a + c) : at(i0 + a, j0 + c);
+                                    return inverted ? at(i0 + m - c, j0 + a + c)
+                                                    : at(i0 + a, j0 + c);
                                 };
                                 if (!inverted)
                                     b.patch(int(si), {Q(0, 0), Q(r, 0), Q(0, r)});
@@ -213,7 +226,8 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
                                 const int reach = inverted ? m : r; // a + c < reach, a < r
                                 for (int a = 0; a < r; ++a)
                                     for (int c = 0; a + c < reach; ++c) {
-                                        b.element(patch, int(si), plane, {Q(a, c), Q(a + 1, c), Q(a, c + 1)});
+                                        b.element(patch, int(si), plane,
+                                                  {Q(a, c), Q(a + 1, c), Q(a, c + 1)});
                                         if (a + c + 1 < reach)
                                             b.element(patch, int(si), plane,
                                                       {Q(a + 1, c), Q(a + 1, c + 1), Q(a, c + 1)});

@@ -14,16 +14,16 @@
 namespace rad {
 
 struct Element {
-    int patch = -1;                   // the patch this element belongs to
-    int surface = -1;                 // index into Scene::surfaces
-    int plane = -1;                   // flat piece of the surface (vertices are shared within it)
+    int patch = -1;   // the patch this element belongs to
+    int surface = -1; // index into Scene::surfaces
+    int plane = -1;   // flat piece of the surface (vertices are shared within it)
     std::array<int, 4> corners{-1, -1, -1, -1}; // indices into Mesh::vertices, counter-clockwise
-    int cornerCount = 0;              // 3 or 4
+    int cornerCount = 0;                        // 3 or 4
     vec3 normal{0, 0, 0};
     double area = 0;
     point3 centre{0, 0, 0};
-    int level = 0;                    // subdivision depth (0 = from the uniform mesh)
-    int polygon = -1;                 // the polygon of its surface it was cut from
+    int level = 0;    // subdivision depth (0 = from the uniform mesh)
+    int polygon = -1; // the polygon of its surface it was cut from
 };
 
 struct Patch {
@@ -35,11 +35,11 @@ struct Patch {
 // A vertex in the middle of another element's edge (left by adaptive subdivision): for display
 // its value is interpolated along that edge, so Gouraud shading shows no crack at the T.
 struct HangingVertex {
-    int vertex = -1;  // the hanging vertex
-    int host = -1;    // the element whose edge it lies on (not one of its corners)
-    int from = -1;    // that edge's end vertices
+    int vertex = -1; // the hanging vertex
+    int host = -1;   // the element whose edge it lies on (not one of its corners)
+    int from = -1;   // that edge's end vertices
     int to = -1;
-    double t = 0.5;   // position along the edge: (1 - t) * from + t * to
+    double t = 0.5; // position along the edge: (1 - t) * from + t * to
 };
 
 struct MeshOptions {
@@ -51,9 +51,9 @@ struct Mesh {
     std::vector<point3> vertices;
     std::vector<Element> elements;
     std::vector<Patch> patches;
-    std::vector<Rgb> surfaceRho;      // per surface, from its material
-    std::vector<Rgb> surfaceEmission; // per surface, W/m²
-    double metresPerUnit = 1;         // from the scene: areas in watts need (metres/unit)²
+    std::vector<Rgb> surfaceRho;        // per surface, from its material
+    std::vector<Rgb> surfaceEmission;   // per surface, W/m²
+    double metresPerUnit = 1;           // from the scene: areas in watts need (metres/unit)²
     std::vector<HangingVertex> hanging; // T-vertices (empty for a uniform mesh)
 
     const Rgb& rho(const Element& e) const { return surfaceRho[size_t(e.surface)]; }

@@ -35,8 +35,10 @@ Scene cornellBox() {
             for (int k = 0; k < 3; ++k) {
                 if (i == 1 && k == 1) continue; // the light
                 const double y = 548.8;
-                pieces.push_back({{xs[i], y, zs[k]}, {xs[i], y, zs[k + 1]},
-                                  {xs[i + 1], y, zs[k + 1]}, {xs[i + 1], y, zs[k]}});
+                pieces.push_back({{xs[i], y, zs[k]},
+                                  {xs[i], y, zs[k + 1]},
+                                  {xs[i + 1], y, zs[k + 1]},
+                                  {xs[i + 1], y, zs[k]}});
             }
         s.addSurface("ceiling", white, pieces);
     }
@@ -109,7 +111,8 @@ Scene emittingFloorCube() {
     s.name = "cube";
     int grey = s.addMaterial({"grey", {0.5, 0.5, 0.5}, {0, 0, 0}});
     int lit = s.addMaterial({"emitter", {0.5, 0.5, 0.5}, {1, 1, 1}});
-    for (auto& [name, loop] : unitCubeFaces()) s.addSurface(name, name == "floor" ? lit : grey, {loop});
+    for (auto& [name, loop] : unitCubeFaces())
+        s.addSurface(name, name == "floor" ? lit : grey, {loop});
     s.camera = cubeCamera();
     return s;
 }
@@ -148,16 +151,21 @@ Scene perpendicularSquares() {
 
 const std::vector<BuiltinScene>& builtinScenes() {
     static const std::vector<BuiltinScene> all = {
-        {"cornell", "the Cornell box: published geometry (mm) and camera, light cut out of the ceiling",
+        {"cornell",
+         "the Cornell box: published geometry (mm) and camera, light cut out of the ceiling",
          cornellBox},
-        {"furnace", "closed unit cube, rho = 0.5 and E = 1 on every face: B = 2 exactly", furnaceCube},
+        {"furnace", "closed unit cube, rho = 0.5 and E = 1 on every face: B = 2 exactly",
+         furnaceCube},
         {"cube", "closed unit cube, only the floor emits (E = 1), rho = 0.5", emittingFloorCube},
         {"two-squares", "two opposed unit squares at distance 1", twoSquares},
         {"perpendicular-squares", "two unit squares sharing an edge at 90 degrees",
          perpendicularSquares},
-        {"cathedral", "a Gothic nave with aisles, columns, windows as area lights; cathedral:BAYS (1-100, default 6)",
+        {"cathedral",
+         "a Gothic nave with aisles, columns, windows as area lights; cathedral:BAYS (1-100, "
+         "default 6)",
          [] { return cathedral(); }},
-        {"factory", "a sawtooth-roofed hall, skylights, machines, lamps; factory:SPANS (1-20, default 4)",
+        {"factory",
+         "a sawtooth-roofed hall, skylights, machines, lamps; factory:SPANS (1-20, default 4)",
          [] { return factory(); }},
     };
     return all;
@@ -184,8 +192,8 @@ Scene loadSceneArgument(const std::string& arg) {
     }
     std::string names;
     for (auto& b : builtinScenes()) names += (names.empty() ? "" : ", ") + b.name;
-    throw InputError(arg + ": no such file, and no built-in scene of that name (built-in: " + names +
-                     ")");
+    throw InputError(
+        arg + ": no such file, and no built-in scene of that name (built-in: " + names + ")");
 }
 
 } // namespace rad

@@ -24,10 +24,10 @@ const BuiltinScene* findBuiltinScene(const std::string& name);
 // Throws InputError naming the argument when it is neither.
 Scene loadSceneArgument(const std::string& arg);
 
-Scene cornellBox();          // Cornell University's published box, millimetres
-Scene furnaceCube();         // closed unit cube, faces inward, rho = 0.5, E = 1 everywhere
-Scene emittingFloorCube();   // closed unit cube, only the floor emits (E = 1), rho = 0.5
-Scene twoSquares();          // opposed unit squares at distance 1
-Scene perpendicularSquares();// unit squares sharing an edge at 90 degrees
+Scene cornellBox();           // Cornell University's published box, millimetres
+Scene furnaceCube();          // closed unit cube, faces inward, rho = 0.5, E = 1 everywhere
+Scene emittingFloorCube();    // closed unit cube, only the floor emits (E = 1), rho = 0.5
+Scene twoSquares();           // opposed unit squares at distance 1
+Scene perpendicularSquares(); // unit squares sharing an edge at 90 degrees
 
 } // namespace rad

@@ -62,7 +62,8 @@ void forEachLine(const std::string& text, const std::string& file,
         ++number;
         for (unsigned char c : line)
             if (c == 0 || (c < 32 && c != '\t' && c != '\r'))
-                throw InputError(located(file, number, "binary data: this is not a text OBJ/MTL file"));
+                throw InputError(
+                    located(file, number, "binary data: this is not a text OBJ/MTL file"));
         if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
         auto words = splitWords(line);
         if (!words.empty()) fn(number, words);
@@ -100,12 +101,12 @@ std::set<std::string> checkMtl(const std::string& text, const std::string& file)
     return names;
 }
 
-const std::set<std::string> knownStatements = {"v",     "vt",  "vn",  "vp",   "f",     "l",
-                                               "p",     "o",   "g",   "s",    "mg",    "usemtl",
-                                               "mtllib", "cstype", "deg", "curv", "curv2", "surf",
-                                               "parm",  "trim", "hole", "scrv", "sp",   "end",
-                                               "bevel", "c_interp", "d_interp", "lod", "shadow_obj",
-                                               "trace_obj", "bmat", "step", "maplib", "usemap"};
+const std::set<std::string> knownStatements = {
+    "v",          "vt",        "vn",    "vp",    "f",        "l",        "p",
+    "o",          "g",         "s",     "mg",    "usemtl",   "mtllib",   "cstype",
+    "deg",        "curv",      "curv2", "surf",  "parm",     "trim",     "hole",
+    "scrv",       "sp",        "end",   "bevel", "c_interp", "d_interp", "lod",
+    "shadow_obj", "trace_obj", "bmat",  "step",  "maplib",   "usemap"};
 
 struct ObjCheck {
     std::vector<std::pair<int, std::string>> usedMaterials; // (line, name)
@@ -127,14 +128,16 @@ ObjCheck checkObj(const std::string& text, const std::string& file) {
             for (size_t c = 1; c < w.size() && c <= 4; ++c) {
                 double x;
                 if (!parseNumber(w[c], x)) throw where("'" + w[c] + "' is not a number");
-                if (!std::isfinite(x)) throw where("vertex coordinate '" + w[c] + "' is not finite");
+                if (!std::isfinite(x))
+                    throw where("vertex coordinate '" + w[c] + "' is not finite");
                 if (c <= 3 && std::abs(x) > largestCoordinate)
                     throw where("vertex coordinate " + w[c] + " is too large (limit 1e9)");
             }
             ++vertices;
         } else if (key == "f") {
             if (w.size() < 4)
-                throw where("a face needs at least 3 vertices, this one has " + std::to_string(w.size() - 1));
+                throw where("a face needs at least 3 vertices, this one has " +
+                            std::to_string(w.size() - 1));
             for (size_t k = 1; k < w.size(); ++k) {
                 std::string ref = w[k].substr(0, w[k].find('/'));
                 char* end = nullptr;
@@ -163,9 +166,11 @@ ObjCheck checkObj(const std::string& text, const std::string& file) {
 // Serves MTL text to tinyobjloader from memory, so that the file read and checked is the one used.
 class MemoryMaterialReader : public tinyobj::MaterialReader {
   public:
-    explicit MemoryMaterialReader(std::map<std::string, std::string> texts) : texts_(std::move(texts)) {}
+    explicit MemoryMaterialReader(std::map<std::string, std::string> texts)
+        : texts_(std::move(texts)) {}
     bool operator()(const std::string& matId, std::vector<tinyobj::material_t>* materials,
-                    std::map<std::string, int>* matMap, std::string* warn, std::string* err) override {
+                    std::map<std::string, int>* matMap, std::string* warn,
+                    std::string* err) override {
         auto it = texts_.find(matId);
         if (it == texts_.end()) return false;
         std::istringstream is(it->second);
@@ -184,18 +189,21 @@ Scene buildScene(const std::string& objText, const std::string& file,
     if (objText.find_first_not_of(" \t\r\n") == std::string::npos)
         throw InputError(located(file, 0, "empty file: no vertices or faces"));
     ObjCheck check = checkObj(objText, file);
-    if (check.faces == 0) throw InputError(located(file, 0, "no faces ('f' lines): nothing to light"));
+    if (check.faces == 0)
+        throw InputError(located(file, 0, "no faces ('f' lines): nothing to light"));
 
     std::set<std::string> defined;
     for (auto& [line, lib] : check.mtllibs) {
         if (!mtlAvailable(lib))
-            throw InputError(located(file, line, "material library '" + mtlPathOf(lib) + "' not found or unreadable"));
+            throw InputError(located(
+                file, line, "material library '" + mtlPathOf(lib) + "' not found or unreadable"));
         auto names = checkMtl(mtlTexts.at(lib), mtlPathOf(lib));
         defined.insert(names.begin(), names.end());
     }
     for (auto& [line, name] : check.usedMaterials)
         if (!defined.count(name))
-            throw InputError(located(file, line, "material '" + name + "' is not defined in any MTL file"));
+            throw InputError(
+                located(file, line, "material '" + name + "' is not defined in any MTL file"));
 
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
@@ -210,7 +218,8 @@ Scene buildScene(const std::string& objText, const std::string& file,
     Scene scene;
     scene.name = fs::path(file).stem().string();
     for (auto& m : materials)
-        scene.addMaterial({m.name, {m.diffuse[0], m.diffuse[1], m.diffuse[2]},
+        scene.addMaterial({m.name,
+                           {m.diffuse[0], m.diffuse[1], m.diffuse[2]},
                            {m.emission[0], m.emission[1], m.emission[2]}});
     int fallback = -1; // a grey material for faces that name none
 
@@ -221,7 +230,8 @@ Scene buildScene(const std::string& objText, const std::string& file,
     int duplicates = 0;
     for (size_t si = 0; si < shapes.size(); ++si) {
         const auto& mesh = shapes[si].mesh;
-        std::string name = shapes[si].name.empty() ? "surface" + std::to_string(si) : shapes[si].name;
+        std::string name =
+            shapes[si].name.empty() ? "surface" + std::to_string(si) : shapes[si].name;
         size_t offset = 0;
         for (size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
             size_t n = mesh.num_face_vertices[f];
@@ -232,7 +242,8 @@ Scene buildScene(const std::string& objText, const std::string& file,
                 // the two parsers against ever disagreeing.
                 if (vi < 0 || 3 * size_t(vi) + 2 >= attrib.vertices.size())
                     throw InputError(located(file, 0, "face vertex index out of range"));
-                loop.push_back({attrib.vertices[3 * size_t(vi)], attrib.vertices[3 * size_t(vi) + 1],
+                loop.push_back({attrib.vertices[3 * size_t(vi)],
+                                attrib.vertices[3 * size_t(vi) + 1],
                                 attrib.vertices[3 * size_t(vi) + 2]});
             }
             offset += n;
@@ -240,7 +251,8 @@ Scene buildScene(const std::string& objText, const std::string& file,
             if (mat < 0) {
                 if (fallback < 0) {
                     fallback = scene.addMaterial({"default", {0.5, 0.5, 0.5}, {0, 0, 0}});
-                    scene.warnings.push_back("some faces name no material: they get grey rho = 0.5, E = 0");
+                    scene.warnings.push_back(
+                        "some faces name no material: they get grey rho = 0.5, E = 0");
                 }
                 mat = fallback;
             }
@@ -275,11 +287,13 @@ Scene buildScene(const std::string& objText, const std::string& file,
         scene.warnings.push_back(std::to_string(duplicates) + " duplicate face" +
                                  (duplicates > 1 ? "s" : "") + " dropped");
     if (scene.surfaces.empty())
-        throw InputError(located(file, 0, "every face is degenerate (zero area): nothing to light"));
+        throw InputError(
+            located(file, 0, "every face is degenerate (zero area): nothing to light"));
     bool emits = false;
     for (auto& s : scene.surfaces)
         if (glm::length(scene.materialOf(s).emission) > 0) emits = true;
-    if (!emits) scene.warnings.push_back("no surface emits light (no Ke > 0): the result will be black");
+    if (!emits)
+        scene.warnings.push_back("no surface emits light (no Ke > 0): the result will be black");
     try {
         scene.validate();
     } catch (const InputError& e) {

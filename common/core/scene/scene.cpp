@@ -94,7 +94,8 @@ void Scene::validate() const {
             }
         }
     }
-    if (surfaces.empty()) throw InputError("scene '" + name + "' has no surface with a non-zero area");
+    if (surfaces.empty())
+        throw InputError("scene '" + name + "' has no surface with a non-zero area");
 }
 
 Camera fitCamera(const Bounds& box, double fovYDegrees) {

@@ -30,8 +30,8 @@ struct Scene {
     std::string name;
     std::vector<Material> materials;
     std::vector<Surface> surfaces;
-    double metresPerUnit = 1;      // scene units to metres (the Cornell box is in mm: 0.001)
-    std::optional<Camera> camera;  // a published or chosen camera; else fitCamera(bounds())
+    double metresPerUnit = 1;     // scene units to metres (the Cornell box is in mm: 0.001)
+    std::optional<Camera> camera; // a published or chosen camera; else fitCamera(bounds())
     std::vector<std::string> warnings;
 
     const Material& materialOf(const Surface& s) const { return materials[size_t(s.material)]; }

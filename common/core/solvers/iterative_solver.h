@@ -1,8 +1,8 @@
 // The full-matrix iterative solvers of course step 7 share everything but the sweep itself:
 // they start from B = E, take the relative residual after each sweep, keep the history, and stop
 // below the tolerance or at the sweep limit. A solver derived from this says only how one sweep
-// updates B (core/solvers/gauss_seidel.h, core/solvers/jacobi.h): read those two side by side, they differ by
-// whether an element sees the values updated earlier in the same sweep.
+// updates B (core/solvers/gauss_seidel.h, core/solvers/jacobi.h): read those two side by side, they
+// differ by whether an element sees the values updated earlier in the same sweep.
 #pragma once
 
 #include "core/solvers/radiosity_system.h"

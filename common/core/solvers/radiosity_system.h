@@ -4,9 +4,9 @@
 // the assembly refused above a limit (progressive refinement needs no matrix).
 #pragma once
 
-#include "core/solvers/energy_balance.h"
 #include "core/formfactors/formfactor_row.h"
 #include "core/mesh/mesh.h"
+#include "core/solvers/energy_balance.h"
 #include "core/solvers/solver_progress.h"
 
 #include <cstdint>

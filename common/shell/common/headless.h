@@ -3,7 +3,7 @@
 // here and never name its provider. Each provider library defines makeHeadlessContext and
 // maxHeadlessSize once: rad_shell_offscreen with OSMesa (shell/offscreen/offscreen_context.cpp).
 // A second provider (EGL) is one more such file in its own library, never linked beside another
-// (the GL provider trap, DESIGN.md: two providers in one program and one draws nothing).
+// (the GL provider trap, docs/DESIGN.md §5: two providers in one program and one draws nothing).
 #pragma once
 
 #include "core/io/image.h"

@@ -1,7 +1,7 @@
 #include "shell/common/shell.h"
 
-#include "core/display/camera_matrices.h"
 #include "core/base/error.h"
+#include "core/display/camera_matrices.h"
 #include "gl/gl.h"
 
 #include <algorithm>

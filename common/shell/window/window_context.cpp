@@ -17,7 +17,8 @@ namespace {
 WindowOptions current;
 
 void noDisplayAndExit() {
-    std::fprintf(stderr, "%s: no display to open a window on (DISPLAY %s); run %s --out FILE.png instead\n",
+    std::fprintf(stderr,
+                 "%s: no display to open a window on (DISPLAY %s); run %s --out FILE.png instead\n",
                  current.program.c_str(), std::getenv("DISPLAY") ? "unreachable" : "is not set",
                  current.offscreenTwin.c_str());
     std::exit(2);
