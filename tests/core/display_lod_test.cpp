@@ -1,6 +1,6 @@
-// The display's level of detail (core/display/display_lod.h): what it draws must be the same surface as the
-// full mesh (same area, no crack, no overlap), carry the same flat-shaded power, merge only what
-// is small on the screen, and leave out what is out of view or seen from behind.
+// The display's level of detail (core/display/display_lod.h): what it draws must be the same
+// surface as the full mesh (same area, no crack, no overlap), carry the same flat-shaded power,
+// merge only what is small on the screen, and leave out what is out of view or seen from behind.
 #include "core/display/camera_matrices.h"
 #include "core/display/display_grids.h"
 #include "core/display/display_lod.h"

@@ -244,9 +244,9 @@ TEST(SceneRenderer, RefusesValuesOfTheWrongSize) {
     EXPECT_THROW(r.setVertexValues(std::vector<Rgb>(m.vertices.size() + 1)), std::invalid_argument);
 }
 
-// The level of detail for walking through large scenes (core/display/display_lod.h), as drawn: from the
-// cathedral's own camera (cathedral:12, 54k elements, many under a pixel far down the nave), the
-// image with blocks of up to 3 pixels merged must be the full image but for pixel-sized detail,
+// The level of detail for walking through large scenes (core/display/display_lod.h), as drawn: from
+// the cathedral's own camera (cathedral:12, 54k elements, many under a pixel far down the nave),
+// the image with blocks of up to 3 pixels merged must be the full image but for pixel-sized detail,
 // and must have no hole. (Outlines that skip their neighbours' corners leave 2 holes here.)
 TEST(SceneRenderer, LevelOfDetailDrawsTheSameSurfaceWithFewerTriangles) {
     const int w = 640, h = 360;
