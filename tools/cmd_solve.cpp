@@ -5,6 +5,7 @@
 #include "commands.h"
 
 #include "core/base/error.h"
+#include "core/base/stopwatch.h"
 #include "core/display/tonemap.h"
 #include "core/io/image.h"
 #include "core/io/ply.h"
@@ -20,7 +21,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -52,21 +52,10 @@ struct SolveArgs {
     bool quiet = false;
 };
 
-// Seconds since a start.
-class Clock {
-  public:
-    double seconds() const {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-
-  private:
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
 // The progress line on stderr: phase, done/total, residual or unshot fraction, elapsed time.
 class ProgressLine {
   public:
-    ProgressLine(bool quiet, const Clock& clock) : quiet_(quiet), clock_(clock) {}
+    ProgressLine(bool quiet, const Stopwatch& clock) : quiet_(quiet), clock_(clock) {}
     void operator()(const SolverProgress& p) {
         if (quiet_) return;
         const double now = clock_.seconds();
@@ -96,7 +85,7 @@ class ProgressLine {
 
   private:
     bool quiet_;
-    const Clock& clock_;
+    const Stopwatch& clock_;
     std::string phase_;
     double lastPrint_ = -1;
 };
@@ -389,7 +378,7 @@ void writeStats(const SolveArgs& args, const SolvePlan& plan, const Scene& scene
 }
 
 void runSolve(const SolveArgs& args) {
-    Clock clock;
+    Stopwatch clock;
     ProgressLine progress(args.quiet, clock);
 
     Scene scene = loadSceneArgument(args.scene);

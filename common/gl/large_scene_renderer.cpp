@@ -159,14 +159,8 @@ void LargeSceneRenderer::drawLevelOfDetailLines() const {
 
 ImageF renderRadiance(const LargeSceneRenderer& renderer, const Camera& camera, int width,
                       int height, const LargeSceneStyle& style) {
-    FloatTarget target(width, height);
-    target.bind();
-    renderer.drawRadiance(
-        clipFromWorld(camera, double(width) / height, depthRangeFor(camera, renderer.bounds())),
-        style);
-    ImageF img = target.read();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    return img;
+    return renderIntoFloatTarget(camera, renderer.bounds(), width, height,
+                                 [&](const glm::dmat4& m) { renderer.drawRadiance(m, style); });
 }
 
 } // namespace rad

@@ -358,16 +358,20 @@ ImageF FloatTarget::read() const {
     return img;
 }
 
-ImageF renderRadiance(const SceneRenderer& renderer, const Camera& camera, int width, int height,
-                      const SceneStyle& style) {
+ImageF renderIntoFloatTarget(const Camera& camera, const Bounds& bounds, int width, int height,
+                             const std::function<void(const glm::dmat4& clipFromWorld)>& draw) {
     FloatTarget target(width, height);
     target.bind();
-    renderer.drawRadiance(
-        clipFromWorld(camera, double(width) / height, depthRangeFor(camera, renderer.bounds())),
-        style);
+    draw(clipFromWorld(camera, double(width) / height, depthRangeFor(camera, bounds)));
     ImageF img = target.read();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return img;
+}
+
+ImageF renderRadiance(const SceneRenderer& renderer, const Camera& camera, int width, int height,
+                      const SceneStyle& style) {
+    return renderIntoFloatTarget(camera, renderer.bounds(), width, height,
+                                 [&](const glm::dmat4& m) { renderer.drawRadiance(m, style); });
 }
 
 Image8 renderImage(const SceneRenderer& renderer, const Camera& camera, int width, int height,

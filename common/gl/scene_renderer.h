@@ -22,6 +22,7 @@
 #include "core/mesh/mesh.h"
 #include "gl/gl.h"
 
+#include <functional>
 #include <vector>
 
 namespace rad {
@@ -125,6 +126,10 @@ class FloatTarget {
     int width_ = 0, height_ = 0;
 };
 
+// Draws one frame into a float target of width x height and reads it back: `draw` is given the
+// camera's clip-from-world matrix (depth range fitted to `bounds`). Rebinds framebuffer 0 after.
+ImageF renderIntoFloatTarget(const Camera& camera, const Bounds& bounds, int width, int height,
+                             const std::function<void(const glm::dmat4& clipFromWorld)>& draw);
 // The radiance B/pi seen by the camera, linear (for PFM). Rebinds framebuffer 0 afterwards.
 ImageF renderRadiance(const SceneRenderer& renderer, const Camera& camera, int width, int height,
                       const SceneStyle& style);

@@ -1,26 +1,11 @@
 #include "core/solvers/pipeline.h"
 
+#include "core/base/stopwatch.h"
 #include "core/solvers/matrix_solver.h"
 
-#include <chrono>
 #include <utility>
 
 namespace rad {
-
-namespace {
-
-// Seconds since it was made.
-class Stopwatch {
-  public:
-    double seconds() const {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-
-  private:
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
-} // namespace
 
 const char* methodName(SolveMethod method) {
     return method == SolveMethod::progressive   ? "progressive"
