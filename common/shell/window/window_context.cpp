@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 
 namespace rad {
 
@@ -22,6 +23,28 @@ void noDisplayAndExit() {
                  current.program.c_str(), std::getenv("DISPLAY") ? "unreachable" : "is not set",
                  current.offscreenTwin.c_str());
     std::exit(2);
+}
+
+// freeglut hands the title to X as a Latin-1 string (WM_NAME), so UTF-8 bytes would show as
+// "scÃ¨nes": decode the UTF-8 title, keep what Latin-1 has (the French accents), write dashes and
+// quotes as their ASCII forms and anything else as '?'.
+std::string latin1Title(const std::string& utf8) {
+    std::string out;
+    for (size_t i = 0; i < utf8.size();) {
+        const unsigned char c = static_cast<unsigned char>(utf8[i]);
+        const int length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : 4;
+        char32_t cp = length == 1 ? c : c & (0x3F >> (length - 1));
+        for (int k = 1; k < length && i + size_t(k) < utf8.size(); ++k)
+            cp = (cp << 6) | (static_cast<unsigned char>(utf8[i + size_t(k)]) & 0x3F);
+        i += size_t(length);
+        if (cp == U'\u2014' || cp == U'\u2013')
+            out += '-';
+        else if (cp == U'\u2019' || cp == U'\u2018')
+            out += '\'';
+        else
+            out += cp <= 0xFF ? char(cp) : '?';
+    }
+    return out;
 }
 
 // freeglut reports fatal errors through here, then exits: make that exit say what is wrong.
@@ -46,7 +69,7 @@ int openWindow(int& argc, char** argv, const WindowOptions& options) {
     glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
     glutInitWindowSize(options.width, options.height);
     glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
-    int id = glutCreateWindow(options.title.c_str());
+    int id = glutCreateWindow(latin1Title(options.title).c_str());
     try {
         GlInfo info = verifyContext(options.program + " (freeglut window)");
         (void)info;
