@@ -7,6 +7,7 @@
 #include "core/base/error.h"
 #include "core/display/tonemap.h"
 #include "core/io/image.h"
+#include "core/io/output_set.h"
 #include "core/io/ply.h"
 #include "core/io/text_parse.h"
 #include "core/mesh/display_mesh.h"
@@ -25,7 +26,6 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
-#include <unistd.h>
 
 namespace rad {
 
@@ -234,16 +234,20 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
     return p;
 }
 
-// Outputs are checked before the work, not after it.
-void checkOutputFolders(const SolveArgs& args) {
-    for (const std::string* path : {&args.image, &args.hdr, &args.stats, &args.exportPly})
-        if (!path->empty()) {
-            std::string dir =
-                path->find('/') == std::string::npos ? "." : path->substr(0, path->rfind('/') + 1);
-            if (dir.empty()) dir = "/";
-            if (access(dir.c_str(), W_OK) != 0)
-                throw InputError(*path + ": cannot write in folder '" + dir + "'");
-        }
+// Every output checked before the work, as one set: all written, or none
+struct Outputs {
+    OutputSet set;
+    std::optional<size_t> image, hdr, stats, ply;
+};
+
+void checkOutputs(const SolveArgs& args, Outputs& out) {
+    auto add = [&](const char* option, const std::string& path, std::optional<size_t>& slot) {
+        if (!path.empty()) slot = out.set.add(option, path);
+    };
+    add("--image", args.image, out.image);
+    add("--hdr", args.hdr, out.hdr);
+    add("--stats", args.stats, out.stats);
+    add("--export", args.exportPly, out.ply);
 }
 
 nlohmann::json rgbJson(const Rgb& c) {
@@ -331,7 +335,7 @@ CameraSurfaces cameraSurfaces(SceneRenderer& renderer, const DisplayMesh& displa
 }
 
 // The HDR radiance and the tone-mapped PNG; returns what the camera saw of each surface.
-CameraSurfaces writeImages(const SolveArgs& args, const SolvePlan& plan, const Scene& scene,
+CameraSurfaces writeImages(Outputs& out, const SolvePlan& plan, const Scene& scene,
                            const DisplayMesh& display, const Mesh& mesh,
                            const std::vector<Radiosity>& B, const std::vector<Radiosity>& vertexB,
                            double exposure) {
@@ -343,13 +347,13 @@ CameraSurfaces writeImages(const SolveArgs& args, const SolvePlan& plan, const S
     style.tonemap.exposure = exposure;
     ImageF radiance =
         renderRadiance(renderer, plan.camera, plan.size.width, plan.size.height, style);
-    if (!args.hdr.empty()) writePfm(args.hdr, radiance);
-    if (!args.image.empty()) writePng(args.image, tonemapImage(radiance, style.tonemap));
+    if (out.hdr) out.set.stage(*out.hdr, pfmBytes(radiance));
+    if (out.image) out.set.stage(*out.image, pngBytes(tonemapImage(radiance, style.tonemap)));
     return cameraSurfaces(renderer, display, plan, radiance, scene.surfaces.size());
 }
 
 // The JSON summary: the run's settings, the solution, the energy balance, per surface means.
-void writeStats(const SolveArgs& args, const SolvePlan& plan, const Scene& scene,
+void writeStats(Outputs& out, const SolveArgs& args, const SolvePlan& plan, const Scene& scene,
                 const SolvePipeline& pipeline, const nlohmann::json& seconds, double exposure,
                 const std::optional<CameraSurfaces>& seen) {
     const Mesh& mesh = pipeline.mesh();
@@ -385,7 +389,7 @@ void writeStats(const SolveArgs& args, const SolvePlan& plan, const Scene& scene
             j["surfaces"][k]["camera_pixels"] = seen->pixels[k];
             j["surfaces"][k]["camera_mean_radiance"] = rgbJson(seen->meanRadiance[k]);
         }
-    writeFileAtomically(args.stats, j.dump(2) + "\n");
+    out.set.stage(*out.stats, j.dump(2) + "\n");
 }
 
 void runSolve(const SolveArgs& args) {
@@ -395,7 +399,8 @@ void runSolve(const SolveArgs& args) {
     Scene scene = loadSceneArgument(args.scene);
     scene.validate();
     const SolvePlan plan = check(args, scene);
-    checkOutputFolders(args);
+    Outputs out;
+    checkOutputs(args, out);
 
     // The hemicube draws in a GL context: made before the rows, given back after them
     const auto context = makeHeadlessContext(64, 64);
@@ -434,13 +439,15 @@ void runSolve(const SolveArgs& args) {
     // T-vertices (adaptive) are drawn through: no pixel cracks
     const DisplayMesh display = conformingDisplayMesh(mesh);
     std::optional<CameraSurfaces> seen;
-    if (!args.image.empty() || !args.hdr.empty())
-        seen = writeImages(args, plan, scene, display, mesh, B, vertexB, exposure);
-    if (!args.exportPly.empty())
-        writePly(args.exportPly, display.mesh, display.vertexValues(vertexB, mesh), exposure);
+    if (out.image || out.hdr)
+        seen = writeImages(out, plan, scene, display, mesh, B, vertexB, exposure);
+    if (out.ply)
+        out.set.stage(*out.ply,
+                      plyText(display.mesh, display.vertexValues(vertexB, mesh), exposure));
     seconds["output"] = clock.seconds() - t0;
     seconds["total"] = clock.seconds();
-    if (!args.stats.empty()) writeStats(args, plan, scene, pipeline, seconds, exposure, seen);
+    if (out.stats) writeStats(out, args, plan, scene, pipeline, seconds, exposure, seen);
+    out.set.commit();
 
     if (!solver.converged())
         progress.note("warning: stopped after --max-iterations " +

@@ -2,16 +2,20 @@
 //   radiosity info SCENE | info --list      what a scene holds
 //   radiosity solve SCENE [options]          mesh, form factors, solve, image/HDR/PLY/stats
 //   radiosity formfactors SCENE [--method hemicube|analytic|montecarlo] ...  the matrix F[i][j]
-// Errors: one line naming what is wrong, a usage line for bad options, non-zero exit.
+// Errors: one line naming what is wrong, a usage line for bad options, non-zero exit; output lost
+// on a full or closed standard output is an error too (exit 1).
 #include "commands.h"
 
 #include "core/base/error.h"
+#include "core/io/output_set.h"
 #include "gl/context_check.h"
 
 #include <cstdio>
 #include <iostream>
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
     CLI::App app{"radiosity: batch radiosity for diffuse scenes (see README.md)", "radiosity"};
     app.require_subcommand(1);
     rad::addInfoCommand(app);
@@ -46,4 +50,18 @@ int main(int argc, char** argv) {
         return 4;
     }
     return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    int status = run(argc, argv);
+    // What was printed reached standard output, or the run failed
+    try {
+        rad::finishStandardOutput();
+    } catch (const rad::InputError& e) {
+        std::cerr << "radiosity: " << e.what() << "\n";
+        if (status == 0) status = 1;
+    }
+    return status;
 }

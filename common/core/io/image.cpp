@@ -7,14 +7,10 @@
 
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace rad {
-
-namespace fs = std::filesystem;
 
 void Image8::flipRows() {
     size_t row = size_t(width) * 4;
@@ -28,48 +24,25 @@ void Image8::flipRows() {
     }
 }
 
-void writeFileAtomically(const std::string& path, const std::string& bytes) {
-    fs::path target(path);
-    fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec))
-        throw InputError(path + ": folder '" + dir.string() + "' does not exist");
-    // A hidden name beside the target, unique to this process, so the rename is atomic.
-    std::string tmpName = ".";
-    tmpName += target.filename().string();
-    tmpName += ".tmp";
-    tmpName += std::to_string(getpid());
-    fs::path tmp = dir / tmpName;
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw InputError(path + ": cannot write in folder '" + dir.string() + "'");
-        out.write(bytes.data(), std::streamsize(bytes.size()));
-        out.flush();
-        if (!out) {
-            out.close();
-            fs::remove(tmp, ec);
-            throw InputError(path + ": write failed (disk full?)");
-        }
-    }
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw InputError(path + ": cannot replace the file: " + ec.message());
-    }
-}
-
 namespace {
 void appendBytes(void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
 }
 } // namespace
 
-void writePng(const std::string& path, const Image8& image) {
+std::string pngBytes(const Image8& image) {
     std::string bytes;
     if (!stbi_write_png_to_func(appendBytes, &bytes, image.width, image.height, 4,
                                 image.rgba.data(), image.width * 4))
-        throw InputError(path + ": PNG encoding failed");
-    writeFileAtomically(path, bytes);
+        throw InputError("PNG encoding failed");
+    return bytes;
+}
+
+void writePng(const std::string& path, const Image8& image) {
+    OutputSet one;
+    const size_t slot = one.add("", path);
+    one.stage(slot, pngBytes(image));
+    one.commit();
 }
 
 Image8 readPng(const std::string& path) {
@@ -84,7 +57,7 @@ Image8 readPng(const std::string& path) {
 }
 
 // PFM: "PF\n<w> <h>\n<scale>\n" then float RGB rows bottom to top; negative scale = little endian.
-void writePfm(const std::string& path, const ImageF& image) {
+std::string pfmBytes(const ImageF& image) {
     std::ostringstream os;
     os << "PF\n" << image.width << ' ' << image.height << "\n-1.0\n";
     std::string bytes = os.str();
@@ -92,7 +65,14 @@ void writePfm(const std::string& path, const ImageF& image) {
     for (int y = image.height - 1; y >= 0; --y)
         bytes.append(reinterpret_cast<const char*>(&image.rgb[size_t(y) * row]),
                      row * sizeof(float));
-    writeFileAtomically(path, bytes);
+    return bytes;
+}
+
+void writePfm(const std::string& path, const ImageF& image) {
+    OutputSet one;
+    const size_t slot = one.add("", path);
+    one.stage(slot, pfmBytes(image));
+    one.commit();
 }
 
 ImageF readPfm(const std::string& path) {

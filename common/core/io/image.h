@@ -1,7 +1,9 @@
 // Images: 8-bit RGBA for PNG, linear float RGB for PFM (HDR: radiance B/pi, per docs/DESIGN.md §4).
-// Rows run top to bottom in memory. Writes go to a temporary file renamed at the end, so a
-// failure never leaves a half-written image.
+// Rows run top to bottom in memory. Writes go through an OutputSet (core/io/output_set.h): a
+// temporary file renamed at the end, so a failure never leaves a half-written image.
 #pragma once
+
+#include "core/io/output_set.h"
 
 #include <cstdint>
 #include <string>
@@ -34,13 +36,14 @@ struct ImageF {
     }
 };
 
+// The bytes of the files, for an OutputSet.
+std::string pngBytes(const Image8& image);
+std::string pfmBytes(const ImageF& image);
+
 // Each throws InputError naming the path on failure.
 void writePng(const std::string& path, const Image8& image);
 Image8 readPng(const std::string& path);
 void writePfm(const std::string& path, const ImageF& image);
 ImageF readPfm(const std::string& path);
-
-// Writes bytes to path through a temporary file in the same folder and a rename.
-void writeFileAtomically(const std::string& path, const std::string& bytes);
 
 } // namespace rad

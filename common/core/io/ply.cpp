@@ -1,7 +1,7 @@
 #include "core/io/ply.h"
 
 #include "core/display/tonemap.h"
-#include "core/io/image.h"
+#include "core/io/output_set.h"
 
 #include <algorithm>
 #include <cmath>

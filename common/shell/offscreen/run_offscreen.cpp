@@ -2,6 +2,8 @@
 // [--lang fr|en] replays the keys through the shell's handler, draws one frame, writes it.
 // Exit status: 0 written, 1 a file could not be written, 2 bad options or keys, 3 no GL context.
 #include "core/base/error.h"
+#include "core/io/image.h"
+#include "core/io/output_set.h"
 #include "shell/common/headless.h"
 #include "shell/common/options.h"
 #include "shell/common/shell.h"
@@ -25,6 +27,9 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         return 0;
     }
     try {
+        // The output checked before the work
+        OutputSet out;
+        const size_t png = out.add("--out", options.out);
         const auto context = makeHeadlessContext(options.width, options.height);
         Shell shell(make(), program, options.language, true);
         shell.start(options.width, options.height);
@@ -41,7 +46,8 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         shell.render();
         glFinish();
         checkGlError("offscreen frame");
-        writePng(options.out, context->readPixels());
+        out.stage(png, pngBytes(context->readPixels()));
+        out.commit();
         return 0;
     } catch (const GlContextError& e) {
         std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
