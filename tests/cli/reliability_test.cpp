@@ -322,3 +322,27 @@ TEST(Outputs, AFullStandardOutputIsAnError) {
     auto s = runCommand(twoSquares + "--stats - >/dev/full");
     EXPECT_EQ(s.status, 1) << s.err;
 }
+
+TEST(Outputs, ConcurrentRunsLeaveOneRunsSetWhole) {
+    // Two runs of different meshes into the same files: the PLY's faces and the JSON's element
+    // count come from one run (the renames of a set hold its folder's lock)
+    std::string o = outDir("out-concurrent");
+    for (int round = 0; round < 8; ++round) {
+        pid_t pids[2];
+        int k = 0;
+        for (const char* size : {"0.5", "0.25"})
+            pids[k++] = startCommand(exe + " solve two-squares --quiet --element-size " + size +
+                                     " --export " + o + "c.ply --stats " + o + "c.json");
+        for (pid_t pid : pids) {
+            int status = 0;
+            waitpid(pid, &status, 0);
+            EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+        }
+        const std::string ply = slurp(o + "c.ply"), json = slurp(o + "c.json");
+        std::smatch faces, elements;
+        ASSERT_TRUE(std::regex_search(ply, faces, std::regex("element face (\\d+)")));
+        ASSERT_TRUE(std::regex_search(json, elements, std::regex("\"elements\": (\\d+)")));
+        EXPECT_EQ(faces[1].str(), elements[1].str()) << "round " << round;
+    }
+    EXPECT_TRUE(tempsIn(o).empty());
+}
