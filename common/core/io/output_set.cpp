@@ -147,19 +147,19 @@ void writeAll(int fd, const std::string& bytes, const std::string& what) {
 class FolderLocks {
   public:
     explicit FolderLocks(std::vector<std::string> folders) {
-        std::vector<std::pair<std::pair<dev_t, ino_t>, int>> open;
+        std::vector<std::pair<std::pair<dev_t, ino_t>, int>> found;
         for (const std::string& f : folders) {
-            const int fd = ::open(f.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+            const int fd = open(f.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
             struct stat st {};
             if (fd < 0) continue; // best effort: the renames still happen
             if (fstat(fd, &st) != 0) {
                 close(fd);
                 continue;
             }
-            open.push_back({{st.st_dev, st.st_ino}, fd});
+            found.push_back({{st.st_dev, st.st_ino}, fd});
         }
-        std::sort(open.begin(), open.end());
-        for (auto& [id, fd] : open) {
+        std::sort(found.begin(), found.end());
+        for (auto& [id, fd] : found) {
             if (!fds_.empty() && id == last_) {
                 close(fd); // the same folder spelt twice
                 continue;
