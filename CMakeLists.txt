@@ -41,7 +41,6 @@ endif()
 # Dependencies: Debian packages only.
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
-find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)

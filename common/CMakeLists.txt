@@ -9,7 +9,7 @@ file(GLOB_RECURSE RAD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(rad_core STATIC ${RAD_CORE_SOURCES})
 target_include_directories(rad_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rad_core PUBLIC rad_options glm::glm
-                               PRIVATE tinyobjloader::tinyobjloader_double PkgConfig::STB)
+                               PRIVATE PkgConfig::STB)
 target_compile_definitions(rad_core PUBLIC GLM_FORCE_CXX17)
 
 file(GLOB RAD_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)

@@ -179,8 +179,8 @@ const BuiltinScene* findBuiltinScene(const std::string& name) {
 
 Scene loadSceneArgument(const std::string& arg) {
     namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::exists(arg, ec)) return loadObj(arg);
+    // Built-in names win: a folder or file named "cornell" in the working directory must not
+    // change what "cornell" means.
     if (auto large = largeSceneArgument(arg)) { // cathedral[:BAYS], factory[:SPANS]
         large->validate();
         return *large;
@@ -190,6 +190,8 @@ Scene loadSceneArgument(const std::string& arg) {
         s.validate();
         return s;
     }
+    std::error_code ec;
+    if (fs::status(arg, ec).type() != fs::file_type::not_found) return loadObj(arg);
     std::string names;
     for (auto& b : builtinScenes()) names += (names.empty() ? "" : ", ") + b.name;
     throw InputError(

@@ -20,8 +20,10 @@ const std::vector<BuiltinScene>& builtinScenes();
 // Returns nullptr when no built-in scene has that name.
 const BuiltinScene* findBuiltinScene(const std::string& name);
 
-// A scene argument: an existing path to an .obj file wins; else the name of a built-in scene.
-// Throws InputError naming the argument when it is neither.
+// A scene argument: the name of a built-in scene (cornell, cathedral:12, ...) always means the
+// built-in, whatever the working directory holds; anything else is a path to an .obj file
+// (write ./cornell to read a file of a built-in's name). Throws InputError naming the argument
+// when it is neither.
 Scene loadSceneArgument(const std::string& arg);
 
 Scene cornellBox();           // Cornell University's published box, millimetres

@@ -1,18 +1,19 @@
 #include "core/scene/obj_loader.h"
 
 #include "core/base/error.h"
+#include "core/io/text_file.h"
+#include "core/io/utf8.h"
 
-#include <tiny_obj_loader.h>
-
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
-#include <sstream>
+#include <string_view>
 
 namespace rad {
 
@@ -21,13 +22,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double largestCoordinate = 1e9; // beyond this, single-precision GL loses the scene
+constexpr size_t largestFace = 10000;     // vertices of one face: the simplicity test is n²
 
-std::vector<std::string> splitWords(const std::string& line) {
-    std::vector<std::string> w;
-    std::istringstream is(line);
-    for (std::string t; is >> t;) w.push_back(t);
-    return w;
-}
+using Words = std::vector<std::string>;
 
 // Parses a whole word as a number; false on anything else (empty, trailing junk, overflow).
 bool parseNumber(const std::string& word, double& out) {
@@ -38,67 +35,84 @@ bool parseNumber(const std::string& word, double& out) {
     return end != s && *end == '\0';
 }
 
-// Reads a file's text; a missing file, a directory or an unreadable one is an InputError.
-std::string readText(const std::string& path, const std::string& what) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) throw InputError(path + ": " + what + " not found");
-    if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not " + what);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open " + what + " for reading");
-    std::ostringstream os;
-    os << in.rdbuf();
-    if (in.bad()) throw InputError(path + ": read error");
-    return os.str();
+// The words after the keyword, joined by one space: a name ("newmtl my lamp" is "my lamp").
+std::string nameOf(const Words& w) {
+    std::string name;
+    for (size_t k = 1; k < w.size(); ++k) name += (k > 1 ? " " : "") + w[k];
+    return name;
 }
 
-// Calls fn(lineNumber, words) for every non-empty line, comments removed. Binary data (a NUL
-// byte or other control characters) is an error at its line.
-void forEachLine(const std::string& text, const std::string& file,
-                 const std::function<void(int, const std::vector<std::string>&)>& fn) {
-    std::istringstream is(text);
-    std::string line;
+// The one reading of a text file, for every statement: a UTF-8 byte-order mark is skipped;
+// "\n", "\r\n" and a lone "\r" each end a line; '#' starts a comment; words are separated by
+// spaces and tabs. Calls fn(lineNumber, words) for every line with words. Control characters
+// (binary data) and bytes that are not UTF-8 are errors at their line.
+void forEachLine(std::string_view text, const std::string& file,
+                 const std::function<void(int, const Words&)>& fn) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
     int number = 0;
-    while (std::getline(is, line)) {
+    size_t pos = 0;
+    while (pos < text.size()) {
+        size_t end = text.find_first_of("\r\n", pos);
+        if (end == std::string_view::npos) end = text.size();
+        std::string_view line = text.substr(pos, end - pos);
+        pos = end;
+        if (pos < text.size() && text[pos] == '\r') ++pos;
+        if (pos < text.size() && text[pos] == '\n') ++pos;
         ++number;
         for (unsigned char c : line)
-            if (c == 0 || (c < 32 && c != '\t' && c != '\r'))
+            if (c < 32 && c != '\t')
                 throw InputError(
                     located(file, number, "binary data: this is not a text OBJ/MTL file"));
-        if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
-        auto words = splitWords(line);
+        if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+        if (size_t bad = invalidUtf8At(line); bad != std::string_view::npos) {
+            char msg[160];
+            std::snprintf(msg, sizeof msg,
+                          "byte 0x%02X at column %zu is not UTF-8 (text must be UTF-8; "
+                          "save the file as UTF-8)",
+                          unsigned((unsigned char)line[bad]), bad + 1);
+            throw InputError(located(file, number, msg));
+        }
+        Words words;
+        for (size_t k = 0; k < line.size();) {
+            size_t start = line.find_first_not_of(" \t", k);
+            if (start == std::string_view::npos) break;
+            size_t stop = std::min(line.find_first_of(" \t", start), line.size());
+            words.emplace_back(line.substr(start, stop - start));
+            k = stop;
+        }
         if (!words.empty()) fn(number, words);
     }
 }
 
-// The MTL rules: Kd in [0,1) (rho >= 1 makes the system diverge), Ke >= 0, all finite.
-// Returns the names of the materials defined.
-std::set<std::string> checkMtl(const std::string& text, const std::string& file) {
-    std::set<std::string> names;
-    std::string current;
-    forEachLine(text, file, [&](int line, const std::vector<std::string>& w) {
+// The materials of one MTL text. Kd in [0,1) (rho >= 1 makes the system diverge), Ke >= 0,
+// all finite; other statements do not enter the physics.
+void readMtl(const std::string& text, const std::string& file, std::vector<Material>& out) {
+    int current = -1;
+    forEachLine(text, file, [&](int line, const Words& w) {
         auto where = [&](const std::string& m) { return InputError(located(file, line, m)); };
         if (w[0] == "newmtl") {
             if (w.size() < 2) throw where("'newmtl' needs a material name");
-            current = w[1];
-            names.insert(current);
+            out.push_back({nameOf(w), {0, 0, 0}, {0, 0, 0}});
+            current = int(out.size()) - 1;
             return;
         }
-        if (w[0] != "Kd" && w[0] != "Ke") return; // other statements do not enter the physics
-        if (current.empty()) throw where("'" + w[0] + "' before any 'newmtl'");
+        if (w[0] != "Kd" && w[0] != "Ke") return;
+        if (current < 0) throw where("'" + w[0] + "' before any 'newmtl'");
         if (w.size() < 4) throw where("'" + w[0] + "' needs three numbers (r g b)");
+        Material& m = out[size_t(current)];
         for (int c = 1; c <= 3; ++c) {
             double x;
             if (!parseNumber(w[size_t(c)], x) || !std::isfinite(x))
                 throw where("'" + w[0] + "': '" + w[size_t(c)] + "' is not a finite number");
             if (w[0] == "Kd" && (x < 0 || x >= 1))
-                throw where("material '" + current + "': reflectance Kd " + w[size_t(c)] +
+                throw where("material '" + m.name + "': reflectance Kd " + w[size_t(c)] +
                             " is outside [0, 1) (rho >= 1 makes the radiosity system diverge)");
             if (w[0] == "Ke" && x < 0)
-                throw where("material '" + current + "': emission Ke " + w[size_t(c)] +
+                throw where("material '" + m.name + "': emission Ke " + w[size_t(c)] +
                             " is negative (E >= 0 in W/m^2)");
+            (w[0] == "Kd" ? m.rho : m.emission)[c - 1] = x;
         }
     });
-    return names;
 }
 
 const std::set<std::string> knownStatements = {
@@ -108,23 +122,55 @@ const std::set<std::string> knownStatements = {
     "scrv",       "sp",        "end",   "bevel", "c_interp", "d_interp", "lod",
     "shadow_obj", "trace_obj", "bmat",  "step",  "maplib",   "usemap"};
 
-struct ObjCheck {
-    std::vector<std::pair<int, std::string>> usedMaterials; // (line, name)
-    std::vector<std::pair<int, std::string>> mtllibs;
-    int faces = 0;
+struct ObjFace {
+    int line = 0;
+    int shape = 0;              // index into ObjText::shapes
+    std::string material;       // the 'usemtl' in force; empty: none
+    std::vector<long> vertices; // 0-based
 };
 
-// Checks everything tinyobjloader would accept silently: malformed numbers, out-of-range or zero
-// indices, faces with fewer than 3 vertices, non-finite or huge coordinates, unknown statements.
-ObjCheck checkObj(const std::string& text, const std::string& file) {
-    ObjCheck out;
-    long vertices = 0;
-    forEachLine(text, file, [&](int line, const std::vector<std::string>& w) {
+struct ObjShape {
+    std::string name; // from 'o' or 'g'; empty: none
+    bool hasFaces = false;
+    bool hasOther = false; // 'l' or 'p' elements
+};
+
+// The OBJ as read: vertices, faces with their name and material, the material libraries.
+struct ObjText {
+    std::vector<point3> vertices;
+    std::vector<ObjFace> faces;
+    std::vector<ObjShape> shapes{1};
+    std::vector<std::pair<int, std::string>> usedMaterials; // (line, name)
+    std::vector<std::pair<int, std::string>> mtllibs;
+};
+
+// One integer of a face vertex "v/vt/vn": false when it is not a whole integer.
+bool parseIndex(const std::string& text, long& out) {
+    char* end = nullptr;
+    errno = 0;
+    out = std::strtol(text.c_str(), &end, 10);
+    return !text.empty() && *end == '\0' && errno != ERANGE;
+}
+
+// Reads the OBJ statements the suite uses and refuses what it cannot read right: malformed
+// numbers, zero or out-of-range indices, faces of fewer than 3 vertices, non-finite or huge
+// coordinates, unknown statements.
+ObjText readObj(const std::string& text, const std::string& file) {
+    ObjText out;
+    std::string material;
+    auto newShape = [&](const Words& w, bool keepWithOther) {
+        const ObjShape& cur = out.shapes.back();
+        // An unnamed shape is named by its place among those kept: keep the count exact.
+        if (!(cur.hasFaces || (keepWithOther && cur.hasOther))) out.shapes.pop_back();
+        out.shapes.push_back({nameOf(w)});
+    };
+    forEachLine(text, file, [&](int line, const Words& w) {
         auto where = [&](const std::string& m) { return InputError(located(file, line, m)); };
         const std::string& key = w[0];
         if (!knownStatements.count(key)) throw where("unknown statement '" + key + "'");
         if (key == "v") {
             if (w.size() < 4) throw where("a vertex needs three coordinates (v x y z)");
+            double xyz[3];
             for (size_t c = 1; c < w.size() && c <= 4; ++c) {
                 double x;
                 if (!parseNumber(w[c], x)) throw where("'" + w[c] + "' is not a number");
@@ -132,29 +178,55 @@ ObjCheck checkObj(const std::string& text, const std::string& file) {
                     throw where("vertex coordinate '" + w[c] + "' is not finite");
                 if (c <= 3 && std::abs(x) > largestCoordinate)
                     throw where("vertex coordinate " + w[c] + " is too large (limit 1e9)");
+                if (c <= 3) xyz[c - 1] = x;
             }
-            ++vertices;
+            out.vertices.push_back({xyz[0], xyz[1], xyz[2]});
         } else if (key == "f") {
             if (w.size() < 4)
                 throw where("a face needs at least 3 vertices, this one has " +
                             std::to_string(w.size() - 1));
+            if (w.size() - 1 > largestFace)
+                throw where("a face of " + std::to_string(w.size() - 1) +
+                            " vertices is more than the limit of " + std::to_string(largestFace));
+            ObjFace face{line, int(out.shapes.size()) - 1, material, {}};
+            long count = long(out.vertices.size());
             for (size_t k = 1; k < w.size(); ++k) {
-                std::string ref = w[k].substr(0, w[k].find('/'));
-                char* end = nullptr;
-                errno = 0;
-                long index = std::strtol(ref.c_str(), &end, 10);
-                if (ref.empty() || *end != '\0' || errno == ERANGE)
-                    throw where("face vertex '" + w[k] + "' is not an index");
+                std::string parts[3];
+                size_t n = 0;
+                for (size_t start = 0;; ++n) {
+                    size_t slash = w[k].find('/', start);
+                    if (n < 3) parts[n] = w[k].substr(start, slash - start);
+                    if (slash == std::string::npos) break;
+                    start = slash + 1;
+                }
+                long index = 0, other = 0;
+                if (n > 2 || !parseIndex(parts[0], index) ||
+                    (!parts[1].empty() && !parseIndex(parts[1], other)) ||
+                    (!parts[2].empty() && !parseIndex(parts[2], other)))
+                    throw where("face vertex '" + w[k] +
+                                "' is not an index (the forms are v, v/vt, v//vn, v/vt/vn)");
                 if (index == 0) throw where("face vertex index 0: OBJ indices start at 1");
-                long resolved = index > 0 ? index : vertices + 1 + index;
-                if (resolved < 1 || resolved > vertices)
-                    throw where("face vertex index " + ref + " is out of range (" +
-                                std::to_string(vertices) + " vertices defined so far)");
+                for (int p = 1; p <= 2; ++p)
+                    if (!parts[p].empty() && std::strtol(parts[p].c_str(), nullptr, 10) == 0)
+                        throw where("face vertex '" + w[k] +
+                                    "': " + (p == 1 ? "texture" : "normal") +
+                                    " index 0: OBJ indices start at 1");
+                long resolved = index > 0 ? index : count + 1 + index;
+                if (resolved < 1 || resolved > count)
+                    throw where("face vertex index " + parts[0] + " is out of range (" +
+                                std::to_string(count) + " vertices defined so far)");
+                face.vertices.push_back(resolved - 1);
             }
-            ++out.faces;
+            out.shapes.back().hasFaces = true;
+            out.faces.push_back(std::move(face));
+        } else if (key == "l" || key == "p") {
+            out.shapes.back().hasOther = true;
+        } else if (key == "o" || key == "g") {
+            newShape(w, key == "o");
         } else if (key == "usemtl") {
             if (w.size() < 2) throw where("'usemtl' needs a material name");
-            out.usedMaterials.push_back({line, w[1]});
+            material = nameOf(w);
+            out.usedMaterials.push_back({line, material});
         } else if (key == "mtllib") {
             if (w.size() < 2) throw where("'mtllib' needs a file name");
             for (size_t k = 1; k < w.size(); ++k) out.mtllibs.push_back({line, w[k]});
@@ -163,64 +235,95 @@ ObjCheck checkObj(const std::string& text, const std::string& file) {
     return out;
 }
 
-// Serves MTL text to tinyobjloader from memory, so that the file read and checked is the one used.
-class MemoryMaterialReader : public tinyobj::MaterialReader {
-  public:
-    explicit MemoryMaterialReader(std::map<std::string, std::string> texts)
-        : texts_(std::move(texts)) {}
-    bool operator()(const std::string& matId, std::vector<tinyobj::material_t>* materials,
-                    std::map<std::string, int>* matMap, std::string* warn,
-                    std::string* err) override {
-        auto it = texts_.find(matId);
-        if (it == texts_.end()) return false;
-        std::istringstream is(it->second);
-        tinyobj::LoadMtl(matMap, materials, &is, warn, err);
-        return true;
+// A face that touches or crosses itself (a hole given in bridged "keyhole" form, a bow tie)
+// has no single area the mesher can keep: refused. Checked in the face's plane, edges that
+// are not neighbours must stay apart; neighbours must not fold back onto each other.
+void checkSimple(const std::vector<point3>& loop, const std::string& file, int line) {
+    vec3 n = newellNormal(loop);
+    Bounds b;
+    for (auto& v : loop) b.add(v);
+    double size = b.diagonal();
+    if (!(glm::length(n) / 2 > 1e-12 * size * size)) return; // degenerate: dropped later
+    int axis = std::abs(n.x) > std::abs(n.y) ? (std::abs(n.x) > std::abs(n.z) ? 0 : 2)
+                                             : (std::abs(n.y) > std::abs(n.z) ? 1 : 2);
+    std::vector<glm::dvec2> p;
+    for (auto& v : loop) {
+        glm::dvec2 q = axis == 0   ? glm::dvec2(v.y, v.z)
+                       : axis == 1 ? glm::dvec2(v.z, v.x)
+                                   : glm::dvec2(v.x, v.y);
+        if (p.empty() || q != p.back()) p.push_back(q);
     }
-
-  private:
-    std::map<std::string, std::string> texts_;
-};
+    while (p.size() > 1 && p.front() == p.back()) p.pop_back();
+    size_t m = p.size();
+    if (m < 3) return;
+    double eps = 1e-9 * size;
+    auto cross = [](glm::dvec2 a, glm::dvec2 c) { return a.x * c.y - a.y * c.x; };
+    auto pointSegment = [](glm::dvec2 q, glm::dvec2 a, glm::dvec2 c) {
+        glm::dvec2 d = c - a;
+        double t = std::clamp(glm::dot(q - a, d) / glm::dot(d, d), 0.0, 1.0);
+        return glm::length(q - (a + t * d));
+    };
+    auto segments = [&](glm::dvec2 a, glm::dvec2 c, glm::dvec2 e, glm::dvec2 f) {
+        double d1 = cross(c - a, e - a), d2 = cross(c - a, f - a);
+        double d3 = cross(f - e, a - e), d4 = cross(f - e, c - e);
+        if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) &&
+            ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+            return 0.0;
+        return std::min({pointSegment(a, e, f), pointSegment(c, e, f), pointSegment(e, a, c),
+                         pointSegment(f, a, c)});
+    };
+    auto refuse = [&] {
+        throw InputError(located(file, line,
+                                 "the face touches or crosses itself: give a polygon with a hole "
+                                 "as simple polygons, not in bridged (keyhole) form"));
+    };
+    for (size_t i = 0; i < m; ++i) {
+        glm::dvec2 a = p[i], c = p[(i + 1) % m], e = p[(i + 2) % m];
+        // Neighbours fold back when the corner between them turns by 180 degrees.
+        if (std::abs(cross(c - a, e - c)) <= eps * glm::length(c - a) && glm::dot(c - a, e - c) < 0)
+            refuse();
+        for (size_t j = i + 2; j < m; ++j) {
+            if (i == 0 && j == m - 1) continue; // neighbours through vertex 0
+            if (segments(a, c, p[j], p[(j + 1) % m]) <= eps) refuse();
+        }
+    }
+}
 
 Scene buildScene(const std::string& objText, const std::string& file,
-                 const std::map<std::string, std::string>& mtlTexts,
-                 const std::function<std::string(const std::string&)>& mtlPathOf,
-                 const std::function<bool(const std::string&)>& mtlAvailable) {
+                 const std::function<const std::string*(const std::string&)>& mtlTextOf,
+                 const std::function<std::string(const std::string&)>& mtlPathOf) {
     if (objText.find_first_not_of(" \t\r\n") == std::string::npos)
         throw InputError(located(file, 0, "empty file: no vertices or faces"));
-    ObjCheck check = checkObj(objText, file);
-    if (check.faces == 0)
+    ObjText obj = readObj(objText, file);
+    if (obj.faces.empty())
         throw InputError(located(file, 0, "no faces ('f' lines): nothing to light"));
 
-    std::set<std::string> defined;
-    for (auto& [line, lib] : check.mtllibs) {
-        if (!mtlAvailable(lib))
+    // Every library is read, each once, before any name is looked up.
+    std::vector<Material> materials;
+    std::set<std::string> read;
+    for (auto& [line, lib] : obj.mtllibs) {
+        if (!read.insert(lib).second) continue;
+        const std::string* text = mtlTextOf(lib);
+        if (!text)
             throw InputError(located(
                 file, line, "material library '" + mtlPathOf(lib) + "' not found or unreadable"));
-        auto names = checkMtl(mtlTexts.at(lib), mtlPathOf(lib));
-        defined.insert(names.begin(), names.end());
+        readMtl(*text, mtlPathOf(lib), materials);
     }
-    for (auto& [line, name] : check.usedMaterials)
-        if (!defined.count(name))
+    Scene scene;
+    // The file name is bytes: a name that is not UTF-8 is shown with U+FFFD in its place.
+    scene.name = sanitizeUtf8(fs::path(file).stem().string());
+    std::map<std::string, int> materialIndex; // the first definition of a name wins
+    for (auto& m : materials) materialIndex.emplace(m.name, scene.addMaterial(m));
+    for (auto& [line, name] : obj.usedMaterials)
+        if (!materialIndex.count(name))
             throw InputError(
                 located(file, line, "material '" + name + "' is not defined in any MTL file"));
 
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> materials;
-    std::string warn, err;
-    std::istringstream objStream(objText);
-    MemoryMaterialReader reader(mtlTexts);
-    bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &objStream, &reader,
-                               /*triangulate=*/false);
-    if (!ok) throw InputError(located(file, 0, "cannot parse: " + err));
-
-    Scene scene;
-    scene.name = fs::path(file).stem().string();
-    for (auto& m : materials)
-        scene.addMaterial({m.name,
-                           {m.diffuse[0], m.diffuse[1], m.diffuse[2]},
-                           {m.emission[0], m.emission[1], m.emission[2]}});
+    // Unnamed shapes are named by their place among the shapes kept.
+    std::vector<std::string> shapeNames;
+    for (size_t si = 0; si < obj.shapes.size(); ++si)
+        shapeNames.push_back(obj.shapes[si].name.empty() ? "surface" + std::to_string(si)
+                                                         : obj.shapes[si].name);
     int fallback = -1; // a grey material for faces that name none
 
     // One surface per (name, material); faces with the same name and material are merged.
@@ -228,49 +331,33 @@ Scene buildScene(const std::string& objText, const std::string& file,
     std::vector<std::pair<std::string, int>> order;
     std::set<std::vector<double>> seen; // to drop exact duplicate polygons
     int duplicates = 0;
-    for (size_t si = 0; si < shapes.size(); ++si) {
-        const auto& mesh = shapes[si].mesh;
-        std::string name =
-            shapes[si].name.empty() ? "surface" + std::to_string(si) : shapes[si].name;
-        size_t offset = 0;
-        for (size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
-            size_t n = mesh.num_face_vertices[f];
-            std::vector<point3> loop;
-            for (size_t k = 0; k < n; ++k) {
-                int vi = mesh.indices[offset + k].vertex_index;
-                // The line check above agrees with tinyobjloader on every index; this guards
-                // the two parsers against ever disagreeing.
-                if (vi < 0 || 3 * size_t(vi) + 2 >= attrib.vertices.size())
-                    throw InputError(located(file, 0, "face vertex index out of range"));
-                loop.push_back({attrib.vertices[3 * size_t(vi)],
-                                attrib.vertices[3 * size_t(vi) + 1],
-                                attrib.vertices[3 * size_t(vi) + 2]});
+    for (auto& face : obj.faces) {
+        std::vector<point3> loop;
+        for (long vi : face.vertices) loop.push_back(obj.vertices[size_t(vi)]);
+        checkSimple(loop, file, face.line);
+        int mat = face.material.empty() ? -1 : materialIndex.at(face.material);
+        if (mat < 0) {
+            if (fallback < 0) {
+                fallback = scene.addMaterial({"default", {0.5, 0.5, 0.5}, {0, 0, 0}});
+                scene.warnings.push_back(
+                    "some faces name no material: they get grey rho = 0.5, E = 0");
             }
-            offset += n;
-            int mat = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
-            if (mat < 0) {
-                if (fallback < 0) {
-                    fallback = scene.addMaterial({"default", {0.5, 0.5, 0.5}, {0, 0, 0}});
-                    scene.warnings.push_back(
-                        "some faces name no material: they get grey rho = 0.5, E = 0");
-                }
-                mat = fallback;
-            }
-            // The same polygon twice (same vertex cycle) would z-fight in every hemicube.
-            std::vector<double> key;
-            auto start = std::min_element(loop.begin(), loop.end(), [](auto& a, auto& b) {
-                return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
-            });
-            std::rotate(loop.begin(), start, loop.end());
-            for (auto& p : loop) key.insert(key.end(), {p.x, p.y, p.z});
-            if (!seen.insert(key).second) {
-                ++duplicates;
-                continue;
-            }
-            auto g = std::make_pair(name, mat);
-            if (!groups.count(g)) order.push_back(g);
-            groups[g].push_back(loop);
+            mat = fallback;
         }
+        // The same polygon twice (same vertex cycle) would z-fight in every hemicube.
+        std::vector<double> key;
+        auto start = std::min_element(loop.begin(), loop.end(), [](auto& a, auto& b) {
+            return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+        });
+        std::rotate(loop.begin(), start, loop.end());
+        for (auto& p : loop) key.insert(key.end(), {p.x, p.y, p.z});
+        if (!seen.insert(key).second) {
+            ++duplicates;
+            continue;
+        }
+        auto g = std::make_pair(shapeNames[size_t(face.shape)], mat);
+        if (!groups.count(g)) order.push_back(g);
+        groups[g].push_back(loop);
     }
     std::map<std::string, int> nameUses;
     for (auto& g : order) nameUses[g.first]++;
@@ -305,37 +392,24 @@ Scene buildScene(const std::string& objText, const std::string& file,
 } // namespace
 
 Scene loadObj(const std::string& path) {
-    std::string text = readText(path, "scene file");
+    std::string text = readTextFile(path, "scene file");
     fs::path dir = fs::path(path).parent_path();
     std::map<std::string, std::string> mtl;
     auto pathOf = [&](const std::string& lib) { return (dir / lib).string(); };
-    auto available = [&](const std::string& lib) {
-        if (mtl.count(lib)) return true;
-        std::error_code ec;
+    auto textOf = [&](const std::string& lib) -> const std::string* {
         std::string p = pathOf(lib);
-        if (!fs::is_regular_file(p, ec)) return false;
-        std::ifstream in(p, std::ios::binary);
-        if (!in) return false;
-        std::ostringstream os;
-        os << in.rdbuf();
-        mtl[lib] = os.str();
-        return true;
+        std::error_code ec;
+        if (!fs::exists(p, ec)) return nullptr;
+        return &(mtl[lib] = readTextFile(p, "material library"));
     };
-    // Read every MTL first, so the checks and tinyobjloader see the same text.
-    for (auto& [line, lib] : checkObj(text, path).mtllibs) available(lib);
-    return buildScene(text, path, mtl, pathOf, available);
+    return buildScene(text, path, textOf, pathOf);
 }
 
 Scene loadObjText(const std::string& objText, const std::string& name, const std::string& mtlText,
                   bool mtlExists) {
-    std::map<std::string, std::string> mtl;
     auto pathOf = [](const std::string& lib) { return lib; };
-    auto available = [&](const std::string& lib) {
-        if (!mtlExists) return false;
-        mtl[lib] = mtlText;
-        return true;
-    };
-    return buildScene(objText, name, mtl, pathOf, available);
+    auto textOf = [&](const std::string&) { return mtlExists ? &mtlText : nullptr; };
+    return buildScene(objText, name, textOf, pathOf);
 }
 
 } // namespace rad

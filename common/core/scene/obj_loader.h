@@ -1,4 +1,4 @@
-// Loading a scene from an OBJ file and its MTL materials (through tinyobjloader).
+// Loading a scene from an OBJ file and its MTL materials (read by the suite itself).
 // Kd is the reflectance rho, Ke the emitted radiosity E in W/m²; `o`/`g` name the surfaces.
 #pragma once
 
