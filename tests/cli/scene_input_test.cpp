@@ -57,7 +57,7 @@ TEST(CliSceneInput, ANameThatIsNotUtf8IsRefusedAtItsLine) {
 }
 
 TEST(CliSceneInput, OnlyRegularFilesAreRead) {
-    expectOneLine(runCommand(exe + " info /dev/zero"), "not a regular file");
+    expectOneLine(runCommand("timeout 20 " + exe + " info /dev/zero"), "not a regular file");
     std::string d = freshDir("special-inputs");
     ASSERT_EQ(runCommand("mkfifo " + d + "fifo.obj").status, 0);
     // No writer ever comes: the refusal must not wait for one.
