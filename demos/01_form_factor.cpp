@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace {
@@ -51,19 +52,21 @@ class FormFactorDemo : public Demo {
     }
 
     bool key(App&, int k) override {
+        bool changed = true;
         if (k == key::left || k == key::right)
             offset_.x += k == key::right ? 0.1 : -0.1;
         else if (k == key::up || k == key::down)
-            height_ = std::max(0.1, height_ + (k == key::up ? 0.1 : -0.1));
+            changed = setBounded(height_, height_ + (k == key::up ? 0.1 : -0.1), 0.1,
+                                 std::numeric_limits<double>::max());
         else if (k == 'a' || k == 'z')
             tilt_ += k == 'a' ? 10 : -10;
         else if (k == 'o')
             occluder_ = !occluder_;
         else if (k == '+' || k == '-')
-            rays_ = std::clamp(k == '+' ? rays_ * 4 : rays_ / 4, 256LL, 1048576LL);
+            changed = setBounded(rays_, k == '+' ? rays_ * 4 : rays_ / 4, 256LL, 1048576LL);
         else
             return false;
-        update();
+        if (changed) update();
         return true;
     }
 

@@ -59,6 +59,7 @@ class HemisphereDemo : public Demo {
     void step(App&) override { stage_ = (stage_ + 1) % 3; }
 
     bool key(App&, int k) override {
+        bool changed = true;
         if (k == key::left || k == key::right)
             centre_.x += k == key::right ? 0.1 : -0.1;
         else if (k == key::up || k == key::down)
@@ -66,10 +67,10 @@ class HemisphereDemo : public Demo {
         else if (k == 'a' || k == 'z')
             tilt_ += k == 'a' ? 10 : -10;
         else if (k == '+' || k == '-')
-            grid_ = std::clamp(k == '+' ? grid_ * 2 : grid_ / 2, 2, 256);
+            changed = setBounded(grid_, k == '+' ? grid_ * 2 : grid_ / 2, 2, 256);
         else
             return false;
-        update();
+        if (changed) update();
         return true;
     }
 

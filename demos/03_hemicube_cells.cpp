@@ -52,8 +52,8 @@ class HemicubeCellsDemo : public Demo {
         else if (k == 'c')
             exactTable_ = !exactTable_;
         else if (k == '+' || k == '-') {
-            resolution_ = std::clamp(k == '+' ? resolution_ * 2 : resolution_ / 2, 2, 128);
-            update();
+            if (setBounded(resolution_, k == '+' ? resolution_ * 2 : resolution_ / 2, 2, 128))
+                update();
         } else
             return false;
         return true;

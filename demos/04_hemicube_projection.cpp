@@ -47,6 +47,7 @@ class HemicubeProjectionDemo : public Demo {
     }
 
     bool key(App&, int k) override {
+        bool changed = true;
         if (k == key::left || k == key::right)
             centre_.x += k == key::right ? 0.1 : -0.1;
         else if (k == key::up || k == key::down)
@@ -54,12 +55,12 @@ class HemicubeProjectionDemo : public Demo {
         else if (k == 'a' || k == 'z')
             tilt_ += k == 'a' ? 10 : -10;
         else if (k == '+' || k == '-')
-            resolution_ = std::clamp(k == '+' ? resolution_ * 2 : resolution_ / 2, 2, 256);
+            changed = setBounded(resolution_, k == '+' ? resolution_ * 2 : resolution_ / 2, 2, 256);
         else if (k == 'u')
             unfolded_ = !unfolded_;
         else
             return false;
-        update();
+        if (changed) update();
         return true;
     }
 

@@ -46,17 +46,18 @@ class OcclusionDemo : public Demo {
     }
 
     bool key(App&, int k) override {
+        bool changed = true;
         if (k == key::left || k == key::right)
             occluderCentre_.x += k == key::right ? 0.05 : -0.05;
         else if (k == key::up || k == key::down)
             occluderCentre_.z += k == key::down ? 0.05 : -0.05;
         else if (k == '+' || k == '-')
-            resolution_ = std::clamp(k == '+' ? resolution_ * 2 : resolution_ / 2, 2, 256);
+            changed = setBounded(resolution_, k == '+' ? resolution_ * 2 : resolution_ / 2, 2, 256);
         else if (k == 'u')
             unfolded_ = !unfolded_;
         else
             return false;
-        update();
+        if (changed) update();
         return true;
     }
 

@@ -60,13 +60,14 @@ class HemicubeRowDemo : public Demo {
 
     bool key(App&, int k) override {
         int n = int(mesh_.patches.size());
+        bool changed = true;
         if (k == key::left || k == key::right)
             patch_ = (patch_ + (k == key::right ? 1 : n - 1)) % n;
         else if (k == '+' || k == '-')
-            resolution_ = std::clamp(k == '+' ? resolution_ * 2 : resolution_ / 2, 4, 512);
+            changed = setBounded(resolution_, k == '+' ? resolution_ * 2 : resolution_ / 2, 4, 512);
         else
             return false;
-        update();
+        if (changed) update();
         return true;
     }
 

@@ -72,10 +72,8 @@ class SubdivisionDemo : public Demo {
     }
 
     bool key(App&, int k) override {
-        if (k == '+')
-            threshold_ = std::min(threshold_ * 1.5, 1.0);
-        else if (k == '-')
-            threshold_ = std::max(threshold_ / 1.5, 0.01);
+        if (k == '+' || k == '-') // used at the next space
+            setBounded(threshold_, k == '+' ? threshold_ * 1.5 : threshold_ / 1.5, 0.01, 1.0);
         else if (k == 'w')
             style_.wireframe = !style_.wireframe;
         else if (k == 'g')

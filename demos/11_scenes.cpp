@@ -62,9 +62,10 @@ class ScenesDemo : public Demo {
     void step(App&) override { running_ = !running_; }
 
     bool key(App& app, int k) override {
-        if (k == '+')
-            pipeline_->step(100);
-        else if (k == 'c')
+        if (k == '+') {
+            // A hundred shots, fewer when the solve converges first: at convergence, nothing
+            if (!shootUntilConverged(100)) return true;
+        } else if (k == 'c')
             load(app, 1 - example_);
         else if (k == 'a')
             ambient_ = !ambient_;
@@ -148,6 +149,13 @@ class ScenesDemo : public Demo {
     }
 
   private:
+    // Up to `shots` shots, stopping at convergence; false when none was left to do.
+    bool shootUntilConverged(int shots) {
+        int done = 0;
+        while (done < shots && !pipeline_->solver().converged() && pipeline_->step(1) == 1) ++done;
+        return done > 0;
+    }
+
     void load(App& app, int example) {
         example_ = example;
         const Example& ex = examples[example];

@@ -16,7 +16,9 @@
 #include "core/display/camera.h"
 #include "gl/painter.h"
 #include "gl/text.h"
+#include "shell/common/utf8.h"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -48,9 +50,10 @@ class Overlay {
         std::string text;
         Style style;
     };
-    void formula(const std::string& text) { lines.push_back({text, Style::formula}); }
-    void value(const std::string& text) { lines.push_back({text, Style::value}); }
-    void note(const std::string& text) { lines.push_back({text, Style::note}); }
+    // Valid UTF-8 whatever the text holds (an invalid byte shows as U+FFFD).
+    void formula(const std::string& text) { lines.push_back({validUtf8(text), Style::formula}); }
+    void value(const std::string& text) { lines.push_back({validUtf8(text), Style::value}); }
+    void note(const std::string& text) { lines.push_back({validUtf8(text), Style::note}); }
     std::vector<Line> lines;
 };
 
@@ -84,7 +87,7 @@ class App {
     // Text at a world point (seen through the painter's last begin3D), centred on it; size in
     // 1080p pixels (scaled). Drawn when the shell flushes the text, after Demo::draw.
     void label(const point3& at, const std::string& text, const Rgba& colour, double size = 30);
-    // A line shown at the bottom for a few seconds (also printed on stdout).
+    // A line shown at the bottom for a few seconds (also printed on stdout), as valid UTF-8.
     void message(const std::string& text);
     // Keep drawing frames (an animation) instead of waiting for input.
     void animate(bool on) { animate_ = on; }
@@ -114,6 +117,16 @@ class Demo {
     virtual void overlay(App&, Overlay&) {}                  // formulas and live values
     virtual std::vector<KeyHelp> keys() const { return {}; } // its own keys, for the help
 };
+
+// A bounded setting changed by a key (+ / - doubling a resolution, a step of a height): `value`
+// becomes `wanted` brought into [lo, hi]. True when that changed it: the demo recomputes only
+// then, so a key pressed at a bound costs nothing (2000 '+' at the largest resolution are free).
+template <class T> bool setBounded(T& value, const T& wanted, const T& lo, const T& hi) {
+    const T next = std::clamp(wanted, lo, hi);
+    if (next == value) return false;
+    value = next;
+    return true;
+}
 
 using DemoFactory = std::unique_ptr<Demo> (*)();
 

@@ -2,12 +2,15 @@
 
 #include "core/base/error.h"
 #include "core/io/text_parse.h"
+#include "shell/common/utf8.h"
 
 #include <filesystem>
 
 namespace rad {
 
-ShellOptions parseShellOptions(int argc, char** argv, bool offscreen) {
+namespace {
+
+ShellOptions parseOptions(int argc, char** argv, bool offscreen) {
     ShellOptions o;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -26,18 +29,30 @@ ShellOptions parseShellOptions(int argc, char** argv, bool offscreen) {
             o.keys = value();
         } else if (a == "--lang") {
             std::string l = value();
-            if (l != "fr" && l != "en") throw InputError("--lang '" + l + "': expected fr or en");
+            if (l != "fr" && l != "en")
+                throw InputError("--lang '" + quotableUtf8(l) + "': expected fr or en");
             o.language = l == "fr" ? Language::fr : Language::en;
         } else if (a == "--fullscreen" && !offscreen) {
             o.fullscreen = true;
         } else if (a == "--quit-after-frames" && !offscreen) {
             o.quitAfterFrames = int(parseInteger(value(), "--quit-after-frames", 1, 1000000));
         } else {
-            throw InputError("unknown option '" + a + "'");
+            throw InputError("unknown option '" + quotableUtf8(a) + "'");
         }
     }
     if (offscreen && !o.help && o.out.empty()) throw InputError("--out FILE.png is required");
     return o;
+}
+
+} // namespace
+
+ShellOptions parseShellOptions(int argc, char** argv, bool offscreen) {
+    try {
+        return parseOptions(argc, argv, offscreen);
+    } catch (const InputError& e) {
+        // The value parsers quote what was typed: print it as valid UTF-8
+        throw InputError(validUtf8(e.what()));
+    }
 }
 
 std::string shellUsage(const std::string& program, bool offscreen) {

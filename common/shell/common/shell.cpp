@@ -3,13 +3,14 @@
 #include "core/base/error.h"
 #include "core/display/camera_matrices.h"
 #include "gl/gl.h"
+#include "shell/common/key_string.h"
+#include "shell/common/utf8.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 
 namespace rad {
 
@@ -59,7 +60,8 @@ glm::dmat4 App::clipFromWorld(const Bounds& scene) const {
     return rad::clipFromWorld(camera_, double(width_) / height_, depthRangeFor(camera_, scene));
 }
 
-void App::label(const point3& at, const std::string& t, const Rgba& colour, double size) {
+void App::label(const point3& at, const std::string& utf8, const Rgba& colour, double size) {
+    const std::string t = validUtf8(utf8);
     vec2 px;
     if (!painter_->toPixels(at, px)) return;
     double s = size * uiScale();
@@ -76,8 +78,8 @@ Shell::Shell(std::unique_ptr<Demo> demo, std::string program, Language language,
 Shell::~Shell() = default;
 
 void App::message(const std::string& text) {
-    message_ = text;
-    std::printf("%s\n", text.c_str());
+    message_ = validUtf8(text);
+    std::printf("%s\n", message_.c_str());
     std::fflush(stdout);
     messageUntil_ = now() + 4;
 }
@@ -280,65 +282,39 @@ void Shell::wheel(int clicks) {
 }
 
 std::vector<ShellAction> Shell::replay(const std::string& keys) {
-    std::vector<ShellAction> actions;
-    auto fail = [&](const std::string& why) {
-        throw InputError("--keys \"" + keys + "\": " + why);
+    // Every token is read and checked before the first one runs
+    const std::vector<KeyEvent> events = parseKeyString(keys);
+    const auto fail = [&](const KeyEvent& e, const std::string& why) {
+        throw InputError(keyStringError(keys, e.at, why));
     };
-    for (size_t i = 0; i < keys.size();) {
-        int k = 0;
-        if (keys[i] == '<') {
-            size_t end = keys.find('>', i);
-            if (end == std::string::npos)
-                fail("'<' at position " + std::to_string(i + 1) + " is never closed");
-            std::string token = keys.substr(i + 1, end - i - 1);
-            i = end + 1;
-            std::string name = token.substr(0, token.find(':'));
-            std::string args =
-                token.find(':') == std::string::npos ? "" : token.substr(token.find(':') + 1);
-            double a = 0, b = 0;
-            char comma = 0;
-            std::istringstream in(args);
-            if (name == "orbit" || name == "click") {
-                if (!(in >> a >> comma >> b) || comma != ',')
-                    fail("<" + token + "> needs two numbers: <" + name + ":x,y>");
-                if (name == "orbit") {
-                    mouseDown(0, 0, 0);
-                    mouseMove(int(a), int(b));
-                    mouseUp(0, int(a), int(b));
-                } else {
-                    mouseDown(0, int(a), int(b));
-                    mouseUp(0, int(a), int(b));
-                }
-                continue;
-            }
-            if (name == "zoom") {
-                if (!(in >> a)) fail("<" + token + "> needs a number of wheel clicks: <zoom:n>");
-                wheel(int(a));
-                continue;
-            }
-            static const std::pair<const char*, int> named[] = {
-                {"left", key::left},  {"right", key::right}, {"up", key::up},
-                {"down", key::down},  {"pgup", key::pageUp}, {"pgdn", key::pageDown},
-                {"esc", key::escape}, {"space", ' '}};
-            for (auto [n, code] : named)
-                if (name == n) k = code;
-            if (!k)
-                fail("unknown token <" + token +
-                     "> (use <left> <right> <up> <down> <pgup> <pgdn> <esc> <space> <orbit:dx,dy> "
-                     "<zoom:n> "
-                     "<click:x,y>)");
-        } else {
-            k = static_cast<unsigned char>(keys[i++]);
+    // A quit ends the replay: a key after it would never run
+    for (size_t e = 0; e + 1 < events.size(); ++e)
+        if (events[e].kind == KeyEvent::Kind::key &&
+            (events[e].key == 'q' || events[e].key == key::escape))
+            fail(events[e + 1], "'" + events[e + 1].shown + "' comes after the quit key '" +
+                                    events[e].shown + "': it would never run");
+    std::vector<ShellAction> actions;
+    for (const KeyEvent& e : events) {
+        switch (e.kind) {
+        case KeyEvent::Kind::orbit:
+            mouseDown(0, 0, 0);
+            mouseMove(e.x, e.y);
+            mouseUp(0, e.x, e.y);
+            continue;
+        case KeyEvent::Kind::click:
+            mouseDown(0, e.x, e.y);
+            mouseUp(0, e.x, e.y);
+            continue;
+        case KeyEvent::Kind::zoom:
+            wheel(e.x);
+            continue;
+        case KeyEvent::Kind::key:
+            break;
         }
-        ShellAction a = key(k);
-        if (keyUnused_) {
-            std::string shown(1, char(k));
-            if (k == ' ') shown = "<space>";
-            if (k >= 0x100) shown = "<special " + std::to_string(k) + ">";
-            fail("key '" + shown + "' does nothing in this demo (h lists its keys)");
-        }
+        const ShellAction a = e.key < 0 ? ShellAction::none : key(e.key);
+        if (e.key < 0 || keyUnused_)
+            fail(e, "key '" + e.shown + "' does nothing in this demo (h lists its keys)");
         if (a != ShellAction::none) actions.push_back(a);
-        if (a == ShellAction::quit) break;
     }
     return actions;
 }

@@ -31,11 +31,11 @@ class Shell : public App {
     void mouseMove(int x, int y);
     void wheel(int clicks); // > 0: towards the target
 
-    // Replays a --keys string: characters are keys; <left> <right> <up> <down> <pgup> <pgdn>
-    // <esc> <space> name the others; <orbit:dx,dy> is a left drag of dx, dy pixels; <zoom:n> is
-    // n wheel clicks; <click:x,y> a left click. Stops after a quit key. Throws InputError naming
-    // the token that is not one of these, or a key this demo does not use. Returns the actions
-    // the runner should honour (an offscreen runner ignores most).
+    // Replays a --keys string (shell/common/key_string.h) through key(), the mouse and the wheel.
+    // Throws InputError, naming the character and quoting a few around it, for a token that is
+    // not one, a key this demo does not use, or anything after a quit key (q, <esc>); nothing
+    // runs before the whole string is read. Returns the actions the runner should honour (an
+    // offscreen runner ignores most).
     std::vector<ShellAction> replay(const std::string& keys);
 
     const std::string& program() const { return program_; }

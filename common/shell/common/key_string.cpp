@@ -1,0 +1,115 @@
+#include "shell/common/key_string.h"
+
+#include "core/base/error.h"
+#include "shell/common/demo.h"
+#include "shell/common/utf8.h"
+
+#include <algorithm>
+#include <charconv>
+#include <string_view>
+
+namespace rad {
+
+namespace {
+
+constexpr std::size_t excerptChars = 12; // characters quoted on each side of a fault
+constexpr int maxPixels = 100000;        // |dx|, |dy|, |x|, |y| of a drag or a click
+constexpr int maxWheelClicks = 100;      // |n| of one <zoom:n>
+
+// A whole number in [-limit, limit], nothing else (no sign '+', no fraction, no space).
+bool wholeNumber(std::string_view text, int limit, int& value) {
+    const char* end = text.data() + text.size();
+    auto [stop, error] = std::from_chars(text.data(), end, value);
+    return error == std::errc() && stop == end && !text.empty() && value >= -limit &&
+           value <= limit;
+}
+
+// "a,b": two whole numbers.
+bool numberPair(std::string_view text, int limit, int& a, int& b) {
+    const std::size_t comma = text.find(',');
+    return comma != std::string_view::npos && wholeNumber(text.substr(0, comma), limit, a) &&
+           wholeNumber(text.substr(comma + 1), limit, b);
+}
+
+} // namespace
+
+std::string keyStringError(const std::string& keys, std::size_t at, const std::string& why) {
+    // Count the characters before the fault, keeping where the last few of them start
+    std::vector<std::size_t> starts;
+    for (std::size_t i = 0; i < at && i < keys.size(); i += utf8CharAt(keys, i).bytes)
+        starts.push_back(i);
+    const std::size_t before = std::min(starts.size(), excerptChars);
+    const std::size_t from = before < starts.size() ? starts[starts.size() - before] : 0;
+    const std::string excerpt =
+        (from > 0 ? "…" : "") +
+        quotableUtf8(std::string_view(keys).substr(from), before + 1 + excerptChars);
+    return "--keys, character " + std::to_string(starts.size() + 1) + " (\"" + excerpt +
+           "\"): " + why;
+}
+
+std::vector<KeyEvent> parseKeyString(const std::string& keys) {
+    std::vector<KeyEvent> events;
+    for (std::size_t i = 0; i < keys.size();) {
+        KeyEvent e;
+        e.at = i;
+        const auto fail = [&](const std::string& why) {
+            throw InputError(keyStringError(keys, e.at, why));
+        };
+        if (keys[i] != '<') {
+            // One character, one key: the demos' keys are ASCII; any other character is one
+            // no demo uses (the shell says so when it replays it)
+            const Utf8Char c = utf8CharAt(keys, i);
+            if (!c.valid)
+                fail("byte " + quotableUtf8(std::string_view(keys).substr(i, 1)) +
+                     " is not UTF-8 text");
+            e.key = c.code < 0x80 ? int(c.code) : -1;
+            e.shown =
+                c.code == ' ' ? "<space>" : quotableUtf8(std::string_view(keys).substr(i, c.bytes));
+            i += c.bytes;
+            events.push_back(e);
+            continue;
+        }
+        const std::size_t end = keys.find('>', i);
+        if (end == std::string::npos)
+            fail("'<' is never closed (a token is <name> or <name:values>)");
+        const std::string_view token = std::string_view(keys).substr(i + 1, end - i - 1);
+        e.shown = '<';
+        e.shown += quotableUtf8(token);
+        e.shown += '>';
+        i = end + 1;
+        const std::size_t colon = token.find(':');
+        const std::string_view name = token.substr(0, colon);
+        const std::string_view args =
+            colon == std::string_view::npos ? std::string_view() : token.substr(colon + 1);
+        if (name == "orbit" || name == "click") {
+            e.kind = name == "orbit" ? KeyEvent::Kind::orbit : KeyEvent::Kind::click;
+            if (!numberPair(args, maxPixels, e.x, e.y))
+                fail(e.shown + " needs two whole numbers of pixels and nothing else: <" +
+                     std::string(name) + ":x,y>, each within ±" + std::to_string(maxPixels));
+        } else if (name == "zoom") {
+            e.kind = KeyEvent::Kind::zoom;
+            if (!wholeNumber(args, maxWheelClicks, e.x))
+                fail(
+                    e.shown +
+                    " needs a whole number of wheel clicks and nothing else: <zoom:n>, n within ±" +
+                    std::to_string(maxWheelClicks));
+        } else {
+            static const std::pair<std::string_view, int> named[] = {
+                {"left", key::left},  {"right", key::right}, {"up", key::up},
+                {"down", key::down},  {"pgup", key::pageUp}, {"pgdn", key::pageDown},
+                {"esc", key::escape}, {"space", ' '}};
+            for (auto [n, code] : named)
+                if (name == n) e.key = code;
+            if (!e.key)
+                fail("unknown token " + e.shown +
+                     " (use <left> <right> <up> <down> <pgup> <pgdn> <esc> <space> <orbit:dx,dy> "
+                     "<zoom:n> <click:x,y>)");
+            if (colon != std::string_view::npos)
+                fail(e.shown + " takes no value: <" + std::string(name) + ">");
+        }
+        events.push_back(e);
+    }
+    return events;
+}
+
+} // namespace rad
