@@ -1,6 +1,6 @@
 # libFuzzer targets (clang only; preset "fuzz"): two input parsers, and `radiosity solve` end to
-# end (fuzz_solve, below). The library is
-# instrumented through rad_options (-fsanitize=fuzzer-no-link,address,undefined).
+# end (fuzz_solve, below). The library is instrumented through rad_options
+# (-fsanitize=fuzzer-no-link,address,undefined).
 foreach(name fuzz_scene_loader fuzz_options)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE rad_core)
