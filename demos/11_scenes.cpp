@@ -19,9 +19,9 @@
 // overlay counts the triangles drawn, the mesh overlay (w) outlines what is drawn (elements near,
 // blocks far), and d switches to drawing every element.
 //
-// Keys: space pause / resume the shooting, + a hundred shots now, c cathedral / factory,
-// a ambient term, w mesh overlay, d level of detail, ↑ ↓ ← → PgUp PgDn walk; and the shell's
-// keys (h lists them).
+// Keys: space pause / resume the shooting, + a hundred shots now (none once converged),
+// c cathedral / factory, a ambient term, w mesh overlay, d level of detail, ↑ ↓ ← → PgUp PgDn
+// walk; and the shell's keys (h lists them).
 #include "core/scene/large_scenes.h"
 #include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
@@ -139,7 +139,8 @@ class ScenesDemo : public Demo {
     std::vector<KeyHelp> keys() const override {
         std::vector<KeyHelp> k{
             {"espace", "tirs en pause / en cours", "pause / resume the shooting"},
-            {"+", "cent tirs tout de suite", "a hundred shots now"},
+            {"+", "cent tirs tout de suite (jusqu’à la convergence)",
+             "a hundred shots now (up to convergence)"},
             {"c", "cathédrale / usine", "cathedral / factory"},
             {"a", "terme ambiant", "ambient term"},
             {"w", "maillage affiché / caché", "show / hide the mesh"},
