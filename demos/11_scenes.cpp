@@ -19,9 +19,9 @@
 // overlay counts the triangles drawn, the mesh overlay (w) outlines what is drawn (elements near,
 // blocks far), and d switches to drawing every element.
 //
-// Keys: space pause / resume the shooting, + a hundred shots now, c cathedral / factory,
-// a ambient term, w mesh overlay, d level of detail, ↑ ↓ ← → PgUp PgDn walk; and the shell's
-// keys (h lists them).
+// Keys: space pause / resume the shooting, + a hundred shots now (none once converged),
+// c cathedral / factory, a ambient term, w mesh overlay, d level of detail, ↑ ↓ ← → PgUp PgDn
+// walk; and the shell's keys (h lists them).
 #include "core/scene/large_scenes.h"
 #include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
@@ -62,9 +62,10 @@ class ScenesDemo : public Demo {
     void step(App&) override { running_ = !running_; }
 
     bool key(App& app, int k) override {
-        if (k == '+')
-            pipeline_->step(100);
-        else if (k == 'c')
+        if (k == '+') {
+            // A hundred shots, fewer when the solve converges first: at convergence, nothing
+            if (!shootUntilConverged(100)) return true;
+        } else if (k == 'c')
             load(app, 1 - example_);
         else if (k == 'a')
             ambient_ = !ambient_;
@@ -138,7 +139,8 @@ class ScenesDemo : public Demo {
     std::vector<KeyHelp> keys() const override {
         std::vector<KeyHelp> k{
             {"espace", "tirs en pause / en cours", "pause / resume the shooting"},
-            {"+", "cent tirs tout de suite", "a hundred shots now"},
+            {"+", "cent tirs tout de suite (jusqu’à la convergence)",
+             "a hundred shots now (up to convergence)"},
             {"c", "cathédrale / usine", "cathedral / factory"},
             {"a", "terme ambiant", "ambient term"},
             {"w", "maillage affiché / caché", "show / hide the mesh"},
@@ -148,6 +150,13 @@ class ScenesDemo : public Demo {
     }
 
   private:
+    // Up to `shots` shots, stopping at convergence; false when none was left to do.
+    bool shootUntilConverged(int shots) {
+        int done = 0;
+        while (done < shots && !pipeline_->solver().converged() && pipeline_->step(1) == 1) ++done;
+        return done > 0;
+    }
+
     void load(App& app, int example) {
         example_ = example;
         const Example& ex = examples[example];
