@@ -14,9 +14,9 @@
 #pragma once
 
 #include "core/display/camera.h"
+#include "core/io/utf8.h"
 #include "gl/painter.h"
 #include "gl/text.h"
-#include "shell/common/utf8.h"
 
 #include <algorithm>
 #include <memory>
@@ -51,9 +51,9 @@ class Overlay {
         Style style;
     };
     // Valid UTF-8 whatever the text holds (an invalid byte shows as U+FFFD).
-    void formula(const std::string& text) { lines.push_back({validUtf8(text), Style::formula}); }
-    void value(const std::string& text) { lines.push_back({validUtf8(text), Style::value}); }
-    void note(const std::string& text) { lines.push_back({validUtf8(text), Style::note}); }
+    void formula(const std::string& text) { lines.push_back({sanitizeUtf8(text), Style::formula}); }
+    void value(const std::string& text) { lines.push_back({sanitizeUtf8(text), Style::value}); }
+    void note(const std::string& text) { lines.push_back({sanitizeUtf8(text), Style::note}); }
     std::vector<Line> lines;
 };
 

@@ -1,8 +1,8 @@
 #include "shell/common/key_string.h"
 
 #include "core/base/error.h"
+#include "core/io/utf8.h"
 #include "shell/common/demo.h"
-#include "shell/common/utf8.h"
 
 #include <algorithm>
 #include <charconv>

@@ -2,7 +2,7 @@
 
 #include "core/base/error.h"
 #include "core/io/text_parse.h"
-#include "shell/common/utf8.h"
+#include "core/io/utf8.h"
 
 #include <filesystem>
 
@@ -51,7 +51,7 @@ ShellOptions parseShellOptions(int argc, char** argv, bool offscreen) {
         return parseOptions(argc, argv, offscreen);
     } catch (const InputError& e) {
         // The value parsers quote what was typed: print it as valid UTF-8
-        throw InputError(validUtf8(e.what()));
+        throw InputError(sanitizeUtf8(e.what()));
     }
 }
 

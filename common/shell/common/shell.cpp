@@ -2,9 +2,9 @@
 
 #include "core/base/error.h"
 #include "core/display/camera_matrices.h"
+#include "core/io/utf8.h"
 #include "gl/gl.h"
 #include "shell/common/key_string.h"
-#include "shell/common/utf8.h"
 
 #include <algorithm>
 #include <chrono>
@@ -61,7 +61,7 @@ glm::dmat4 App::clipFromWorld(const Bounds& scene) const {
 }
 
 void App::label(const point3& at, const std::string& utf8, const Rgba& colour, double size) {
-    const std::string t = validUtf8(utf8);
+    const std::string t = sanitizeUtf8(utf8);
     vec2 px;
     if (!painter_->toPixels(at, px)) return;
     double s = size * uiScale();
@@ -78,7 +78,7 @@ Shell::Shell(std::unique_ptr<Demo> demo, std::string program, Language language,
 Shell::~Shell() = default;
 
 void App::message(const std::string& text) {
-    message_ = validUtf8(text);
+    message_ = sanitizeUtf8(text);
     std::printf("%s\n", message_.c_str());
     std::fflush(stdout);
     messageUntil_ = now() + 4;
