@@ -8,6 +8,7 @@
 #include "core/formfactors/montecarlo.h"
 #include "core/io/text_parse.h"
 #include "core/scene/builtin_scenes.h"
+#include "core/solvers/radiosity_system.h"
 #include "gl/hemicube_renderer.h"
 #include "shell/common/headless.h"
 
@@ -25,10 +26,11 @@ namespace {
 struct FormFactorsOptions {
     std::string scene;
     std::string method = "hemicube";
-    std::string resolution = "128"; // --hemicube R
-    std::string samples = "1";      // --samples K
-    std::string rays = "1000000";   // --rays N
-    std::string seed = "1";         // --seed S
+    std::string resolution = "128";    // --hemicube R
+    std::string samples = "1";         // --samples K
+    std::string rays = "1000000";      // --rays N
+    std::string seed = "1";            // --seed S
+    std::string matrixMemory = "1024"; // --matrix-memory MiB
     bool json = false;
 };
 
@@ -66,6 +68,22 @@ void run(const FormFactorsOptions& o) {
     std::vector<Polygon> polygons;
     for (auto& p : patches) polygons.push_back(p.polygon);
     const size_t n = patches.size();
+
+    // The matrix (and its JSON) is refused before any of it is computed, as for the solvers:
+    // F in double, Monte Carlo's errors beside it, a JSON value and its text per entry
+    SystemOptions memory;
+    const double mib = parseNumber(o.matrixMemory, "--matrix-memory");
+    if (!(mib > 0 && mib <= 1099511627776.0))
+        throw InputError("--matrix-memory: expected a size in MiB in (0, 2^40], got '" +
+                         o.matrixMemory + "'");
+    memory.memoryLimit = std::uint64_t(mib * 1024 * 1024);
+    memory.raiseHint = "raise it with --matrix-memory MiB, or use a scene with fewer polygons";
+    const std::uint64_t perEntry =
+        sizeof(double) + (o.method == "montecarlo" ? sizeof(double) : 0) + (o.json ? 16 + 24 : 0);
+    checkMatrixBytes(std::uint64_t(n) * std::uint64_t(n) * perEntry,
+                     "the form-factor matrix of " + std::to_string(n) + " patches" +
+                         (o.json ? " with its JSON" : ""),
+                     memory);
 
     // One row per sending patch.
     std::vector<std::vector<double>> F(n), errors;
@@ -147,6 +165,9 @@ void addFormFactorsCommand(CLI::App& app) {
     cmd->add_option("--rays", o->rays, "Monte Carlo: rays per sending patch")
         ->default_str("1000000");
     cmd->add_option("--seed", o->seed, "Monte Carlo: seed of the random numbers")->default_str("1");
+    cmd->add_option("--matrix-memory", o->matrixMemory,
+                    "largest matrix F (with its JSON), MiB (default 1024)")
+        ->default_str("1024");
     cmd->add_flag("--json", o->json,
                   "print {\"method\", \"resolution\", \"patches\", \"F\"} as JSON");
     cmd->callback([o] { run(*o); });

@@ -2,6 +2,7 @@
 #include "commands.h"
 
 #include "core/base/error.h"
+#include "core/io/text_parse.h"
 #include "core/mesh/mesh.h"
 #include "core/scene/builtin_scenes.h"
 
@@ -49,21 +50,32 @@ void addInfoCommand(CLI::App& app) {
         app.add_subcommand("info", "Describe a scene: surfaces, areas, materials, emitted power");
     auto scene = std::make_shared<std::string>();
     auto list = std::make_shared<bool>(false);
-    auto elementSize = std::make_shared<double>(0);
+    auto elementSize = std::make_shared<std::string>();
     cmd->add_option("SCENE", *scene, "an .obj file, or the name of a built-in scene");
     cmd->add_flag("--list", *list, "list the built-in scenes");
     cmd->add_option(
-           "--element-size", *elementSize,
-           "also mesh the scene uniformly with elements this size (scene units) and count them")
-        ->check(CLI::PositiveNumber);
+        "--element-size", *elementSize,
+        "also mesh the scene uniformly with elements this size (scene units) and count them");
     cmd->callback([scene, list, elementSize] {
         if (*list) return listBuiltins();
         if (scene->empty()) throw CLI::RequiredError("SCENE (or --list)");
+        // The element size, checked before the scene is read: a finite number > 0
+        double size = 0;
+        if (!elementSize->empty()) {
+            size = parseNumber(*elementSize, "--element-size");
+            if (!(size > 0))
+                throw InputError("--element-size: expected a size > 0 (scene units), got '" +
+                                 *elementSize + "'");
+        }
         Scene s = loadSceneArgument(*scene);
+        MeshOptions options;
+        options.elementSize = size;
+        options.sizeHint = "raise --element-size";
+        if (size > 0) checkElementCount(estimateElements(s, options), options, "the mesh");
         printInfo(s);
-        if (*elementSize > 0) {
-            Mesh m = meshScene(s, {0, *elementSize});
-            std::printf("uniform mesh, element size %g: %zu elements, %zu vertices\n", *elementSize,
+        if (size > 0) {
+            Mesh m = meshScene(s, options);
+            std::printf("uniform mesh, element size %g: %zu elements, %zu vertices\n", size,
                         m.elements.size(), m.vertices.size());
         }
     });

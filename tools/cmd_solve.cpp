@@ -15,11 +15,13 @@
 #include "core/scene/builtin_scenes.h"
 #include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
+#include "gl/render_target_limits.h"
 #include "gl/scene_renderer.h"
 #include "shell/common/headless.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -89,6 +91,11 @@ class ProgressLine {
         end();
         std::fprintf(stderr, "%s\n", text.c_str());
     }
+    // A problem: printed even when quiet (quiet silences progress, not problems).
+    void warn(const std::string& text) {
+        end();
+        std::fprintf(stderr, "radiosity: warning: %s\n", text.c_str());
+    }
     void end() {
         if (!quiet_ && !phase_.empty()) std::fputc('\n', stderr);
         phase_.clear();
@@ -118,6 +125,35 @@ double positive(const std::string& text, const std::string& option, const std::s
     double x = parseNumber(text, option);
     if (x <= 0) throw InputError(option + ": expected " + what + " > 0, got '" + text + "'");
     return x;
+}
+
+constexpr double maxMatrixMiB = 1099511627776.0; // 2^40 MiB: 2^60 bytes fit in 64 bits
+
+// The camera stays within this many scene diagonals of the scene's centre (farther, the scene is
+// less than a pixel and the depth range loses it).
+constexpr double maxCameraDiagonals = 1000;
+// The field of view a pinhole camera draws, degrees: below, the image is one texel of a polygon;
+// above, the scene shrinks to a dot (tan of half the angle grows without bound).
+constexpr double minFovDegrees = 0.01, maxFovDegrees = 175;
+
+// A point of the camera, within maxCameraDiagonals of the scene's centre.
+vec3 cameraPoint(const std::string& text, const std::string& option, const Scene& scene) {
+    const vec3 p = parseVector3(text, option);
+    const Bounds box = scene.bounds();
+    const double reach = maxCameraDiagonals * std::max(box.diagonal(), 1e-30);
+    const vec3 d = p - box.centre();
+    for (int i = 0; i < 3; ++i)
+        if (!(std::fabs(d[i]) <= reach))
+            throw InputError(option + ": '" + text + "' is farther than " +
+                             number(maxCameraDiagonals) + " scene diagonals (" + number(reach) +
+                             " scene units) from the scene's centre");
+    return p;
+}
+
+// A direction scaled by its largest component: its length neither overflows nor underflows.
+vec3 unitDirection(const vec3& v) {
+    const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+    return m > 0 ? glm::normalize(v / m) : vec3{0, 0, 0};
 }
 
 // What the run will do, checked.
@@ -156,6 +192,7 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
     if (a.elementSize.empty())
         p.mesh.elementSize = a.patchSize.empty() ? diagonal / 20 : p.mesh.patchSize / 2;
     if (a.patchSize.empty()) p.mesh.patchSize = 2 * p.mesh.elementSize;
+    p.mesh.sizeHint = "raise --element-size (or --patch-size)";
     if (p.mesh.patchSize > 0 && p.mesh.elementSize > p.mesh.patchSize)
         throw InputError("--element-size (" + number(p.mesh.elementSize) +
                          ") is larger than --patch-size (" + number(p.mesh.patchSize) +
@@ -163,7 +200,14 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
 
     p.progressive.samples = p.system.samples = int(parseInteger(a.samples, "--samples", 1, 16));
     if (!a.tolerance.empty()) {
-        const double t = positive(a.tolerance, "--tolerance", "a tolerance");
+        // A fraction of the emitted power, or a relative residual: in (0, 1)
+        const double t = parseNumber(a.tolerance, "--tolerance");
+        if (!(t > 0 && t < 1))
+            throw InputError("--tolerance: expected a fraction in (0, 1) (" +
+                             std::string(a.method == "progressive" ? "of the emitted power left "
+                                                                     "unshot"
+                                                                   : "relative residual") +
+                             "), got '" + a.tolerance + "'");
         p.progressive.stopFraction = t;
         p.iterative.tolerance = t;
     } else {
@@ -178,7 +222,11 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
         p.progressive.maxShots = 100000;
         p.iterative.maxIterations = 1000;
     }
+    // At most 2^40 MiB (an exabyte): the bytes stay within 64 bits
     const double mib = positive(a.matrixMemory, "--matrix-memory", "a size in MiB");
+    if (mib > maxMatrixMiB)
+        throw InputError("--matrix-memory: expected at most 2^40 MiB (an exabyte), got '" +
+                         a.matrixMemory + "'");
     p.system.memoryLimit = std::uint64_t(mib * 1024 * 1024);
     p.system.raiseHint = "raise it with --matrix-memory MiB";
 
@@ -198,20 +246,24 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
 void checkView(const SolveArgs& a, const Scene& scene, SolvePlan& p) {
     p.size = parseImageSize(a.size, "--size", maxHeadlessSize());
     p.camera = scene.viewCamera();
-    if (!a.eye.empty()) p.camera.eye = parseVector3(a.eye, "--eye");
-    if (!a.target.empty()) p.camera.target = parseVector3(a.target, "--target");
-    if (!a.up.empty()) p.camera.up = parseVector3(a.up, "--up");
+    if (!a.eye.empty()) p.camera.eye = cameraPoint(a.eye, "--eye", scene);
+    if (!a.target.empty()) p.camera.target = cameraPoint(a.target, "--target", scene);
+    if (!a.up.empty()) p.camera.up = unitDirection(parseVector3(a.up, "--up"));
     if (!a.fov.empty()) {
         const double fov = parseNumber(a.fov, "--fov");
-        if (fov <= 0 || fov >= 180)
-            throw InputError("--fov: expected degrees in (0, 180), got '" + a.fov + "'");
+        if (!(fov >= minFovDegrees && fov <= maxFovDegrees))
+            throw InputError("--fov: expected degrees in [" + number(minFovDegrees) + ", " +
+                             number(maxFovDegrees) + "], got '" + a.fov + "'");
         p.camera.fovYDegrees = fov;
     }
+    // The eye and the target a millionth of the scene apart at least; up at least 0.001
+    // degrees from the view direction
     const vec3 view = p.camera.target - p.camera.eye;
-    if (glm::length(view) <= 0) throw InputError("--eye and --target: the camera needs them apart");
-    if (glm::length(p.camera.up) <= 0 ||
-        glm::length(glm::cross(view, p.camera.up)) <= 1e-12 * glm::length(view))
-        throw InputError("--up: must not be zero nor along the view direction");
+    if (!(glm::length(view) > 1e-6 * scene.bounds().diagonal()))
+        throw InputError("--eye and --target: the camera needs them apart");
+    if (glm::length(p.camera.up) <= 0) throw InputError("--up: must not be zero");
+    if (!(glm::length(glm::cross(unitDirection(view), p.camera.up)) > std::sin(0.001 * pi / 180)))
+        throw InputError("--up: must not be along the view direction (from --eye to --target)");
     if (a.shading == "gouraud")
         p.shading = Shading::gouraud;
     else if (a.shading == "flat")
@@ -399,6 +451,10 @@ void runSolve(const SolveArgs& args) {
 
     // The hemicube draws in a GL context: made before the rows, given back after them
     const auto context = makeHeadlessContext(64, 64);
+    // The image's size against what this context allocates, before the solve
+    if (const std::string why = renderTargetProblem(plan.size.width, plan.size.height);
+        !why.empty())
+        throw InputError("--size: " + why);
     SolvePipeline pipeline(scene, plan.solve, [&](const Mesh& m) {
         return std::make_unique<HemicubeRow>(m, plan.hemicube);
     });
@@ -408,8 +464,25 @@ void runSolve(const SolveArgs& args) {
                   " patches, " + std::to_string(mesh.elements.size()) + " elements, " +
                   methodName(plan.solve.method) + ", hemicube " +
                   std::to_string(plan.hemicube.resolution));
+    // Up front: a slow solve, a capped subdivision
+    if (plan.solve.method == SolveMethod::progressive) {
+        const double shots = estimatedShots(mesh, plan.solve.progressive.stopFraction);
+        if (shots > plan.solve.progressive.maxShots)
+            progress.warn("the scene reflects so much light that reaching --tolerance " +
+                          number(plan.solve.progressive.stopFraction) + " needs about " +
+                          number(shots) + " shots in a closed room, more than --max-iterations " +
+                          std::to_string(plan.solve.progressive.maxShots) +
+                          ": the run will be slow and may stop before converging");
+    }
+    const PipelineStats& early = pipeline.stats();
+    if (plan.solve.adaptive && early.adaptiveWorstCase > double(early.adaptiveCap))
+        progress.note("adaptive subdivision stops at " + std::to_string(early.adaptiveCap) +
+                      " elements" +
+                      (plan.solve.method == SolveMethod::progressive
+                           ? ""
+                           : " (the largest matrix within --matrix-memory)"));
     if (luminance(scene.emittedPower()) <= 0)
-        progress.note("warning: the scene emits no light: every radiosity is 0");
+        progress.warn("the scene emits no light: every radiosity is 0");
 
     // Solve, subdivide, solve again
     pipeline.run([&](const SolverProgress& p) { progress(p); },
@@ -443,8 +516,9 @@ void runSolve(const SolveArgs& args) {
     if (!args.stats.empty()) writeStats(args, plan, scene, pipeline, seconds, exposure, seen);
 
     if (!solver.converged())
-        progress.note("warning: stopped after --max-iterations " +
-                      std::to_string(solver.iterations()) + " before reaching --tolerance");
+        progress.warn("not converged: stopped after --max-iterations " +
+                      std::to_string(solver.iterations()) + " before reaching --tolerance (the " +
+                      "outputs hold the solution so far)");
     if (!args.quiet) {
         std::string line = "done in " + std::to_string(clock.seconds()).substr(0, 5) +
                            " s: " + std::to_string(mesh.elements.size()) + " elements, " +

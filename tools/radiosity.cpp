@@ -10,6 +10,8 @@
 
 #include <cstdio>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 
 int main(int argc, char** argv) {
     CLI::App app{"radiosity: batch radiosity for diffuse scenes (see README.md)", "radiosity"};
@@ -42,6 +44,9 @@ int main(int argc, char** argv) {
         std::cerr << "radiosity: " << e.what() << "\n";
         return 3;
     } catch (const std::bad_alloc&) {
+        std::cerr << "radiosity: out of memory\n";
+        return 4;
+    } catch (const std::length_error&) { // a size beyond what a container can hold
         std::cerr << "radiosity: out of memory\n";
         return 4;
     }

@@ -2,6 +2,7 @@
 
 #include "core/display/camera_matrices.h"
 #include "gl/context_check.h"
+#include "gl/render_target_limits.h"
 #include "gl/shader.h"
 
 #include <algorithm>
@@ -306,9 +307,9 @@ void SceneRenderer::drawRadiance(const glm::dmat4& clipFromWorld, const SceneSty
 }
 
 FloatTarget::FloatTarget(int width, int height) : width_(width), height_(height) {
-    if (width <= 0 || height <= 0)
-        throw GlContextError("float target: size " + std::to_string(width) + "x" +
-                             std::to_string(height));
+    // What the context can allocate, checked before asking it
+    if (const std::string why = renderTargetProblem(width, height); !why.empty())
+        throw GlContextError("float target: " + why);
     glGenFramebuffers(1, &fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glGenRenderbuffers(1, &colour_);

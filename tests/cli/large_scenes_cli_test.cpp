@@ -35,6 +35,6 @@ TEST(CliLargeScenes, BadSizeGetsOneMessage) {
     EXPECT_NE(r.err.find("cathedral:0"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("1 to 100"), std::string::npos) << r.err;
     auto size = runCommand(exe + " info factory --element-size -1");
-    EXPECT_EQ(size.status, 2);
+    EXPECT_EQ(size.status, 1); // a bad value, as for solve (2 is a bad command line)
     EXPECT_NE(size.err.find("--element-size"), std::string::npos) << size.err;
 }

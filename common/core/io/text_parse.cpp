@@ -31,7 +31,9 @@ double parseNumber(const std::string& text, const std::string& option) {
     char* end = nullptr;
     errno = 0;
     double x = std::strtod(s, &end);
-    if (text.empty() || end == s || *end != '\0' || !std::isfinite(x) || errno == ERANGE)
+    // An underflow (1e-320) is a finite number, subnormal or zero; only an overflow is refused
+    const bool overflow = errno == ERANGE && std::fabs(x) > 1;
+    if (text.empty() || end == s || *end != '\0' || !std::isfinite(x) || overflow)
         throw bad(option, text, "a finite number");
     return x;
 }

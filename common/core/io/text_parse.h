@@ -8,7 +8,8 @@
 
 namespace rad {
 
-// A finite number, the whole text (no trailing characters).
+// A finite number, the whole text (no trailing characters); an underflow (1e-320) gives its
+// subnormal or zero value, an overflow (1e400) is refused.
 double parseNumber(const std::string& text, const std::string& option);
 
 // A whole number in [lo, hi].

@@ -1,7 +1,10 @@
 #include "core/mesh/mesh.h"
 
+#include "core/base/error.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <tuple>
 
@@ -30,9 +33,30 @@ Key keyOf(const point3& p, double quantum) {
     return {std::llround(p.x / quantum), std::llround(p.y / quantum), std::llround(p.z / quantum)};
 }
 
-int cutsFor(double length, double size) {
+// Cuts along an edge, in double (length / size may be beyond any integer type).
+double cutCount(double length, double size) {
     if (size <= 0) return 1;
-    return std::max(1, int(std::ceil(length / size - 1e-9)));
+    return std::max(1.0, std::ceil(length / size - 1e-9));
+}
+
+// The same as an int: meshScene has checked the element count, so it fits.
+int cutsFor(double length, double size) {
+    return int(std::min(cutCount(length, size), 1e9));
+}
+
+// Elements of one polygon cut `cuts` times along its edges (quad: grid, triangle: triangular
+// grid, n-gon: a fan).
+double elementsOf(size_t corners, double cutsU, double cutsV) {
+    if (corners == 4) return cutsU * cutsV;
+    if (corners == 3) return cutsU * cutsU;
+    return double(corners) - 2;
+}
+
+std::string count(double x) {
+    if (!std::isfinite(x)) return "more than 1e308";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return buf;
 }
 
 // Edge cut counts for every polygon of a group, equal on shared edges, equal on a quad's
@@ -122,7 +146,38 @@ struct Builder {
 
 } // namespace
 
+double estimateElements(const Scene& scene, const MeshOptions& options) {
+    const double size = options.elementSize > 0 ? options.elementSize : options.patchSize;
+    double total = 0;
+    for (const Surface& surf : scene.surfaces)
+        for (const Polygon& p : surf.polygons) {
+            const auto& v = p.vertices;
+            auto edge = [&](size_t k) {
+                return cutCount(glm::length(v[(k + 1) % v.size()] - v[k]), size);
+            };
+            if (v.size() == 4)
+                total += elementsOf(4, std::max(edge(0), edge(2)), std::max(edge(1), edge(3)));
+            else if (v.size() == 3)
+                total += elementsOf(3, std::max({edge(0), edge(1), edge(2)}), 0);
+            else
+                total += elementsOf(v.size(), 0, 0);
+        }
+    return total;
+}
+
+void checkElementCount(double elements, const MeshOptions& options, const std::string& what) {
+    if (!(elements <= options.maxElements))
+        throw InputError(what + " would have " + (std::isfinite(elements) ? "about " : "") +
+                         count(elements) + " elements, above the limit of " +
+                         count(options.maxElements) + " (about " +
+                         count(options.maxElements * bytesPerElement / (1 << 30)) + " GiB at " +
+                         count(bytesPerElement) + " bytes each): " + options.sizeHint);
+}
+
 Mesh meshScene(const Scene& scene, const MeshOptions& options) {
+    // The element count, before anything is allocated
+    checkElementCount(estimateElements(scene, options), options, "the mesh");
+    double meshed = 0; // elements of the groups cut so far, their cuts tied to their neighbours'
     Mesh mesh;
     mesh.metresPerUnit = scene.metresPerUnit;
     double quantum = std::max(1e-9, scene.bounds().diagonal() * 1e-9);
@@ -164,6 +219,9 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
         for (auto& group : planes) {
             const int plane = nextPlane++; // unique over the whole mesh
             auto cuts = conformingCuts(group, elementSize, quantum);
+            for (size_t gi = 0; gi < group.size(); ++gi)
+                meshed += elementsOf(group[gi]->vertices.size(), cuts[gi][0], cuts[gi][1]);
+            checkElementCount(meshed, options, "the mesh");
             for (size_t gi = 0; gi < group.size(); ++gi) {
                 b.polygon = int(group[gi] - surf.polygons.data());
                 const auto& v = group[gi]->vertices;

@@ -9,6 +9,7 @@
 #include "core/scene/scene.h"
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace rad {
@@ -45,7 +46,12 @@ struct HangingVertex {
 struct MeshOptions {
     double patchSize = 0;   // largest patch edge, scene units; 0: one patch per polygon
     double elementSize = 0; // largest element edge; 0: one element per patch
+    double maxElements = double(1 << 24); // most elements meshed (about 8 GiB of mesh and solver)
+    std::string sizeHint = "use larger elements"; // how the user asks for fewer (an option)
 };
+
+// Bytes one element costs, mesh and solver state together (an estimate, for the messages).
+constexpr double bytesPerElement = 512;
 
 struct Mesh {
     std::vector<point3> vertices;
@@ -66,6 +72,16 @@ struct Mesh {
 // Cuts every polygon of the scene into a grid (quads) or a triangular grid (triangles) whose
 // edges are at most the sizes asked. Edges shared by two polygons of one flat piece of a surface
 // are cut the same way, so the elements meet vertex to vertex (no T-junctions).
+// Throws InputError, before anything is allocated, when the mesh would have more than
+// options.maxElements elements (counts kept in double: any size, even 1e-320, gives a number).
 Mesh meshScene(const Scene& scene, const MeshOptions& options);
+
+// The elements of the uniform mesh, counted before meshing (the cuts of each polygon, not yet
+// tied to its neighbours'), in double: never overflows.
+double estimateElements(const Scene& scene, const MeshOptions& options);
+
+// Throws InputError naming the count, the limit, its memory and options.sizeHint when `elements`
+// is above options.maxElements; `what` says whose count it is ("the mesh", "adaptive ...").
+void checkElementCount(double elements, const MeshOptions& options, const std::string& what);
 
 } // namespace rad

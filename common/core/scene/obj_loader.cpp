@@ -96,6 +96,9 @@ std::set<std::string> checkMtl(const std::string& text, const std::string& file)
             if (w[0] == "Ke" && x < 0)
                 throw where("material '" + current + "': emission Ke " + w[size_t(c)] +
                             " is negative (E >= 0 in W/m^2)");
+            if (w[0] == "Ke" && x > maxEmission)
+                throw where("material '" + current + "': emission Ke " + w[size_t(c)] +
+                            " is above the limit of 1e9 W/m^2 (16 times the sun's surface)");
         }
     });
     return names;

@@ -86,10 +86,10 @@ void Scene::validate() const {
                    << " is outside [0, 1) (rho >= 1 makes the radiosity system diverge)";
                 throw InputError(os.str());
             }
-            if (!std::isfinite(m.emission[c]) || m.emission[c] < 0) {
+            if (!(m.emission[c] >= 0 && m.emission[c] <= maxEmission)) {
                 std::ostringstream os;
                 os << "material '" << m.name << "': emission " << m.emission[c]
-                   << " W/m^2 must be finite and >= 0";
+                   << " W/m^2 is outside [0, " << maxEmission << "]";
                 throw InputError(os.str());
             }
         }

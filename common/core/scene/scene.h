@@ -12,10 +12,15 @@
 
 namespace rad {
 
+// The largest emitted radiosity E per band, W/m²: 16 times the sun's surface (6.3e7 W/m²).
+// With coordinates below 1e9 units and rho below 1 every derived quantity (power, B, B/pi)
+// stays finite in double, and B in the single precision of PLY, PFM and GL.
+constexpr double maxEmission = 1e9;
+
 struct Material {
     std::string name;
     Rgb rho{0.5, 0.5, 0.5}; // diffuse reflectance, each band in [0,1)
-    Rgb emission{0, 0, 0};  // emitted radiosity E, W/m², each band >= 0
+    Rgb emission{0, 0, 0};  // emitted radiosity E, W/m², each band in [0, maxEmission]
 };
 
 struct Surface {

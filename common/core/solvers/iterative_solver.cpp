@@ -18,7 +18,7 @@ void IterativeSolver::restart(std::vector<Radiosity> start) {
 double IterativeSolver::sweep() {
     update(B_);
     residual_ = system_.relativeResidual(B_);
-    history_.push_back({int(history_.size()) + 1, residual_});
+    history_.add({int(history_.steps()) + 1, residual_});
     return residual_;
 }
 

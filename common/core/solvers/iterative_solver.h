@@ -5,6 +5,7 @@
 // differ by whether an element sees the values updated earlier in the same sweep.
 #pragma once
 
+#include "core/solvers/bounded_history.h"
 #include "core/solvers/radiosity_system.h"
 
 #include <string>
@@ -25,8 +26,8 @@ class IterativeSolver {
 
     const std::vector<Radiosity>& radiosity() const { return B_; }
     double residual() const { return residual_; }
-    int iterations() const { return int(history_.size()); }
-    const std::vector<IterationRecord>& history() const { return history_; }
+    int iterations() const { return int(history_.steps()); }
+    const std::vector<IterationRecord>& history() const { return history_.records(); }
     const IterativeOptions& options() const { return options_; }
 
   protected:
@@ -42,7 +43,7 @@ class IterativeSolver {
     std::string name_;
     std::vector<Radiosity> B_;
     double residual_ = 0;
-    std::vector<IterationRecord> history_;
+    BoundedHistory<IterationRecord> history_; // at most BoundedHistory::maxRecords lines
 };
 
 } // namespace rad

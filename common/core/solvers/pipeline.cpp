@@ -2,7 +2,9 @@
 
 #include "core/solvers/matrix_solver.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <utility>
 
 namespace rad {
@@ -38,6 +40,23 @@ SolvePipeline::SolvePipeline(const Scene& scene, const PipelineOptions& options,
     // A full matrix is refused before any of it is computed
     if (options_.method != SolveMethod::progressive)
         checkMatrixMemory(mesh_.elements.size(), options_.system);
+    // Adaptive subdivision: its worst case up front, and its cap
+    if (options_.adaptive) {
+        double worst = double(mesh_.elements.size());
+        for (int pass = 0; pass < options_.adaptivePasses; ++pass) worst *= 4;
+        size_t cap = std::min<size_t>(options_.adaptive->maxElements,
+                                      size_t(std::min(options_.mesh.maxElements, 1e18)));
+        if (options_.method != SolveMethod::progressive) {
+            // The largest n with n² floats within the limit
+            size_t fit = size_t(std::sqrt(double(options_.system.memoryLimit) / sizeof(float)));
+            while (fit > 0 && matrixBytes(fit) > options_.system.memoryLimit) --fit;
+            while (matrixBytes(fit + 1) <= options_.system.memoryLimit) ++fit;
+            cap = std::min(cap, fit);
+        }
+        options_.adaptive->maxElements = cap;
+        stats_.adaptiveWorstCase = worst;
+        stats_.adaptiveCap = cap;
+    }
 }
 
 Solver& SolvePipeline::start(const ProgressCallback& progress) {

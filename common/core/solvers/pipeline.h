@@ -56,13 +56,19 @@ struct PipelineStats {
     double solveSeconds = 0;        // shots or sweeps
     double adaptiveSeconds = 0;     // subdividing, and the progressive regathering after it
     size_t uniformElements = 0;     // elements of the mesh before any subdivision
+    double adaptiveWorstCase = 0;   // elements if every pass split every element (up front)
+    size_t adaptiveCap = 0;         // the most elements subdivision may reach (its maxElements)
     std::vector<PassRecord> passes; // the passes that split elements
 };
 
 class SolvePipeline {
   public:
     // Meshes the scene. For the full-matrix methods throws InputError when the matrix would not
-    // fit in options.system.memoryLimit, before any form factor is computed.
+    // fit in options.system.memoryLimit, before any form factor is computed. With adaptive
+    // subdivision the final size is bounded up front: every pass at most quadruples the mesh,
+    // and subdivision stops at options.adaptive->maxElements, lowered to the mesh's element
+    // limit and, for the full-matrix methods, to the largest matrix within the memory limit (so
+    // no pass is refused after a solve).
     SolvePipeline(const Scene& scene, const PipelineOptions& options, RowsFactory rows);
     SolvePipeline(const SolvePipeline&) = delete; // the solver and the rows hold the mesh
     SolvePipeline& operator=(const SolvePipeline&) = delete;

@@ -3,6 +3,8 @@
 #include "core/base/error.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace rad {
 
@@ -114,8 +116,26 @@ int ProgressiveSolver::shoot() {
     for (int e : patch.elements) dB_[size_t(e)] = Rgb(0.0);
     shotB_[size_t(p)] += dBp;
     lastSequential_ = p;
-    history_.push_back({shots() + 1, p, unshotFraction()});
+    history_.add({shots() + 1, p, unshotFraction()});
     return p;
+}
+
+double estimatedShots(const Mesh& mesh, double stopFraction) {
+    Rgb weighted(0.0);
+    double area = 0;
+    for (const Element& e : mesh.elements) {
+        weighted += mesh.rho(e) * e.area;
+        area += e.area;
+    }
+    if (area <= 0 || !(stopFraction > 0 && stopFraction < 1)) return 0;
+    double bounces = 1;
+    for (int c = 0; c < 3; ++c) {
+        const double rho = weighted[c] / area;
+        if (rho <= 0) continue;
+        bounces = std::max(bounces, rho < 1 ? std::log(stopFraction) / std::log(rho)
+                                            : std::numeric_limits<double>::infinity());
+    }
+    return bounces * double(mesh.patches.size());
 }
 
 double ProgressiveSolver::unshotFraction() const {
@@ -144,7 +164,8 @@ int ProgressiveSolver::solve(const ProgressCallback& progress) {
 
 std::vector<StepRecord> ProgressiveSolver::stepHistory() const {
     std::vector<StepRecord> out;
-    for (const ShotRecord& h : history_) out.push_back({h.shot, h.patch, h.unshotFraction});
+    for (const ShotRecord& h : history_.records())
+        out.push_back({h.shot, h.patch, h.unshotFraction});
     return out;
 }
 

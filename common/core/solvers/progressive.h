@@ -6,6 +6,7 @@
 // shoot once per frame.
 #pragma once
 
+#include "core/solvers/bounded_history.h"
 #include "core/solvers/solver.h"
 
 #include <vector>
@@ -23,6 +24,13 @@ struct ProgressiveOptions {
     int maxShots = 1000000;     // and never more shots than this
     int samples = 1;            // k x k points on the shooting patch for its row
 };
+
+// How many shots progressive refinement needs, estimated before shooting, for a closed room
+// (an open one loses light and needs fewer): each bounce keeps the area-weighted mean rho of
+// what arrives, so the unshot fraction falls as rho^k after k bounces, and a bounce is about one
+// shot of every patch: shots = patches x ln(stopFraction) / ln(rho), the slowest band. Infinite
+// when some band reflects everything (rho = 1 is refused when the scene is read).
+double estimatedShots(const Mesh& mesh, double stopFraction);
 
 // One line of the history: after shot `shot`, patch `patch` shot, the unshot fraction left.
 struct ShotRecord {
@@ -51,8 +59,8 @@ class ProgressiveSolver : public Solver {
     std::vector<Radiosity> displayRadiosity() const override; // B_j + rho_j x ambient
     double unshotFraction() const;                            // unshot power / emitted power
     EnergyBalance energy() const override;                    // watts per band, after every shot
-    int shots() const { return int(history_.size()); }
-    const std::vector<ShotRecord>& history() const { return history_; }
+    int shots() const { return int(history_.steps()); }
+    const std::vector<ShotRecord>& history() const { return history_.records(); }
     const ProgressiveOptions& options() const { return options_; }
 
     // The solver's interface (core/solvers/solver.h): a step is a shot, the measure the unshot
@@ -80,7 +88,7 @@ class ProgressiveSolver : public Solver {
     Rgb absorbed_{0, 0, 0};        // watts
     double emittedSum_ = 0;        // sum over bands of E A, scene units
     int lastSequential_ = -1;
-    std::vector<ShotRecord> history_;
+    BoundedHistory<ShotRecord> history_; // at most BoundedHistory::maxRecords lines
     std::vector<double> row_;
 };
 

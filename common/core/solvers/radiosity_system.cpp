@@ -24,14 +24,18 @@ std::string humanBytes(std::uint64_t bytes) {
 } // namespace
 
 void checkMatrixMemory(size_t n, const SystemOptions& options) {
-    const std::uint64_t need = matrixBytes(n);
+    SystemOptions hinted = options;
+    hinted.raiseHint +=
+        ", use fewer elements, or use progressive refinement, which stores no matrix";
+    checkMatrixBytes(matrixBytes(n),
+                     "the full form-factor matrix of " + std::to_string(n) + " elements", hinted);
+}
+
+void checkMatrixBytes(std::uint64_t need, const std::string& what, const SystemOptions& options) {
     if (need > options.memoryLimit)
-        throw InputError(
-            "the full form-factor matrix of " + std::to_string(n) + " elements needs " +
-            std::to_string(need) + " bytes (" + humanBytes(need) + "), above the limit of " +
-            std::to_string(options.memoryLimit) + " bytes (" + humanBytes(options.memoryLimit) +
-            "): " + options.raiseHint +
-            ", use fewer elements, or use progressive refinement, which stores no matrix");
+        throw InputError(what + " needs " + std::to_string(need) + " bytes (" + humanBytes(need) +
+                         "), above the limit of " + std::to_string(options.memoryLimit) +
+                         " bytes (" + humanBytes(options.memoryLimit) + "): " + options.raiseHint);
 }
 
 RadiositySystem::RadiositySystem(const Mesh& mesh, FormFactorRow& rows,

@@ -39,6 +39,8 @@ std::uint64_t matrixBytes(size_t elementCount);
 // Throws InputError, giving the bytes needed and suggesting progressive refinement, when the
 // matrix of n elements would exceed options.memoryLimit.
 void checkMatrixMemory(size_t elementCount, const SystemOptions& options);
+// The same for `need` bytes of some matrix, `what` naming it ("the form-factor matrix of ...").
+void checkMatrixBytes(std::uint64_t need, const std::string& what, const SystemOptions& options);
 
 class RadiositySystem {
   public:
