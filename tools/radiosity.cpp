@@ -2,18 +2,46 @@
 //   radiosity info SCENE | info --list      what a scene holds
 //   radiosity solve SCENE [options]          mesh, form factors, solve, image/HDR/PLY/stats
 //   radiosity formfactors SCENE [--method hemicube|analytic|montecarlo] ...  the matrix F[i][j]
-// Errors: one line naming what is wrong, a usage line for bad options, non-zero exit.
+// Errors: one line naming what is wrong, a usage line for bad options, non-zero exit: 1 bad
+// input, 2 bad command line, 3 no GL context, 4 out of memory. A solve stopped by
+// --max-iterations exits 0 with a warning on stderr (even with --quiet).
 #include "commands.h"
 
 #include "core/base/error.h"
 #include "gl/context_check.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <new>
 #include <stdexcept>
 
+namespace {
+
+// Out of memory where no handler can catch it (a destructor, a noexcept function): the same
+// line and exit status as everywhere else.
+[[noreturn]] void onTerminate() {
+    const std::exception_ptr e = std::current_exception();
+    if (e) {
+        try {
+            std::rethrow_exception(e);
+        } catch (const std::bad_alloc&) {
+            std::fputs("radiosity: out of memory\n", stderr);
+            std::_Exit(4);
+        } catch (const std::length_error&) {
+            std::fputs("radiosity: out of memory\n", stderr);
+            std::_Exit(4);
+        } catch (...) {
+        }
+    }
+    std::abort();
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
+    std::set_terminate(onTerminate);
     CLI::App app{"radiosity: batch radiosity for diffuse scenes (see README.md)", "radiosity"};
     app.require_subcommand(1);
     rad::addInfoCommand(app);

@@ -180,3 +180,23 @@ TEST(CliNumbers, ASlowSolveIsAnnouncedUpFrontFromRho) {
     EXPECT_EQ(fast.status, 0);
     EXPECT_EQ(fast.err.find("will be slow"), std::string::npos) << fast.err;
 }
+
+// Class: out of memory anywhere ends in one line and exit 4 (not an abort)
+#if defined(__SANITIZE_ADDRESS__)
+#define RAD_NUMBERS_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RAD_NUMBERS_ASAN 1
+#endif
+#endif
+#ifndef RAD_NUMBERS_ASAN // AddressSanitizer reserves more address space than the limit
+TEST(CliNumbers, OutOfMemoryIsOneLineAndExitFour) {
+    // 5942² entries and their JSON, allowed by --matrix-memory, in 1.2 GB of address space
+    const CommandResult r =
+        runCommand("sh -c 'ulimit -v 1200000; exec " + exe +
+                   " formfactors factory:12 --method analytic --json --matrix-memory 100000 "
+                   ">/dev/null'");
+    EXPECT_EQ(r.status, 4) << r.err;
+    EXPECT_EQ(r.err, "radiosity: out of memory\n");
+}
+#endif
