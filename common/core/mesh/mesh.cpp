@@ -187,7 +187,7 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
     // How many element cuts make one patch cut.
     int perPatch = 1;
     if (options.patchSize > 0 && elementSize > 0)
-        perPatch = std::max(1, int(std::lround(options.patchSize / elementSize)));
+        perPatch = int(std::clamp(std::round(options.patchSize / elementSize), 1.0, 1e9));
 
     for (size_t si = 0; si < scene.surfaces.size(); ++si) {
         const Surface& surf = scene.surfaces[si];
