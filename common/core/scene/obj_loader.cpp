@@ -110,6 +110,9 @@ void readMtl(const std::string& text, const std::string& file, std::vector<Mater
             if (w[0] == "Ke" && x < 0)
                 throw where("material '" + m.name + "': emission Ke " + w[size_t(c)] +
                             " is negative (E >= 0 in W/m^2)");
+            if (w[0] == "Ke" && x > maxEmission)
+                throw where("material '" + m.name + "': emission Ke " + w[size_t(c)] +
+                            " is above the limit of 1e9 W/m^2 (16 times the sun's surface)");
             (w[0] == "Kd" ? m.rho : m.emission)[c - 1] = x;
         }
     });
