@@ -433,27 +433,11 @@ void writeStats(Outputs& out, const SolveArgs& args, const SolvePlan& plan, cons
     out.set.stage(*out.stats, j.dump(2) + "\n");
 }
 
-void runSolve(const SolveArgs& args) {
-    Stopwatch clock;
-    ProgressLine progress(args.quiet, clock);
-
-    Scene scene = loadSceneArgument(args.scene);
-    scene.validate();
-    const SolvePlan plan = check(args, scene);
-    Outputs out;
-    checkOutputs(args, out);
-
-    // The hemicube draws in a GL context: made before the rows, given back after them
-    const auto context = makeHeadlessContext(64, 64);
-    // The image's size against what this context allocates, before the solve
-    if (const std::string why = renderTargetProblem(plan.size.width, plan.size.height);
-        !why.empty())
-        throw InputError("--size: " + why);
-    SolvePipeline pipeline(scene, plan.solve, [&](const Mesh& m) {
-        return std::make_unique<HemicubeRow>(m, plan.hemicube);
-    });
+// What to know before the solve: its size, and a slow solve, a capped subdivision or a scene
+// that emits nothing, said up front.
+void announce(ProgressLine& progress, const SolvePlan& plan, const Scene& scene,
+              const SolvePipeline& pipeline) {
     const Mesh& mesh = pipeline.mesh();
-    if (mesh.elements.empty()) throw InputError(args.scene + ": the mesh has no elements");
     progress.note("radiosity solve: " + scene.name + ", " + std::to_string(mesh.patches.size()) +
                   " patches, " + std::to_string(mesh.elements.size()) + " elements, " +
                   methodName(plan.solve.method) + ", hemicube " +
@@ -477,6 +461,52 @@ void runSolve(const SolveArgs& args) {
                            : " (the largest matrix within --matrix-memory)"));
     if (luminance(scene.emittedPower()) <= 0)
         progress.warn("the scene emits no light: every radiosity is 0");
+}
+
+// The display of the solution and every file asked for, staged, then written together.
+void writeOutputs(Outputs& out, const SolveArgs& args, const SolvePlan& plan, const Scene& scene,
+                  const SolvePipeline& pipeline, nlohmann::json seconds, const Stopwatch& clock) {
+    const Mesh& mesh = pipeline.mesh();
+    const double t0 = clock.seconds();
+    const std::vector<Radiosity>& B = pipeline.solver().radiosity();
+    const std::vector<Radiosity> vertexB = vertexRadiosity(mesh, B);
+    const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
+    // T-vertices (adaptive) are drawn through: no pixel cracks
+    const DisplayMesh display = conformingDisplayMesh(mesh);
+    std::optional<CameraSurfaces> seen;
+    if (out.image || out.hdr)
+        seen = writeImages(out, plan, scene, display, mesh, B, vertexB, exposure);
+    if (out.ply)
+        out.set.stage(*out.ply,
+                      plyText(display.mesh, display.vertexValues(vertexB, mesh), exposure));
+    seconds["output"] = clock.seconds() - t0;
+    seconds["total"] = clock.seconds();
+    if (out.stats) writeStats(out, args, plan, scene, pipeline, seconds, exposure, seen);
+    out.set.commit();
+}
+
+void runSolve(const SolveArgs& args) {
+    Stopwatch clock;
+    ProgressLine progress(args.quiet, clock);
+
+    Scene scene = loadSceneArgument(args.scene);
+    scene.validate();
+    const SolvePlan plan = check(args, scene);
+    Outputs out;
+    checkOutputs(args, out);
+
+    // The hemicube draws in a GL context: made before the rows, given back after them
+    const auto context = makeHeadlessContext(64, 64);
+    // The image's size against what this context allocates, before the solve
+    if (const std::string why = renderTargetProblem(plan.size.width, plan.size.height);
+        !why.empty())
+        throw InputError("--size: " + why);
+    SolvePipeline pipeline(scene, plan.solve, [&](const Mesh& m) {
+        return std::make_unique<HemicubeRow>(m, plan.hemicube);
+    });
+    const Mesh& mesh = pipeline.mesh();
+    if (mesh.elements.empty()) throw InputError(args.scene + ": the mesh has no elements");
+    announce(progress, plan, scene, pipeline);
 
     // Solve, subdivide, solve again
     pipeline.run([&](const SolverProgress& p) { progress(p); },
@@ -493,23 +523,7 @@ void runSolve(const SolveArgs& args) {
                               {"solve", stats.solveSeconds}};
     if (plan.solve.adaptive) seconds["adaptive"] = stats.adaptiveSeconds;
 
-    // Display and files
-    const double t0 = clock.seconds();
-    const std::vector<Radiosity>& B = solver.radiosity();
-    const std::vector<Radiosity> vertexB = vertexRadiosity(mesh, B);
-    const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
-    // T-vertices (adaptive) are drawn through: no pixel cracks
-    const DisplayMesh display = conformingDisplayMesh(mesh);
-    std::optional<CameraSurfaces> seen;
-    if (out.image || out.hdr)
-        seen = writeImages(out, plan, scene, display, mesh, B, vertexB, exposure);
-    if (out.ply)
-        out.set.stage(*out.ply,
-                      plyText(display.mesh, display.vertexValues(vertexB, mesh), exposure));
-    seconds["output"] = clock.seconds() - t0;
-    seconds["total"] = clock.seconds();
-    if (out.stats) writeStats(out, args, plan, scene, pipeline, seconds, exposure, seen);
-    out.set.commit();
+    writeOutputs(out, args, plan, scene, pipeline, seconds, clock);
 
     if (!solver.converged())
         progress.warn("not converged: stopped after --max-iterations " +
