@@ -38,8 +38,8 @@ std::string readTextFile(const std::string& path, const std::string& what, std::
         throw InputError(path + ": is not a regular file (a device, FIFO or socket), not a " +
                          what);
     std::uintmax_t size = fs::file_size(path, ec);
-    auto tooLarge = [&](const std::string& size) {
-        return InputError(path + ": " + what + " of " + size + " is larger than the limit of " +
+    auto tooLarge = [&](const std::string& sizeText) {
+        return InputError(path + ": " + what + " of " + sizeText + " is larger than the limit of " +
                           sizeInWords(limit));
     };
     if (!ec && size > limit) throw tooLarge(sizeInWords(size));
