@@ -16,6 +16,7 @@
 #include "core/formfactors/formfactor_analytic.h"
 #include "core/mesh/mesh.h"
 #include "core/scene/builtin_scenes.h"
+#include "gl/default_framebuffer.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/shader.h"
 #include "shell/common/headless.h"
@@ -122,7 +123,7 @@ void main() { item = gl_FrontFacing ? itemId : 0u; })",
         glBindFramebuffer(GL_FRAMEBUFFER, fbo);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour, 0);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        bindDefaultFramebuffer();
     }
     ~BareDraw() {
         glDeleteProgram(program);
@@ -169,7 +170,7 @@ void main() { item = gl_FrontFacing ? itemId : 0u; })",
             glFinish();
         }
         glBindVertexArray(0);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        bindDefaultFramebuffer();
     }
 };
 

@@ -2,7 +2,7 @@
 #   rad_core            pure C++ + GLM, no GL header anywhere
 #   rad_gl              needs a current GL context, never creates one, links no GL provider
 #   rad_shell_window    freeglut window  (provider: libGL)
-#   rad_shell_offscreen OSMesa context   (provider: libOSMesa), the headless context
+#   rad_shell_offscreen the headless context: OSMesa (libOSMesa) or EGL (libOpenGL + libEGL)
 # Files are collected by folder so that a new noun is a new file, not a CMake edit.
 
 file(GLOB_RECURSE RAD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
@@ -24,16 +24,24 @@ target_compile_definitions(rad_gl PUBLIC GL_GLEXT_PROTOTYPES
 file(GLOB RAD_SHELL_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/common/*.cpp)
 file(GLOB RAD_SHELL_WINDOW CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/window/*.cpp)
 file(GLOB RAD_SHELL_OFFSCREEN CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/offscreen/*.cpp)
+file(GLOB RAD_SHELL_EGL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/egl/*.cpp)
 
 add_library(rad_shell_window STATIC ${RAD_SHELL_COMMON} ${RAD_SHELL_WINDOW})
 target_link_libraries(rad_shell_window PUBLIC rad_gl GLUT::GLUT OpenGL::GL)
 target_compile_definitions(rad_shell_window PUBLIC RAD_SHELL_WINDOW=1)
 
 # The headless provider defines makeHeadlessContext (shell/common/headless.h) once; the offscreen
-# runner (run_offscreen.cpp) only asks for it. A second one (EGL) is its own library of
-# RAD_SHELL_COMMON, run_offscreen.cpp and its own context file, never linked beside this one.
-add_library(rad_shell_offscreen STATIC ${RAD_SHELL_COMMON} ${RAD_SHELL_OFFSCREEN})
-target_link_libraries(rad_shell_offscreen PUBLIC rad_gl PkgConfig::OSMESA)
+# runner (run_offscreen.cpp) only asks for it. One provider per build (RAD_HEADLESS): OSMesa's
+# context file, or EGL's in place of it, never both in one program.
+if(RAD_HEADLESS_PROVIDER STREQUAL "osmesa")
+  add_library(rad_shell_offscreen STATIC ${RAD_SHELL_COMMON} ${RAD_SHELL_OFFSCREEN})
+  target_link_libraries(rad_shell_offscreen PUBLIC rad_gl PkgConfig::OSMESA)
+else()
+  add_library(rad_shell_offscreen STATIC ${RAD_SHELL_COMMON}
+                                         ${CMAKE_CURRENT_SOURCE_DIR}/shell/offscreen/run_offscreen.cpp
+                                         ${RAD_SHELL_EGL})
+  target_link_libraries(rad_shell_offscreen PUBLIC rad_gl OpenGL::OpenGL OpenGL::EGL)
+endif()
 target_compile_definitions(rad_shell_offscreen PUBLIC RAD_SHELL_OFFSCREEN=1)
 
 # rad_add_program(NAME SOURCES...): the window program NAME and its offscreen twin NAME-offscreen,

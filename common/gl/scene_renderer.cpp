@@ -2,6 +2,7 @@
 
 #include "core/display/camera_matrices.h"
 #include "gl/context_check.h"
+#include "gl/default_framebuffer.h"
 #include "gl/render_target_limits.h"
 #include "gl/shader.h"
 
@@ -321,7 +322,7 @@ FloatTarget::FloatTarget(int width, int height) : width_(width), height_(height)
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    bindDefaultFramebuffer();
     if (status != GL_FRAMEBUFFER_COMPLETE)
         throw GlContextError("float target: the RGBA32F framebuffer is incomplete (status " +
                              std::to_string(status) + ")");
@@ -365,7 +366,7 @@ ImageF renderIntoFloatTarget(const Camera& camera, const Bounds& bounds, int wid
     target.bind();
     draw(clipFromWorld(camera, double(width) / height, depthRangeFor(camera, bounds)));
     ImageF img = target.read();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    bindDefaultFramebuffer();
     return img;
 }
 

@@ -4,6 +4,7 @@
 #include "core/display/camera_matrices.h"
 #include "core/mesh/mesh.h"
 #include "core/scene/large_scenes.h"
+#include "gl/default_framebuffer.h"
 #include "gl/large_scene_renderer.h"
 #include "gl/scene_renderer.h"
 #include "shell/common/headless.h"
@@ -174,7 +175,7 @@ TEST(SceneRenderer, WindowToneMapAgreesWithTheCpuToneMap) {
     style.shading = Shading::flat;
     style.tonemap.exposure = 1.7;
     Image8 cpu = renderImage(r, c, W, H, style);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    bindDefaultFramebuffer();
     glViewport(0, 0, W, H);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -1,9 +1,9 @@
 // A headless OpenGL 3.3 core context drawing into memory: what the command line, the tests, the
 // benchmarks and the offscreen twins of the demos draw into (CI, batch work). They ask for one
 // here and never name its provider. Each provider library defines makeHeadlessContext and
-// maxHeadlessSize once: rad_shell_offscreen with OSMesa (shell/offscreen/offscreen_context.cpp).
-// A second provider (EGL) is one more such file in its own library, never linked beside another
-// (the GL provider trap, docs/DESIGN.md §5: two providers in one program and one draws nothing).
+// maxHeadlessSize once, and rad_shell_offscreen holds one of them per build (RAD_HEADLESS): OSMesa
+// (shell/offscreen/offscreen_context.cpp) or EGL (shell/egl/egl_context.cpp), never both (the GL
+// provider trap, docs/DESIGN.md §5: two providers in one program and one draws nothing).
 #pragma once
 
 #include "core/io/image.h"
@@ -18,7 +18,7 @@ class HeadlessContext {
     virtual ~HeadlessContext() = default;
 
     virtual void resize(int width, int height) = 0; // keeps the context, resizes its framebuffer
-    virtual Image8 readPixels() const = 0;          // the default framebuffer, top row first
+    virtual Image8 readPixels() const = 0;          // defaultFramebuffer(), top row first
     virtual int width() const = 0;
     virtual int height() const = 0;
     virtual const GlInfo& info() const = 0; // what verifyContext found

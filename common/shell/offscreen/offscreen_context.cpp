@@ -3,6 +3,7 @@
 #include "shell/common/headless.h"
 
 #include "gl/debug_output.h"
+#include "gl/default_framebuffer.h"
 #include "gl/gl.h"
 
 #include <GL/osmesa.h>
@@ -65,7 +66,7 @@ class OffscreenContext final : public HeadlessContext {
 
     Image8 readPixels() const override {
         Image8 img(width_, height_);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        bindDefaultFramebuffer();
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
         img.flipRows();
