@@ -1,8 +1,10 @@
-// The headless context (shell/common/headless.h, OSMesa here): a 3.3 core context that really
+// The headless context (shell/common/headless.h, OSMesa or EGL): a 3.3 core context that really
 // draws. A known triangle covers the pixels inside it and none outside.
 #include "shell/common/headless.h"
 
+#include "gl/default_framebuffer.h"
 #include "gl/gl.h"
+#include "gl/scene_renderer.h"
 #include "gl/shader.h"
 
 #include <gtest/gtest.h>
@@ -80,4 +82,36 @@ TEST(OffscreenDeathTest, AGlErrorAbortsUnderRadGlDebug) {
             glEnable(GLenum(0x7fff)); // not a capability: GL_INVALID_ENUM
         },
         "OpenGL error");
+}
+
+// Leaving a target of the GL layer rebinds the context's own draw target
+// (gl/default_framebuffer.h): framebuffer 0 for OSMesa, the shell's framebuffer object for EGL,
+// where 0 has no storage and a clear after a float-target render would vanish.
+TEST(Offscreen, AFloatTargetRenderLeavesTheContextsTargetBound) {
+    const auto ctx = makeHeadlessContext(32, 24);
+    const Camera camera{{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 40};
+    renderIntoFloatTarget(camera, Bounds{{-1, -1, -1}, {1, 1, 1}}, 16, 16,
+                          [](const glm::dmat4&) {});
+    GLint bound = -1;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
+    EXPECT_EQ(GLuint(bound), defaultFramebuffer());
+    glViewport(0, 0, ctx->width(), ctx->height());
+    glClearColor(0, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const Image8 img = ctx->readPixels();
+    EXPECT_EQ(img.at(5, 5)[2], 255);
+    EXPECT_EQ(img.at(5, 5)[0], 0);
+}
+
+// resize keeps the context and gives its target the new size: a clear covers all of it.
+TEST(Offscreen, ResizeGivesTheTargetTheNewSize) {
+    const auto ctx = makeHeadlessContext(16, 16);
+    ctx->resize(40, 30);
+    glClearColor(0, 1, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const Image8 img = ctx->readPixels();
+    ASSERT_EQ(img.width, 40);
+    ASSERT_EQ(img.height, 30);
+    EXPECT_EQ(img.at(39, 29)[1], 255);
+    EXPECT_EQ(img.at(0, 0)[1], 255);
 }
