@@ -166,26 +166,22 @@ class EglContext final : public HeadlessContext {
         if (context_ == EGL_NO_CONTEXT)
             throw GlContextError("offscreen context (EGL): no OpenGL 3.3 core context (" +
                                  (tried.empty() ? std::string("no EGL platform") : tried) + ")");
-        glGenFramebuffers(1, &fbo_);
-        glGenRenderbuffers(1, &colour_);
-        glGenRenderbuffers(1, &depth_);
-        resize(width, height);
-        info_ = verifyContext("offscreen context (" + source_ + ")");
-        enableGlDebugOutput();
+        try {
+            glGenFramebuffers(1, &fbo_);
+            glGenRenderbuffers(1, &colour_);
+            glGenRenderbuffers(1, &depth_);
+            resize(width, height);
+            info_ = verifyContext("offscreen context (" + source_ + ")");
+            enableGlDebugOutput();
+        } catch (...) {
+            release(); // the destructor of a half-made object does not run
+            throw;
+        }
         if (const char* env = std::getenv("RAD_GL_INFO"); env && *env && *env != '0')
             std::fprintf(stderr, "OpenGL %s, %s (%s)\n", info_.version.c_str(),
                          info_.renderer.c_str(), source_.c_str());
     }
-    ~EglContext() override {
-        if (context_ == EGL_NO_CONTEXT) return;
-        glDeleteFramebuffers(1, &fbo_);
-        const GLuint rb[] = {colour_, depth_};
-        glDeleteRenderbuffers(2, rb);
-        setDefaultFramebuffer(0);
-        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        eglDestroyContext(display_, context_);
-        eglTerminate(display_);
-    }
+    ~EglContext() override { release(); }
     EglContext(const EglContext&) = delete;
     EglContext& operator=(const EglContext&) = delete;
 
@@ -226,6 +222,18 @@ class EglContext final : public HeadlessContext {
     const GlInfo& info() const override { return info_; }
 
   private:
+    void release() {
+        if (context_ == EGL_NO_CONTEXT) return;
+        glDeleteFramebuffers(1, &fbo_);
+        const GLuint rb[] = {colour_, depth_};
+        glDeleteRenderbuffers(2, rb);
+        setDefaultFramebuffer(0);
+        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(display_, context_);
+        eglTerminate(display_);
+        context_ = EGL_NO_CONTEXT;
+    }
+
     EGLDisplay display_ = EGL_NO_DISPLAY;
     EGLContext context_ = EGL_NO_CONTEXT;
     std::string source_;                      // which EGL display drew, for messages
