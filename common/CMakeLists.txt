@@ -8,8 +8,8 @@
 file(GLOB_RECURSE RAD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(rad_core STATIC ${RAD_CORE_SOURCES})
 target_include_directories(rad_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rad_core PUBLIC rad_options glm::glm
-                               PRIVATE PkgConfig::STB)
+target_link_libraries(rad_core PUBLIC rad_options glm::glm Threads::Threads
+                               PRIVATE PkgConfig::STB embree)
 target_compile_definitions(rad_core PUBLIC GLM_FORCE_CXX17)
 
 file(GLOB RAD_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)

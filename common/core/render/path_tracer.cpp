@@ -1,0 +1,209 @@
+#include "core/render/path_tracer.h"
+
+#include "core/base/parallel_for.h"
+#include "core/base/stopwatch.h"
+#include "core/display/camera_matrices.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+namespace rad {
+
+namespace {
+
+// A small fast generator (SplitMix64): each pixel seeds its own stream, so an image does not
+// depend on how the threads share the rows.
+double uniform01(std::uint64_t& s) {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return double(z >> 11) * 0x1.0p-53;
+}
+
+point3 pointInConvex(const Polygon& p, double u, double v, double w) {
+    // A triangle of the fan by area (u), then a uniform point in it (v, w).
+    const auto& vs = p.vertices;
+    double total = 0;
+    for (size_t f = 1; f + 1 < vs.size(); ++f)
+        total += glm::length(glm::cross(vs[f] - vs[0], vs[f + 1] - vs[0]));
+    double pick = u * total;
+    size_t f = 1;
+    for (; f + 2 < vs.size(); ++f) {
+        const double a = glm::length(glm::cross(vs[f] - vs[0], vs[f + 1] - vs[0]));
+        if (pick < a) break;
+        pick -= a;
+    }
+    const double r1 = std::sqrt(v);
+    return (1 - r1) * vs[0] + r1 * (1 - w) * vs[f] + r1 * w * vs[f + 1];
+}
+
+vec3 cosineDirection(const vec3& n, double u1, double u2) {
+    const double sr = std::sqrt(u1), phi = 2 * pi * u2;
+    const vec3 t1 = std::abs(n.x) > 0.5 ? glm::normalize(glm::cross(n, vec3(0, 1, 0)))
+                                        : glm::normalize(glm::cross(n, vec3(1, 0, 0)));
+    const vec3 t2 = glm::cross(n, t1);
+    return sr * std::cos(phi) * t1 + sr * std::sin(phi) * t2 + std::sqrt(1 - u1) * n;
+}
+
+} // namespace
+
+PathTracer::PathTracer(const Scene& scene)
+    : scene_(scene), polys_(scenePolygons(scene)), caster_(polys_.polygons) {
+    double cumulative = 0;
+    for (size_t i = 0; i < polys_.polygons.size(); ++i) {
+        const Material& m = scene.materialOf(scene.surfaces[size_t(polys_.surface[i])]);
+        rho_.push_back(m.rho);
+        emission_.push_back(m.emission);
+        if (m.emission.r > 0 || m.emission.g > 0 || m.emission.b > 0) {
+            emitters_.push_back(int(i));
+            cumulative += polys_.polygons[i].area;
+            emitterCdf_.push_back(cumulative);
+        }
+    }
+    scale_ = scene.bounds().diagonal();
+}
+
+Rgb PathTracer::reflectedLight(int here, point3 x, std::uint64_t& s, int maxDepth,
+                               double& rays) const {
+    const double emitterArea = emitterCdf_.empty() ? 0 : emitterCdf_.back();
+    Rgb total{0, 0, 0}, throughput{1, 1, 1};
+    for (int depth = 0; depth < maxDepth; ++depth) {
+        const vec3 n = polys_.polygons[size_t(here)].normal;
+        throughput *= rho_[size_t(here)];
+        if (throughput.r <= 0 && throughput.g <= 0 && throughput.b <= 0) break;
+        // Direct light: a point y uniform by area on the emitters.
+        if (!emitters_.empty()) {
+            const double pick = uniform01(s) * emitterArea;
+            const size_t k = size_t(std::upper_bound(emitterCdf_.begin(), emitterCdf_.end(), pick) -
+                                    emitterCdf_.begin());
+            const int ei = emitters_[std::min(k, emitters_.size() - 1)];
+            if (ei != here) {
+                const Polygon& light = polys_.polygons[size_t(ei)];
+                const point3 y = pointInConvex(light, uniform01(s), uniform01(s), uniform01(s));
+                vec3 d = y - x;
+                const double r2 = glm::dot(d, d), r = std::sqrt(r2);
+                d /= r;
+                const double cx = glm::dot(n, d), cy = -glm::dot(light.normal, d);
+                if (cx > 0 && cy > 0) {
+                    ++rays;
+                    if (!caster_.occluded(x, d, 0, r * (1 - 1e-6), here, ei))
+                        total += throughput * emission_[size_t(ei)] *
+                                 (cx * cy / (pi * r2) * emitterArea);
+                }
+            }
+        }
+        // Continue along a cosine-distributed direction.
+        const vec3 d = cosineDirection(n, uniform01(s), uniform01(s));
+        ++rays;
+        const auto hit = caster_.intersect(x, d, 0, 1e30, here);
+        if (!hit || glm::dot(polys_.polygons[size_t(hit->polygon)].normal, d) >= 0) break;
+        const double survive = std::min(1.0, std::max({throughput.r, throughput.g, throughput.b}));
+        if (survive < 0.5) {
+            if (uniform01(s) >= survive) break;
+            throughput /= survive;
+        }
+        here = hit->polygon;
+        x = x + hit->t * d;
+    }
+    return total;
+}
+
+Rgb PathTracer::radiance(const point3& o, const vec3& d, std::uint64_t& s, int maxDepth,
+                         double& rays) const {
+    ++rays;
+    const auto hit = caster_.intersect(o, d, 0, 1e30);
+    if (!hit) return {0, 0, 0};
+    const int p = hit->polygon;
+    if (glm::dot(polys_.polygons[size_t(p)].normal, d) >= 0) return {0, 0, 0}; // a back face
+    const point3 x = o + hit->t * d;
+    return (emission_[size_t(p)] + reflectedLight(p, x, s, maxDepth, rays)) / pi;
+}
+
+PathTraceImage PathTracer::render(const Camera& camera, const PathTraceOptions& options,
+                                  const std::function<void(double)>& progress) const {
+    Stopwatch clock;
+    PathTraceImage out;
+    const int w = options.width, h = options.height;
+    out.radiance = ImageF(w, h);
+    out.surface.assign(size_t(w) * size_t(h), -1);
+    // The eye's frame, as the GL display's lookAt and perspective (core/display/camera_matrices).
+    const vec3 f = camera.forward();
+    const vec3 r = glm::normalize(glm::cross(f, camera.up));
+    const vec3 u = glm::cross(r, f);
+    const double tanY = std::tan(glm::radians(camera.fovYDegrees) / 2);
+    const double tanX = tanY * double(w) / double(h);
+    const int side = std::max(1, int(std::lround(std::sqrt(double(options.samplesPerPixel)))));
+    std::atomic<int> rowsDone{0};
+    const std::thread::id caller = std::this_thread::get_id();
+    Stopwatch sinceReport;
+    std::atomic<double> rays{0};
+    auto direction = [&](double px, double py) {
+        const double sx = (2 * px / w - 1) * tanX, sy = (1 - 2 * py / h) * tanY;
+        return glm::normalize(f + sx * r + sy * u);
+    };
+    parallelFor(
+        size_t(h),
+        [&](size_t y) {
+            double rowRays = 0;
+            for (int x = 0; x < w; ++x) {
+                std::uint64_t s = options.seed * 0x2545F4914F6CDD1Dull +
+                                  (std::uint64_t(y) * std::uint64_t(w) + std::uint64_t(x)) *
+                                      0x9E3779B97F4A7C15ull;
+                Rgb sum{0, 0, 0};
+                for (int j = 0; j < side; ++j)
+                    for (int i = 0; i < side; ++i) {
+                        const double px = x + (i + uniform01(s)) / side;
+                        const double py = double(y) + (j + uniform01(s)) / side;
+                        sum +=
+                            radiance(camera.eye, direction(px, py), s, options.maxDepth, rowRays);
+                    }
+                const Rgb l = sum / double(side * side);
+                float* o = out.radiance.at(x, int(y));
+                o[0] = float(l.r), o[1] = float(l.g), o[2] = float(l.b);
+                const auto centre =
+                    caster_.intersect(camera.eye, direction(x + 0.5, y + 0.5), 0, 1e30);
+                if (centre)
+                    out.surface[y * size_t(w) + size_t(x)] =
+                        polys_.surface[size_t(centre->polygon)];
+            }
+            double expected = rays.load();
+            while (!rays.compare_exchange_weak(expected, expected + rowRays)) {
+            }
+            const int done = rowsDone.fetch_add(1) + 1;
+            if (progress && std::this_thread::get_id() == caller && sinceReport.seconds() > 0.25) {
+                progress(double(done) / h);
+                sinceReport = Stopwatch();
+            }
+        },
+        1);
+    out.seconds = clock.seconds();
+    out.raysCast = rays.load();
+    return out;
+}
+
+void surfacePixelMeans(const ImageF& image, const std::vector<int>& surface, int surfaces,
+                       std::vector<Rgb>& means, std::vector<int>& counts) {
+    means.assign(size_t(surfaces), Rgb(0));
+    counts.assign(size_t(surfaces), 0);
+    const int w = image.width, h = image.height;
+    for (int y = 1; y + 1 < h; ++y)
+        for (int x = 1; x + 1 < w; ++x) {
+            const int s = surface[size_t(y) * size_t(w) + size_t(x)];
+            if (s < 0 || s >= surfaces) continue;
+            bool interior = true;
+            for (int dy = -1; dy <= 1 && interior; ++dy)
+                for (int dx = -1; dx <= 1 && interior; ++dx)
+                    interior = surface[size_t(y + dy) * size_t(w) + size_t(x + dx)] == s;
+            if (!interior) continue;
+            const float* p = image.at(x, y);
+            means[size_t(s)] += Rgb(p[0], p[1], p[2]);
+            ++counts[size_t(s)];
+        }
+    for (int s = 0; s < surfaces; ++s)
+        if (counts[size_t(s)] > 0) means[size_t(s)] /= double(counts[size_t(s)]);
+}
+
+} // namespace rad

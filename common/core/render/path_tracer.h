@@ -1,0 +1,71 @@
+// The reference renderer: a Monte-Carlo path tracer that renders the scene from a camera with no
+// mesh, no form factor and no hemicube, so that a radiosity image can be compared with an
+// independent estimate of the same light. It solves the same physics as radiosity (diffuse
+// surfaces, only the front of a polygon emits and reflects, back faces are black):
+//   L(x) = E(x)/pi + rho(x)/pi * integral over the hemisphere of L(x, w) cos(theta) dw
+// At each path vertex the light of the emitters is sampled directly (a point on an emitter by
+// area, the point-to-point kernel cos_x cos_y / r²), the path continues along a cosine-
+// distributed direction (the estimator of the integral is then rho times the radiance met), and
+// emitters met by that continuation are not counted twice. Russian roulette ends paths without
+// bias. Pixels are radiance (W/m²/sr per band), as the suite's HDR images (B/pi).
+#pragma once
+
+#include "core/display/camera.h"
+#include "core/geometry/ray_caster.h"
+#include "core/io/image.h"
+#include "core/scene/scene.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace rad {
+
+struct PathTraceOptions {
+    int width = 320, height = 240;
+    int samplesPerPixel = 64; // stratified over the pixel (rounded to a square)
+    std::uint64_t seed = 1;
+    int maxDepth = 1000; // bounces before a path stops (roulette ends most paths far earlier)
+};
+
+struct PathTraceImage {
+    ImageF radiance;          // linear, top row first
+    std::vector<int> surface; // per pixel: the surface the centre ray meets, or -1
+    double seconds = 0;
+    double raysCast = 0;
+};
+
+class PathTracer {
+  public:
+    explicit PathTracer(const Scene& scene);
+
+    // Renders the camera's view; `progress` (may be empty) gets the fraction done, from the
+    // calling thread, a few times per second at most.
+    PathTraceImage render(const Camera& camera, const PathTraceOptions& options,
+                          const std::function<void(double)>& progress = {}) const;
+
+    // Radiance reaching the eye along o + t d (t > 0), one sample; rng state in `state`.
+    Rgb radiance(const point3& o, const vec3& d, std::uint64_t& state, int maxDepth,
+                 double& rays) const;
+
+    const Scene& scene() const { return scene_; }
+
+  private:
+    Rgb reflectedLight(int here, point3 x, std::uint64_t& state, int maxDepth, double& rays) const;
+
+    const Scene& scene_;
+    ScenePolygons polys_;
+    RayCaster caster_;
+    std::vector<Rgb> rho_, emission_; // per polygon
+    std::vector<int> emitters_;       // polygons that emit
+    std::vector<double> emitterCdf_;  // cumulative area of emitters_
+    double scale_ = 1;
+};
+
+// The per-pixel mean over pixels of each surface that are not on a silhouette or a surface
+// boundary (the centre pixel and its 8 neighbours see the same surface): what "the camera-seen
+// mean radiance of a surface" means in the comparisons. counts[s] = pixels used.
+void surfacePixelMeans(const ImageF& image, const std::vector<int>& surface, int surfaces,
+                       std::vector<Rgb>& means, std::vector<int>& counts);
+
+} // namespace rad
