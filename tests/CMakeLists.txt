@@ -15,7 +15,8 @@ target_include_directories(rad_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_definitions(rad_test_support INTERFACE
   RAD_TEST_DATA="${RAD_TEST_DATA}" RAD_TEST_OUT="${RAD_TEST_OUT}"
   RAD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  RAD_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+  RAD_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
+  RAD_HEADLESS_PROVIDER="${RAD_HEADLESS_PROVIDER}")
 target_link_libraries(rad_test_support INTERFACE GTest::gtest GTest::gtest_main)
 
 function(rad_test_suite name dir link)

@@ -2,6 +2,7 @@
 //   radiosity info SCENE | info --list      what a scene holds
 //   radiosity solve SCENE [options]          mesh, form factors, solve, image/HDR/PLY/stats
 //   radiosity formfactors SCENE [--method hemicube|analytic|montecarlo] ...  the matrix F[i][j]
+//   radiosity --list-devices                 what the headless provider can draw on
 // Errors: one line naming what is wrong, a usage line for bad options, non-zero exit: 1 bad
 // input (and output lost on a full or closed standard output), 2 bad command line, 3 no GL
 // context, 4 out of memory. A solve stopped by --max-iterations exits 0 with a warning on
@@ -11,6 +12,7 @@
 #include "core/base/error.h"
 #include "core/io/output_set.h"
 #include "gl/context_check.h"
+#include "shell/common/headless.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +45,16 @@ namespace {
 int run(int argc, char** argv) {
     CLI::App app{"radiosity: batch radiosity for diffuse scenes (see README.md)", "radiosity"};
     app.require_subcommand(1);
+    // Lists and stops before any subcommand runs, as --help does
+    app.add_flag_callback(
+           "--list-devices",
+           [] {
+               std::cout << rad::headlessDevices();
+               throw CLI::Success();
+           },
+           "List the devices the headless GL provider can draw on (EGL: pick one with "
+           "RAD_EGL_DEVICE=N) and exit")
+        ->trigger_on_parse();
     rad::addInfoCommand(app);
     rad::addSolveCommand(app);
     rad::addFormFactorsCommand(app);
@@ -52,6 +64,8 @@ int run(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
+    } catch (const CLI::Success&) { // --list-devices has printed
+        return 0;
     } catch (const CLI::ParseError& e) {
         // Name the subcommand whose options were wrong, and show how it is used.
         CLI::App* at = &app;

@@ -115,3 +115,30 @@ TEST(Offscreen, ResizeGivesTheTargetTheNewSize) {
     EXPECT_EQ(img.at(39, 29)[1], 255);
     EXPECT_EQ(img.at(0, 0)[1], 255);
 }
+
+// The EGL context draws into a pbuffer up to the display's largest (4096 a side on llvmpipe) and
+// into its own framebuffer object above it; OSMesa into its buffer at every size. Going across
+// that limit and back, a clear still covers the whole target and nothing else is read back.
+TEST(Offscreen, ResizeAcrossThePbufferLimitKeepsTheWholeTarget) {
+    const auto ctx = makeHeadlessContext(16, 16);
+    const float colours[][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const int sizes[][2] = {{4100, 4}, {24, 20}, {8, 4200}};
+    for (int k = 0; k < 3; ++k) {
+        const int w = sizes[k][0], h = sizes[k][1];
+        ctx->resize(w, h);
+        GLint bound = -1;
+        glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
+        EXPECT_EQ(GLuint(bound), defaultFramebuffer());
+        glClearColor(colours[k][0], colours[k][1], colours[k][2], 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        const Image8 img = ctx->readPixels();
+        ASSERT_EQ(img.width, w);
+        ASSERT_EQ(img.height, h);
+        long wrong = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int c = 0; c < 3; ++c)
+                    wrong += img.at(x, y)[c] != (colours[k][c] > 0 ? 255 : 0);
+        EXPECT_EQ(wrong, 0) << w << "x" << h;
+    }
+}

@@ -10,6 +10,7 @@
 #include "gl/context_check.h"
 
 #include <memory>
+#include <string>
 
 namespace rad {
 
@@ -30,5 +31,9 @@ std::unique_ptr<HeadlessContext> makeHeadlessContext(int width, int height);
 
 // The largest side this provider's context takes, pixels.
 int maxHeadlessSize();
+
+// What this provider can draw on, for `radiosity --list-devices`: one line per EGL device with
+// the vendor and renderer of a context made on it, or the one software device of OSMesa.
+std::string headlessDevices();
 
 } // namespace rad

@@ -1,7 +1,9 @@
-// The EGL provider of shell/common/headless.h: an OpenGL 3.3 core context with no window and no
-// pbuffer, drawing into a framebuffer object of its own. The display comes from the device
-// platform (a GPU, no X server) or Mesa's surfaceless platform (llvmpipe), chosen at run time;
-// RAD_EGL_DEVICE=N picks the Nth EGL device.
+// The EGL provider of shell/common/headless.h: an OpenGL 3.3 core context with no window. The
+// display comes from the device platform (a GPU, no X server) or Mesa's surfaceless platform
+// (llvmpipe), chosen at run time; RAD_EGL_DEVICE=N picks the Nth EGL device. It draws into a
+// pbuffer where the display has a pbuffer config and the size fits it (framebuffer 0 is then
+// real, as with OSMesa, and llvmpipe rasterises exactly as OSMesa does), else into a
+// framebuffer object of its own (gl/default_framebuffer.h).
 #include "shell/common/headless.h"
 
 #include "gl/debug_output.h"
@@ -81,7 +83,8 @@ std::vector<Candidate> candidates() {
         if (*end != '\0' || n < 0 || size_t(n) >= devices.size())
             throw GlContextError("offscreen context (EGL): RAD_EGL_DEVICE=" + std::string(env) +
                                  " names no device (" + std::to_string(devices.size()) +
-                                 " EGL devices, numbered from 0)");
+                                 (devices.size() == 1 ? " EGL device" : " EGL devices") +
+                                 ", numbered from 0)");
         return {{EGL_PLATFORM_DEVICE_EXT, devices[size_t(n)], "EGL device " + std::to_string(n)}};
     }
     std::vector<Candidate> list, software;
@@ -94,30 +97,79 @@ std::vector<Candidate> candidates() {
     return list;
 }
 
-// A current 3.3 core context on `display`, or the reason there is none
-EGLContext createContext(EGLDisplay display, std::string& why) {
+// A 3.3 core context on a display, current on `surface` (a 1x1 pbuffer) or on no surface
+struct MadeContext {
+    EGLContext context = EGL_NO_CONTEXT;
+    EGLConfig pbufferConfig = nullptr; // null: the display has no RGBA8 + depth/stencil pbuffer
+    EGLSurface surface = EGL_NO_SURFACE;
+    int maxPbufferWidth = 0, maxPbufferHeight = 0;
+};
+
+// The display's RGBA8 + depth 24 + stencil 8 pbuffer config for OpenGL, or null
+EGLConfig pbufferConfig(EGLDisplay display) {
+    const EGLint attribs[] = {EGL_SURFACE_TYPE,
+                              EGL_PBUFFER_BIT,
+                              EGL_RENDERABLE_TYPE,
+                              EGL_OPENGL_BIT,
+                              EGL_RED_SIZE,
+                              8,
+                              EGL_GREEN_SIZE,
+                              8,
+                              EGL_BLUE_SIZE,
+                              8,
+                              EGL_ALPHA_SIZE,
+                              8,
+                              EGL_DEPTH_SIZE,
+                              24,
+                              EGL_STENCIL_SIZE,
+                              8,
+                              EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint count = 0;
+    if (!eglChooseConfig(display, attribs, &config, 1, &count) || count < 1) return nullptr;
+    return config;
+}
+
+EGLSurface makePbuffer(EGLDisplay display, EGLConfig config, int width, int height) {
+    const EGLint attribs[] = {EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE};
+    return eglCreatePbufferSurface(display, config, attribs);
+}
+
+// A current 3.3 core context on an initialised `display`, or the reason there is none: on a
+// pbuffer config where there is one, else surfaceless (it then draws into an FBO)
+MadeContext createContext(EGLDisplay display, std::string& why) {
+    MadeContext made;
     EGLint major = 0, minor = 0;
     if (!eglInitialize(display, &major, &minor)) {
         why = "eglInitialize failed";
-        return EGL_NO_CONTEXT;
+        return made;
     }
     const char* ext = eglQueryString(display, EGL_EXTENSIONS);
-    if (!hasExtension(ext, "EGL_KHR_surfaceless_context") ||
-        !hasExtension(ext, "EGL_KHR_create_context")) {
-        why = "no EGL_KHR_surfaceless_context or EGL_KHR_create_context";
-        return EGL_NO_CONTEXT;
+    if (!hasExtension(ext, "EGL_KHR_create_context")) {
+        why = "no EGL_KHR_create_context";
+        return made;
     }
     if (!eglBindAPI(EGL_OPENGL_API)) {
         why = "eglBindAPI(EGL_OPENGL_API) failed";
-        return EGL_NO_CONTEXT;
+        return made;
     }
-    const EGLint configAttribs[] = {EGL_SURFACE_TYPE, 0, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+    EGLConfig config = pbufferConfig(display);
+    if (config) {
+        made.pbufferConfig = config;
+        eglGetConfigAttrib(display, config, EGL_MAX_PBUFFER_WIDTH, &made.maxPbufferWidth);
+        eglGetConfigAttrib(display, config, EGL_MAX_PBUFFER_HEIGHT, &made.maxPbufferHeight);
+    } else {
+        if (!hasExtension(ext, "EGL_KHR_surfaceless_context")) {
+            why = "no pbuffer config and no EGL_KHR_surfaceless_context";
+            return made;
+        }
+        const EGLint anyConfig[] = {EGL_SURFACE_TYPE, 0, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                     EGL_NONE};
-    EGLConfig config = nullptr;
-    EGLint configs = 0;
-    if (!eglChooseConfig(display, configAttribs, &config, 1, &configs) || configs < 1) {
-        why = "no EGL config renders OpenGL";
-        return EGL_NO_CONTEXT;
+        EGLint configs = 0;
+        if (!eglChooseConfig(display, anyConfig, &config, 1, &configs) || configs < 1) {
+            why = "no EGL config renders OpenGL";
+            return made;
+        }
     }
     const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION_KHR,
                                      3,
@@ -126,50 +178,67 @@ EGLContext createContext(EGLDisplay display, std::string& why) {
                                      EGL_CONTEXT_OPENGL_PROFILE_MASK_KHR,
                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT_KHR,
                                      EGL_NONE};
-    EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
-    if (context == EGL_NO_CONTEXT) {
+    made.context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
+    if (made.context == EGL_NO_CONTEXT) {
         why = "no OpenGL 3.3 core context";
-        return EGL_NO_CONTEXT;
+        return made;
     }
-    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
-        eglDestroyContext(display, context);
-        why = "eglMakeCurrent failed";
-        return EGL_NO_CONTEXT;
+    if (made.pbufferConfig) made.surface = makePbuffer(display, config, 1, 1);
+    if ((made.pbufferConfig && made.surface == EGL_NO_SURFACE) ||
+        !eglMakeCurrent(display, made.surface, made.surface, made.context)) {
+        if (made.surface != EGL_NO_SURFACE) eglDestroySurface(display, made.surface);
+        eglDestroyContext(display, made.context);
+        why = made.pbufferConfig ? "no current context on a pbuffer" : "eglMakeCurrent failed";
+        return MadeContext{};
     }
-    return context;
+    return made;
+}
+
+// The display of one candidate, initialised, with a current context, or the reason why not
+EGLDisplay openDisplay(const Candidate& c, MadeContext& made, std::string& why) {
+    auto getPlatformDisplay =
+        eglFunction<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
+    EGLDisplay display = getPlatformDisplay(c.platform, c.native, nullptr);
+    why = "no display";
+    if (display == EGL_NO_DISPLAY) return EGL_NO_DISPLAY;
+    made = createContext(display, why);
+    if (made.context != EGL_NO_CONTEXT) return display;
+    eglTerminate(display);
+    return EGL_NO_DISPLAY;
+}
+
+void closeDisplay(EGLDisplay display, const MadeContext& made) {
+    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (made.surface != EGL_NO_SURFACE) eglDestroySurface(display, made.surface);
+    eglDestroyContext(display, made.context);
+    eglTerminate(display);
+}
+
+bool hasPlatformBase() {
+    return hasExtension(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS), "EGL_EXT_platform_base") &&
+           eglFunction<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
 }
 
 class EglContext final : public HeadlessContext {
   public:
     EglContext(int width, int height) {
         checkSize(width, height);
-        const char* ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-        auto getPlatformDisplay =
-            eglFunction<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
-        if (!hasExtension(ext, "EGL_EXT_platform_base") || !getPlatformDisplay)
+        if (!hasPlatformBase())
             throw GlContextError("offscreen context (EGL): no eglGetPlatformDisplayEXT");
         std::string tried;
         for (const Candidate& c : candidates()) {
-            EGLDisplay display = getPlatformDisplay(c.platform, c.native, nullptr);
-            std::string why = "no display";
-            if (display != EGL_NO_DISPLAY) {
-                context_ = createContext(display, why);
-                if (context_ != EGL_NO_CONTEXT) {
-                    display_ = display;
-                    source_ = c.name;
-                    break;
-                }
-                eglTerminate(display);
+            std::string why;
+            display_ = openDisplay(c, made_, why);
+            if (display_ != EGL_NO_DISPLAY) {
+                source_ = c.name;
+                break;
             }
             tried += (tried.empty() ? "" : "; ") + c.name + ": " + why;
         }
-        if (context_ == EGL_NO_CONTEXT)
+        if (display_ == EGL_NO_DISPLAY)
             throw GlContextError("offscreen context (EGL): no OpenGL 3.3 core context (" +
                                  (tried.empty() ? std::string("no EGL platform") : tried) + ")");
         try {
-            glGenFramebuffers(1, &fbo_);
-            glGenRenderbuffers(1, &colour_);
-            glGenRenderbuffers(1, &depth_);
             resize(width, height);
             info_ = verifyContext("offscreen context (" + source_ + ")");
             enableGlDebugOutput();
@@ -178,15 +247,65 @@ class EglContext final : public HeadlessContext {
             throw;
         }
         if (const char* env = std::getenv("RAD_GL_INFO"); env && *env && *env != '0')
-            std::fprintf(stderr, "OpenGL %s, %s (%s)\n", info_.version.c_str(),
-                         info_.renderer.c_str(), source_.c_str());
+            std::fprintf(stderr, "OpenGL %s, %s (%s, %s)\n", info_.version.c_str(),
+                         info_.renderer.c_str(), source_.c_str(),
+                         fbo_ ? "framebuffer object" : "pbuffer");
     }
     ~EglContext() override { release(); }
     EglContext(const EglContext&) = delete;
     EglContext& operator=(const EglContext&) = delete;
 
+    // A pbuffer of the new size where it fits the display's pbuffers, else the FBO
     void resize(int width, int height) override {
         checkSize(width, height);
+        if (made_.pbufferConfig && width <= made_.maxPbufferWidth &&
+            height <= made_.maxPbufferHeight)
+            resizePbuffer(width, height);
+        else
+            resizeFramebufferObject(width, height);
+        width_ = width;
+        height_ = height;
+        glViewport(0, 0, width, height);
+    }
+
+    Image8 readPixels() const override {
+        Image8 img(width_, height_);
+        bindDefaultFramebuffer();
+        if (fbo_) glReadBuffer(GL_COLOR_ATTACHMENT0); // a pbuffer reads its own buffer, as OSMesa
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+        img.flipRows();
+        return img;
+    }
+
+    int width() const override { return width_; }
+    int height() const override { return height_; }
+    const GlInfo& info() const override { return info_; }
+
+  private:
+    void resizePbuffer(int width, int height) {
+        const EGLSurface surface = makePbuffer(display_, made_.pbufferConfig, width, height);
+        if (surface == EGL_NO_SURFACE)
+            throw GlContextError("offscreen context (EGL): no " + std::to_string(width) + "x" +
+                                 std::to_string(height) + " pbuffer (EGL error " +
+                                 std::to_string(eglGetError()) + ")");
+        if (!eglMakeCurrent(display_, surface, surface, made_.context)) {
+            eglDestroySurface(display_, surface);
+            throw GlContextError("offscreen context (EGL): the " + std::to_string(width) + "x" +
+                                 std::to_string(height) + " pbuffer cannot be made current");
+        }
+        eglDestroySurface(display_, made_.surface);
+        made_.surface = surface;
+        deleteFramebufferObject();
+        bindDefaultFramebuffer(); // 0, the pbuffer
+    }
+
+    void resizeFramebufferObject(int width, int height) {
+        if (!fbo_) {
+            glGenFramebuffers(1, &fbo_);
+            glGenRenderbuffers(1, &colour_);
+            glGenRenderbuffers(1, &depth_);
+        }
         glBindRenderbuffer(GL_RENDERBUFFER, colour_);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
         glBindRenderbuffer(GL_RENDERBUFFER, depth_);
@@ -202,45 +321,66 @@ class EglContext final : public HeadlessContext {
                                  std::to_string(height) + " framebuffer is incomplete (status " +
                                  std::to_string(status) + ")");
         setDefaultFramebuffer(fbo_);
-        width_ = width;
-        height_ = height;
-        glViewport(0, 0, width, height);
     }
 
-    Image8 readPixels() const override {
-        Image8 img(width_, height_);
-        bindDefaultFramebuffer();
-        glReadBuffer(GL_COLOR_ATTACHMENT0);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-        img.flipRows();
-        return img;
-    }
-
-    int width() const override { return width_; }
-    int height() const override { return height_; }
-    const GlInfo& info() const override { return info_; }
-
-  private:
-    void release() {
-        if (context_ == EGL_NO_CONTEXT) return;
-        glDeleteFramebuffers(1, &fbo_);
-        const GLuint rb[] = {colour_, depth_};
-        glDeleteRenderbuffers(2, rb);
+    void deleteFramebufferObject() {
+        if (fbo_) {
+            glDeleteFramebuffers(1, &fbo_); // unbinds it where it was bound
+            const GLuint rb[] = {colour_, depth_};
+            glDeleteRenderbuffers(2, rb);
+            fbo_ = colour_ = depth_ = 0;
+        }
         setDefaultFramebuffer(0);
-        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        eglDestroyContext(display_, context_);
-        eglTerminate(display_);
-        context_ = EGL_NO_CONTEXT;
+    }
+
+    void release() {
+        if (display_ == EGL_NO_DISPLAY) return;
+        deleteFramebufferObject();
+        closeDisplay(display_, made_);
+        display_ = EGL_NO_DISPLAY;
     }
 
     EGLDisplay display_ = EGL_NO_DISPLAY;
-    EGLContext context_ = EGL_NO_CONTEXT;
-    std::string source_;                      // which EGL display drew, for messages
-    GLuint fbo_ = 0, colour_ = 0, depth_ = 0; // the context's draw target: RGBA8 + depth/stencil
+    MadeContext made_;   // the context, its pbuffer config and current pbuffer (if any)
+    std::string source_; // which EGL display drew, for messages
+    GLuint fbo_ = 0, colour_ = 0, depth_ = 0; // the FBO target (0: none): RGBA8 + depth/stencil
     int width_ = 0, height_ = 0;
     GlInfo info_;
 };
+
+// One line per EGL device: its number, the GL vendor and renderer of a context made on it
+std::string describeDevices() {
+    if (!hasPlatformBase()) return "EGL build: no EGL platform (no eglGetPlatformDisplayEXT)\n";
+    const char* ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    const std::vector<EGLDeviceEXT> devices = hasExtension(ext, "EGL_EXT_platform_device")
+                                                  ? queryDevices(ext)
+                                                  : std::vector<EGLDeviceEXT>{};
+    std::string text = "EGL build: " + std::to_string(devices.size()) +
+                       (devices.size() == 1 ? " device" : " devices") +
+                       " (RAD_EGL_DEVICE=N draws on device N)\n";
+    for (size_t i = 0; i < devices.size(); ++i) {
+        const Candidate c{EGL_PLATFORM_DEVICE_EXT, devices[i], ""};
+        MadeContext made;
+        std::string why;
+        text += "  " + std::to_string(i) + ": ";
+        const EGLDisplay display = openDisplay(c, made, why);
+        if (display == EGL_NO_DISPLAY) {
+            text += "no OpenGL 3.3 core context (" + why + ")";
+        } else {
+            const auto str = [](GLenum name) {
+                const auto* p = reinterpret_cast<const char*>(glGetString(name));
+                return std::string(p ? p : "?");
+            };
+            text += str(GL_VENDOR) + ", " + str(GL_RENDERER);
+            closeDisplay(display, made);
+        }
+        text += isSoftwareDevice(devices[i]) ? " (software)\n" : "\n";
+    }
+    text += "Without RAD_EGL_DEVICE: the GPUs in this order, then Mesa's surfaceless platform";
+    text += hasExtension(ext, "EGL_MESA_platform_surfaceless") ? "" : " (not offered here)";
+    text += ", then the software devices.\n";
+    return text;
+}
 
 } // namespace
 
@@ -250,6 +390,10 @@ std::unique_ptr<HeadlessContext> makeHeadlessContext(int width, int height) {
 
 int maxHeadlessSize() {
     return eglMaxSize;
+}
+
+std::string headlessDevices() {
+    return describeDevices();
 }
 
 } // namespace rad

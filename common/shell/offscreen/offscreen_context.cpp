@@ -94,4 +94,10 @@ int maxHeadlessSize() {
     return osmesaMaxSize;
 }
 
+std::string headlessDevices() {
+    const auto context = makeHeadlessContext(1, 1);
+    return "OSMesa build: one software device (" + context->info().vendor + ", " +
+           context->info().renderer + "); an EGL build lists the GPUs\n";
+}
+
 } // namespace rad
