@@ -1,6 +1,6 @@
 # Tests, by the provider they need:
 #   core/  GL-free claims about the physics and the scene model   -> core_tests
-#   gl/    GL layer in an OSMesa context                          -> gl_tests
+#   gl/    GL layer in the headless context (OSMesa or EGL)       -> gl_tests
 #   cli/   the radiosity program and the offscreen demos, run as a user would -> cli_tests
 #   window/ a freeglut window under xvfb-run                      -> window_check
 find_package(GTest REQUIRED)

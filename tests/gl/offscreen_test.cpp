@@ -118,14 +118,19 @@ TEST(Offscreen, ResizeGivesTheTargetTheNewSize) {
 
 // The EGL context draws into a pbuffer up to the display's largest (4096 a side on llvmpipe) and
 // into its own framebuffer object above it; OSMesa into its buffer at every size. Going across
-// that limit and back, a clear still covers the whole target and nothing else is read back.
+// that limit and back, after a float-target render (which binds a target of its own) a clear
+// still covers the whole target and nothing else is read back.
 TEST(Offscreen, ResizeAcrossThePbufferLimitKeepsTheWholeTarget) {
     const auto ctx = makeHeadlessContext(16, 16);
     const float colours[][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     const int sizes[][2] = {{4100, 4}, {24, 20}, {8, 4200}};
+    const Camera camera{{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 40};
     for (int k = 0; k < 3; ++k) {
         const int w = sizes[k][0], h = sizes[k][1];
         ctx->resize(w, h);
+        renderIntoFloatTarget(camera, Bounds{{-1, -1, -1}, {1, 1, 1}}, 8, 8,
+                              [](const glm::dmat4&) {});
+        glViewport(0, 0, w, h);
         GLint bound = -1;
         glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
         EXPECT_EQ(GLuint(bound), defaultFramebuffer());
