@@ -1,6 +1,6 @@
 # Tests, by the provider they need:
 #   core/  GL-free claims about the physics and the scene model   -> core_tests
-#   gl/    GL layer in an OSMesa context                          -> gl_tests
+#   gl/    GL layer in the headless context (OSMesa or EGL)       -> gl_tests
 #   cli/   the radiosity program and the offscreen demos, run as a user would -> cli_tests
 #   window/ a freeglut window under xvfb-run                      -> window_check
 find_package(GTest REQUIRED)
@@ -15,7 +15,8 @@ target_include_directories(rad_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_definitions(rad_test_support INTERFACE
   RAD_TEST_DATA="${RAD_TEST_DATA}" RAD_TEST_OUT="${RAD_TEST_OUT}"
   RAD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  RAD_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+  RAD_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
+  RAD_HEADLESS_PROVIDER="${RAD_HEADLESS_PROVIDER}")
 target_link_libraries(rad_test_support INTERFACE GTest::gtest GTest::gtest_main)
 
 function(rad_test_suite name dir link)
