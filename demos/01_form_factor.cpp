@@ -70,6 +70,13 @@ class FormFactorDemo : public Demo {
         return true;
     }
 
+    Bounds subject(App&) const override {
+        Bounds box; // the two patches and their normals
+        for (const Polygon* p : {&i_, &j_})
+            for (const point3& v : p->vertices) box.add(v), box.add(v + p->normal * 0.45);
+        return box;
+    }
+
     void draw(App& app) override {
         Bounds box;
         for (const Polygon* p : {&i_, &j_})

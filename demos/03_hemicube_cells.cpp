@@ -61,6 +61,14 @@ class HemicubeCellsDemo : public Demo {
 
     void step(App& app) override { key(app, 'u'); }
 
+    Bounds subject(App&) const override {
+        return Bounds{{-1, 0, -1}, {1, 1.5, 1}}; // the cube (or its cross) and the normal
+    }
+
+    void panels(App&, std::vector<PanelRequest>& p) override {
+        p.push_back({"legend", 200, 600});
+    }
+
     void draw(App& app) override {
         Painter& paint = app.painter();
         paint.begin3D(app.clipFromWorld(Bounds{{-2, 0, -2}, {2, 1, 2}}), app.width(), app.height());
@@ -75,11 +83,12 @@ class HemicubeCellsDemo : public Demo {
         paint.point(frame_.origin, Rgba(1, 1, 1), 10);
         paint.flush({false, false});
         app.label(frame_.toWorld({0.15, 0.15, unfolded_ ? 0.9 : 1.6}), "n", Rgba(1, 1, 1), 32);
-        // The legend, at the right.
-        double s = app.uiScale();
+        // The legend, where the layout put it.
+        const PlacedPanel at = app.panel("legend");
+        const double s = at.scale;
         paint.begin2D(app.width(), app.height());
         LegendStyle legend;
-        legend.x = app.width() - 190 * s, legend.y = 140 * s, legend.width = 36 * s,
+        legend.x = at.rect.x + 10 * s, legend.y = at.rect.y + 50 * s, legend.width = 36 * s,
         legend.height = 520 * s;
         legend.textSize = 26 * s;
         drawLegend(paint, app.text(), scale_, "ΔF", legend,

@@ -64,6 +64,16 @@ class HemicubeProjectionDemo : public Demo {
         return true;
     }
 
+    Bounds subject(App&) const override {
+        Bounds box{{-1, 0, -1}, {1, 1, 1}}; // the hemicube, then j
+        for (const point3& v : j_.vertices) box.add(v);
+        return box;
+    }
+
+    void panels(App&, std::vector<PanelRequest>& p) override {
+        p.push_back({"plot", 560, 380});
+    }
+
     void draw(App& app) override {
         Painter& paint = app.painter();
         paint.begin3D(app.clipFromWorld(Bounds{{-2, 0, -2}, {2, 2, 2}}), app.width(), app.height());
@@ -85,7 +95,7 @@ class HemicubeProjectionDemo : public Demo {
         paint.flush();
         app.label(j_.vertices[2] + vec3(0.1, 0.08, 0), "j", white, 44);
         // The error against R, on log axes.
-        double s = app.uiScale();
+        const PlacedPanel at = app.panel("plot");
         paint.begin2D(app.width(), app.height());
         Plot plot{app.tr("erreur relative selon R", "relative error against R"),
                   "R",
@@ -97,8 +107,7 @@ class HemicubeProjectionDemo : public Demo {
         plot.series.push_back({errors_, Rgba(0.5f, 0.8f, 1.0f), ""});
         for (const vec2& e : errors_)
             if (int(e.x) == resolution_) plot.marks.push_back(e);
-        PlotFrame frame{app.width() - 560 * s - 24 * s, app.height() - 380 * s - 24 * s, 560 * s,
-                        380 * s, 26 * s};
+        PlotFrame frame{at.rect.x, at.rect.y, at.rect.w, at.rect.h, 26 * at.scale};
         drawPlot(paint, app.text(), plot, frame, [&](double v) { return app.number(v, 2); });
         paint.flush({false, false});
     }

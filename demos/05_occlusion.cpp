@@ -61,6 +61,13 @@ class OcclusionDemo : public Demo {
         return true;
     }
 
+    Bounds subject(App&) const override {
+        Bounds box{{-0.45, 0, -0.45}, {0.45, 0.45, 0.45}}; // the hemicube, j, the occluder
+        for (const Polygon* p : {&j_, &occluder_})
+            for (const point3& v : p->vertices) box.add(v);
+        return box;
+    }
+
     void draw(App& app) override {
         Painter& paint = app.painter();
         paint.begin3D(app.clipFromWorld(Bounds{{-2, 0, -2}, {2, 2, 2}}), app.width(), app.height());

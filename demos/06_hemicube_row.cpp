@@ -86,6 +86,15 @@ class HemicubeRowDemo : public Demo {
         return true;
     }
 
+    Bounds subject(App&) const override {
+        return display_->bounds(); // the room
+    }
+
+    void panels(App&, std::vector<PanelRequest>& p) override {
+        p.push_back({"inset", 372, 412}); // the item buffer under its caption
+        p.push_back({"legend", 200, 450});
+    }
+
     void draw(App& app) override {
         glm::dmat4 clip = app.clipFromWorld(display_->bounds());
         SceneStyle style;
@@ -102,9 +111,9 @@ class HemicubeRowDemo : public Demo {
         paint.outline(shooter.vertices, Rgba(1, 1, 1), 4);
         paint.arrow(shooter.centroid, shooter.centroid + shooter.normal * 120.0, Rgba(1, 1, 1), 3);
         paint.flush({false, false});
-        // The item buffer, unfolded, at the bottom right: one colour per element id.
-        double s = app.uiScale(), side = 360 * s, x0 = app.width() - side - 24 * s,
-               y0 = app.height() - side - 24 * s;
+        // The item buffer, unfolded: one colour per element id.
+        const PlacedPanel at = app.panel("inset");
+        double s = at.scale, side = 360 * s, x0 = at.rect.x + 6 * s, y0 = at.rect.y + 46 * s;
         paint.begin2D(app.width(), app.height());
         paint.rect(x0 - 6 * s, y0 - 6 * s, side + 12 * s, side + 12 * s, Rgba(0, 0, 0, 0.7f));
         const auto& items = hemicube_->items();
@@ -117,14 +126,15 @@ class HemicubeRowDemo : public Demo {
                     paint.rect(x0 + c * cell, y0 + side - (r + 1) * cell, cell + 0.3, cell + 0.3,
                                itemColour(id));
             }
+        const PlacedPanel key = app.panel("legend");
         LegendStyle legend;
-        legend.x = app.width() - 170 * s, legend.y = 140 * s, legend.width = 32 * s,
-        legend.height = 380 * s;
-        legend.textSize = 26 * s;
+        legend.x = key.rect.x + 10 * key.scale, legend.y = key.rect.y + 50 * key.scale,
+        legend.width = 32 * key.scale, legend.height = 380 * key.scale;
+        legend.textSize = 26 * key.scale;
         drawLegend(paint, app.text(), scale_, "Fᵢⱼ", legend,
                    [&](double v) { return app.number(v, 2); });
         paint.flush({false, false});
-        app.text().add(app.tr("tampon d’items (déplié)", "item buffer (unfolded)"), x0, y0 - 14 * s,
+        app.text().add(app.tr("tampon d’items (déplié)", "item buffer (unfolded)"), x0, at.rect.y + 30 * s,
                        26 * s, Rgba(0.9f, 0.9f, 0.9f));
     }
 

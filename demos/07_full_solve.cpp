@@ -87,6 +87,15 @@ class FullSolveDemo : public Demo {
         return true;
     }
 
+    Bounds subject(App&) const override {
+        return renderer_->bounds(); // the box
+    }
+
+    void panels(App&, std::vector<PanelRequest>& p) override {
+        p.push_back({"matrix", 400, 480}); // F, then its caption
+        p.push_back({"plot", 560, 340});
+    }
+
     void draw(App& app) override {
         if (!system_) buildRows(app, rowBudget); // a few rows per frame, then show them
         app.animate(!system_);
@@ -97,14 +106,17 @@ class FullSolveDemo : public Demo {
         showRadiosity(*renderer_, mesh_, B);
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
         // The matrix F, top right: row i (shooter) downwards, column j (receiver) across.
-        const double s = app.uiScale(), side = 400 * s, x = app.width() - side - 24 * s;
-        matrix_->draw(x, 24 * s, side, side, app.width(), app.height());
+        const PlacedPanel at = app.panel("matrix");
+        const double s = at.scale, side = 400 * s, x = at.rect.x, y = at.rect.y;
+        matrix_->draw(x, y, side, side, app.width(), app.height());
         Painter& paint = app.painter();
         paint.begin2D(app.width(), app.height());
-        paint.frame(x, 24 * s, side, side, Rgba(0.8f, 0.8f, 0.8f), 2 * s);
-        app.text().add(app.tr("F (ligne i : émetteur, colonne j : récepteur)",
-                              "F (row i: shooter, column j: receiver)"),
-                       x, 24 * s + side + 30 * s, 22 * s, Rgba(0.9f, 0.9f, 0.9f));
+        paint.frame(x, y, side, side, Rgba(0.8f, 0.8f, 0.8f), 2 * s);
+        const Rgba ink(0.9f, 0.9f, 0.9f);
+        app.text().add(app.tr("F (ligne i : émetteur,", "F (row i: shooter,"), x,
+                       y + side + 30 * s, 24 * s, ink);
+        app.text().add(app.tr("colonne j : récepteur)", "column j: receiver)"), x,
+                       y + side + 62 * s, 24 * s, ink);
         // The residual of each solver against its sweeps.
         Plot plot;
         plot.title = app.tr("résidu relatif", "relative residual");
@@ -112,8 +124,8 @@ class FullSolveDemo : public Demo {
         plot.logY = true;
         plot.series.push_back({curve(gaussSeidel_.get()), Rgba(1, 0.8f, 0.3f), "Gauss-Seidel"});
         plot.series.push_back({curve(jacobi_.get()), Rgba(0.4f, 0.8f, 1), "Jacobi"});
-        PlotFrame frame{app.width() - 560 * s - 24 * s, app.height() - 340 * s - 24 * s, 560 * s,
-                        340 * s, 24 * s};
+        const PlacedPanel box = app.panel("plot");
+        PlotFrame frame{box.rect.x, box.rect.y, box.rect.w, box.rect.h, 24 * box.scale};
         drawPlot(paint, app.text(), plot, frame, [&](double v) { return app.number(v, 2); });
         paint.flush({false, false});
     }

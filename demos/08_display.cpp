@@ -88,6 +88,10 @@ class DisplayDemo : public Demo {
         return true;
     }
 
+    Bounds subject(App&) const override {
+        return renderer_->bounds(); // the scene
+    }
+
     void draw(App& app) override {
         // The display alone, timed to its end (glFinish): what a frame of the walkthrough costs.
         const double start = app.now();

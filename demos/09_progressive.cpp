@@ -81,6 +81,16 @@ class ProgressiveDemo : public Demo {
         return true;
     }
 
+    Bounds subject(App&) const override {
+        return renderer_->bounds(); // the box
+    }
+
+    void panels(App&, std::vector<PanelRequest>& p) override {
+        if (shooter_ >= 0) p.push_back({"inset", 330, 380}); // the hemicube, its caption
+        p.push_back({"bars", 760, 170});
+        p.push_back({"plot", 560, 340});
+    }
+
     void draw(App& app) override {
         showRadiosity(*renderer_, mesh_,
                       ambient_ ? solver_->displayRadiosity() : solver_->radiosity());
@@ -106,17 +116,19 @@ class ProgressiveDemo : public Demo {
             }
         }
         paint.flush({false, false});
-        const double s = app.uiScale(), side = 330 * s, x = app.width() - side - 24 * s;
+        const PlacedPanel at = app.panel("inset");
+        const double s = at.scale, side = 330 * s, x = at.rect.x, y = at.rect.y;
         if (shooter_ >= 0) { // what the shooter's hemicube saw, as the unfolded cross
-            items_->draw(x, 24 * s, side, side, app.width(), app.height());
+            items_->draw(x, y, side, side, app.width(), app.height());
         }
         paint.begin2D(app.width(), app.height());
         if (shooter_ >= 0) {
-            paint.frame(x, 24 * s, side, side, yellow, 2 * s);
+            paint.frame(x, y, side, side, yellow, 2 * s);
             app.text().add(app.tr("l’hémicube de l’émetteur", "the shooter’s hemicube"), x,
-                           24 * s + side + 28 * s, 22 * s, Rgba(0.9f, 0.9f, 0.9f));
+                           y + side + 32 * s, 24 * s, Rgba(0.9f, 0.9f, 0.9f));
         }
-        drawBars(app, 24 * s, app.height() - 250 * s, app.width() - 640 * s, 160 * s);
+        const PlacedPanel bars = app.panel("bars");
+        drawBars(app, bars.rect.x, bars.rect.y, bars.rect.w, bars.rect.h, bars.scale);
         Plot plot;
         plot.title = app.tr("énergie non émise / émise", "unshot / emitted energy");
         plot.xLabel = app.tr("tirs", "shots");
@@ -127,7 +139,8 @@ class ProgressiveDemo : public Demo {
         plot.series.push_back(
             {other_, Rgba(0.4f, 0.8f, 1), app.tr(names[largest], namesEn[largest])});
         plot.series.push_back({curve(), yellow, app.tr(names[!largest], namesEn[!largest])});
-        PlotFrame frame{app.width() - 584 * s, app.height() - 364 * s, 560 * s, 340 * s, 24 * s};
+        const PlacedPanel box = app.panel("plot");
+        PlotFrame frame{box.rect.x, box.rect.y, box.rect.w, box.rect.h, 24 * box.scale};
         drawPlot(paint, app.text(), plot, frame, [&](double v) { return app.number(v, 2); });
         paint.flush({false, false});
     }
@@ -194,9 +207,8 @@ class ProgressiveDemo : public Demo {
 
     // One bar per patch: its unshot energy ΔB·A (all bands), in its surface's colour, relative
     // to the largest; the next shooter's bar in pink.
-    void drawBars(App& app, double x, double y, double w, double h) {
+    void drawBars(App& app, double x, double y, double w, double h, double s) {
         Painter& paint = app.painter();
-        const double s = app.uiScale();
         paint.rect(x, y, w, h, Rgba(0, 0, 0, 0.65f));
         std::vector<double> unshot(mesh_.patches.size(), 0.0);
         for (size_t p = 0; p < unshot.size(); ++p) unshot[p] = solver_->patchUnshotPower(int(p));
@@ -213,7 +225,7 @@ class ProgressiveDemo : public Demo {
                        colour);
         }
         app.text().add(app.tr("ΔB·A non émise, par patch", "unshot ΔB·A, per patch"), x + pad,
-                       y + pad + 20 * s, 22 * s, Rgba(0.9f, 0.9f, 0.9f));
+                       y + pad + 22 * s, 24 * s, Rgba(0.9f, 0.9f, 0.9f));
     }
 
     std::vector<vec2> curve() const {

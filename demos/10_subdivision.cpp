@@ -83,6 +83,10 @@ class SubdivisionDemo : public Demo {
         return true;
     }
 
+    Bounds subject(App&) const override {
+        return renderer_->bounds(); // the scene
+    }
+
     void draw(App& app) override {
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
     }

@@ -79,6 +79,10 @@ class ScenesDemo : public Demo {
         return true;
     }
 
+    Bounds subject(App&) const override {
+        return renderer_->bounds(); // the scene
+    }
+
     void draw(App& app) override {
         // Shoot between frames (the window only: an offscreen image is one frame after its keys).
         const bool live = running_ && !app.offscreen() && !pipeline_->solver().converged();

@@ -64,5 +64,5 @@ add_test(NAME window.demo_without_display_names_its_twin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/no_display.sh $<TARGET_FILE:01_form_factor>)
 # The reference states are read when the tests are listed: a new line in states.txt rebuilds
 # cli_tests so that CTest discovers its test.
-set_source_files_properties(cli/demo_reference_test.cpp PROPERTIES
+set_source_files_properties(cli/demo_reference_test.cpp cli/demo_layout_test.cpp PROPERTIES
   OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/states.txt)

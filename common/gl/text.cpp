@@ -179,6 +179,7 @@ TextRenderer::~TextRenderer() {
 }
 
 double TextRenderer::width(const std::string& utf8, double sizePx, Weight weight) const {
+    sizePx = std::max(sizePx, minimum_);
     const Face& f = *faces_[weight == Weight::bold ? 1 : 0];
     double w = 0;
     for (char32_t c : decodeUtf8(utf8))
@@ -187,10 +188,12 @@ double TextRenderer::width(const std::string& utf8, double sizePx, Weight weight
 }
 
 double TextRenderer::ascent(double sizePx) const {
+    sizePx = std::max(sizePx, minimum_);
     return faces_[0]->ascent * sizePx / bakeSize;
 }
 
 double TextRenderer::lineHeight(double sizePx) const {
+    sizePx = std::max(sizePx, minimum_);
     const Face& f = *faces_[0];
     return (f.ascent - f.descent + f.lineGap) * sizePx / bakeSize;
 }
@@ -205,6 +208,8 @@ std::u32string TextRenderer::missingGlyphs(const std::string& utf8, Weight weigh
 
 double TextRenderer::add(const std::string& utf8, double x, double y, double sizePx,
                          const Rgba& colour, Weight weight) {
+    sizePx = std::max(sizePx, minimum_);
+    if (!utf8.empty()) smallest_ = smallest_ > 0 ? std::min(smallest_, sizePx) : sizePx;
     int w = weight == Weight::bold ? 1 : 0;
     const Face& f = *faces_[w];
     float s = float(sizePx / bakeSize);

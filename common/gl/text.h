@@ -41,12 +41,21 @@ class TextRenderer {
     // Draws the queued text into the bound framebuffer of a width x height viewport.
     void flush(int width, int height);
 
+    // The smallest size drawn: every size asked for below it (in width, ascent, lineHeight and
+    // add) is this one, so a caption stays readable at any screen size. 0 (the default): none.
+    void setMinimumSize(double sizePx) { minimum_ = sizePx; }
+    double minimumSize() const { return minimum_; }
+    // The smallest size add() drew since the last resetSmallestDrawn() (0: nothing drawn).
+    double smallestDrawn() const { return smallest_; }
+    void resetSmallestDrawn() { smallest_ = 0; }
+
     struct Face; // one font, baked (defined in text.cpp)
 
   private:
     std::unique_ptr<Face> faces_[2];
     GLuint program_ = 0, vao_ = 0, vbo_ = 0;
     std::vector<float> quads_[2]; // per weight: x, y, u, v, r, g, b, a per vertex
+    double minimum_ = 0, smallest_ = 0;
 };
 
 } // namespace rad

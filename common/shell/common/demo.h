@@ -17,6 +17,7 @@
 #include "core/io/utf8.h"
 #include "gl/painter.h"
 #include "gl/text.h"
+#include "shell/common/layout.h"
 
 #include <algorithm>
 #include <memory>
@@ -66,6 +67,13 @@ class App {
     int height() const { return height_; }
     // Overlay sizes are given for a 1080-pixel-high screen and multiplied by this.
     double uiScale() const;
+    // The smallest text size of this screen, pixels: 24 from 1080 pixels high, 20 at 768, in
+    // proportion below (the text layer never draws smaller).
+    double minTextSize() const;
+    // Where the layout put a panel the demo asked for in Demo::panels: its rectangle (pixels)
+    // and `scale`, what a size given for 1080p is multiplied by inside it (in place of uiScale).
+    // A name not asked for: an empty rectangle at the origin.
+    PlacedPanel panel(const std::string& name) const;
     Language language() const { return language_; }
     // The French or the English text, by the current language. A copy: either may be a
     // temporary that ends with the caller's expression.
@@ -79,7 +87,8 @@ class App {
 
     // The camera: set it in reset(); the shell orbits and zooms it with the mouse.
     Camera& camera() { return camera_; }
-    // The camera's matrix for the current viewport, with a depth range enclosing `scene`.
+    // The camera's matrix for the current viewport, with a depth range enclosing `scene`, and
+    // the layout's framing (the image shifted and scaled to keep the subject clear of overlays).
     glm::dmat4 clipFromWorld(const Bounds& scene) const;
 
     Painter& painter() { return *painter_; }
@@ -102,6 +111,8 @@ class App {
     std::unique_ptr<TextRenderer> text_;
     std::string message_;
     double messageUntil_ = 0; // on the clock of now()
+    Layout layout_;           // this frame's (shell/common/layout.h)
+    double panelScale_ = 1;   // 1080p sizes of panels to pixels, before the layout shrinks one
 };
 
 class Demo {
@@ -116,6 +127,13 @@ class Demo {
     virtual void draw(App& app) = 0;                         // the picture, cleared beforehand
     virtual void overlay(App&, Overlay&) {}                  // formulas and live values
     virtual std::vector<KeyHelp> keys() const { return {}; } // its own keys, for the help
+    // The step's subject, the world box of what it is about: the shell projects it through the
+    // camera each frame, places every overlay off it and frames the view to leave it room. An
+    // empty box (the default): no subject.
+    virtual Bounds subject(App&) const { return {}; }
+    // The demo's own overlays (plot, legend, inset), each named with its size in 1080p pixels;
+    // the shell places them (App::panel) before draw(). The demo never places a panel itself.
+    virtual void panels(App&, std::vector<PanelRequest>&) {}
 };
 
 // A bounded setting changed by a key (+ / - doubling a resolution, a step of a height): `value`

@@ -4,6 +4,7 @@
 #include "core/io/text_parse.h"
 #include "core/io/utf8.h"
 
+#include <cctype>
 #include <filesystem>
 
 namespace rad {
@@ -22,6 +23,14 @@ ShellOptions parseOptions(int argc, char** argv, bool offscreen) {
             o.help = true;
         } else if (a == "--out" && offscreen) {
             o.out = value();
+            // The image is PNG bytes: a name that says otherwise is refused, not misnamed
+            std::string ext = std::filesystem::path(o.out).extension().string();
+            for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+            if (ext != ".png")
+                throw InputError("--out '" + quotableUtf8(o.out) +
+                                 "': the image is written as PNG; give a name ending in .png");
+        } else if (a == "--layout" && offscreen) {
+            o.layout = value();
         } else if (a == "--size") {
             ImageSize s = parseImageSize(value(), "--size", 16384);
             o.width = s.width, o.height = s.height;
@@ -58,7 +67,9 @@ ShellOptions parseShellOptions(int argc, char** argv, bool offscreen) {
 std::string shellUsage(const std::string& program, bool offscreen) {
     if (offscreen)
         return "usage: " + program +
-               "-offscreen --out FILE.png [--size WxH] [--keys \"KEYS\"] [--lang fr|en]";
+               "-offscreen --out FILE.png [--size WxH] [--keys \"KEYS\"] [--lang fr|en] "
+                                "[--layout FILE]\n"
+               "  s (screenshot) and f (full screen) do nothing offscreen: the image is --out";
     return "usage: " + program + " [--size WxH] [--fullscreen] [--keys \"KEYS\"] [--lang fr|en]";
 }
 

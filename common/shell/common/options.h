@@ -6,6 +6,8 @@
 //   --lang fr|en        the overlay's language (default fr, the course's)
 //   --fullscreen        open full screen (window)
 //   --quit-after-frames N  quit after drawing N frames (window; for tests)
+//   --layout FILE       also write the frame's layout: the subject's and every overlay's
+//                       rectangle and the smallest text size (offscreen; for the layout test)
 #pragma once
 
 #include "shell/common/demo.h"
@@ -16,6 +18,7 @@ namespace rad {
 
 struct ShellOptions {
     std::string out;
+    std::string layout; // offscreen: the layout report's file (Shell::layoutReport)
     int width = 1280, height = 720;
     std::string keys;
     Language language = Language::fr;

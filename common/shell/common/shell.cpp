@@ -56,8 +56,29 @@ std::string App::number(double v, int digits) const {
     return s;
 }
 
+double App::minTextSize() const {
+    // 20 px at 768 pixels high (a 4:3 projector), 24 px from 1080 up, in proportion below 768
+    const double h = height_;
+    return h <= 768 ? 20 * h / 768 : std::min(24.0, 20 + 4 * (h - 768) / (1080 - 768));
+}
+
+PlacedPanel App::panel(const std::string& name) const {
+    if (const PlacedPanel* p = layout_.find(name)) return {p->name, p->rect, p->scale * panelScale_};
+    return {name, {}, panelScale_};
+}
+
 glm::dmat4 App::clipFromWorld(const Bounds& scene) const {
-    return rad::clipFromWorld(camera_, double(width_) / height_, depthRangeFor(camera_, scene));
+    const glm::dmat4 raw =
+        rad::clipFromWorld(camera_, double(width_) / height_, depthRangeFor(camera_, scene));
+    const ViewFraming& f = layout_.framing;
+    if (f.identity()) return raw;
+    // A pixel p of the camera's image goes to to + scale (p - from): in clip coordinates,
+    // x' = scale x + tx w and y' = scale y + ty w (pixels: x right, y down)
+    glm::dmat4 frame(1.0);
+    frame[0][0] = frame[1][1] = f.scale;
+    frame[3][0] = f.scale - 1 + 2 * (f.toX - f.scale * f.fromX) / width_;
+    frame[3][1] = 1 - f.scale - 2 * (f.toY - f.scale * f.fromY) / height_;
+    return frame * raw;
 }
 
 void App::label(const point3& at, const std::string& utf8, const Rgba& colour, double size) {
@@ -102,7 +123,10 @@ void Shell::resize(int width, int height) {
     height_ = std::max(height, 1);
 }
 
-void Shell::render() {
+void Shell::render(bool capture) {
+    text_->setMinimumSize(minTextSize());
+    text_->resetSmallestDrawn();
+    layOutFrame(capture);
     glViewport(0, 0, width_, height_);
     glClearColor(float(background.r), float(background.g), float(background.b), 1);
     glClearDepth(1);
@@ -117,7 +141,163 @@ void Shell::render() {
     demo_->draw(*this);
     painter_->flush();
     text_->flush(width_, height_);
-    drawOverlay();
+    drawOverlay(capture);
+    smallestText_ = text_->smallestDrawn();
+}
+
+ScreenRect Shell::subjectOnScreen() const {
+    const Bounds box = demo_->subject(const_cast<Shell&>(*this));
+    if (!(box.lo.x <= box.hi.x && box.lo.y <= box.hi.y && box.lo.z <= box.hi.z)) return {};
+    const ScreenRect screen{0, 0, double(width_), double(height_)};
+    const point3& e = camera_.eye;
+    if (glm::all(glm::greaterThanEqual(e, box.lo)) && glm::all(glm::lessThanEqual(e, box.hi)))
+        return screen; // seen from inside: it is the whole view
+    const glm::dmat4 raw =
+        rad::clipFromWorld(camera_, double(width_) / height_, depthRangeFor(camera_, box));
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    const auto add = [&](const glm::dvec4& c) {
+        const double px = (c.x / c.w + 1) / 2 * width_, py = (1 - c.y / c.w) / 2 * height_;
+        x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
+    };
+    // The box's twelve edges, each cut where it passes behind the eye
+    const double nearW = 1e-6;
+    for (int a = 0; a < 8; ++a)
+        for (int axis = 0; axis < 3; ++axis) {
+            if (a & (1 << axis)) continue;
+            const int b = a | (1 << axis);
+            const auto corner = [&](int k) {
+                return point3(k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y,
+                              k & 4 ? box.hi.z : box.lo.z);
+            };
+            glm::dvec4 p = raw * glm::dvec4(corner(a), 1), q = raw * glm::dvec4(corner(b), 1);
+            if (p.w < nearW && q.w < nearW) continue;
+            if (p.w < nearW) p = p + (q - p) * ((nearW - p.w) / (q.w - p.w));
+            if (q.w < nearW) q = q + (p - q) * ((nearW - q.w) / (p.w - q.w));
+            add(p), add(q);
+        }
+    if (x0 > x1) return {};
+    return ScreenRect{x0, y0, x1 - x0, y1 - y0}.intersection(screen);
+}
+
+namespace {
+
+// Greedy word wrap: the words of `text` in lines no wider than `maxWidth` (a longer word alone).
+std::vector<std::string> wrap(const TextRenderer& t, const std::string& text, double size,
+                              Weight weight, double maxWidth) {
+    if (t.width(text, size, weight) <= maxWidth) return {text};
+    std::vector<std::string> lines;
+    std::string line;
+    size_t at = 0;
+    while (at <= text.size()) {
+        size_t space = text.find(' ', at);
+        if (space == std::string::npos) space = text.size();
+        const std::string word = text.substr(at, space - at);
+        const std::string longer = line.empty() ? word : line + " " + word;
+        if (!line.empty() && t.width(longer, size, weight) > maxWidth) {
+            lines.push_back(line);
+            line = "  " + word; // a continued line is indented
+        } else {
+            line = longer;
+        }
+        at = space + 1;
+    }
+    if (!line.empty()) lines.push_back(line);
+    return lines;
+}
+
+} // namespace
+
+void Shell::layOutFrame(bool capture) {
+    const double s = uiScale(), margin = 24 * s, pad = 16 * s, gap = 12 * s;
+    panelScale_ = std::max(s, minTextSize() / 24);
+    TextRenderer& t = *text_;
+    // The text panel: the step's title, then the demo's lines, each wrapped to the panel's width
+    // (at most 60 % of a wide screen); lines past 62 % of the height are left out.
+    std::vector<TextItem> items;
+    if (step_) {
+        std::string title = tr("Étape ", "Step ") + std::to_string(step_->number) + " — " +
+                            tr(step_->titleFr, step_->titleEn);
+        items.push_back({title, 40 * s, titleColour, Weight::bold});
+    }
+    Overlay o;
+    demo_->overlay(*this, o);
+    for (const auto& line : o.lines) {
+        if (line.style == Overlay::Style::formula)
+            items.push_back({line.text, 32 * s, formulaColour, Weight::regular});
+        if (line.style == Overlay::Style::value)
+            items.push_back({line.text, 30 * s, valueColour, Weight::regular});
+        if (line.style == Overlay::Style::note)
+            items.push_back({line.text, 26 * s, noteColour, Weight::regular});
+    }
+    const double wide = double(width_) / height_ >= 1.5 ? 0.6 * width_ : width_ - 2 * margin;
+    const double maxText = std::min(wide, width_ - 2 * margin) - 2 * pad;
+    panelText_.clear();
+    double panelW = 0, panelH = 0;
+    for (const TextItem& it : items) {
+        bool full = false;
+        for (const std::string& l : wrap(t, it.text, it.size, it.weight, maxText)) {
+            const double lh = t.lineHeight(it.size);
+            if (!panelText_.empty() && panelH + lh + 2 * pad > 0.62 * height_) {
+                full = true;
+                break;
+            }
+            panelText_.push_back({l, it.size, it.colour, it.weight});
+            panelW = std::max(panelW, t.width(l, it.size, it.weight));
+            panelH += lh;
+        }
+        if (full) break;
+    }
+    std::vector<PanelRequest> requests;
+    if (!panelText_.empty())
+        requests.push_back({"text", panelW + 2 * pad, panelH + 2 * pad, {Corner::topLeft}, 1});
+    // The hint at the bottom left, a message at the bottom right
+    const double hintSize = 26 * s;
+    requests.push_back({"hint",
+                        t.width(hintText(), hintSize) + 2 * pad,
+                        t.lineHeight(hintSize) + pad,
+                        {Corner::bottomLeft},
+                        1});
+    if (!capture && !message_.empty() && (messageUntil_ > now() || offscreen_))
+        requests.push_back({"message",
+                            t.width(message_, hintSize) + 2 * pad,
+                            t.lineHeight(hintSize) + pad,
+                            {Corner::bottomRight, Corner::topRight, Corner::bottomLeft},
+                            1});
+    // The demo's own panels, in 1080p pixels
+    std::vector<PanelRequest> own;
+    demo_->panels(*this, own);
+    for (PanelRequest& r : own) {
+        r.width *= panelScale_, r.height *= panelScale_;
+        requests.push_back(r);
+    }
+    layout_ = layOut(width_, height_, margin, gap, subjectOnScreen(), requests);
+}
+
+std::string Shell::hintText() const {
+    return tr("h : aide   n / p : étape suivante / précédente   l : English",
+              "h: help   n / p: next / previous step   l: français");
+}
+
+std::string Shell::layoutReport() const {
+    char buf[256];
+    std::string out;
+    std::snprintf(buf, sizeof buf, "size %d %d\n", width_, height_);
+    out += buf;
+    const ScreenRect& r = layout_.subject;
+    if (r.empty())
+        out += "subject none\n";
+    else
+        std::snprintf(buf, sizeof buf, "subject %.2f %.2f %.2f %.2f\n", r.x, r.y, r.w, r.h),
+            out += buf;
+    std::snprintf(buf, sizeof buf, "framing %.4f\n", layout_.framing.scale);
+    out += buf;
+    for (const PlacedPanel& p : layout_.panels) {
+        std::snprintf(buf, sizeof buf, "overlay %s %.2f %.2f %.2f %.2f\n", p.name.c_str(),
+                      p.rect.x, p.rect.y, p.rect.w, p.rect.h);
+        out += buf;
+    }
+    std::snprintf(buf, sizeof buf, "text-min %.3f\n", smallestText_);
+    return out + buf;
 }
 
 std::vector<KeyHelp> Shell::sharedKeys() const {
@@ -135,62 +315,33 @@ std::vector<KeyHelp> Shell::sharedKeys() const {
     };
 }
 
-void Shell::drawOverlay() {
-    const double s = uiScale(), margin = 24 * s, pad = 16 * s;
+void Shell::drawOverlay(bool capture) {
+    const double s = uiScale(), pad = 16 * s, margin = 24 * s;
     Painter& p = *painter_;
     TextRenderer& t = *text_;
     p.begin2D(width_, height_);
 
-    // The step's title, then the demo's lines.
-    struct Item {
-        std::string text;
-        double size;
-        Rgba colour;
-        Weight weight;
-    };
-    std::vector<Item> items;
-    if (step_) {
-        std::string title = tr("Étape ", "Step ") + std::to_string(step_->number) + " — " +
-                            tr(step_->titleFr, step_->titleEn);
-        items.push_back({title, 40, titleColour, Weight::bold});
+    // The step's title and the demo's lines, where the layout put them.
+    if (const PlacedPanel* panel = layout_.find("text")) {
+        const ScreenRect& r = panel->rect;
+        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        double y = r.y + pad;
+        for (const TextItem& it : panelText_) {
+            t.add(it.text, r.x + pad, y + t.ascent(it.size), it.size, it.colour, it.weight);
+            y += t.lineHeight(it.size);
+        }
     }
-    Overlay o;
-    demo_->overlay(*this, o);
-    for (const auto& line : o.lines) {
-        if (line.style == Overlay::Style::formula)
-            items.push_back({line.text, 32, formulaColour, Weight::regular});
-        if (line.style == Overlay::Style::value)
-            items.push_back({line.text, 30, valueColour, Weight::regular});
-        if (line.style == Overlay::Style::note)
-            items.push_back({line.text, 26, noteColour, Weight::regular});
+    // The hint, and a message.
+    const double hintSize = 26 * s;
+    if (const PlacedPanel* panel = layout_.find("hint")) {
+        const ScreenRect& r = panel->rect;
+        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        t.add(hintText(), r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, noteColour);
     }
-    // Shrink the block (never below what fits) when a line is wider than the window.
-    double widest = 0;
-    for (const Item& it : items)
-        widest = std::max(widest, t.width(it.text, it.size * s, it.weight));
-    double fit = widest > 0 ? std::min(1.0, (width_ - 2 * margin - 2 * pad) / widest) : 1;
-    double y = margin + pad, boxW = widest * fit + 2 * pad, boxH = 0;
-    for (const Item& it : items) boxH += t.lineHeight(it.size * s * fit);
-    if (!items.empty()) p.rect(margin, margin, boxW, boxH + 2 * pad, panelColour);
-    for (const Item& it : items) {
-        double size = it.size * s * fit;
-        t.add(it.text, margin + pad, y + t.ascent(size), size, it.colour, it.weight);
-        y += t.lineHeight(size);
-    }
-
-    // The hint at the bottom left, and a message at the bottom right.
-    double hintSize = 26 * s;
-    std::string hint = tr("h : aide   n / p : étape suivante / précédente   l : English",
-                          "h: help   n / p: next / previous step   l: français");
-    double baseline = height_ - margin - t.lineHeight(hintSize) * 0.3;
-    p.rect(margin, baseline - t.ascent(hintSize) - pad / 2, t.width(hint, hintSize) + 2 * pad,
-           t.lineHeight(hintSize) + pad, panelColour);
-    t.add(hint, margin + pad, baseline, hintSize, noteColour);
-    if (!message_.empty() && (messageUntil_ > now() || offscreen_)) {
-        double w = t.width(message_, hintSize);
-        p.rect(width_ - margin - w - 2 * pad, baseline - t.ascent(hintSize) - pad / 2, w + 2 * pad,
-               t.lineHeight(hintSize) + pad, panelColour);
-        t.add(message_, width_ - margin - w - pad, baseline, hintSize, valueColour);
+    if (const PlacedPanel* panel = layout_.find("message"); panel && !capture) {
+        const ScreenRect& r = panel->rect;
+        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        t.add(message_, r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, valueColour);
     }
 
     // The help: every key, the demo's first.
@@ -207,6 +358,7 @@ void Shell::drawOverlay() {
         double lh = t.lineHeight(size), w = keyW + 40 * s + textW + 2 * pad;
         double h = lh * double(keys.size() + 1) + 2 * pad;
         double f = std::min({1.0, (width_ - 2 * margin) / w, (height_ - 2 * margin) / h});
+        f = std::max(f, std::min(1.0, minTextSize() / size)); // never below the smallest text
         size *= f, lh *= f, w *= f, h *= f, keyW *= f;
         double x = (width_ - w) / 2, top = (height_ - h) / 2;
         p.rect(x, top, w, h, Rgba(0.02f, 0.03f, 0.05f, 0.9f));

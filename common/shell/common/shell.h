@@ -22,8 +22,17 @@ class Shell : public App {
     // With the GL context current and the viewport's size: builds the painter, the text, the demo.
     void start(int width, int height);
     void resize(int width, int height);
-    // Draws one frame into the bound framebuffer (cleared first).
-    void render();
+    // Draws one frame into the bound framebuffer (cleared first). `capture`: a frame for a
+    // screenshot, without the transient message.
+    void render(bool capture = false);
+
+    // What the last frame laid out: the subject's region and every overlay's rectangle, and the
+    // smallest text size it drew (pixels); for the layout test (offscreen --layout FILE).
+    const Layout& laidOut() const { return layout_; }
+    double smallestTextDrawn() const { return smallestText_; }
+    // The last frame's layout as text: "size W H", "subject X Y W H" (or "subject none"), one
+    // "overlay NAME X Y W H" per overlay, "text-min PX".
+    std::string layoutReport() const;
 
     ShellAction key(int key);
     void mouseDown(int button, int x, int y); // 0 left, 1 middle, 2 right
@@ -45,7 +54,16 @@ class Shell : public App {
     std::string nextScreenshotName() const;
 
   private:
-    void drawOverlay();
+    struct TextItem {
+        std::string text;
+        double size;
+        Rgba colour;
+        Weight weight;
+    };
+    void layOutFrame(bool capture);
+    ScreenRect subjectOnScreen() const;
+    void drawOverlay(bool capture);
+    std::string hintText() const;
     std::vector<KeyHelp> sharedKeys() const;
 
     std::unique_ptr<Demo> demo_;
@@ -55,6 +73,8 @@ class Shell : public App {
     int dragButton_ = -1, pressX_ = 0, pressY_ = 0, lastX_ = 0, lastY_ = 0;
     bool dragged_ = false;
     bool keyUnused_ = false; // the last key was neither shared nor used by the demo
+    std::vector<TextItem> panelText_; // the text panel of this frame, wrapped to its width
+    double smallestText_ = 0;
 };
 
 } // namespace rad

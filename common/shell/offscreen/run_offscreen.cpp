@@ -1,5 +1,5 @@
 // The offscreen runner: NN_name-offscreen --out FILE.png [--size WxH] [--keys "KEYS"]
-// [--lang fr|en] replays the keys through the shell's handler, draws one frame, writes it.
+// [--lang fr|en] [--layout FILE] replays the keys through the shell's handler, draws one frame, writes it.
 // Exit status: 0 written, 1 a file could not be written, 2 bad options or keys, 3 no GL context.
 #include "core/base/error.h"
 #include "core/io/image.h"
@@ -30,6 +30,7 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         // The output checked before the work
         OutputSet out;
         const size_t png = out.add("--out", options.out);
+        const size_t layout = options.layout.empty() ? 0 : out.add("--layout", options.layout);
         const auto context = makeHeadlessContext(options.width, options.height);
         Shell shell(make(), program, options.language, true);
         shell.start(options.width, options.height);
@@ -39,6 +40,11 @@ int runDemo(int argc, char** argv, DemoFactory make) {
                     std::fprintf(stderr,
                                  "%s-offscreen: n / p start another program; ignored offscreen\n",
                                  program.c_str());
+                else if (a == ShellAction::screenshot || a == ShellAction::fullScreen)
+                    std::fprintf(stderr,
+                                 "%s-offscreen: s and f act on a window; ignored offscreen (the "
+                                 "image is --out)\n",
+                                 program.c_str());
         } catch (const InputError& e) {
             std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
             return 2;
@@ -47,6 +53,9 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         glFinish();
         checkGlError("offscreen frame");
         out.stage(png, pngBytes(context->readPixels()));
+        if (!options.layout.empty()) {
+            out.stage(layout, shell.layoutReport());
+        }
         out.commit();
         return 0;
     } catch (const GlContextError& e) {

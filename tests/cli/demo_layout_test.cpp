@@ -1,0 +1,134 @@
+// The overlay layout rule and the text sizes, on every demo state of tests/reference/states.txt
+// at a 4:3 projector (1024x768), 1080p (1920x1080) and 21:9 (2560x1080). The offscreen twin
+// writes what its shell laid out (--layout: the subject's rectangle, every overlay's rectangle,
+// the framing's scale, the smallest text size drawn) and the test checks:
+//  - no overlay (text panel, hint, message, plot, legend, inset) intersects the subject: the
+//    rectangles' interiors are disjoint, no tolerance (the layout keeps a gap of 12 px at 1080p
+//    between them, so a rounding of the printed values by 0.01 px cannot hide an overlap);
+//  - every overlay lies on the screen (to 0.01 px, the printed precision);
+//  - the framing keeps the subject at least half its size (else an empty corner would pass);
+//  - every text is at least 24 px high at 1080 pixels high and 20 px at 768 (the font's pixel
+//    height, ascent - descent, as the text layer is asked to draw it).
+#include "support/run_command.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace {
+
+struct Case {
+    std::string program, keys;
+    int index = 0, width = 0, height = 0;
+    std::string name() const {
+        return program + "-" + std::to_string(index) + "-" + std::to_string(width) + "x" +
+               std::to_string(height);
+    }
+};
+
+std::vector<Case> cases() {
+    std::vector<Case> out;
+    std::ifstream in(std::string(RAD_REFERENCE_DIR) + "/states.txt");
+    std::map<std::string, int> count;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        size_t bar = line.find('|');
+        Case c{line.substr(0, bar), bar == std::string::npos ? "" : line.substr(bar + 1)};
+        c.index = ++count[c.program];
+        for (auto [w, h] : {std::pair{1024, 768}, {1920, 1080}, {2560, 1080}}) {
+            c.width = w, c.height = h;
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
+void PrintTo(const Case& c, std::ostream* os) {
+    *os << c.name() << " --keys \"" << c.keys << "\"";
+}
+
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+struct Rect {
+    std::string name;
+    double x = 0, y = 0, w = 0, h = 0;
+    bool intersects(const Rect& o) const {
+        return x < o.x + o.w && o.x < x + w && y < o.y + o.h && o.y < y + h;
+    }
+};
+
+class DemoLayout : public testing::TestWithParam<Case> {};
+
+TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
+    const Case& c = GetParam();
+    const std::string base = std::string(RAD_TEST_OUT) + "/layout-" + c.name();
+    const std::string cmd = radtest::binary(c.program + "-offscreen") + " --size " +
+                            std::to_string(c.width) + "x" + std::to_string(c.height) + " --out " +
+                            base + ".png --layout " + base + ".txt --keys " + quoted(c.keys);
+    const auto r = radtest::runCommand(cmd);
+    ASSERT_EQ(r.status, 0) << cmd << "\n" << r.err;
+    std::istringstream report(radtest::slurp(base + ".txt"));
+    bool hasSubject = false;
+    Rect subject;
+    std::vector<Rect> overlays;
+    double framing = 0, textMin = -1;
+    int width = 0, height = 0;
+    for (std::string line; std::getline(report, line);) {
+        std::istringstream in(line);
+        std::string kind;
+        in >> kind;
+        if (kind == "size") in >> width >> height;
+        if (kind == "framing") in >> framing;
+        if (kind == "text-min") in >> textMin;
+        if (kind == "subject") {
+            std::string first;
+            in >> first;
+            if (first != "none") {
+                hasSubject = true;
+                subject.name = "subject";
+                subject.x = std::stod(first);
+                in >> subject.y >> subject.w >> subject.h;
+            }
+        }
+        if (kind == "overlay") {
+            Rect o;
+            in >> o.name >> o.x >> o.y >> o.w >> o.h;
+            overlays.push_back(o);
+        }
+    }
+    ASSERT_EQ(width, c.width) << "no layout report in " << base << ".txt";
+    ASSERT_EQ(height, c.height);
+    EXPECT_TRUE(hasSubject) << c.program << " declares no subject (Demo::subject)";
+    EXPECT_FALSE(overlays.empty());
+    for (const Rect& o : overlays) {
+        if (hasSubject)
+            EXPECT_FALSE(o.intersects(subject))
+                << "overlay '" << o.name << "' (" << o.x << ", " << o.y << ", " << o.w << " x "
+                << o.h << ") covers the subject (" << subject.x << ", " << subject.y << ", "
+                << subject.w << " x " << subject.h << ")";
+        EXPECT_GE(o.x, -0.01) << o.name;
+        EXPECT_GE(o.y, -0.01) << o.name;
+        EXPECT_LE(o.x + o.w, c.width + 0.01) << o.name;
+        EXPECT_LE(o.y + o.h, c.height + 0.01) << o.name;
+    }
+    if (hasSubject) EXPECT_GE(framing, 0.5) << "the subject was shrunk to " << framing;
+    const double wanted = c.height >= 1080 ? 24 : 20;
+    EXPECT_GE(textMin, wanted) << "smallest text " << textMin << " px at " << c.width << "x"
+                               << c.height;
+}
+
+INSTANTIATE_TEST_SUITE_P(States, DemoLayout, testing::ValuesIn(cases()),
+                         [](const testing::TestParamInfo<Case>& p) {
+                             std::string n = p.param.name();
+                             std::replace(n.begin(), n.end(), '-', '_');
+                             return n;
+                         });
+
+} // namespace
