@@ -27,7 +27,8 @@ file(GLOB RAD_SHELL_OFFSCREEN CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shel
 file(GLOB RAD_SHELL_EGL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/egl/*.cpp)
 
 add_library(rad_shell_window STATIC ${RAD_SHELL_COMMON} ${RAD_SHELL_WINDOW})
-target_link_libraries(rad_shell_window PUBLIC rad_gl GLUT::GLUT OpenGL::GL)
+find_package(X11 REQUIRED) # the window's UTF-8 title and WM_CLASS (shell/window/window_context.cpp)
+target_link_libraries(rad_shell_window PUBLIC rad_gl GLUT::GLUT OpenGL::GL X11::X11)
 target_compile_definitions(rad_shell_window PUBLIC RAD_SHELL_WINDOW=1)
 
 # The headless provider defines makeHeadlessContext (shell/common/headless.h) once; the offscreen

@@ -135,7 +135,7 @@ class FormFactorDemo : public Demo {
                 app.number(100 * (point_ - area_) / area_, 3) + " %");
         if (occluder_)
             o.value(app.tr("avec l’obstacle, Monte-Carlo (", "with the occluder, Monte-Carlo (") +
-                    std::to_string(rays_) + app.tr(" rayons) : Fᵢⱼ ≈ ", " rays): Fᵢⱼ ≈ ") +
+                    app.count(rays_) + app.tr(" rayons) : Fᵢⱼ ≈ ", " rays): Fᵢⱼ ≈ ") +
                     app.number(monteCarlo_, 3) + " ± " + app.number(monteCarloError_, 2));
         o.note(app.tr("hauteur de j : ", "height of j: ") + app.number(height_, 2) +
                app.tr("    inclinaison : ", "    tilt: ") + app.number(tilt_, 3) + "°");

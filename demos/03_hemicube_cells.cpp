@@ -65,9 +65,7 @@ class HemicubeCellsDemo : public Demo {
         return Bounds{{-1, 0, -1}, {1, 1.5, 1}}; // the cube (or its cross) and the normal
     }
 
-    void panels(App&, std::vector<PanelRequest>& p) override {
-        p.push_back({"legend", 200, 600});
-    }
+    void panels(App&, std::vector<PanelRequest>& p) override { p.push_back({"legend", 200, 600}); }
 
     void draw(App& app) override {
         Painter& paint = app.painter();

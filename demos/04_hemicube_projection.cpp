@@ -70,9 +70,7 @@ class HemicubeProjectionDemo : public Demo {
         return box;
     }
 
-    void panels(App&, std::vector<PanelRequest>& p) override {
-        p.push_back({"plot", 560, 380});
-    }
+    void panels(App&, std::vector<PanelRequest>& p) override { p.push_back({"plot", 560, 380}); }
 
     void draw(App& app) override {
         Painter& paint = app.painter();

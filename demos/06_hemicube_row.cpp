@@ -134,16 +134,17 @@ class HemicubeRowDemo : public Demo {
         drawLegend(paint, app.text(), scale_, "Fᵢⱼ", legend,
                    [&](double v) { return app.number(v, 2); });
         paint.flush({false, false});
-        app.text().add(app.tr("tampon d’items (déplié)", "item buffer (unfolded)"), x0, at.rect.y + 30 * s,
-                       26 * s, Rgba(0.9f, 0.9f, 0.9f));
+        app.text().add(app.tr("tampon d’items (déplié)", "item buffer (unfolded)"), x0,
+                       at.rect.y + 30 * s, 26 * s, Rgba(0.9f, 0.9f, 0.9f));
     }
 
     void overlay(App& app, Overlay& o) override {
         o.formula(app.tr("Fᵢⱼ = Σ ΔF des cellules où le tampon d’items vaut j",
                          "Fᵢⱼ = Σ ΔF over the cells whose item is j"));
-        o.value(app.tr("patch i = ", "patch i = ") + std::to_string(patch_) + " (" +
-                scene_.surfaces[size_t(mesh_.patches[size_t(patch_)].surface)].name +
-                ")   R = " + std::to_string(resolution_));
+        o.value(
+            app.tr("patch i = ", "patch i = ") + std::to_string(patch_) + " (" +
+            app.surfaceName(scene_.surfaces[size_t(mesh_.patches[size_t(patch_)].surface)].name) +
+            ")   R = " + std::to_string(resolution_));
         o.value(app.tr("Σⱼ Fᵢⱼ = ", "Σⱼ Fᵢⱼ = ") + app.number(sum_, 4) +
                 app.tr("    1 − Σ = ", "    1 − Σ = ") + app.number(1 - sum_, 3) +
                 app.tr("    F(i→ouverture) = ", "    F(i→opening) = ") + app.number(opening_, 3));
@@ -153,7 +154,7 @@ class HemicubeRowDemo : public Demo {
             "opening"));
         o.value(app.tr("le plus grand : Fᵢⱼ = ", "largest: Fᵢⱼ = ") + app.number(largest_, 3) +
                 app.tr("    éléments : ", "    elements: ") +
-                std::to_string(mesh_.elements.size()));
+                app.count(long(mesh_.elements.size())));
     }
 
     std::vector<KeyHelp> keys() const override {

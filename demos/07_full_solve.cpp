@@ -113,8 +113,8 @@ class FullSolveDemo : public Demo {
         paint.begin2D(app.width(), app.height());
         paint.frame(x, y, side, side, Rgba(0.8f, 0.8f, 0.8f), 2 * s);
         const Rgba ink(0.9f, 0.9f, 0.9f);
-        app.text().add(app.tr("F (ligne i : émetteur,", "F (row i: shooter,"), x,
-                       y + side + 30 * s, 24 * s, ink);
+        app.text().add(app.tr("F (ligne i : émetteur,", "F (row i: shooter,"), x, y + side + 30 * s,
+                       24 * s, ink);
         app.text().add(app.tr("colonne j : récepteur)", "column j: receiver)"), x,
                        y + side + 62 * s, 24 * s, ink);
         // The residual of each solver against its sweeps.
@@ -136,8 +136,8 @@ class FullSolveDemo : public Demo {
         o.formula(app.tr("Gauss-Seidel : Bᵢ ← Eᵢ + ρᵢ Σⱼ Fᵢⱼ Bⱼ (valeurs les plus récentes)",
                          "Gauss-Seidel: Bᵢ ← Eᵢ + ρᵢ Σⱼ Fᵢⱼ Bⱼ (newest values)"));
         o.value(app.tr("n = ", "n = ") + std::to_string(n) +
-                app.tr(" éléments, F : n² = ", " elements, F: n² = ") + std::to_string(n * n) +
-                app.tr(" facteurs de forme", " form factors"));
+                app.tr(" éléments, F : n² = ", " elements, F: n² = ") +
+                app.count(long(n) * long(n)) + app.tr(" facteurs de forme", " form factors"));
         if (!system_) {
             o.value(app.tr("hémicubes : ligne ", "hemicubes: row ") + std::to_string(rows_.size()) +
                     " / " + std::to_string(n));

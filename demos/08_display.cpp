@@ -109,8 +109,8 @@ class DisplayDemo : public Demo {
                                "flat: each element in its own radiosity Bₑ")
                       : app.tr("Gouraud : B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ aux sommets v, interpolé",
                                "Gouraud: B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ at the vertices v, interpolated"));
-        o.value(std::to_string(mesh_.elements.size()) + app.tr(" éléments, ", " elements, ") +
-                std::to_string(renderer_->triangleCount()) + app.tr(" triangles", " triangles"));
+        o.value(app.count(long(mesh_.elements.size())) + app.tr(" éléments, ", " elements, ") +
+                app.count(long(renderer_->triangleCount())) + app.tr(" triangles", " triangles"));
         if (app.offscreen())
             o.value(
                 app.tr("affichage : mesuré dans la fenêtre", "display: measured in the window"));

@@ -111,9 +111,10 @@ class ScenesDemo : public Demo {
         const Example& ex = examples[example_];
         const Mesh& mesh = pipeline_->mesh();
         const Solver& solver = pipeline_->solver();
-        o.value(app.tr(ex.fr, ex.en) + " (" + ex.scene + ")" + app.tr(" : ", ": ") +
-                std::to_string(mesh.patches.size()) + app.tr(" patchs, ", " patches, ") +
-                std::to_string(mesh.elements.size()) + app.tr(" éléments", " elements"));
+        o.value(app.tr(ex.fr, ex.en) + " (" + app.surfaceName(ex.scene) + ")" +
+                app.tr(" : ", ": ") + app.count(long(mesh.patches.size())) +
+                app.tr(" patchs, ", " patches, ") + app.count(long(mesh.elements.size())) +
+                app.tr(" éléments", " elements"));
         std::string state =
             solver.converged() ? app.tr("  convergé", "  converged")
             : app.offscreen()  ? app.tr("  (hors écran : + tire)", "  (offscreen: + shoots)")

@@ -108,17 +108,20 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
     EXPECT_TRUE(hasSubject) << c.program << " declares no subject (Demo::subject)";
     EXPECT_FALSE(overlays.empty());
     for (const Rect& o : overlays) {
-        if (hasSubject)
+        if (hasSubject) {
             EXPECT_FALSE(o.intersects(subject))
                 << "overlay '" << o.name << "' (" << o.x << ", " << o.y << ", " << o.w << " x "
                 << o.h << ") covers the subject (" << subject.x << ", " << subject.y << ", "
                 << subject.w << " x " << subject.h << ")";
+        }
         EXPECT_GE(o.x, -0.01) << o.name;
         EXPECT_GE(o.y, -0.01) << o.name;
         EXPECT_LE(o.x + o.w, c.width + 0.01) << o.name;
         EXPECT_LE(o.y + o.h, c.height + 0.01) << o.name;
     }
-    if (hasSubject) EXPECT_GE(framing, 0.5) << "the subject was shrunk to " << framing;
+    if (hasSubject) {
+        EXPECT_GE(framing, 0.5) << "the subject was shrunk to " << framing;
+    }
     const double wanted = c.height >= 1080 ? 24 : 20;
     EXPECT_GE(textMin, wanted) << "smallest text " << textMin << " px at " << c.width << "x"
                                << c.height;

@@ -15,7 +15,7 @@ const std::vector<CourseStep>& courseSteps() {
         {6, "06_hemicube_row", "Un hémicube donne une ligne de F", "One hemicube gives a row of F"},
         {7, "07_full_solve", "Le système linéaire, Gauss-Seidel",
          "The linear system, Gauss-Seidel"},
-        {8, "08_display", "Affichage : plat, Gouraud, débordement de couleur",
+        {8, "08_display", "Affichage : plat, Gouraud, réflexions colorées",
          "Display: flat, Gouraud, colour bleeding"},
         {9, "09_progressive", "La radiosité progressive", "Progressive radiosity"},
         {10, "10_subdivision", "La discrétisation adaptative", "Adaptive discretisation"},

@@ -83,6 +83,12 @@ class App {
     // A number with `digits` significant digits (fixed or scientific, whichever is shorter),
     // with a decimal comma in French.
     std::string number(double value, int digits = 4) const;
+    // A count with its thousands grouped: "1 048 576" in French (narrow no-break spaces, U+202F),
+    // "1,048,576" in English.
+    std::string count(long long n) const;
+    // A surface's or built-in scene's name as the overlay shows it: the built-in names in the
+    // current language ("floor" -> "sol", "cathedral:6" -> "cathédrale:6"), others as they are.
+    std::string surfaceName(const std::string& name) const;
     bool offscreen() const { return offscreen_; }
 
     // The camera: set it in reset(); the shell orbits and zooms it with the mouse.
@@ -100,6 +106,12 @@ class App {
     void message(const std::string& text);
     // Keep drawing frames (an animation) instead of waiting for input.
     void animate(bool on) { animate_ = on; }
+    // A progress line for long work done in slices between frames ("F: 120 / 400 rows"): shown
+    // at the bottom, placed like any overlay, from the next frame until progress("") clears it;
+    // frames keep coming while it shows. (Before setup() the shell already shows the step's
+    // title and "computing…", so a long setup never leaves a black window.)
+    void progress(const std::string& text) { progress_ = sanitizeUtf8(text); }
+    const std::string& progressLine() const { return progress_; }
     double now() const; // seconds since the program started
 
   protected:
@@ -109,7 +121,7 @@ class App {
     Camera camera_;
     std::unique_ptr<Painter> painter_;
     std::unique_ptr<TextRenderer> text_;
-    std::string message_;
+    std::string message_, progress_;
     double messageUntil_ = 0; // on the clock of now()
     Layout layout_;           // this frame's (shell/common/layout.h)
     double panelScale_ = 1;   // 1080p sizes of panels to pixels, before the layout shrinks one

@@ -87,9 +87,8 @@ Frame frameSubject(double width, double height, double gap, const ScreenRect& su
 }
 
 // Where a w x h panel may go against `corner`, beside the panels already placed.
-std::vector<ScreenRect> candidates(double width, double height, double margin, double gap,
-                                   double w, double h, Corner corner,
-                                   const std::vector<ScreenRect>& placed) {
+std::vector<ScreenRect> candidates(double width, double height, double margin, double gap, double w,
+                                   double h, Corner corner, const std::vector<ScreenRect>& placed) {
     const bool left = corner == Corner::topLeft || corner == Corner::bottomLeft;
     const bool top = corner == Corner::topLeft || corner == Corner::topRight;
     const double sideX = left ? margin : width - margin - w;

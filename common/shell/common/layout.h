@@ -50,8 +50,7 @@ struct ViewFraming {
     double fromX = 0, fromY = 0, toX = 0, toY = 0;
     bool identity() const { return scale == 1 && fromX == toX && fromY == toY; }
     ScreenRect apply(const ScreenRect& r) const {
-        return {toX + scale * (r.x - fromX), toY + scale * (r.y - fromY), scale * r.w,
-                scale * r.h};
+        return {toX + scale * (r.x - fromX), toY + scale * (r.y - fromY), scale * r.w, scale * r.h};
     }
 };
 

@@ -68,7 +68,7 @@ std::string shellUsage(const std::string& program, bool offscreen) {
     if (offscreen)
         return "usage: " + program +
                "-offscreen --out FILE.png [--size WxH] [--keys \"KEYS\"] [--lang fr|en] "
-                                "[--layout FILE]\n"
+               "[--layout FILE]\n"
                "  s (screenshot) and f (full screen) do nothing offscreen: the image is --out";
     return "usage: " + program + " [--size WxH] [--fullscreen] [--keys \"KEYS\"] [--lang fr|en]";
 }

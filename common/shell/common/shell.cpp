@@ -56,6 +56,45 @@ std::string App::number(double v, int digits) const {
     return s;
 }
 
+std::string App::count(long long n) const {
+    const std::string digits = std::to_string(n < 0 ? -n : n);
+    const std::string separator = language_ == Language::fr ? "\u202f" : ",";
+    std::string out;
+    for (size_t k = 0; k < digits.size(); ++k) {
+        if (k > 0 && (digits.size() - k) % 3 == 0) out += separator;
+        out += digits[k];
+    }
+    return n < 0 ? "−" + out : out;
+}
+
+std::string App::surfaceName(const std::string& name) const {
+    static const std::pair<const char*, const char*> french[] = {
+        {"floor", "sol"},
+        {"ceiling", "plafond"},
+        {"light", "lampe"},
+        {"back_wall", "mur du fond"},
+        {"left_wall", "mur gauche"},
+        {"right_wall", "mur droit"},
+        {"short_block", "bloc bas"},
+        {"tall_block", "bloc haut"},
+        {"grey_emitter", "émetteur gris"},
+        {"cathedral", "cathédrale"},
+        {"factory", "usine"},
+    };
+    // A built-in large scene's size stays after its name: "cathedral:6"
+    const size_t colon = name.find(':');
+    const std::string base = name.substr(0, colon),
+                      rest = colon == std::string::npos ? "" : name.substr(colon);
+    for (const auto& [en, fr] : french)
+        if (base == en) {
+            if (language_ == Language::fr) return fr + rest;
+            std::string shown = base + rest; // English: the name with spaces for underscores
+            std::replace(shown.begin(), shown.end(), '_', ' ');
+            return shown;
+        }
+    return name;
+}
+
 double App::minTextSize() const {
     // 20 px at 768 pixels high (a 4:3 projector), 24 px from 1080 up, in proportion below 768
     const double h = height_;
@@ -63,7 +102,8 @@ double App::minTextSize() const {
 }
 
 PlacedPanel App::panel(const std::string& name) const {
-    if (const PlacedPanel* p = layout_.find(name)) return {p->name, p->rect, p->scale * panelScale_};
+    if (const PlacedPanel* p = layout_.find(name))
+        return {p->name, p->rect, p->scale * panelScale_};
     return {name, {}, panelScale_};
 }
 
@@ -110,12 +150,39 @@ double App::now() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void Shell::start(int width, int height) {
+void Shell::prepare(int width, int height) {
     resize(width, height);
-    painter_ = std::make_unique<Painter>();
-    text_ = std::make_unique<TextRenderer>();
+    if (!painter_) painter_ = std::make_unique<Painter>();
+    if (!text_) text_ = std::make_unique<TextRenderer>();
+}
+
+void Shell::start(int width, int height) {
+    prepare(width, height);
     demo_->setup(*this);
     demo_->reset(*this);
+}
+
+void Shell::renderWaiting() {
+    glViewport(0, 0, width_, height_);
+    glClearColor(float(background.r), float(background.g), float(background.b), 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    text_->setMinimumSize(minTextSize());
+    const double s = uiScale(), margin = 24 * s, pad = 16 * s;
+    std::string title = step_ ? tr("Étape ", "Step ") + std::to_string(step_->number) + " — " +
+                                    tr(step_->titleFr, step_->titleEn)
+                              : program_;
+    const std::string line = tr("calcul en cours…", "computing…");
+    const double ts = 40 * s, ls = 30 * s;
+    const double w = std::max(text_->width(title, ts, Weight::bold), text_->width(line, ls));
+    const double h = text_->lineHeight(ts) + text_->lineHeight(ls);
+    painter_->begin2D(width_, height_);
+    painter_->rect(margin, margin, w + 2 * pad, h + 2 * pad, panelColour);
+    painter_->flush({false, false});
+    text_->add(title, margin + pad, margin + pad + text_->ascent(ts), ts, titleColour,
+               Weight::bold);
+    text_->add(line, margin + pad, margin + pad + text_->lineHeight(ts) + text_->ascent(ls), ls,
+               valueColour);
+    text_->flush(width_, height_);
 }
 
 void Shell::resize(int width, int height) {
@@ -263,6 +330,12 @@ void Shell::layOutFrame(bool capture) {
                             t.lineHeight(hintSize) + pad,
                             {Corner::bottomRight, Corner::topRight, Corner::bottomLeft},
                             1});
+    if (!progress_.empty())
+        requests.push_back({"progress",
+                            t.width(progress_, hintSize) + 2 * pad,
+                            t.lineHeight(hintSize) + pad,
+                            {Corner::bottomRight, Corner::topRight, Corner::bottomLeft},
+                            1});
     // The demo's own panels, in 1080p pixels
     std::vector<PanelRequest> own;
     demo_->panels(*this, own);
@@ -292,8 +365,8 @@ std::string Shell::layoutReport() const {
     std::snprintf(buf, sizeof buf, "framing %.4f\n", layout_.framing.scale);
     out += buf;
     for (const PlacedPanel& p : layout_.panels) {
-        std::snprintf(buf, sizeof buf, "overlay %s %.2f %.2f %.2f %.2f\n", p.name.c_str(),
-                      p.rect.x, p.rect.y, p.rect.w, p.rect.h);
+        std::snprintf(buf, sizeof buf, "overlay %s %.2f %.2f %.2f %.2f\n", p.name.c_str(), p.rect.x,
+                      p.rect.y, p.rect.w, p.rect.h);
         out += buf;
     }
     std::snprintf(buf, sizeof buf, "text-min %.3f\n", smallestText_);
@@ -342,6 +415,12 @@ void Shell::drawOverlay(bool capture) {
         const ScreenRect& r = panel->rect;
         p.rect(r.x, r.y, r.w, r.h, panelColour);
         t.add(message_, r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, valueColour);
+    }
+
+    if (const PlacedPanel* panel = layout_.find("progress")) {
+        const ScreenRect& r = panel->rect;
+        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        t.add(progress_, r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, formulaColour);
     }
 
     // The help: every key, the demo's first.

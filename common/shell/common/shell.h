@@ -21,6 +21,10 @@ class Shell : public App {
 
     // With the GL context current and the viewport's size: builds the painter, the text, the demo.
     void start(int width, int height);
+    // The painter and the text only, for renderWaiting() before the demo's setup.
+    void prepare(int width, int height);
+    // A frame before the demo's setup: the step's title and "computing…".
+    void renderWaiting();
     void resize(int width, int height);
     // Draws one frame into the bound framebuffer (cleared first). `capture`: a frame for a
     // screenshot, without the transient message.
@@ -49,7 +53,7 @@ class Shell : public App {
 
     const std::string& program() const { return program_; }
     const CourseStep* courseStep() const { return step_; }
-    bool animating() const { return animate_ || messageUntil_ > now(); }
+    bool animating() const { return animate_ || messageUntil_ > now() || !progress_.empty(); }
     // The screenshot's file name for the next `s` (program-NNN.png, not yet on disk).
     std::string nextScreenshotName() const;
 
@@ -72,7 +76,7 @@ class Shell : public App {
     bool help_ = false;
     int dragButton_ = -1, pressX_ = 0, pressY_ = 0, lastX_ = 0, lastY_ = 0;
     bool dragged_ = false;
-    bool keyUnused_ = false; // the last key was neither shared nor used by the demo
+    bool keyUnused_ = false;          // the last key was neither shared nor used by the demo
     std::vector<TextItem> panelText_; // the text panel of this frame, wrapped to its width
     double smallestText_ = 0;
 };

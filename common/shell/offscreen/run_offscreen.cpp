@@ -1,6 +1,7 @@
 // The offscreen runner: NN_name-offscreen --out FILE.png [--size WxH] [--keys "KEYS"]
-// [--lang fr|en] [--layout FILE] replays the keys through the shell's handler, draws one frame, writes it.
-// Exit status: 0 written, 1 a file could not be written, 2 bad options or keys, 3 no GL context.
+// [--lang fr|en] [--layout FILE] replays the keys through the shell's handler, draws one frame,
+// writes it. Exit status: 0 written, 1 a file could not be written, 2 bad options or keys, 3 no GL
+// context.
 #include "core/base/error.h"
 #include "core/io/image.h"
 #include "core/io/output_set.h"

@@ -8,6 +8,7 @@
 
 #include <GL/freeglut.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +22,9 @@ std::unique_ptr<Shell> shell;
 ShellOptions options;
 int frames = 0;
 bool fullscreen = false;
+bool started = false; // the demo's setup is done (before: the "computing" frame only)
+bool waitingShown = false;
+int windowedWidth = 1280, windowedHeight = 720; // the size to return to from full screen
 
 void quit() {
     shell.reset(); // GL objects go while the context is current
@@ -39,7 +43,9 @@ void switchStep(int delta) {
         std::filesystem::path next = dir / steps[size_t(i)].program;
         if (!std::filesystem::exists(next)) continue;
         std::string lang = shell->language() == Language::fr ? "fr" : "en";
-        std::string size = std::to_string(shell->width()) + "x" + std::to_string(shell->height());
+        // The windowed size, not the full screen's: leaving full screen in the next program
+        // gives a window that fits the screen
+        std::string size = std::to_string(windowedWidth) + "x" + std::to_string(windowedHeight);
         std::string nextPath = next.string();
         std::vector<const char*> args{nextPath.c_str(), "--lang", lang.c_str(), "--size",
                                       size.c_str()};
@@ -65,17 +71,29 @@ void act(ShellAction a) {
         quit();
         return;
     case ShellAction::fullScreen:
-        glutFullScreenToggle();
+        if (fullscreen) {
+            glutLeaveFullScreen();
+            // freeglut returns to the size the window had when it went full screen, which is
+            // the screen's when it opened full screen: ask for the windowed size, centred
+            glutReshapeWindow(windowedWidth, windowedHeight);
+            glutPositionWindow((screenWidth() - windowedWidth) / 2,
+                               (screenHeight() - windowedHeight) / 2);
+        } else {
+            glutFullScreen();
+        }
         fullscreen = !fullscreen;
         break;
     case ShellAction::screenshot: {
         std::string name = shell->nextScreenshotName();
         try {
-            shell->render(); // the picture without the message of the last screenshot
+            shell->render(true); // the picture without the message of the last screenshot
             writePng(name, readWindowPixels(shell->width(), shell->height()));
-            shell->message(shell->tr("Capture enregistrée : ", "Screenshot saved: ") + name);
+            const std::filesystem::path where = std::filesystem::absolute(name);
+            shell->message(shell->tr("Capture enregistrée : ", "Screenshot saved: ") +
+                           where.filename().string() + shell->tr(" dans ", " in ") +
+                           where.parent_path().string());
         } catch (const InputError& e) {
-            shell->message(e.what());
+            shell->message(shell->tr("Capture impossible : ", "Screenshot failed: ") + e.what());
         }
         break;
     }
@@ -91,6 +109,12 @@ void act(ShellAction a) {
 
 void display() {
     if (!shell) return;
+    if (!started) { // the window is up before the demo's setup: say it is computing
+        shell->renderWaiting();
+        glutSwapBuffers();
+        waitingShown = true;
+        return;
+    }
     shell->render();
     glutSwapBuffers();
     ++frames;
@@ -102,12 +126,14 @@ void display() {
 }
 
 void reshape(int w, int h) {
+    if (!fullscreen && w < screenWidth() && h < screenHeight())
+        windowedWidth = w, windowedHeight = h;
     if (shell) shell->resize(w, h);
     glutPostRedisplay();
 }
 
 void keyboard(unsigned char k, int, int) {
-    if (shell) act(shell->key(k));
+    if (shell && started) act(shell->key(k));
 }
 
 void special(int k, int, int) {
@@ -118,11 +144,11 @@ void special(int k, int, int) {
                : k == GLUT_KEY_PAGE_UP   ? key::pageUp
                : k == GLUT_KEY_PAGE_DOWN ? key::pageDown
                                          : 0;
-    if (shell && code) act(shell->key(code));
+    if (shell && started && code) act(shell->key(code));
 }
 
 void mouse(int button, int state, int x, int y) {
-    if (!shell) return;
+    if (!shell || !started) return;
     if (button == 3 || button == 4) { // the wheel, as freeglut reports it
         if (state == GLUT_DOWN) shell->wheel(button == 3 ? 1 : -1);
     } else {
@@ -136,7 +162,7 @@ void mouse(int button, int state, int x, int y) {
 }
 
 void motion(int x, int y) {
-    if (!shell) return;
+    if (!shell || !started) return;
     shell->mouseMove(x, y);
     glutPostRedisplay();
 }
@@ -165,10 +191,30 @@ int runDemo(int argc, char** argv, DemoFactory make) {
     w.height = options.height;
     w.program = program;
     w.offscreenTwin = program + "-offscreen";
+    w.fullscreen = options.fullscreen;
     int glutArgc = 1;
     openWindow(glutArgc, argv, w);
+    // The windowed size fits the screen (a full screen's size passed on is not a window's)
+    windowedWidth = std::min(options.width, screenWidth() * 9 / 10);
+    windowedHeight = std::min(options.height, screenHeight() * 9 / 10);
+    fullscreen = options.fullscreen;
+    glutDisplayFunc(display);
+    glutReshapeFunc(reshape);
+    glutKeyboardFunc(keyboard);
+    glutSpecialFunc(special);
+    glutMouseFunc(mouse);
+    glutMotionFunc(motion);
     try {
-        shell->start(options.width, options.height);
+        // A first frame at once, before the demo's setup (which may take seconds): the title
+        // and "computing"; up to a second for the window manager to show the window
+        shell->prepare(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
+        for (int k = 0; k < 100 && !waitingShown; ++k) {
+            glutPostRedisplay();
+            glutMainLoopEvent();
+            if (!waitingShown) usleep(10000);
+        }
+        shell->start(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
+        started = true;
         for (ShellAction a : shell->replay(options.keys))
             if (a == ShellAction::quit) {
                 shell.reset();
@@ -181,16 +227,7 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
         return 3;
     }
-    if (options.fullscreen) {
-        glutFullScreen();
-        fullscreen = true;
-    }
-    glutDisplayFunc(display);
-    glutReshapeFunc(reshape);
-    glutKeyboardFunc(keyboard);
-    glutSpecialFunc(special);
-    glutMouseFunc(mouse);
-    glutMotionFunc(motion);
+    glutPostRedisplay();
     glutMainLoop();
     shell.reset();
     return 0;

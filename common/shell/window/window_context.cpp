@@ -4,7 +4,12 @@
 #include "gl/gl.h"
 
 #include <GL/freeglut.h>
+#include <GL/glx.h>
+#include <X11/Xatom.h>
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
@@ -47,6 +52,33 @@ std::string latin1Title(const std::string& utf8) {
     return out;
 }
 
+// freeglut writes the title as WM_NAME only, which X reads as Latin-1: the window manager's
+// UTF-8 name (_NET_WM_NAME, _NET_WM_ICON_NAME) is set here through Xlib on the window freeglut
+// made current, with WM_CLASS (the program, "Radiosity") so that a window manager can group and
+// place the course's windows; full screen is asked for at once. Nothing happens where the context
+// is not GLX's.
+void setWindowNames(const std::string& utf8Title, const std::string& program, bool fullscreen) {
+    Display* display = glXGetCurrentDisplay();
+    const GLXDrawable window = glXGetCurrentDrawable();
+    if (!display || !window) return;
+    const Atom utf8 = XInternAtom(display, "UTF8_STRING", False);
+    const auto* bytes = reinterpret_cast<const unsigned char*>(utf8Title.data());
+    for (const char* property : {"_NET_WM_NAME", "_NET_WM_ICON_NAME"})
+        XChangeProperty(display, window, XInternAtom(display, property, False), utf8, 8,
+                        PropModeReplace, bytes, int(utf8Title.size()));
+    std::string name = program, className = "Radiosity";
+    XClassHint hint;
+    hint.res_name = name.data();
+    hint.res_class = className.data();
+    XSetClassHint(display, window, &hint);
+    if (fullscreen) { // the state as early as can be (freeglut maps the window as it makes it)
+        Atom state = XInternAtom(display, "_NET_WM_STATE_FULLSCREEN", False);
+        XChangeProperty(display, window, XInternAtom(display, "_NET_WM_STATE", False), XA_ATOM, 32,
+                        PropModeReplace, reinterpret_cast<const unsigned char*>(&state), 1);
+    }
+    XFlush(display);
+}
+
 // freeglut reports fatal errors through here, then exits: make that exit say what is wrong.
 void glutError(const char* fmt, va_list ap) {
     char msg[512];
@@ -67,9 +99,17 @@ int openWindow(int& argc, char** argv, const WindowOptions& options) {
     glutInitContextVersion(3, 3);
     glutInitContextProfile(GLUT_CORE_PROFILE);
     glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(options.width, options.height);
+    if (options.fullscreen) { // the screen's size from the start: no decorated frame first
+        glutInitWindowPosition(0, 0);
+        glutInitWindowSize(screenWidth(), screenHeight());
+    } else {
+        glutInitWindowSize(std::min(options.width, screenWidth()),
+                           std::min(options.height, screenHeight()));
+    }
     glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
     int id = glutCreateWindow(latin1Title(options.title).c_str());
+    setWindowNames(options.title, options.program, options.fullscreen);
+    if (options.fullscreen) glutFullScreen();
     try {
         GlInfo info = verifyContext(options.program + " (freeglut window)");
         (void)info;
@@ -79,6 +119,16 @@ int openWindow(int& argc, char** argv, const WindowOptions& options) {
         std::exit(3);
     }
     return id;
+}
+
+int screenWidth() {
+    const int w = glutGet(GLUT_SCREEN_WIDTH);
+    return w > 0 ? w : 1920;
+}
+
+int screenHeight() {
+    const int h = glutGet(GLUT_SCREEN_HEIGHT);
+    return h > 0 ? h : 1080;
 }
 
 Image8 readWindowPixels(int width, int height) {

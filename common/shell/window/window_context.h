@@ -13,12 +13,17 @@ struct WindowOptions {
     int width = 1280, height = 720;  // initial size in pixels
     std::string program;             // this program's name, for messages
     std::string offscreenTwin;       // the program to suggest when there is no display
+    bool fullscreen = false;         // open at the screen's size, already full screen
 };
 
 // Initialises freeglut, opens the window, makes its context current and checks that it draws.
 // With no display it prints one line naming the offscreen twin and exits with status 2; a
 // context that does not draw prints why and exits with status 3. Returns the window id.
 int openWindow(int& argc, char** argv, const WindowOptions& options);
+
+// The screen's size in pixels (after openWindow).
+int screenWidth();
+int screenHeight();
 
 // Reads the back buffer of the current window (before glutSwapBuffers), top row first.
 Image8 readWindowPixels(int width, int height);
