@@ -60,6 +60,10 @@ foreach(src ${RAD_DEMO_WINDOWS})
     add_dependencies(cli_tests ${demo}-offscreen)
   endif()
 endforeach()
+# The window manager's view of a demo: UTF-8 title, WM_CLASS, full screen at the screen's size.
+add_test(NAME window.names_and_full_screen
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_names.sh $<TARGET_FILE:03_hemicube_cells>)
+set_tests_properties(window.names_and_full_screen PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME window.demo_without_display_names_its_twin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/no_display.sh $<TARGET_FILE:01_form_factor>)
 # The reference states are read when the tests are listed: a new line in states.txt rebuilds

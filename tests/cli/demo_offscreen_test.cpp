@@ -40,6 +40,8 @@ TEST(DemoOffscreen, BadOptionsNameTheOptionAndExit2) {
         {"--out " + out("x.png") + " --keys 'k'", "'k'"},           // a key the demo does not use
         {"--out " + out("x.png") + " --keys '<orbit:1>'", "orbit"}, // a drag needs dx,dy
         {"--out", "--out"},
+        {"--out " + out("x.jpg"), ".jpg"}, // PNG bytes in a .jpg: refused, not written
+        {"--out " + out("x.png") + " --layout", "--layout"},
     };
     for (const Case& c : cases) {
         auto r = runCommand(demo + " " + c.args);

@@ -23,12 +23,12 @@ ShellOptions parseOptions(int argc, char** argv, bool offscreen) {
             o.help = true;
         } else if (a == "--out" && offscreen) {
             o.out = value();
-            // The image is PNG bytes: a name that says otherwise is refused, not misnamed
+            // The image is PNG bytes: a name that says another format (x.jpg) is refused
             std::string ext = std::filesystem::path(o.out).extension().string();
             for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-            if (ext != ".png")
-                throw InputError("--out '" + quotableUtf8(o.out) +
-                                 "': the image is written as PNG; give a name ending in .png");
+            if (!ext.empty() && ext != ".png")
+                throw InputError("--out '" + quotableUtf8(o.out) + "': the image is written as " +
+                                 "PNG; give a name ending in .png, not " + quotableUtf8(ext));
         } else if (a == "--layout" && offscreen) {
             o.layout = value();
         } else if (a == "--size") {
