@@ -88,6 +88,10 @@ class DisplayDemo : public Demo {
         return true;
     }
 
+    Bounds subject(App&) const override {
+        return renderer_->bounds(); // the scene
+    }
+
     void draw(App& app) override {
         // The display alone, timed to its end (glFinish): what a frame of the walkthrough costs.
         const double start = app.now();
@@ -105,8 +109,8 @@ class DisplayDemo : public Demo {
                                "flat: each element in its own radiosity Bₑ")
                       : app.tr("Gouraud : B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ aux sommets v, interpolé",
                                "Gouraud: B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ at the vertices v, interpolated"));
-        o.value(std::to_string(mesh_.elements.size()) + app.tr(" éléments, ", " elements, ") +
-                std::to_string(renderer_->triangleCount()) + app.tr(" triangles", " triangles"));
+        o.value(app.count(long(mesh_.elements.size())) + app.tr(" éléments, ", " elements, ") +
+                app.count(long(renderer_->triangleCount())) + app.tr(" triangles", " triangles"));
         if (app.offscreen())
             o.value(
                 app.tr("affichage : mesuré dans la fenêtre", "display: measured in the window"));

@@ -17,6 +17,7 @@
 #include "core/io/utf8.h"
 #include "gl/painter.h"
 #include "gl/text.h"
+#include "shell/common/layout.h"
 
 #include <algorithm>
 #include <memory>
@@ -66,6 +67,13 @@ class App {
     int height() const { return height_; }
     // Overlay sizes are given for a 1080-pixel-high screen and multiplied by this.
     double uiScale() const;
+    // The smallest text size of this screen, pixels: 24 from 1080 pixels high, 20 at 768, in
+    // proportion below (the text layer never draws smaller).
+    double minTextSize() const;
+    // Where the layout put a panel the demo asked for in Demo::panels: its rectangle (pixels)
+    // and `scale`, what a size given for 1080p is multiplied by inside it (in place of uiScale).
+    // A name not asked for: an empty rectangle at the origin.
+    PlacedPanel panel(const std::string& name) const;
     Language language() const { return language_; }
     // The French or the English text, by the current language. A copy: either may be a
     // temporary that ends with the caller's expression.
@@ -75,11 +83,18 @@ class App {
     // A number with `digits` significant digits (fixed or scientific, whichever is shorter),
     // with a decimal comma in French.
     std::string number(double value, int digits = 4) const;
+    // A count with its thousands grouped: "1 048 576" in French (narrow no-break spaces, U+202F),
+    // "1,048,576" in English.
+    std::string count(long long n) const;
+    // A surface's or built-in scene's name as the overlay shows it: the built-in names in the
+    // current language ("floor" -> "sol", "cathedral:6" -> "cathédrale:6"), others as they are.
+    std::string surfaceName(const std::string& name) const;
     bool offscreen() const { return offscreen_; }
 
     // The camera: set it in reset(); the shell orbits and zooms it with the mouse.
     Camera& camera() { return camera_; }
-    // The camera's matrix for the current viewport, with a depth range enclosing `scene`.
+    // The camera's matrix for the current viewport, with a depth range enclosing `scene`, and
+    // the layout's framing (the image shifted and scaled to keep the subject clear of overlays).
     glm::dmat4 clipFromWorld(const Bounds& scene) const;
 
     Painter& painter() { return *painter_; }
@@ -91,6 +106,12 @@ class App {
     void message(const std::string& text);
     // Keep drawing frames (an animation) instead of waiting for input.
     void animate(bool on) { animate_ = on; }
+    // A progress line for long work done in slices between frames ("F: 120 / 400 rows"): shown
+    // at the bottom, placed like any overlay, from the next frame until progress("") clears it;
+    // frames keep coming while it shows. (Before setup() the shell already shows the step's
+    // title and "computing…", so a long setup never leaves a black window.)
+    void progress(const std::string& text) { progress_ = sanitizeUtf8(text); }
+    const std::string& progressLine() const { return progress_; }
     double now() const; // seconds since the program started
 
   protected:
@@ -100,8 +121,10 @@ class App {
     Camera camera_;
     std::unique_ptr<Painter> painter_;
     std::unique_ptr<TextRenderer> text_;
-    std::string message_;
+    std::string message_, progress_;
     double messageUntil_ = 0; // on the clock of now()
+    Layout layout_;           // this frame's (shell/common/layout.h)
+    double panelScale_ = 1;   // 1080p sizes of panels to pixels, before the layout shrinks one
 };
 
 class Demo {
@@ -116,6 +139,13 @@ class Demo {
     virtual void draw(App& app) = 0;                         // the picture, cleared beforehand
     virtual void overlay(App&, Overlay&) {}                  // formulas and live values
     virtual std::vector<KeyHelp> keys() const { return {}; } // its own keys, for the help
+    // The step's subject, the world box of what it is about: the shell projects it through the
+    // camera each frame, places every overlay off it and frames the view to leave it room. An
+    // empty box (the default): no subject.
+    virtual Bounds subject(App&) const { return {}; }
+    // The demo's own overlays (plot, legend, inset), each named with its size in 1080p pixels;
+    // the shell places them (App::panel) before draw(). The demo never places a panel itself.
+    virtual void panels(App&, std::vector<PanelRequest>&) {}
 };
 
 // A bounded setting changed by a key (+ / - doubling a resolution, a step of a height): `value`
