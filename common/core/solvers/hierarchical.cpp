@@ -1,0 +1,585 @@
+#include "core/solvers/hierarchical.h"
+
+#include "core/base/error.h"
+#include "core/base/parallel_for.h"
+#include "core/base/stopwatch.h"
+#include "core/formfactors/lambert.h"
+#include "core/geometry/ray_caster.h"
+#include "core/mesh/adaptive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <tuple>
+
+namespace rad {
+
+namespace {
+
+double maxBand(const Rgb& c) {
+    return std::max({c.r, c.g, c.b});
+}
+
+// A small, fast generator for the rays' jitter (splitmix64): each link seeds its own, so the
+// result does not depend on the threads' order.
+std::uint64_t nextRandom(std::uint64_t& state) {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+double uniform01(std::uint64_t& state) {
+    return double(nextRandom(state) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// A point uniform on a convex polygon (a triangle of its fan by area, then a point in it).
+point3 pointOnPolygon(const Polygon& p, std::uint64_t& state) {
+    const auto& v = p.vertices;
+    double pick = uniform01(state) * 2 * p.area;
+    size_t f = 1;
+    for (; f + 2 < v.size(); ++f) {
+        const double a = glm::length(glm::cross(v[f] - v[0], v[f + 1] - v[0]));
+        if (pick < a) break;
+        pick -= a;
+    }
+    const double r1 = std::sqrt(uniform01(state)), r2 = uniform01(state);
+    return (1 - r1) * v[0] + r1 * (1 - r2) * v[f] + r1 * r2 * v[f + 1];
+}
+
+Polygon makePolygon(std::vector<point3> vertices) {
+    Polygon p;
+    p.vertices = std::move(vertices);
+    p.init();
+    return p;
+}
+
+void setSphere(HierarchicalNode& n) {
+    Bounds b;
+    for (auto& v : n.poly.vertices) b.add(v);
+    n.centre = b.centre();
+    n.radius = 0.5 * b.diagonal();
+}
+
+} // namespace
+
+HierarchicalSolver::HierarchicalSolver(const Scene& scene, const HierarchicalOptions& options)
+    : scene_(scene), options_(options) {
+    if (!(options.epsilon > 0)) throw InputError("hierarchical: epsilon must be > 0");
+    if (!(options.minArea > 0)) throw InputError("hierarchical: the minimum area must be > 0");
+    if (options.visibilityRays < 1) throw InputError("hierarchical: at least one ray per link");
+    const ScenePolygons flat = scenePolygons(scene);
+    caster_ = std::make_unique<RayCaster>(flat.polygons);
+    areaScale_ = scene.metresPerUnit * scene.metresPerUnit;
+    threshold_ = options.epsilon * std::max(maxBand(scene.emittedPower()), 1e-300);
+    minArea_ = options.minArea * scene.totalArea();
+    for (auto& m : scene.materials) maxRho_ = std::max(maxRho_, maxBand(m.rho));
+
+    // Flat pieces: polygons of one surface in one plane share vertices in the leaf mesh
+    const double tol = 1e-9 * std::max(scene.bounds().diagonal(), 1e-30);
+    std::vector<std::tuple<int, vec3, double>> planes; // surface, normal, offset
+    for (size_t i = 0; i < flat.polygons.size(); ++i) {
+        const Polygon& p = flat.polygons[i];
+        const double d = glm::dot(p.normal, p.centroid);
+        int found = -1;
+        for (size_t k = 0; k < planes.size() && found < 0; ++k) {
+            const auto& [s, n, o] = planes[k];
+            if (s == flat.surface[i] && glm::dot(n, p.normal) > 1 - 1e-9 && std::fabs(o - d) < tol)
+                found = int(k);
+        }
+        if (found < 0) {
+            found = int(planes.size());
+            planes.emplace_back(flat.surface[i], p.normal, d);
+        }
+        planeOf_.push_back(found);
+        localPolygon_.push_back(flat.localPolygon[i]);
+        // Roots: triangles and quads as they are, larger polygons as their fan of triangles
+        auto addRoot = [&](std::vector<point3> v) {
+            HierarchicalNode n;
+            n.poly = makePolygon(std::move(v));
+            n.surface = flat.surface[i];
+            n.polygon = int(i);
+            setSphere(n);
+            roots_.push_back(int(nodes_.size()));
+            nodes_.push_back(std::move(n));
+        };
+        if (p.vertices.size() <= 4)
+            addRoot(p.vertices);
+        else
+            for (size_t f = 1; f + 1 < p.vertices.size(); ++f)
+                addRoot({p.vertices[0], p.vertices[f], p.vertices[f + 1]});
+    }
+    if (options.clustering) buildClusters();
+    // B = E everywhere before the first links are made (the oracle reads B)
+    double change = 0, total = 0;
+    for (int r : roots_) pushPull(r, Rgb(0.0), change, total);
+    pullClusters();
+    linksOf_.resize(nodes_.size());
+    refine();
+    stats_.initialLinks = links_.size();
+}
+
+HierarchicalSolver::~HierarchicalSolver() = default;
+
+// A bounding-volume hierarchy over the roots: split at the median of the centroids along the
+// longest axis of their bounds, down to single polygons. Children are made before parents.
+void HierarchicalSolver::buildClusters() {
+    std::vector<int> items = roots_;
+    std::function<int(size_t, size_t)> build = [&](size_t begin, size_t end) -> int {
+        if (end - begin == 1) return items[begin];
+        Bounds b;
+        for (size_t i = begin; i < end; ++i) b.add(nodes_[size_t(items[i])].poly.centroid);
+        const vec3 extent = b.hi - b.lo;
+        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0
+                         : extent.y >= extent.z                       ? 1
+                                                                      : 2;
+        const size_t mid = (begin + end) / 2;
+        std::nth_element(items.begin() + long(begin), items.begin() + long(mid),
+                         items.begin() + long(end), [&](int a, int c) {
+                             return nodes_[size_t(a)].poly.centroid[axis] <
+                                    nodes_[size_t(c)].poly.centroid[axis];
+                         });
+        const int left = build(begin, mid), right = build(mid, end);
+        HierarchicalNode n;
+        n.childCount = 2;
+        n.child[0] = left;
+        n.child[1] = right;
+        const auto& l = nodes_[size_t(left)];
+        const auto& r = nodes_[size_t(right)];
+        n.poly.area = l.poly.area + r.poly.area;
+        n.poly.centroid = (l.poly.area * l.poly.centroid + r.poly.area * r.poly.centroid) /
+                          std::max(n.poly.area, 1e-300);
+        // The sphere around both children's spheres
+        const double d = glm::length(r.centre - l.centre);
+        if (d + r.radius <= l.radius) {
+            n.centre = l.centre, n.radius = l.radius;
+        } else if (d + l.radius <= r.radius) {
+            n.centre = r.centre, n.radius = r.radius;
+        } else {
+            n.radius = 0.5 * (d + l.radius + r.radius);
+            n.centre = l.centre + (r.centre - l.centre) * ((n.radius - l.radius) / d);
+        }
+        const int index = int(nodes_.size());
+        nodes_.push_back(n);
+        nodes_[size_t(left)].parent = nodes_[size_t(right)].parent = index;
+        return index;
+    };
+    if (!items.empty()) rootCluster_ = build(0, items.size());
+}
+
+bool HierarchicalSolver::split(int node) {
+    HierarchicalNode& n = nodes_[size_t(node)];
+    if (n.cluster()) return n.childCount > 0;
+    if (n.childCount > 0) return true;
+    if (n.poly.area <= minArea_) return false;
+    const std::vector<point3> v = n.poly.vertices;
+    std::vector<std::vector<point3>> parts;
+    if (v.size() == 4) {
+        const point3 m01 = 0.5 * (v[0] + v[1]), m12 = 0.5 * (v[1] + v[2]),
+                     m23 = 0.5 * (v[2] + v[3]), m30 = 0.5 * (v[3] + v[0]);
+        const point3 c = 0.25 * (m01 + m12 + m23 + m30);
+        parts = {
+            {v[0], m01, c, m30}, {m01, v[1], m12, c}, {c, m12, v[2], m23}, {m30, c, m23, v[3]}};
+    } else {
+        // A triangle: halve its longest edge
+        size_t k = 0;
+        for (size_t e = 1; e < 3; ++e)
+            if (glm::length(v[(e + 1) % 3] - v[e]) > glm::length(v[(k + 1) % 3] - v[k])) k = e;
+        const point3 m = 0.5 * (v[k] + v[(k + 1) % 3]);
+        parts = {{v[k], m, v[(k + 2) % 3]}, {m, v[(k + 1) % 3], v[(k + 2) % 3]}};
+    }
+    const int surface = n.surface, polygon = n.polygon, level = n.level;
+    const Radiosity B = n.B;
+    for (size_t c = 0; c < parts.size(); ++c) {
+        HierarchicalNode child;
+        child.poly = makePolygon(parts[c]);
+        child.surface = surface;
+        child.polygon = polygon;
+        child.parent = node;
+        child.level = level + 1;
+        child.B = B;
+        setSphere(child);
+        nodes_[size_t(node)].child[c] = int(nodes_.size());
+        nodes_.push_back(std::move(child));
+    }
+    nodes_[size_t(node)].childCount = int(parts.size());
+    linksOf_.resize(nodes_.size());
+    return true;
+}
+
+point3 HierarchicalSolver::randomPoint(int node, std::uint64_t& state) const {
+    // Down a cluster by area, then a point on the polygon
+    while (nodes_[size_t(node)].cluster()) {
+        const auto& n = nodes_[size_t(node)];
+        const double a0 = nodes_[size_t(n.child[0])].poly.area;
+        node = uniform01(state) * n.poly.area < a0 ? n.child[0] : n.child[1];
+    }
+    return pointOnPolygon(nodes_[size_t(node)].poly, state);
+}
+
+// The link's form factor (unoccluded) and visibility. Polygon to polygon: Lambert's exact
+// point-to-polygon factor at the receiver's points (v_k + centre) / 2, averaged (exact for a
+// factor linear over the receiver). With a cluster at either end: the isotropic estimate
+// A_source cos_r cos_s / (pi d²), a cluster's cosine taken as its mean over directions, 1/2.
+void HierarchicalSolver::estimate(const Candidate& c, HierarchicalLink& out) const {
+    const HierarchicalNode& r = nodes_[size_t(c.receiver)];
+    const HierarchicalNode& s = nodes_[size_t(c.source)];
+    out.receiver = c.receiver;
+    out.source = c.source;
+    double F = 0;
+    if (!r.cluster() && !s.cluster()) {
+        double lo = 1e300, hi = 0;
+        for (const point3& v : r.poly.vertices) {
+            const double f =
+                pointToPolygon(0.5 * (v + r.poly.centroid), r.poly.normal, s.poly.vertices);
+            F += f;
+            lo = std::min(lo, f);
+            hi = std::max(hi, f);
+        }
+        F /= double(r.poly.vertices.size());
+        out.spread = float(hi - lo);
+    } else {
+        const vec3 d = s.poly.centroid - r.poly.centroid;
+        const double d2 = glm::dot(d, d);
+        if (d2 > 0) {
+            const vec3 u = d / std::sqrt(d2);
+            const double cr = r.cluster() ? 0.5 : std::max(0.0, glm::dot(r.poly.normal, u));
+            const double cs = s.cluster() ? 0.5 : std::max(0.0, -glm::dot(s.poly.normal, u));
+            F = std::min(1.0, s.poly.area * cr * cs / (pi * d2));
+        }
+    }
+    out.F = float(F);
+    out.visibility = 0;
+    if (F <= 0) return;
+    // Visibility: rays between random points of both ends
+    std::uint64_t state = options_.seed ^ (std::uint64_t(c.receiver) * 0x9e3779b97f4a7c15ull) ^
+                          (std::uint64_t(c.source) * 0xc2b2ae3d27d4eb4full);
+    // Only pairs of points that face each other count: a point of the source behind the
+    // receiver's plane (or the reverse) sends nothing whatever lies between, and the ray through
+    // a solid block from there would count as a shadow the form factor never had.
+    int open = 0, valid = 0;
+    const int ix = r.cluster() ? -1 : r.polygon, iy = s.cluster() ? -1 : s.polygon;
+    for (int k = 0; k < 4 * options_.visibilityRays && valid < options_.visibilityRays; ++k) {
+        const point3 x = randomPoint(c.receiver, state), y = randomPoint(c.source, state);
+        if (!r.cluster() && glm::dot(r.poly.normal, y - x) <= 0) continue;
+        if (!s.cluster() && glm::dot(s.poly.normal, x - y) <= 0) continue;
+        ++valid;
+        // From cluster points the polygons they lie on are unknown: a short margin skips them
+        const double margin = 1e-5;
+        if (!caster_->occluded(x, y - x, margin, 1 - margin, ix, iy)) ++open;
+    }
+    out.visibility = valid > 0 ? float(open) / float(valid) : 1.0f;
+}
+
+// The error a link may make, in watts: the power it carries (BF refinement) with two more terms,
+// the spread of the form factor over the receiver's points and the spread of the radiosity over
+// the source's leaves (a source half in shadow sends its mean, not what the receiver sees).
+double HierarchicalSolver::linkPower(int receiver, int source, const HierarchicalLink& l) const {
+    const HierarchicalNode& r = nodes_[size_t(receiver)];
+    const HierarchicalNode& s = nodes_[size_t(source)];
+    const double rho = r.cluster() ? maxRho_ : maxBand(rhoOf(receiver));
+    const double F = double(l.F), spread = double(l.spread);
+    const double error = maxBand(s.B) * (F + 2 * spread) + F * std::max(0.0, s.bHigh - s.bLow);
+    return rho * error * r.poly.area * areaScale_;
+}
+
+// Which end of the link to split (-1: keep it). Clusters whose spheres overlap are always
+// opened (their isotropic estimate means nothing there); else the oracle: the power the link
+// would carry unoccluded when its visibility is partial or nil (what a finer link might find),
+// its occluded power when it is wholly visible.
+int HierarchicalSolver::decide(int receiver, int source, const HierarchicalLink& link) const {
+    const HierarchicalNode& r = nodes_[size_t(receiver)];
+    const HierarchicalNode& s = nodes_[size_t(source)];
+    auto bigger = [&](bool rOk, bool sOk) {
+        if (rOk && sOk) return r.poly.area >= s.poly.area ? receiver : source;
+        return rOk ? receiver : sOk ? source : -1;
+    };
+    if (r.cluster() || s.cluster()) {
+        const double d = glm::length(r.centre - s.centre);
+        if (receiver == source || d <= r.radius + s.radius) return bigger(r.cluster(), s.cluster());
+    }
+    const double power = linkPower(receiver, source, link);
+    if (power <= threshold_) return -1;
+    const bool rOk = r.cluster() || r.childCount > 0 || r.poly.area > minArea_;
+    const bool sOk = s.cluster() || s.childCount > 0 || s.poly.area > minArea_;
+    return bigger(rOk, sOk);
+}
+
+void HierarchicalSolver::refineCandidates(std::vector<Candidate> candidates) {
+    while (!candidates.empty()) {
+        std::vector<HierarchicalLink> made(candidates.size());
+        parallelFor(candidates.size(), [&](size_t i) { estimate(candidates[i], made[i]); });
+        std::vector<Candidate> next;
+        for (size_t i = 0; i < made.size(); ++i) {
+            const HierarchicalLink& l = made[i];
+            const int r = l.receiver, s = l.source;
+            const bool clusterEnd = nodes_[size_t(r)].cluster() || nodes_[size_t(s)].cluster();
+            if (!(l.F > 0) && !(clusterEnd && r == s)) continue; // exchanges nothing
+            const int which = decide(r, s, l);
+            if (which < 0 || !split(which)) {
+                if (!(l.F > 0) || r == s) continue;
+                linksOf_[size_t(r)].push_back(int(links_.size()));
+                links_.push_back(l);
+                continue;
+            }
+            const HierarchicalNode& w = nodes_[size_t(which)];
+            if (r == s) {
+                // A cluster with itself: every pair of its children, each with itself too
+                for (int a = 0; a < w.childCount; ++a)
+                    for (int b = 0; b < w.childCount; ++b)
+                        next.push_back({w.child[size_t(a)], w.child[size_t(b)]});
+            } else
+                for (int k = 0; k < w.childCount; ++k)
+                    next.push_back(which == r ? Candidate{w.child[size_t(k)], s}
+                                              : Candidate{r, w.child[size_t(k)]});
+        }
+        candidates = std::move(next);
+    }
+}
+
+size_t HierarchicalSolver::refine() {
+    const Stopwatch clock;
+    std::vector<Candidate> candidates;
+    size_t splitLinks = 0;
+    if (!refinedOnce_) {
+        refinedOnce_ = true;
+        if (rootCluster_ >= 0)
+            candidates.push_back({rootCluster_, rootCluster_});
+        else
+            for (int a : roots_)
+                for (int b : roots_)
+                    if (a != b) candidates.push_back({a, b});
+    } else {
+        // Links the current radiosities make too coarse give way to their children's
+        std::vector<HierarchicalLink> kept;
+        for (const HierarchicalLink& l : links_) {
+            const int which = decide(l.receiver, l.source, l);
+            if (which < 0 || !split(which)) {
+                kept.push_back(l);
+                continue;
+            }
+            ++splitLinks;
+            const HierarchicalNode& w = nodes_[size_t(which)];
+            for (int k = 0; k < w.childCount; ++k)
+                candidates.push_back(which == l.receiver
+                                         ? Candidate{w.child[size_t(k)], l.source}
+                                         : Candidate{l.receiver, w.child[size_t(k)]});
+        }
+        links_ = std::move(kept);
+        for (auto& list : linksOf_) list.clear();
+        for (size_t i = 0; i < links_.size(); ++i)
+            linksOf_[size_t(links_[i].receiver)].push_back(int(i));
+    }
+    refineCandidates(std::move(candidates));
+    // New children start from their parent's radiosity; the counts follow
+    stats_.links = links_.size();
+    stats_.nodes = nodes_.size();
+    stats_.leaves = 0;
+    stats_.clusterLinks = 0;
+    for (auto& n : nodes_)
+        if (!n.cluster() && n.childCount == 0) ++stats_.leaves;
+    for (auto& l : links_)
+        if (nodes_[size_t(l.receiver)].cluster() || nodes_[size_t(l.source)].cluster())
+            ++stats_.clusterLinks;
+    stats_.refineSeconds += clock.seconds();
+    ++stats_.refinements;
+    return splitLinks;
+}
+
+Rgb HierarchicalSolver::rhoOf(int node) const {
+    const auto& n = nodes_[size_t(node)];
+    return n.cluster() ? Rgb(maxRho_) : scene_.materialOf(scene_.surfaces[size_t(n.surface)]).rho;
+}
+
+Rgb HierarchicalSolver::emissionOf(int node) const {
+    const auto& n = nodes_[size_t(node)];
+    return n.cluster() ? Rgb(0.0) : scene_.materialOf(scene_.surfaces[size_t(n.surface)]).emission;
+}
+
+// Push what a node gathered down to its leaves (irradiance adds along the path), pull the
+// leaves' radiosities up as area means.
+Radiosity HierarchicalSolver::pushPull(int node, const Rgb& down, double& change, double& total) {
+    HierarchicalNode& n = nodes_[size_t(node)];
+    const Rgb here = down + n.gathered;
+    if (n.childCount == 0) {
+        n.irradiance = here;
+        const Radiosity B = emissionOf(node) + rhoOf(node) * here;
+        change += n.poly.area * maxBand(glm::abs(B - n.B));
+        total += n.poly.area * maxBand(glm::abs(B));
+        n.B = B;
+        n.bLow = n.bHigh = maxBand(B);
+        return B;
+    }
+    Radiosity sum(0.0);
+    double low = 1e300, high = -1e300;
+    for (int c = 0; c < n.childCount; ++c) {
+        const int k = n.child[size_t(c)];
+        sum += nodes_[size_t(k)].poly.area * pushPull(k, here, change, total);
+        low = std::min(low, nodes_[size_t(k)].bLow);
+        high = std::max(high, nodes_[size_t(k)].bHigh);
+    }
+    n.B = sum / std::max(n.poly.area, 1e-300);
+    n.bLow = low;
+    n.bHigh = high;
+    return n.B;
+}
+
+// Clusters' radiosities from their children (children were made before their parents).
+void HierarchicalSolver::pullClusters() {
+    for (auto& n : nodes_) {
+        if (!n.cluster()) continue;
+        Radiosity sum(0.0);
+        n.bLow = 1e300;
+        n.bHigh = -1e300;
+        for (int c = 0; c < n.childCount; ++c) {
+            const auto& k = nodes_[size_t(n.child[size_t(c)])];
+            sum += k.poly.area * k.B;
+            n.bLow = std::min(n.bLow, k.bLow);
+            n.bHigh = std::max(n.bHigh, k.bHigh);
+        }
+        n.B = sum / std::max(n.poly.area, 1e-300);
+    }
+}
+
+double HierarchicalSolver::iterate() {
+    const Stopwatch clock;
+    // Gather (Jacobi over the links: every node reads the radiosities of the last sweep)
+    parallelFor(nodes_.size(), [&](size_t i) {
+        Rgb g(0.0);
+        for (int li : linksOf_[i]) {
+            const HierarchicalLink& l = links_[size_t(li)];
+            g += double(l.F) * double(l.visibility) * nodes_[size_t(l.source)].B;
+        }
+        nodes_[i].gathered = g;
+    });
+    // Push-pull, one tree at a time; a root's start is what its clusters gathered
+    std::vector<double> change(roots_.size(), 0.0), total(roots_.size(), 0.0);
+    parallelFor(
+        roots_.size(),
+        [&](size_t i) {
+            Rgb down(0.0);
+            for (int p = nodes_[size_t(roots_[i])].parent; p >= 0; p = nodes_[size_t(p)].parent)
+                down += nodes_[size_t(p)].gathered;
+            pushPull(roots_[i], down, change[i], total[i]);
+        },
+        4);
+    pullClusters();
+    double c = 0, t = 0;
+    for (size_t i = 0; i < roots_.size(); ++i) c += change[i], t += total[i];
+    stats_.residual = t > 0 ? c / t : 0;
+    stats_.history.push_back(stats_.residual);
+    ++stats_.iterations;
+    stats_.solveSeconds += clock.seconds();
+    return stats_.residual;
+}
+
+int HierarchicalSolver::solve(const ProgressCallback& progress) {
+    int done = 0;
+    auto sweeps = [&] {
+        while (stats_.iterations < options_.maxIterations) {
+            iterate();
+            ++done;
+            if (progress)
+                progress({"hierarchical", size_t(stats_.iterations), size_t(options_.maxIterations),
+                          stats_.residual});
+            if (converged()) break;
+        }
+    };
+    sweeps();
+    for (int pass = 0; pass < options_.refinePasses; ++pass) {
+        if (refine() == 0) break;
+        sweeps();
+    }
+    return done;
+}
+
+EnergyBalance HierarchicalSolver::energy() const {
+    // A fresh gather from the current radiosities: the irradiance H of every leaf, so that
+    // absorbed = sum (1 - rho) H A and unshot = sum (E + rho H - B) A (the residual power)
+    std::vector<Rgb> gathered(nodes_.size(), Rgb(0.0));
+    parallelFor(nodes_.size(), [&](size_t i) {
+        for (int li : linksOf_[i]) {
+            const HierarchicalLink& l = links_[size_t(li)];
+            gathered[i] += double(l.F) * double(l.visibility) * nodes_[size_t(l.source)].B;
+        }
+    });
+    EnergyBalance e;
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+        const HierarchicalNode& n = nodes_[i];
+        if (n.cluster() || n.childCount > 0) continue;
+        Rgb H(0.0);
+        for (int p = int(i); p >= 0; p = nodes_[size_t(p)].parent) H += gathered[size_t(p)];
+        const double a = n.poly.area * areaScale_;
+        const Rgb E = emissionOf(int(i)), rho = rhoOf(int(i));
+        e.emitted += E * a;
+        e.absorbed += (Rgb(1.0) - rho) * H * a;
+        e.unshot += (E + rho * H - n.B) * a;
+    }
+    return e;
+}
+
+std::vector<int> HierarchicalSolver::leafNodes() const {
+    std::vector<int> out;
+    for (size_t i = 0; i < nodes_.size(); ++i)
+        if (!nodes_[i].cluster() && nodes_[i].childCount == 0) out.push_back(int(i));
+    return out;
+}
+
+std::vector<Radiosity> HierarchicalSolver::leafRadiosity() const {
+    std::vector<Radiosity> out;
+    for (int i : leafNodes()) out.push_back(nodes_[size_t(i)].B);
+    return out;
+}
+
+Mesh HierarchicalSolver::leafMesh() const {
+    Mesh mesh;
+    mesh.metresPerUnit = scene_.metresPerUnit;
+    for (auto& s : scene_.surfaces) {
+        mesh.surfaceRho.push_back(scene_.materialOf(s).rho);
+        mesh.surfaceEmission.push_back(scene_.materialOf(s).emission);
+    }
+    const double quantum = std::max(1e-12, scene_.bounds().diagonal() * 1e-9);
+    std::map<std::tuple<int, long long, long long, long long>, int> vertexOf;
+    auto vertex = [&](int plane, const point3& p) {
+        auto [it, inserted] =
+            vertexOf.try_emplace({plane, std::llround(p.x / quantum), std::llround(p.y / quantum),
+                                  std::llround(p.z / quantum)},
+                                 int(mesh.vertices.size()));
+        if (inserted) mesh.vertices.push_back(p);
+        return it->second;
+    };
+    std::map<int, int> patchOfRoot;
+    for (int i : leafNodes()) {
+        const HierarchicalNode& n = nodes_[size_t(i)];
+        int root = i;
+        while (nodes_[size_t(root)].parent >= 0 &&
+               !nodes_[size_t(nodes_[size_t(root)].parent)].cluster())
+            root = nodes_[size_t(root)].parent;
+        auto [it, fresh] = patchOfRoot.try_emplace(root, int(mesh.patches.size()));
+        if (fresh) {
+            Patch p;
+            p.surface = n.surface;
+            p.polygon = nodes_[size_t(root)].poly;
+            mesh.patches.push_back(std::move(p));
+        }
+        Element e;
+        e.patch = it->second;
+        e.surface = n.surface;
+        e.plane = planeOf_[size_t(n.polygon)];
+        e.cornerCount = int(n.poly.vertices.size());
+        for (int k = 0; k < e.cornerCount; ++k)
+            e.corners[size_t(k)] = vertex(e.plane, n.poly.vertices[size_t(k)]);
+        e.normal = n.poly.normal;
+        e.area = n.poly.area;
+        e.centre = n.poly.centroid;
+        e.level = n.level;
+        e.polygon = localPolygon_[size_t(n.polygon)];
+        mesh.patches[size_t(e.patch)].elements.push_back(int(mesh.elements.size()));
+        mesh.elements.push_back(e);
+    }
+    findHangingVertices(mesh);
+    return mesh;
+}
+
+} // namespace rad

@@ -1,0 +1,154 @@
+// Hierarchical radiosity (course step 12; Hanrahan, Salzman and Aupperle 1991): instead of
+// meshing the scene and coupling every element with every other (n² form factors), each input
+// polygon becomes the root of a tree (a quadtree for quads, a binary tree for triangles), and
+// light is exchanged along *links* between nodes of any two trees, each at the coarsest level
+// where it is accurate enough. A link (receiver <- source) carries the form factor F from the
+// receiver to the source, a point-to-polygon estimate (Lambert's exact formula at a few points of
+// the receiver) times a visibility fraction from a few rays through the RayCaster.
+//
+// The oracle (BF refinement): a link whose transported power rho·B_source·F·A_receiver exceeds
+// epsilon (a fraction of the emitted power) is replaced by links from the children of the larger
+// node, down to a smallest area. A solve alternates a few sweeps (gather over every link, then
+// push-pull through each tree: what a node gathered is pushed down to its leaves, the leaves'
+// radiosities are pulled up as area means) with re-refinement of the links as B changes.
+// The leaves are the elements: leafMesh() returns them as a Mesh (T-vertices in Mesh::hanging),
+// so the suite's display, images and exports work on the result.
+//
+// Clustering (Smits, Arvo and Greenberg 1994): with options.clustering the trees of the polygons
+// hang under a hierarchy of clusters (a bounding-volume hierarchy of their bounds). The first
+// link is one, from the root cluster to itself; a cluster link carries an isotropic bound of the
+// exchange (the receiver's and source's areas seen over their distance, unoccluded) and is
+// refined until it joins two polygons or two clusters small and far enough that their power is
+// below epsilon. A cluster link then transports light as an isotropic volume: each leaf polygon
+// of the receiving cluster gets the source's mean radiosity times the cluster estimate.
+#pragma once
+
+#include "core/geometry/math.h"
+#include "core/geometry/polygon.h"
+#include "core/mesh/mesh.h"
+#include "core/scene/scene.h"
+#include "core/solvers/energy_balance.h"
+#include "core/solvers/solver_progress.h"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace rad {
+
+class RayCaster;
+
+struct HierarchicalOptions {
+    double epsilon = 2e-4;   // refine a link whose power rho·B·F·A exceeds this x emitted power
+    double minArea = 2e-5;   // nodes are not split below this fraction of the scene's total area
+    int visibilityRays = 4;  // rays per link for its visibility fraction (jittered)
+    double tolerance = 1e-4; // relative change of the leaves' radiosity to stop sweeping at
+    int maxIterations = 200; // most sweeps, over every refinement pass
+    int refinePasses = 4;    // re-refinements of the links after the first solve
+    bool clustering = false; // a cluster hierarchy above the polygons (else links start n²)
+    std::uint64_t seed = 1;  // of the visibility rays' jitter
+};
+
+// A node of a polygon's tree, or (clustering) of the cluster hierarchy above them.
+struct HierarchicalNode {
+    Polygon poly;     // its outline (convex); for a cluster only centroid and area are set
+    int surface = -1; // index into Scene::surfaces (-1: a cluster)
+    int polygon = -1; // the scene polygon it lies on (index in scenePolygons order)
+    int parent = -1;  // -1: a root
+    std::array<int, 4> child{-1, -1, -1, -1}; // its children (nodes), childCount of them
+    int childCount = 0;         // 0: a leaf (an element); 2 (triangle, cluster) or 4 (quad)
+    int level = 0;              // depth in its polygon's tree (clusters: 0)
+    Radiosity B{0, 0, 0};       // area mean of its leaves' radiosity
+    double bLow = 0, bHigh = 0; // the smallest and largest of its leaves' (largest band of) B
+    Rgb gathered{0, 0, 0};      // irradiance gathered over its own links in the last sweep (W/m²)
+    Rgb irradiance{0, 0, 0};    // leaves: everything gathered at it and above it (W/m²)
+    point3 centre{0, 0, 0};     // of its bounding sphere
+    double radius = 0;
+    bool cluster() const { return surface < 0; }
+};
+
+// A link: the receiver gathers F x B(source).
+struct HierarchicalLink {
+    int receiver = -1;
+    int source = -1;
+    float F = 0;          // receiver -> source, unoccluded
+    float visibility = 1; // fraction of the rays that got through (the link carries F x this)
+    float spread = 0;     // largest minus smallest F over the receiver's points (its error)
+};
+
+struct HierarchicalStats {
+    size_t links = 0, leaves = 0, nodes = 0, clusterLinks = 0;
+    size_t initialLinks = 0; // links after the first refinement
+    int iterations = 0, refinements = 0;
+    double residual = 1;
+    double refineSeconds = 0, solveSeconds = 0; // links (form factors, rays) and sweeps
+    std::vector<double> history;                // residual after each sweep
+};
+
+class HierarchicalSolver {
+  public:
+    HierarchicalSolver(const Scene& scene, const HierarchicalOptions& options);
+    ~HierarchicalSolver();
+    HierarchicalSolver(const HierarchicalSolver&) = delete;
+    HierarchicalSolver& operator=(const HierarchicalSolver&) = delete;
+
+    // The whole solve: the first refinement, sweeps to the tolerance, then up to
+    // options.refinePasses re-refinements each followed by sweeps. Returns the sweeps done.
+    int solve(const ProgressCallback& progress = {});
+    // One sweep (gather over every link, push-pull); returns the relative change of the leaves.
+    double iterate();
+    // Re-refines every link against the current radiosities; returns how many links it split.
+    // The first call (made by the constructor) builds the links from the roots.
+    size_t refine();
+    // Sets a new epsilon (the next refine() splits against it; links are never merged back).
+    void setEpsilon(double epsilon) { options_.epsilon = epsilon; }
+
+    const std::vector<HierarchicalNode>& nodes() const { return nodes_; }
+    const std::vector<HierarchicalLink>& links() const { return links_; }
+    const HierarchicalStats& stats() const { return stats_; }
+    const HierarchicalOptions& options() const { return options_; }
+    bool converged() const { return stats_.residual <= options_.tolerance; }
+    EnergyBalance energy() const;
+
+    // The leaves as elements (node index of each element in leafNodes), T-vertices listed.
+    Mesh leafMesh() const;
+    std::vector<int> leafNodes() const;
+    std::vector<Radiosity> leafRadiosity() const; // in leafMesh() order
+
+  private:
+    struct Candidate {
+        int receiver, source;
+    };
+    void buildRoots();
+    void buildClusters();
+    bool split(int node); // makes the children (once); false when it cannot be split
+    int decide(int receiver, int source, const HierarchicalLink& link) const; // node to split
+    void refineCandidates(std::vector<Candidate> candidates);
+    void estimate(const Candidate& c, HierarchicalLink& out) const;
+    double linkPower(int receiver, int source, const HierarchicalLink& link) const;
+    Radiosity pushPull(int node, const Rgb& down, double& change, double& total);
+    void pullClusters();
+    point3 randomPoint(int node, std::uint64_t& state) const;
+    Rgb rhoOf(int node) const;
+    Rgb emissionOf(int node) const;
+
+    const Scene& scene_;
+    HierarchicalOptions options_;
+    std::unique_ptr<RayCaster> caster_;
+    std::vector<HierarchicalNode> nodes_;
+    std::vector<int> roots_; // the trees' roots (one per scene polygon, or its triangles)
+    int rootCluster_ = -1;   // clustering: the top of the hierarchy
+    std::vector<HierarchicalLink> links_;
+    std::vector<std::vector<int>> linksOf_; // per node, its links as receiver (indices in links_)
+    double areaScale_ = 1;                  // m² per scene unit²
+    double threshold_ = 0;                  // epsilon x emitted power, watts
+    double minArea_ = 0;                    // scene units²
+    double maxRho_ = 0;             // the largest reflectance of any band (a cluster's bound)
+    std::vector<int> planeOf_;      // per scene polygon, its flat piece (vertex sharing)
+    std::vector<int> localPolygon_; // per scene polygon, its index in its surface
+    bool refinedOnce_ = false;
+    HierarchicalStats stats_;
+};
+
+} // namespace rad
