@@ -7,6 +7,7 @@
 #include "core/base/error.h"
 #include "core/base/stopwatch.h"
 #include "core/display/tonemap.h"
+#include "core/geometry/ray_caster.h"
 #include "core/io/image.h"
 #include "core/io/output_set.h"
 #include "core/io/ply.h"
@@ -15,6 +16,7 @@
 #include "core/mesh/surface_means.h"
 #include "core/mesh/vertex_radiosity.h"
 #include "core/scene/builtin_scenes.h"
+#include "core/solvers/hierarchical.h"
 #include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/render_target_limits.h"
@@ -51,6 +53,7 @@ struct SolveArgs {
     std::string eye, target, up, fov;
     std::string shading = "gouraud";
     std::string exposure;
+    std::string epsilon, minArea, clustering = "off"; // --method hierarchical
     bool quiet = false;
 };
 
@@ -165,8 +168,9 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
     else if (a.method == "jacobi")
         p.method = SolveMethod::jacobi;
     else
-        throw InputError("--method: expected progressive, gauss-seidel or jacobi, got '" +
-                         a.method + "'");
+        throw InputError(
+            "--method: expected progressive, gauss-seidel, jacobi or hierarchical, got '" +
+            a.method + "'");
     if (a.order == "largest")
         p.progressive.order = ShootingOrder::LargestUnshot;
     else if (a.order == "sequential")
@@ -485,7 +489,10 @@ void writeOutputs(Outputs& out, const SolveArgs& args, const SolvePlan& plan, co
     out.set.commit();
 }
 
+void runHierarchical(const SolveArgs& args);
+
 void runSolve(const SolveArgs& args) {
+    if (args.method == "hierarchical") return runHierarchical(args);
     Stopwatch clock;
     ProgressLine progress(args.quiet, clock);
 
@@ -538,6 +545,126 @@ void runSolve(const SolveArgs& args) {
     }
 }
 
+// --method hierarchical (core/solvers/hierarchical.h): no mesh up front and no hemicube; the
+// leaves of the trees are the elements written out, through the same display and files.
+void runHierarchical(const SolveArgs& args) {
+    Stopwatch clock;
+    ProgressLine progress(args.quiet, clock);
+    Scene scene = loadSceneArgument(args.scene);
+    scene.validate();
+    HierarchicalOptions ho;
+    if (!args.epsilon.empty()) {
+        ho.epsilon = parseNumber(args.epsilon, "--epsilon");
+        if (!(ho.epsilon > 0 && ho.epsilon < 1))
+            throw InputError(
+                "--epsilon: expected a fraction of the emitted power in (0, 1), got '" +
+                args.epsilon + "'");
+    }
+    if (!args.minArea.empty()) {
+        ho.minArea = parseNumber(args.minArea, "--min-area");
+        if (!(ho.minArea > 0 && ho.minArea < 1))
+            throw InputError(
+                "--min-area: expected a fraction of the scene's area in (0, 1), got '" +
+                args.minArea + "'");
+    }
+    if (args.clustering == "on")
+        ho.clustering = true;
+    else if (args.clustering != "off")
+        throw InputError("--clustering: expected on or off, got '" + args.clustering + "'");
+    if (!args.tolerance.empty()) {
+        ho.tolerance = parseNumber(args.tolerance, "--tolerance");
+        if (!(ho.tolerance > 0 && ho.tolerance < 1))
+            throw InputError("--tolerance: expected a fraction in (0, 1) (relative change of a "
+                             "sweep), got '" +
+                             args.tolerance + "'");
+    }
+    if (!args.maxIterations.empty())
+        ho.maxIterations = int(parseInteger(args.maxIterations, "--max-iterations", 1, 100000000));
+    SolvePlan plan;
+    checkView(args, scene, plan);
+    Outputs out;
+    checkOutputs(args, out);
+    const auto context = makeHeadlessContext(64, 64);
+    if (const std::string why = renderTargetProblem(plan.size.width, plan.size.height);
+        !why.empty())
+        throw InputError("--size: " + why);
+
+    progress.note("radiosity solve: " + scene.name + ", " + std::to_string(scene.polygonCount()) +
+                  " polygons, hierarchical, epsilon " + number(ho.epsilon) + ", clustering " +
+                  args.clustering);
+    if (luminance(scene.emittedPower()) <= 0)
+        progress.warn("the scene emits no light: every radiosity is 0");
+    HierarchicalSolver solver(scene, ho);
+    solver.solve([&](const SolverProgress& p) { progress(p); });
+    progress.end();
+    const HierarchicalStats& st = solver.stats();
+    const Mesh mesh = solver.leafMesh();
+    const std::vector<Radiosity> B = solver.leafRadiosity();
+    const std::vector<Radiosity> vertexB = vertexRadiosity(mesh, B);
+    const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
+    const DisplayMesh display = conformingDisplayMesh(mesh);
+    std::optional<CameraSurfaces> seen;
+    const double t0 = clock.seconds();
+    if (out.image || out.hdr)
+        seen = writeImages(out, plan, scene, display, mesh, B, vertexB, exposure);
+    if (out.ply)
+        out.set.stage(*out.ply,
+                      plyText(display.mesh, display.vertexValues(vertexB, mesh), exposure));
+    if (out.stats) {
+        nlohmann::json j;
+        j["scene"] = scene.name;
+        j["method"] = "hierarchical";
+        j["epsilon"] = ho.epsilon;
+        j["min_area"] = ho.minArea;
+        j["clustering"] = ho.clustering;
+        j["elements"] = mesh.elements.size();
+        j["leaves"] = st.leaves;
+        j["nodes"] = st.nodes;
+        j["links"] = st.links;
+        j["initial_links"] = st.initialLinks;
+        j["cluster_links"] = st.clusterLinks;
+        j["t_vertices"] = mesh.hanging.size();
+        j["iterations"] = st.iterations;
+        j["refinements"] = st.refinements;
+        j["residual"] = st.residual;
+        j["converged"] = solver.converged();
+        j["tolerance"] = ho.tolerance;
+        j["history"] = st.history;
+        j["ray_kernel"] = RayCaster::kernelName();
+        j["seconds"] = {{"links", st.refineSeconds},
+                        {"solve", st.refineSeconds + st.solveSeconds},
+                        {"sweeps", st.solveSeconds},
+                        {"output", clock.seconds() - t0},
+                        {"total", clock.seconds()}};
+        j["exposure"] = exposure;
+        j["metres_per_unit"] = scene.metresPerUnit;
+        const EnergyBalance energy = solver.energy();
+        j["energy_watts"] = {{"emitted", rgbJson(energy.emitted)},
+                             {"absorbed", rgbJson(energy.absorbed)},
+                             {"unshot", rgbJson(energy.unshot)},
+                             {"escaped", rgbJson(energy.escaped())}};
+        j["units"] = {
+            {"radiosity", "W/m^2"}, {"radiance", "W/(m^2 sr)"}, {"area", "scene units^2"}};
+        j["surfaces"] = surfaceSummary(scene, mesh, B);
+        if (seen)
+            for (size_t k = 0; k < scene.surfaces.size(); ++k) {
+                j["surfaces"][k]["camera_pixels"] = seen->pixels[k];
+                j["surfaces"][k]["camera_mean_radiance"] = rgbJson(seen->meanRadiance[k]);
+            }
+        out.set.stage(*out.stats, j.dump(2) + "\n");
+    }
+    out.set.commit();
+    if (!solver.converged())
+        progress.warn("not converged: stopped after --max-iterations " +
+                      std::to_string(st.iterations) + " before reaching --tolerance");
+    if (!args.quiet)
+        std::fprintf(stderr,
+                     "done in %.3f s: %zu links, %zu leaves, %d iterations (links %.3f s, sweeps "
+                     "%.3f s)\n",
+                     clock.seconds(), st.links, st.leaves, st.iterations, st.refineSeconds,
+                     st.solveSeconds);
+}
+
 } // namespace
 
 void addSolveCommand(CLI::App& app) {
@@ -545,7 +672,16 @@ void addSolveCommand(CLI::App& app) {
         "solve", "Solve a scene's radiosity and write an image, HDR radiance, PLY, stats");
     auto a = std::make_shared<SolveArgs>();
     cmd->add_option("SCENE", a->scene, "an .obj file, or the name of a built-in scene")->required();
-    cmd->add_option("--method", a->method, "progressive (default), gauss-seidel or jacobi");
+    cmd->add_option("--method", a->method,
+                    "progressive (default), gauss-seidel, jacobi or hierarchical");
+    cmd->add_option("--epsilon", a->epsilon,
+                    "hierarchical: refine links carrying more than this fraction of the emitted "
+                    "power (default 2e-4)");
+    cmd->add_option(
+        "--min-area", a->minArea,
+        "hierarchical: smallest element, a fraction of the scene's area (default 2e-5)");
+    cmd->add_option("--clustering", a->clustering,
+                    "hierarchical: on or off (default): clusters of polygons above their trees");
     cmd->add_option("--order", a->order,
                     "progressive shooting order: largest (unshot power, default) or sequential");
     cmd->add_option("--hemicube", a->hemicube, "hemicube resolution R, even (default 128)");
