@@ -84,38 +84,124 @@ void forEachLine(std::string_view text, const std::string& file,
     }
 }
 
+// What one material's MTL text gave beyond Kd and Ke, with the lines, for the checks that
+// need the whole material (a mirror needs Ks, glass needs Ni).
+struct MtlSeen {
+    int ksLine = 0, nsLine = 0, niLine = 0, illumLine = 0, kdLine = 0;
+};
+
+// The specular model a material's statements ask for, or an error at the line that asks.
+// illum 3 and 5: a mirror (reflectance Ks); 4, 6 and 7: glass (Fresnel dielectric of index Ni,
+// no diffuse part); otherwise Ks > 0 is a glossy highlight, which needs its exponent Ns.
+void finishMaterial(Material& m, const MtlSeen& seen, const std::string& file) {
+    Specular& sp = m.specular;
+    auto at = [&](int line, const std::string& msg) {
+        return InputError(located(file, line, "material '" + m.name + "': " + msg));
+    };
+    const bool anyKs = sp.ks.r > 0 || sp.ks.g > 0 || sp.ks.b > 0;
+    const std::string illum = "illum " + std::to_string(sp.illum);
+    if (sp.illum == 3 || sp.illum == 5) {
+        if (!anyKs) throw at(seen.illumLine, illum + " (a mirror) needs Ks > 0, its reflectance");
+        sp.kind = SpecularKind::mirror;
+    } else if (sp.illum == 4 || sp.illum == 6 || sp.illum == 7) {
+        if (!seen.niLine)
+            throw at(seen.illumLine, illum + " (glass) needs Ni, its index of refraction");
+        if (m.rho.r > 0 || m.rho.g > 0 || m.rho.b > 0)
+            throw at(seen.kdLine, illum + " (glass) is a clear dielectric with no diffuse part: "
+                                          "give Kd 0 0 0");
+        sp.kind = SpecularKind::glass;
+    } else if (anyKs && sp.illum != 0 && sp.illum != 1) {
+        if (!seen.nsLine)
+            throw at(seen.ksLine, "Ks > 0 (a glossy highlight) needs Ns, its exponent");
+        sp.kind = SpecularKind::glossy;
+    }
+    if (sp.kind == SpecularKind::mirror || sp.kind == SpecularKind::glossy)
+        for (int c = 0; c < 3; ++c)
+            if (m.rho[c] + sp.ks[c] > 1)
+                throw at(seen.ksLine, "Kd + Ks is above 1 in a band: the surface would reflect "
+                                      "more light than it receives");
+}
+
 // The materials of one MTL text. Kd in [0,1) (rho >= 1 makes the system diverge), Ke >= 0,
-// all finite; other statements do not enter the physics.
+// all finite; Ks and Tf in [0, 1], Ns in [0, 1e4], Ni in [1, 10], d and Tr in [0, 1], illum an
+// integer 0-10; other statements do not enter the physics.
 void readMtl(const std::string& text, const std::string& file, std::vector<Material>& out) {
     int current = -1;
+    MtlSeen seen;
+    auto finish = [&] {
+        if (current >= 0) finishMaterial(out[size_t(current)], seen, file);
+        seen = {};
+    };
     forEachLine(text, file, [&](int line, const Words& w) {
         auto where = [&](const std::string& m) { return InputError(located(file, line, m)); };
         if (w[0] == "newmtl") {
             if (w.size() < 2) throw where("'newmtl' needs a material name");
+            finish();
             out.push_back({nameOf(w), {0, 0, 0}, {0, 0, 0}});
             current = int(out.size()) - 1;
             return;
         }
-        if (w[0] != "Kd" && w[0] != "Ke") return;
-        if (current < 0) throw where("'" + w[0] + "' before any 'newmtl'");
-        if (w.size() < 4) throw where("'" + w[0] + "' needs three numbers (r g b)");
+        const std::string& key = w[0];
+        const bool colour = key == "Kd" || key == "Ke" || key == "Ks" || key == "Tf";
+        const bool scalar =
+            key == "Ns" || key == "Ni" || key == "d" || key == "Tr" || key == "illum";
+        if (!colour && !scalar) return;
+        if (current < 0) throw where("'" + key + "' before any 'newmtl'");
         Material& m = out[size_t(current)];
-        for (int c = 1; c <= 3; ++c) {
+        auto number = [&](size_t k) {
             double x;
-            if (!parseNumber(w[size_t(c)], x) || !std::isfinite(x))
-                throw where("'" + w[0] + "': '" + w[size_t(c)] + "' is not a finite number");
-            if (w[0] == "Kd" && (x < 0 || x >= 1))
+            if (!parseNumber(w[k], x) || !std::isfinite(x))
+                throw where("'" + key + "': '" + w[k] + "' is not a finite number");
+            return x;
+        };
+        if (scalar) {
+            if (w.size() != 2) throw where("'" + key + "' needs one number");
+            const double x = number(1);
+            auto range = [&](double lo, double hi, const std::string& what) {
+                if (x < lo || x > hi) throw where("material '" + m.name + "': " + what);
+            };
+            Specular& sp = m.specular;
+            if (key == "Ns") {
+                range(0, 1e4, "exponent Ns " + w[1] + " is outside [0, 10000]");
+                sp.ns = x, seen.nsLine = line;
+            } else if (key == "Ni") {
+                range(1, 10,
+                      "index of refraction Ni " + w[1] +
+                          " is outside [1, 10] (the outside of every surface is vacuum)");
+                sp.ior = x, seen.niLine = line;
+            } else if (key == "d" || key == "Tr") {
+                range(0, 1, "'" + key + "' " + w[1] + " is outside [0, 1]");
+                sp.dissolve = key == "d" ? x : 1 - x;
+            } else {
+                if (x != std::floor(x) || x < 0 || x > 10)
+                    throw where("material '" + m.name + "': illum " + w[1] +
+                                " is not an illumination model (an integer 0-10)");
+                sp.illum = int(x), seen.illumLine = line;
+            }
+            return;
+        }
+        if (w.size() < 4) throw where("'" + key + "' needs three numbers (r g b)");
+        for (int c = 1; c <= 3; ++c) {
+            const double x = number(size_t(c));
+            if (key == "Kd" && (x < 0 || x >= 1))
                 throw where("material '" + m.name + "': reflectance Kd " + w[size_t(c)] +
                             " is outside [0, 1) (rho >= 1 makes the radiosity system diverge)");
-            if (w[0] == "Ke" && x < 0)
+            if ((key == "Ks" || key == "Tf") && (x < 0 || x > 1))
+                throw where("material '" + m.name + "': " + key + " " + w[size_t(c)] +
+                            " is outside [0, 1]");
+            if (key == "Ke" && x < 0)
                 throw where("material '" + m.name + "': emission Ke " + w[size_t(c)] +
                             " is negative (E >= 0 in W/m^2)");
-            if (w[0] == "Ke" && x > maxEmission)
+            if (key == "Ke" && x > maxEmission)
                 throw where("material '" + m.name + "': emission Ke " + w[size_t(c)] +
                             " is above the limit of 1e9 W/m^2 (16 times the sun's surface)");
-            (w[0] == "Kd" ? m.rho : m.emission)[c - 1] = x;
+            if (key == "Kd") m.rho[c - 1] = x, seen.kdLine = line;
+            if (key == "Ke") m.emission[c - 1] = x;
+            if (key == "Ks") m.specular.ks[c - 1] = x, seen.ksLine = line;
+            if (key == "Tf") m.specular.tf[c - 1] = x;
         }
     });
+    finish();
 }
 
 const std::set<std::string> knownStatements = {

@@ -86,6 +86,13 @@ void Scene::validate() const {
                    << " is outside [0, 1) (rho >= 1 makes the radiosity system diverge)";
                 throw InputError(os.str());
             }
+            const Specular& sp = m.specular;
+            if (!(sp.ks[c] >= 0 && sp.ks[c] <= 1 && sp.tf[c] >= 0 && sp.tf[c] <= 1 &&
+                  m.rho[c] + (sp.kind == SpecularKind::glass ? 0 : sp.ks[c]) <= 1))
+                throw InputError("material '" + m.name +
+                                 "': Ks or Tf outside [0, 1], or Kd + Ks above 1");
+            if (sp.kind == SpecularKind::glass && !(sp.ior >= 1 && sp.ior <= 10))
+                throw InputError("material '" + m.name + "': glass needs Ni in [1, 10]");
             if (!(m.emission[c] >= 0 && m.emission[c] <= maxEmission)) {
                 std::ostringstream os;
                 os << "material '" << m.name << "': emission " << m.emission[c]

@@ -17,10 +17,26 @@ namespace rad {
 // stays finite in double, and B in the single precision of PLY, PFM and GL.
 constexpr double maxEmission = 1e9;
 
+// What a ray tracer adds to a material (MTL Ks, Ns, Ni, d/Tr, Tf, illum). The radiosity solve
+// sees only the diffuse part (rho, emission): a pure mirror or glass has rho = 0 there and only
+// occludes (docs/DESIGN.md §4). The defaults make a material purely diffuse.
+enum class SpecularKind { none, glossy, mirror, glass };
+
+struct Specular {
+    SpecularKind kind = SpecularKind::none;
+    Rgb ks{0, 0, 0};     // specular reflectance (the mirror's colour, a highlight's weight)
+    double ns = 0;       // Phong exponent of a glossy highlight
+    double ior = 1;      // Ni: index of refraction of glass (>= 1, the outside is vacuum)
+    Rgb tf{1, 1, 1};     // Tf: the colour glass lets through, each band in [0, 1]
+    double dissolve = 1; // d (or 1 - Tr): kept as read; the renderers do not use it
+    int illum = -1;      // the MTL illumination model as read (-1: none given)
+};
+
 struct Material {
     std::string name;
     Rgb rho{0.5, 0.5, 0.5}; // diffuse reflectance, each band in [0,1)
     Rgb emission{0, 0, 0};  // emitted radiosity E, W/m², each band in [0, maxEmission]
+    Specular specular{};    // none: purely diffuse
 };
 
 struct Surface {
