@@ -4,6 +4,8 @@
 #include "core/scene/large_scenes.h"
 #include "core/scene/obj_loader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace rad {
@@ -69,6 +71,60 @@ Scene cornellBox() {
     cam.up = {0, 1, 0};
     cam.fovYDegrees = 2 * std::atan(0.0125 / 0.035) * 180 / pi; // 39.3077 degrees
     s.camera = cam;
+    return s;
+}
+
+namespace {
+
+// A sphere as `segments` x `segments / 2` planar faces (quads between two latitudes, triangles
+// at the poles), normals outward, vertices on the exact sphere.
+std::vector<Loop> sphereLoops(const point3& centre, double radius, int segments) {
+    const int rings = segments / 2;
+    auto at = [&](int ring, int seg) {
+        const double theta = pi * ring / rings, phi = 2 * pi * seg / segments;
+        return centre + radius * vec3(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                      -std::sin(theta) * std::sin(phi));
+    };
+    std::vector<Loop> loops;
+    for (int r = 0; r < rings; ++r)
+        for (int k = 0; k < segments; ++k) {
+            Loop l = r == 0 ? Loop{at(0, 0), at(1, k), at(1, k + 1)}
+                     : r == rings - 1
+                         ? Loop{at(r, k), at(r + 1, 0), at(r, k + 1)}
+                         : Loop{at(r, k), at(r + 1, k), at(r + 1, k + 1), at(r, k + 1)};
+            // Front outward: the right-hand rule's normal must point away from the centre.
+            point3 mid(0);
+            for (auto& p : l) mid += p / double(l.size());
+            if (glm::dot(newellNormal(l), mid - centre) < 0) std::reverse(l.begin(), l.end());
+            loops.push_back(l);
+        }
+    return loops;
+}
+
+} // namespace
+
+// The Cornell box with its blocks replaced by a mirror sphere (back left, where the tall block
+// stood) and a glass sphere (front right, where the short block stood), each of radius 100 mm
+// resting on the floor: the classic scene of two-pass methods.
+Scene cornellSpecular() {
+    Scene s = cornellBox();
+    s.name = "cornell-specular";
+    s.surfaces.erase(std::remove_if(s.surfaces.begin(), s.surfaces.end(),
+                                    [](const Surface& f) {
+                                        return f.name == "short_block" || f.name == "tall_block";
+                                    }),
+                     s.surfaces.end());
+    Material mirror{"mirror", {0, 0, 0}, {0, 0, 0}};
+    mirror.specular.kind = SpecularKind::mirror;
+    mirror.specular.ks = {0.95, 0.95, 0.95};
+    mirror.specular.illum = 3;
+    Material glass{"glass", {0, 0, 0}, {0, 0, 0}};
+    glass.specular.kind = SpecularKind::glass;
+    glass.specular.ior = 1.5;
+    glass.specular.illum = 7;
+    const int m = s.addMaterial(mirror), g = s.addMaterial(glass);
+    s.addSurface("mirror_sphere", m, sphereLoops({390, 100, 370}, 100, 64));
+    s.addSurface("glass_sphere", g, sphereLoops({170, 100, 170}, 100, 64));
     return s;
 }
 
@@ -154,6 +210,9 @@ const std::vector<BuiltinScene>& builtinScenes() {
         {"cornell",
          "the Cornell box: published geometry (mm) and camera, light cut out of the ceiling",
          cornellBox},
+        {"cornell-specular",
+         "the Cornell box with a mirror sphere and a glass sphere in place of the blocks",
+         cornellSpecular},
         {"furnace", "closed unit cube, rho = 0.5 and E = 1 on every face: B = 2 exactly",
          furnaceCube},
         {"cube", "closed unit cube, only the floor emits (E = 1), rho = 0.5", emittingFloorCube},

@@ -27,6 +27,7 @@ const BuiltinScene* findBuiltinScene(const std::string& name);
 Scene loadSceneArgument(const std::string& arg);
 
 Scene cornellBox();           // Cornell University's published box, millimetres
+Scene cornellSpecular();      // the box with a mirror and a glass sphere for its blocks
 Scene furnaceCube();          // closed unit cube, faces inward, rho = 0.5, E = 1 everywhere
 Scene emittingFloorCube();    // closed unit cube, only the floor emits (E = 1), rho = 0.5
 Scene twoSquares();           // opposed unit squares at distance 1
