@@ -48,7 +48,26 @@ vec3 cosineDirection(const vec3& n, double u1, double u2) {
     return sr * std::cos(phi) * t1 + sr * std::sin(phi) * t2 + std::sqrt(1 - u1) * n;
 }
 
+bool isSpecular(const Specular& sp) {
+    return sp.kind == SpecularKind::mirror || sp.kind == SpecularKind::glass;
+}
+
 } // namespace
+
+double fresnelDielectric(double cosIn, double eta) {
+    // eta = n_incident / n_transmitted; cosIn > 0 on the incident side.
+    const double sin2t = eta * eta * (1 - cosIn * cosIn);
+    if (sin2t >= 1) return 1; // total internal reflection
+    const double cosT = std::sqrt(1 - sin2t);
+    const double rs = (eta * cosIn - cosT) / (eta * cosIn + cosT);
+    const double rp = (cosIn - eta * cosT) / (cosIn + eta * cosT);
+    return 0.5 * (rs * rs + rp * rp);
+}
+
+vec3 refractDirection(const vec3& d, const vec3& n, double eta, double cosIn) {
+    const double cosT = std::sqrt(std::max(0.0, 1 - eta * eta * (1 - cosIn * cosIn)));
+    return glm::normalize(eta * d + (eta * cosIn - cosT) * n);
+}
 
 PathTracer::PathTracer(const Scene& scene)
     : scene_(scene), polys_(scenePolygons(scene)), caster_(polys_.polygons) {
@@ -57,6 +76,7 @@ PathTracer::PathTracer(const Scene& scene)
         const Material& m = scene.materialOf(scene.surfaces[size_t(polys_.surface[i])]);
         rho_.push_back(m.rho);
         emission_.push_back(m.emission);
+        specular_.push_back(m.specular);
         if (m.emission.r > 0 || m.emission.g > 0 || m.emission.b > 0) {
             emitters_.push_back(int(i));
             cumulative += polys_.polygons[i].area;
@@ -64,6 +84,43 @@ PathTracer::PathTracer(const Scene& scene)
         }
     }
     scale_ = scene.bounds().diagonal();
+}
+
+bool PathTracer::throughSpecular(int& here, point3& x, vec3& d, Rgb& throughput, Rgb& total,
+                                 std::uint64_t& s, double& rays) const {
+    for (int bounce = 0; bounce < maxSpecularBounces; ++bounce) {
+        const Specular& sp = specular_[size_t(here)];
+        const vec3 n = polys_.polygons[size_t(here)].normal;
+        const double dn = glm::dot(n, d);
+        if (sp.kind == SpecularKind::mirror) {
+            if (dn >= 0) return false; // the back of a mirror is black
+            d = glm::normalize(d - 2 * dn * n);
+            throughput *= sp.ks;
+        } else {
+            const bool entering = dn < 0;
+            const vec3 nn = entering ? n : -n; // facing the incoming ray
+            const double cosIn = std::abs(dn);
+            const double eta = entering ? 1 / sp.ior : sp.ior;
+            if (uniform01(s) < fresnelDielectric(cosIn, eta)) {
+                d = glm::normalize(d + 2 * cosIn * nn);
+            } else {
+                d = refractDirection(d, nn, eta, cosIn);
+                if (entering) throughput *= sp.tf;
+            }
+        }
+        ++rays;
+        const auto hit = caster_.intersect(x, d, 0, 1e30, here);
+        if (!hit) return false;
+        here = hit->polygon;
+        x = x + hit->t * d;
+        const bool front = glm::dot(polys_.polygons[size_t(here)].normal, d) < 0;
+        if (!isSpecular(specular_[size_t(here)])) {
+            if (!front) return false;
+            total += throughput * emission_[size_t(here)];
+            return true;
+        }
+    }
+    return false;
 }
 
 Rgb PathTracer::reflectedLight(int here, point3 x, std::uint64_t& s, int maxDepth,
@@ -99,14 +156,22 @@ Rgb PathTracer::reflectedLight(int here, point3 x, std::uint64_t& s, int maxDept
         const vec3 d = cosineDirection(n, uniform01(s), uniform01(s));
         ++rays;
         const auto hit = caster_.intersect(x, d, 0, 1e30, here);
-        if (!hit || glm::dot(polys_.polygons[size_t(hit->polygon)].normal, d) >= 0) break;
+        if (!hit) break;
+        int next = hit->polygon;
+        point3 y = x + hit->t * d;
+        if (isSpecular(specular_[size_t(next)])) {
+            vec3 dir = d;
+            if (!throughSpecular(next, y, dir, throughput, total, s, rays)) break;
+        } else if (glm::dot(polys_.polygons[size_t(next)].normal, d) >= 0) {
+            break;
+        }
         const double survive = std::min(1.0, std::max({throughput.r, throughput.g, throughput.b}));
         if (survive < 0.5) {
             if (uniform01(s) >= survive) break;
             throughput /= survive;
         }
-        here = hit->polygon;
-        x = x + hit->t * d;
+        here = next;
+        x = y;
     }
     return total;
 }
@@ -116,9 +181,16 @@ Rgb PathTracer::radiance(const point3& o, const vec3& d, std::uint64_t& s, int m
     ++rays;
     const auto hit = caster_.intersect(o, d, 0, 1e30);
     if (!hit) return {0, 0, 0};
-    const int p = hit->polygon;
+    int p = hit->polygon;
+    point3 x = o + hit->t * d;
+    if (isSpecular(specular_[size_t(p)])) {
+        // The eye sees through mirrors and glass: emitters met at the end of the chain are seen.
+        Rgb total{0, 0, 0}, throughput{1, 1, 1};
+        vec3 dir = d;
+        if (!throughSpecular(p, x, dir, throughput, total, s, rays)) return total / pi;
+        return (total + throughput * reflectedLight(p, x, s, maxDepth, rays)) / pi;
+    }
     if (glm::dot(polys_.polygons[size_t(p)].normal, d) >= 0) return {0, 0, 0}; // a back face
-    const point3 x = o + hit->t * d;
     return (emission_[size_t(p)] + reflectedLight(p, x, s, maxDepth, rays)) / pi;
 }
 

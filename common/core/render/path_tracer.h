@@ -8,6 +8,14 @@
 // distributed direction (the estimator of the integral is then rho times the radiance met), and
 // emitters met by that continuation are not counted twice. Russian roulette ends paths without
 // bias. Pixels are radiance (W/m²/sr per band), as the suite's HDR images (B/pi).
+//
+// Mirrors and glass (Material::specular, the reference of the two-pass method of step 13): a
+// mirror reflects with its Ks; glass is a Fresnel dielectric of index Ni (the exact unpolarised
+// Fresnel reflectance chooses reflection or refraction at random, total internal reflection
+// included; Tf filters what enters). Direct-light rays are blocked by them, so light that reaches
+// a diffuse point or the eye through a chain of specular bounces is counted when the chain meets
+// an emitter: paths through glass onto the floor (caustics) are estimated, slowly but without
+// bias. A scene without specular materials is traced exactly as before.
 #pragma once
 
 #include "core/display/camera.h"
@@ -20,6 +28,16 @@
 #include <vector>
 
 namespace rad {
+
+// The longest chain of mirror and glass bounces followed before a path is dropped.
+constexpr int maxSpecularBounces = 64;
+
+// The unpolarised Fresnel reflectance of a dielectric interface, for the cosine of the incident
+// angle (> 0) and eta = n_incident / n_transmitted; 1 past the critical angle.
+double fresnelDielectric(double cosIn, double eta);
+// The refracted direction of unit d through a surface of unit normal n facing it (dot(d, n) < 0),
+// cosIn = -dot(d, n), eta as above; only below the critical angle.
+vec3 refractDirection(const vec3& d, const vec3& n, double eta, double cosIn);
 
 struct PathTraceOptions {
     int width = 320, height = 240;
@@ -51,12 +69,18 @@ class PathTracer {
     const Scene& scene() const { return scene_; }
 
   private:
+    // Follows mirror and glass from the hit `here` at x met along d, to the first diffuse front
+    // face: updates here, x, d and throughput, adds the emission met after a specular bounce to
+    // total; false when the path ends (escape, a back face, too many bounces).
+    bool throughSpecular(int& here, point3& x, vec3& d, Rgb& throughput, Rgb& total,
+                         std::uint64_t& state, double& rays) const;
     Rgb reflectedLight(int here, point3 x, std::uint64_t& state, int maxDepth, double& rays) const;
 
     const Scene& scene_;
     ScenePolygons polys_;
     RayCaster caster_;
     std::vector<Rgb> rho_, emission_; // per polygon
+    std::vector<Specular> specular_;  // per polygon
     std::vector<int> emitters_;       // polygons that emit
     std::vector<double> emitterCdf_;  // cumulative area of emitters_
     double scale_ = 1;

@@ -1,0 +1,246 @@
+#include "core/render/two_pass.h"
+
+#include "core/base/parallel_for.h"
+#include "core/base/stopwatch.h"
+#include "core/mesh/vertex_radiosity.h"
+#include "core/render/path_tracer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+namespace rad {
+
+namespace {
+
+std::vector<Polygon> elementPolygons(const Mesh& mesh) {
+    std::vector<Polygon> out;
+    out.reserve(mesh.elements.size());
+    for (size_t e = 0; e < mesh.elements.size(); ++e) out.push_back(mesh.elementPolygon(int(e)));
+    return out;
+}
+
+// SplitMix64, one stream per pixel: the image does not depend on how threads share the rows.
+double uniform01(std::uint64_t& s) {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return double(z >> 11) * 0x1.0p-53;
+}
+
+double maxBand(const Rgb& c) {
+    return std::max({c.r, c.g, c.b});
+}
+
+// Barycentric weights of x in triangle (a, b, c) about normal n (x is on the plane).
+glm::dvec3 barycentric(const point3& x, const point3& a, const point3& b, const point3& c,
+                       const vec3& n) {
+    const double area = glm::dot(glm::cross(b - a, c - a), n);
+    if (area == 0) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
+    const double u = glm::dot(glm::cross(c - b, x - b), n) / area;
+    const double v = glm::dot(glm::cross(a - c, x - c), n) / area;
+    return {u, v, 1 - u - v};
+}
+
+} // namespace
+
+TwoPassRenderer::TwoPassRenderer(const Scene& scene, const Mesh& mesh,
+                                 const std::vector<Radiosity>& elementRadiosity)
+    : scene_(scene), mesh_(mesh), vertexB_(vertexRadiosity(mesh, elementRadiosity)),
+      caster_(elementPolygons(mesh)) {
+    specular_.reserve(mesh.elements.size());
+    for (const Element& e : mesh.elements)
+        specular_.push_back(scene.materialOf(scene.surfaces[size_t(e.surface)]).specular);
+    far_ = 2 * scene.bounds().diagonal();
+    lift_ = 1e-5 * scene.bounds().diagonal();
+}
+
+Rgb TwoPassRenderer::gouraudRadiance(int element, const point3& x) const {
+    const Element& el = mesh_.elements[size_t(element)];
+    auto at = [&](int k) { return mesh_.vertices[size_t(el.corners[size_t(k)])]; };
+    auto b = [&](int k) { return vertexB_[size_t(el.corners[size_t(k)])]; };
+    // A quad is two triangles (0 1 2) and (0 2 3), as the display draws it.
+    glm::dvec3 w = barycentric(x, at(0), at(1), at(2), el.normal);
+    int third = 2, second = 1;
+    if (el.cornerCount == 4 && std::min({w.x, w.y, w.z}) < 0) {
+        const glm::dvec3 w2 = barycentric(x, at(0), at(2), at(3), el.normal);
+        if (std::min({w2.x, w2.y, w2.z}) > std::min({w.x, w.y, w.z})) w = w2, second = 2, third = 3;
+    }
+    w = glm::clamp(w, 0.0, 1.0);
+    w /= (w.x + w.y + w.z);
+    return (w.x * b(0) + w.y * b(second) + w.z * b(third)) / pi;
+}
+
+Rgb TwoPassRenderer::trace(const point3& o, const vec3& d, int ignore, int depth, double weight,
+                           const TwoPassOptions& options, double& rays,
+                           std::vector<RaySegment>* tree, RaySegment::Kind kind) const {
+    ++rays;
+    const auto hit = caster_.intersect(o, d, 0, 1e30, ignore);
+    size_t segment = 0;
+    if (tree) {
+        segment = tree->size();
+        RaySegment s;
+        s.kind = kind, s.from = o, s.weight = weight, s.depth = depth;
+        s.to = hit ? o + hit->t * d : o + far_ * d;
+        s.escaped = !hit;
+        s.element = hit ? hit->polygon : -1;
+        tree->push_back(s);
+    }
+    if (!hit) return {0, 0, 0};
+    const int e = hit->polygon;
+    const point3 x = o + hit->t * d;
+    const Element& el = mesh_.elements[size_t(e)];
+    const double dn = glm::dot(el.normal, d);
+    const Specular& sp = specular_[size_t(e)];
+    const bool mirror = sp.kind == SpecularKind::mirror, glass = sp.kind == SpecularKind::glass;
+    if (!mirror && !glass) {
+        if (dn >= 0) return {0, 0, 0}; // the back of a diffuse surface is black
+        if (tree) (*tree)[segment].diffuse = true;
+        return gouraudRadiance(e, x);
+    }
+    if (depth >= options.maxDepth) return {0, 0, 0};
+    // A new ray leaves from just off the surface, on its side: Embree works in float, and a
+    // neighbouring element of the same plane would otherwise be met again at t close to 0.
+    auto from = [&](const vec3& dir) {
+        return x + (glm::dot(dir, el.normal) > 0 ? lift_ : -lift_) * el.normal;
+    };
+    Rgb out{0, 0, 0};
+    if (mirror) {
+        if (dn >= 0) return {0, 0, 0};
+        out = gouraudRadiance(e, x); // a mirror's own diffuse part (0 for a pure mirror)
+        const double w = weight * maxBand(sp.ks);
+        if (w >= options.minWeight) {
+            const vec3 r = glm::normalize(d - 2 * dn * el.normal);
+            out += sp.ks *
+                   trace(from(r), r, e, depth + 1, w, options, rays, tree, RaySegment::reflected);
+        }
+        return out;
+    }
+    const bool entering = dn < 0;
+    const vec3 nn = entering ? el.normal : -el.normal;
+    const double cosIn = std::abs(dn), eta = entering ? 1 / sp.ior : sp.ior;
+    const double f = fresnelDielectric(cosIn, eta);
+    if (weight * f >= options.minWeight) {
+        const vec3 r = glm::normalize(d + 2 * cosIn * nn);
+        out += f * trace(from(r), r, e, depth + 1, weight * f, options, rays, tree,
+                         RaySegment::reflected);
+    }
+    if (f < 1) {
+        const Rgb filter = entering ? sp.tf : Rgb(1, 1, 1);
+        const double w = weight * (1 - f) * maxBand(filter);
+        if (w >= options.minWeight) {
+            const vec3 t = refractDirection(d, nn, eta, cosIn);
+            out += (1 - f) * filter *
+                   trace(from(t), t, e, depth + 1, w, options, rays, tree, RaySegment::refracted);
+        }
+    }
+    return out;
+}
+
+Rgb TwoPassRenderer::radiance(const point3& o, const vec3& d, const TwoPassOptions& options,
+                              double& rays) const {
+    return trace(o, d, -1, 0, 1, options, rays, nullptr, RaySegment::eye);
+}
+
+std::vector<RaySegment> TwoPassRenderer::rayTree(const point3& o, const vec3& d,
+                                                 const TwoPassOptions& options) const {
+    std::vector<RaySegment> tree;
+    double rays = 0;
+    trace(o, d, -1, 0, 1, options, rays, &tree, RaySegment::eye);
+    return tree;
+}
+
+vec3 TwoPassRenderer::pixelDirection(const Camera& camera, int width, int height, double px,
+                                     double py) {
+    // The eye's frame, as the GL display's lookAt and perspective (core/display/camera_matrices).
+    const vec3 f = camera.forward();
+    const vec3 r = glm::normalize(glm::cross(f, camera.up));
+    const vec3 u = glm::cross(r, f);
+    const double tanY = std::tan(glm::radians(camera.fovYDegrees) / 2);
+    const double tanX = tanY * double(width) / double(height);
+    const double sx = (2 * px / width - 1) * tanX, sy = (1 - 2 * py / height) * tanY;
+    return glm::normalize(f + sx * r + sy * u);
+}
+
+double TwoPassRenderer::renderRows(const Camera& camera, const TwoPassOptions& options,
+                                   ImageF& image, int rowBegin, int rowEnd) const {
+    const int w = options.width, h = options.height;
+    if (image.width != w || image.height != h) image = ImageF(w, h);
+    rowBegin = std::clamp(rowBegin, 0, h), rowEnd = std::clamp(rowEnd, rowBegin, h);
+    const int side = std::max(1, int(std::lround(std::sqrt(double(options.samplesPerPixel)))));
+    std::atomic<double> total{0};
+    parallelFor(
+        size_t(rowEnd - rowBegin),
+        [&](size_t row) {
+            const int y = rowBegin + int(row);
+            double rays = 0;
+            for (int x = 0; x < w; ++x) {
+                std::uint64_t s = options.seed * 0x2545F4914F6CDD1Dull +
+                                  (std::uint64_t(y) * std::uint64_t(w) + std::uint64_t(x)) *
+                                      0x9E3779B97F4A7C15ull;
+                Rgb sum{0, 0, 0};
+                for (int j = 0; j < side; ++j)
+                    for (int i = 0; i < side; ++i) {
+                        const double px = x + (i + uniform01(s)) / side;
+                        const double py = y + (j + uniform01(s)) / side;
+                        sum += radiance(camera.eye, pixelDirection(camera, w, h, px, py), options,
+                                        rays);
+                    }
+                const Rgb l = sum / double(side * side);
+                float* o = image.at(x, y);
+                o[0] = float(l.r), o[1] = float(l.g), o[2] = float(l.b);
+            }
+            double expected = total.load();
+            while (!total.compare_exchange_weak(expected, expected + rays)) {
+            }
+        },
+        1);
+    return total.load();
+}
+
+TwoPassImage TwoPassRenderer::render(const Camera& camera, const TwoPassOptions& options,
+                                     const std::function<void(double)>& progress) const {
+    Stopwatch clock;
+    TwoPassImage out;
+    const int w = options.width, h = options.height;
+    out.radiance = ImageF(w, h);
+    // Slices of rows, so that progress is reported from the calling thread between them.
+    const int slice = std::max(1, h / 50);
+    for (int y = 0; y < h; y += slice) {
+        out.raysCast += renderRows(camera, options, out.radiance, y, std::min(h, y + slice));
+        if (progress) progress(double(std::min(h, y + slice)) / h);
+    }
+    out.surface.assign(size_t(w) * size_t(h), -1);
+    parallelFor(size_t(h), [&](size_t y) {
+        for (int x = 0; x < w; ++x) {
+            const auto hit = caster_.intersect(
+                camera.eye, pixelDirection(camera, w, h, x + 0.5, double(y) + 0.5), 0, 1e30);
+            if (hit)
+                out.surface[y * size_t(w) + size_t(x)] =
+                    mesh_.elements[size_t(hit->polygon)].surface;
+        }
+    });
+    out.seconds = clock.seconds();
+    return out;
+}
+
+ImageF TwoPassRenderer::radiosityView(const Camera& camera, int width, int height) const {
+    ImageF image(width, height);
+    parallelFor(size_t(height), [&](size_t y) {
+        for (int x = 0; x < width; ++x) {
+            const vec3 d = pixelDirection(camera, width, height, x + 0.5, double(y) + 0.5);
+            const auto hit = caster_.intersect(camera.eye, d, 0, 1e30);
+            if (!hit) continue;
+            const int e = hit->polygon;
+            if (glm::dot(mesh_.elements[size_t(e)].normal, d) >= 0) continue;
+            const Rgb l = gouraudRadiance(e, camera.eye + hit->t * d);
+            float* o = image.at(x, int(y));
+            o[0] = float(l.r), o[1] = float(l.g), o[2] = float(l.b);
+        }
+    });
+    return image;
+}
+
+} // namespace rad
