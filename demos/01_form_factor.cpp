@@ -15,6 +15,7 @@
 //
 // Keys: ← → move j sideways, ↑ ↓ move j up / down, a / z tilt j, o occluder on / off,
 // + / - more / fewer sample rays, space a new sample pair; and the shell's keys (h lists them).
+#include "core/base/stopwatch.h"
 #include "core/formfactors/formfactor_analytic.h"
 #include "core/formfactors/lambert.h"
 #include "core/formfactors/montecarlo.h"
@@ -30,47 +31,74 @@ namespace {
 
 using namespace rad;
 
+constexpr long long raysPerSlice = 65536; // one slice of the Monte-Carlo estimate, a few ms
+constexpr double maxTilt = 70;            // degrees
+
+// The lowest height at which j, tilted by `tilt` degrees about its x axis, has all of i in front
+// of it (and is above i's plane): h cos t > (1/2) |sin t|, plus a margin. Lower, part of i would
+// see j's back (cos θj < 0, H = 0) and the formulas for a pair facing each other would not hold.
+double lowestHeight(double tilt) {
+    return 0.5 * std::tan(std::abs(tilt) * pi / 180) + 0.05;
+}
+
 class FormFactorDemo : public Demo {
   public:
     int courseStep() const override { return 1; }
 
     void reset(App& app) override {
+        app.animate(false);
         offset_ = {0, 0};
         height_ = 1.0;
         tilt_ = 0;
         occluder_ = false;
-        rays_ = 4096;
+        requested_ = 4096;
+        raised_ = false;
         seed_ = 1;
         app.camera() =
             Camera{{2.2, 1.5, 3.1}, {-0.45, 0.72, 0.1}, {0, 1, 0}, 40}; // scene right of the text
-        update();
+        update(app);
     }
 
-    void step(App&) override {
+    void step(App& app) override {
         ++seed_;
-        update();
+        update(app);
     }
 
-    bool key(App&, int k) override {
+    bool key(App& app, int k) override {
         bool changed = true;
         if (k == key::left || k == key::right)
             offset_.x += k == key::right ? 0.1 : -0.1;
         else if (k == key::up || k == key::down)
-            changed = setBounded(height_, height_ + (k == key::up ? 0.1 : -0.1), 0.1,
-                                 std::numeric_limits<double>::max());
-        else if (k == 'a' || k == 'z')
-            tilt_ += k == 'a' ? 10 : -10;
-        else if (k == 'o')
+            changed = setBounded(height_, height_ + (k == key::up ? 0.1 : -0.1),
+                                 lowestHeight(tilt_), std::numeric_limits<double>::max());
+        else if (k == 'a' || k == 'z') {
+            changed = setBounded(tilt_, tilt_ + (k == 'a' ? 10 : -10), -maxTilt, maxTilt);
+            raised_ = height_ < lowestHeight(tilt_); // j rises to keep i in front of it
+            height_ = std::max(height_, lowestHeight(tilt_));
+        } else if (k == 'o')
             occluder_ = !occluder_;
         else if (k == '+' || k == '-')
-            changed = setBounded(rays_, k == '+' ? rays_ * 4 : rays_ / 4, 256LL, 1048576LL);
+            changed = setBounded(requested_, k == '+' ? requested_ * 4 : requested_ / 4, 256LL,
+                                 1048576LL);
         else
             return false;
-        if (changed) update();
+        if (changed) update(app);
+        return true;
+    }
+
+    bool cancel(App& app) override { // Esc: keep the rays cast so far
+        if (done_ >= rays_) return false;
+        cancelled_ = true, rays_ = done_;
+        app.animate(false);
         return true;
     }
 
     void draw(App& app) override {
+        if (done_ < rays_) { // the Monte-Carlo estimate, a slice per frame
+            const Stopwatch clock;
+            while (done_ < rays_ && clock.seconds() < 0.03) castSlice();
+            app.animate(done_ < rays_);
+        }
         Bounds box;
         for (const Polygon* p : {&i_, &j_})
             for (const point3& v : p->vertices) box.add(v);
@@ -126,12 +154,22 @@ class FormFactorDemo : public Demo {
         o.value(app.tr("erreur de l’approximation Fᵢⱼ ≈ F(dAᵢ→Aⱼ) : ",
                        "error of the approximation Fᵢⱼ ≈ F(dAᵢ→Aⱼ): ") +
                 app.number(100 * (point_ - area_) / area_, 3) + " %");
-        if (occluder_)
+        if (occluder_ && done_ < rays_)
+            o.value(app.tr("Monte-Carlo en cours : ", "Monte Carlo running: ") +
+                    std::to_string(100 * done_ / rays_) +
+                    app.tr(" % des rayons (Échap : arrêter)", " % of the rays (Esc: stop)"));
+        else if (occluder_ && done_ > 0)
             o.value(app.tr("avec l’obstacle, Monte-Carlo (", "with the occluder, Monte-Carlo (") +
-                    std::to_string(rays_) + app.tr(" rayons) : Fᵢⱼ ≈ ", " rays): Fᵢⱼ ≈ ") +
-                    app.number(monteCarlo_, 3) + " ± " + app.number(monteCarloError_, 2));
+                    std::to_string(done_) + app.tr(" rayons) : Fᵢⱼ ≈ ", " rays): Fᵢⱼ ≈ ") +
+                    app.number(double(hits_) / double(done_), 3) + " ± " +
+                    app.number(std::sqrt(double(hits_) * double(done_ - hits_)) / double(done_) /
+                                   std::sqrt(double(done_)),
+                               2) +
+                    (cancelled_ ? app.tr(" (arrêté)", " (stopped)") : ""));
         o.note(app.tr("hauteur de j : ", "height of j: ") + app.number(height_, 2) +
-               app.tr("    inclinaison : ", "    tilt: ") + app.number(tilt_, 3) + "°");
+               app.tr("    inclinaison : ", "    tilt: ") + app.number(tilt_, 3) + "°" +
+               (raised_ ? app.tr("  (j monté : i reste devant j)", "  (j raised: i stays in front)")
+                        : ""));
     }
 
     std::vector<KeyHelp> keys() const override {
@@ -143,7 +181,7 @@ class FormFactorDemo : public Demo {
     }
 
   private:
-    void update() {
+    void update(App& app) {
         // Patch i on the floor, facing up; patch j above it, facing down, moved and tilted.
         i_ = makeSquare({0, 0, 0}, {0, 0, 1}, {1, 0, 0}, 1.0);
         double t = tilt_ * pi / 180;
@@ -168,12 +206,14 @@ class FormFactorDemo : public Demo {
             samples_.emplace_back(a0, b0);
             visible_.push_back(!occluder_ || !segmentCrossesPolygon(a0, b0, occluderPolygon_));
         }
-        // The Monte-Carlo estimate of Fij with occlusion (core/montecarlo: rays from i, first hit).
-        std::vector<Polygon> scene{i_, j_};
-        if (occluder_) scene.push_back(occluderPolygon_);
-        MonteCarloEstimate mc = monteCarloAreaToArea(i_, 0, 1, scene, {rays_, seed_});
-        monteCarlo_ = mc.value;
-        monteCarloError_ = mc.standardError;
+        // The Monte-Carlo estimate of Fij with the occluder (core/montecarlo: rays from i, first
+        // hit), started here and cast in slices between frames (at once offscreen).
+        hits_ = done_ = 0;
+        cancelled_ = false;
+        rays_ = requested_;
+        if (!occluder_) rays_ = 0; // shown only with the occluder
+        while (app.offscreen() && done_ < rays_) castSlice();
+        app.animate(done_ < rays_);
         xi_ = samples_[0].first, xj_ = samples_[0].second;
         pairVisible_ = visible_[0];
         vec3 d = xj_ - xi_;
@@ -182,14 +222,22 @@ class FormFactorDemo : public Demo {
         cosJ_ = -glm::dot(j_.normal, d) / r_;
     }
 
+    void castSlice() {
+        const long long n = std::min(raysPerSlice, rays_ - done_);
+        const std::vector<Polygon> scene{i_, j_, occluderPolygon_};
+        const uint64_t seed = seed_ * 1000003 + uint64_t(done_ / raysPerSlice);
+        hits_ += std::llround(monteCarloAreaToArea(i_, 0, 1, scene, {n, seed}).value * double(n));
+        done_ += n;
+    }
+
     vec2 offset_{0, 0};
     double height_ = 1, tilt_ = 0;
     bool occluder_ = false;
-    long long rays_ = 4096;
+    long long requested_ = 4096, rays_ = 0, done_ = 0, hits_ = 0; // rays asked, cast, on j
+    bool cancelled_ = false, raised_ = false;
     uint64_t seed_ = 1;
     Polygon i_, j_, occluderPolygon_;
-    double point_ = 0, area_ = 0, monteCarlo_ = 0, monteCarloError_ = 0, r_ = 0, cosI_ = 0,
-           cosJ_ = 0;
+    double point_ = 0, area_ = 0, r_ = 0, cosI_ = 0, cosJ_ = 0;
     point3 xi_, xj_;
     bool pairVisible_ = true;
     std::vector<std::pair<point3, point3>> samples_;

@@ -34,7 +34,7 @@ class OcclusionDemo : public Demo {
     void reset(App& app) override {
         zBuffer_ = false;
         unfolded_ = false;
-        resolution_ = 32;
+        resolution_ = 128; // aliasing about 2 % here, beside the occluder's 38 % (at 32: 18 %)
         occluderCentre_ = {0.1, 0.85, 0.05};
         app.camera() = Camera{{2.0, 1.45, 2.4}, {-0.65, 0.5, 0.2}, {0, 1, 0}, 40};
         update();
@@ -93,12 +93,19 @@ class OcclusionDemo : public Demo {
                                     "Z-buffer: each cell keeps the nearest patch")
                            : app.tr("projection de j seul : l’obstacle est ignoré",
                                     "j projected alone: the occluder is ignored"));
+        auto error = [&](double v) { // against the exact value with occlusion
+            return " (" + std::string(v >= exact_ ? "+" : "") +
+                   app.number(100 * (v / exact_ - 1), 2) + " %)";
+        };
         o.value(app.tr("projection seule : ", "projection alone: ") + app.number(alone_, 4) +
-                app.tr("    Z-buffer : ", "    Z-buffer: ") + app.number(zbuffer_, 4));
+                error(alone_) + app.tr("    Z-buffer : ", "    Z-buffer: ") +
+                app.number(zbuffer_, 4) + error(zbuffer_));
         o.value(app.tr("exact avec occultation : ", "exact with occlusion: ") +
                 app.number(exact_, 4) + app.tr("    sans : ", "    without: ") +
                 app.number(unoccluded_, 4));
-        o.value("R = " + std::to_string(resolution_));
+        o.value("R = " + std::to_string(resolution_) +
+                app.tr("   (écart du Z-buffer : les cellules, il diminue avec R)",
+                       "   (the Z-buffer's error: the cells, it falls with R)"));
         o.note(app.tr(zBuffer_ ? "espace : revenir à la projection seule"
                                : "espace : dessiner la scène avec le Z-buffer",
                       zBuffer_ ? "space: back to the projection alone"
@@ -149,7 +156,7 @@ class OcclusionDemo : public Demo {
     }
 
     bool zBuffer_ = false, unfolded_ = false;
-    int resolution_ = 32;
+    int resolution_ = 128;
     point3 occluderCentre_{0, 0.6, 0};
     double alone_ = 0, zbuffer_ = 0, exact_ = 0, unoccluded_ = 0;
     TangentFrame frame_;

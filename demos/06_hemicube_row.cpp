@@ -9,7 +9,8 @@
 // its cells gives the row F(i→1) … F(i→n) at once; the scene is painted with it in false colour
 // (log scale, see the legend). In a closed scene the row sums to 1 (all the light leaving i
 // lands somewhere). The Cornell box is open at the front, so the overlay compares 1 − Σ with
-// the exact factor from i to the opening.
+// the factor from the centre of i to the opening with the blocks in the way, by Monte-Carlo rays
+// (its standard error shown), and shows Lambert's unoccluded value beside it.
 //
 // Keys: ← → previous / next patch (or click a surface), + / - resolution R; and the shell's
 // keys (h lists them).
@@ -27,11 +28,14 @@
 #include "shell/common/demo.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace {
 
 using namespace rad;
+
+constexpr long long openingRays = 200000; // standard error about 0.0005 for F near 0.05
 
 class HemicubeRowDemo : public Demo {
   public:
@@ -129,18 +133,27 @@ class HemicubeRowDemo : public Demo {
     }
 
     void overlay(App& app, Overlay& o) override {
+        auto fixed4 = [&](double v) { // four decimals, so that 1 − Σ, F and its error line up
+            std::string t = std::to_string(std::round(v * 1e4) / 1e4).substr(0, v < 0 ? 7 : 6);
+            if (app.language() == Language::fr) std::replace(t.begin(), t.end(), '.', ',');
+            return t;
+        };
         o.formula(app.tr("Fᵢⱼ = Σ ΔF des cellules où le tampon d’items vaut j",
                          "Fᵢⱼ = Σ ΔF over the cells whose item is j"));
         o.value(app.tr("patch i = ", "patch i = ") + std::to_string(patch_) + " (" +
                 scene_.surfaces[size_t(mesh_.patches[size_t(patch_)].surface)].name +
                 ")   R = " + std::to_string(resolution_));
         o.value(app.tr("Σⱼ Fᵢⱼ = ", "Σⱼ Fᵢⱼ = ") + app.number(sum_, 4) +
-                app.tr("    1 − Σ = ", "    1 − Σ = ") + app.number(1 - sum_, 3) +
-                app.tr("    F(i→ouverture) = ", "    F(i→opening) = ") + app.number(opening_, 3));
-        o.note(app.tr(
-            "la boîte est ouverte devant (côté caméra) : ce qui manque à 1 sort par l’ouverture",
-            "the box is open at the front (the camera's side): what Σ lacks leaves through the "
-            "opening"));
+                app.tr("    1 − Σ = ", "    1 − Σ = ") + fixed4(1 - sum_));
+        o.value(app.tr("F(dAᵢ→ouverture) avec occultation, Monte-Carlo : ",
+                       "F(dAᵢ→opening) with occlusion, Monte Carlo: ") +
+                fixed4(opening_.value) + " ± " + fixed4(opening_.standardError) +
+                app.tr("    sans occultation (Lambert) : ", "    unoccluded (Lambert): ") +
+                fixed4(unoccludedOpening_));
+        o.note(app.tr("la boîte est ouverte devant (côté caméra) : ce qui manque à 1 sort par "
+                      "l’ouverture, là où les blocs ne la cachent pas",
+                      "the box is open at the front (the camera's side): what Σ lacks leaves "
+                      "through the opening, where the blocks do not hide it"));
         o.value(app.tr("le plus grand : Fᵢⱼ = ", "largest: Fᵢⱼ = ") + app.number(largest_, 3) +
                 app.tr("    éléments : ", "    elements: ") +
                 std::to_string(mesh_.elements.size()));
@@ -164,12 +177,19 @@ class HemicubeRowDemo : public Demo {
         rowMaker.computeRow(shooter, row_);
         sum_ = std::accumulate(row_.begin(), row_.end(), 0.0);
         largest_ = *std::max_element(row_.begin(), row_.end());
-        // The open front of the box: Lambert's exact factor from the centre of i (no occlusion).
+        // The open front of the box. Like with like: the hemicube sees from the centre of i with
+        // the blocks in the way, so the reference is F(dAi→opening) with occlusion, by rays
+        // from that point against every polygon of the scene (its standard error shown);
+        // Lambert's formula without occlusion is shown beside it.
         Bounds b = display_->bounds();
         Polygon opening = makeRectangle({b.centre().x, b.centre().y, b.lo.z}, {1, 0, 0}, {0, 1, 0},
                                         b.hi.x - b.lo.x, b.hi.y - b.lo.y);
-        opening_ =
-            pointToPolygon(shooter.polygon.centroid, shooter.polygon.normal, opening.vertices);
+        const point3 at = shooter.polygon.centroid;
+        unoccludedOpening_ = pointToPolygon(at, shooter.polygon.normal, opening.vertices);
+        std::vector<Polygon> polygons{opening};
+        for (const Surface& surface : scene_.surfaces)
+            polygons.insert(polygons.end(), surface.polygons.begin(), surface.polygons.end());
+        opening_ = monteCarloPointToArea(at, shooter.polygon.normal, 0, polygons, {openingRays, 1});
         std::vector<Rgb> values;
         for (double f : row_) values.push_back(Rgb(f));
         display_->setElementValues(values);
@@ -184,7 +204,8 @@ class HemicubeRowDemo : public Demo {
     std::unique_ptr<HemicubeRenderer> hemicube_;
     std::vector<double> row_;
     int patch_ = 0, resolution_ = 64;
-    double sum_ = 0, largest_ = 0, opening_ = 0;
+    double sum_ = 0, largest_ = 0, unoccludedOpening_ = 0;
+    MonteCarloEstimate opening_;
     ColourScale scale_;
 };
 

@@ -36,7 +36,8 @@ using namespace rad;
 
 constexpr double elementSize = 110; // mm: a coarse mesh, so that F (n² numbers) stays small
 constexpr int hemicubeResolution = 64;
-constexpr double rowBudget = 0.03; // seconds of hemicubes per frame while F is being built
+constexpr double rowBudget = 0.03;  // seconds of hemicubes per frame while F is being built
+constexpr double fillSeconds = 6.0; // F fills in over this long at least, so that it is seen
 
 const char* bandNames[4][2] = {{"rouge, vert, bleu", "red, green, blue"},
                                {"rouge", "red"},
@@ -65,6 +66,7 @@ class FullSolveDemo : public Demo {
         gaussSeidel_.reset(), jacobi_.reset(), system_.reset();
         useJacobi_ = false;
         band_ = 0;
+        fillStart_ = app.now();
         if (app.offscreen()) buildRows(app, 1e9); // one frame only: build F at once
         updateMatrixImage();
     }
@@ -130,14 +132,30 @@ class FullSolveDemo : public Demo {
             o.value(app.tr("hémicubes : ligne ", "hemicubes: row ") + std::to_string(rows_.size()) +
                     " / " + std::to_string(n));
         } else {
-            o.value(app.tr("Σⱼ Fᵢⱼ moyen = ", "mean Σⱼ Fᵢⱼ = ") + app.number(meanRowSum_, 4) +
+            o.value(app.tr("Σⱼ Fᵢⱼ moyen = ", "mean Σⱼ Fᵢⱼ = ") +
+                    app.number(checks_.meanRowSum, 4) +
                     app.tr("  (< 1 : la boîte est ouverte devant)",
                            "  (< 1: the box is open at the front)"));
             const auto& history = useJacobi_ ? jacobi_->history() : gaussSeidel_->history();
             double r = useJacobi_ ? jacobi_->residual() : gaussSeidel_->residual();
+            o.value(app.tr("Fᵢᵢ = 0 (un élément plan ne se voit pas) : max Fᵢᵢ = ",
+                           "Fᵢᵢ = 0 (a plane element does not see itself): max Fᵢᵢ = ") +
+                    app.number(checks_.largestSelf, 2) +
+                    app.tr("    réciprocité Aᵢ Fᵢⱼ = Aⱼ Fⱼᵢ : écart médian ",
+                           "    reciprocity Aᵢ Fᵢⱼ = Aⱼ Fⱼᵢ: median gap ") +
+                    app.number(100 * checks_.medianReciprocity, 2) + " %");
+            const size_t k = history.size();
             o.value((useJacobi_ ? std::string("Jacobi") : std::string("Gauss-Seidel")) +
-                    app.tr(" : balayage ", ": sweep ") + std::to_string(history.size()) +
-                    app.tr(", résidu ", ", residual ") + app.number(r, 3));
+                    app.tr(" : balayage ", ": sweep ") + std::to_string(k) +
+                    app.tr(", résidu ", ", residual ") + app.number(r, 3) +
+                    (k == 0 ? app.tr("  (B = E : seule la lumière brille)",
+                                     "  (B = E: only the light shines)")
+                     : useJacobi_
+                         ? app.tr("  : la lumière de ", "  : the light of ") + std::to_string(k) +
+                               app.tr(" rebond(s) au plus", " bounce(s) at most")
+                         : app.tr("  : au moins ", "  : at least ") + std::to_string(k) +
+                               app.tr(" rebond(s), plus dans le même balayage",
+                                      " bounce(s), more within the sweep")));
         }
         o.note(app.tr("courbes : jaune Gauss-Seidel, bleu Jacobi",
                       "curves: yellow Gauss-Seidel, blue Jacobi"));
@@ -160,7 +178,11 @@ class FullSolveDemo : public Demo {
         if (system_) return;
         HemicubeRow hemicube(*hemicubes_);
         const double start = app.now();
-        while (rows_.size() < n && app.now() - start < budget) {
+        // In the window, at most the share of the rows that fillSeconds allow so far.
+        const size_t allowed =
+            budget > 1 ? n
+                       : std::min(n, size_t(double(n) * (start - fillStart_) / fillSeconds) + 1);
+        while (rows_.size() < allowed && app.now() - start < budget) {
             Shooter shooter{mesh_.elementPolygon(int(rows_.size())), 1, {int(rows_.size())}, {}};
             rows_.emplace_back();
             hemicube.computeRow(shooter, rows_.back());
@@ -172,9 +194,7 @@ class FullSolveDemo : public Demo {
         gaussSeidel_ = std::make_unique<GaussSeidel>(*system_);
         jacobi_ = std::make_unique<Jacobi>(*system_);
         startResidual_ = gaussSeidel_->residual(); // both start from B = E
-        meanRowSum_ = 0;
-        for (size_t i = 0; i < n; ++i)
-            for (size_t j = 0; j < n; ++j) meanRowSum_ += system_->formFactor(i, j) / double(n);
+        checks_ = checkFormFactors(*system_);
     }
 
     // The matrix as an n × n image: log colour of F_ij, black where F_ij = 0 or not yet built.
@@ -202,11 +222,10 @@ class FullSolveDemo : public Demo {
         return E;
     }
     template <class Solver> std::vector<vec2> curve(const Solver* solver) {
-        std::vector<vec2> points;
-        if (solver) points.push_back({0, startResidual_});
-        if (solver)
-            for (const IterationRecord& r : solver->history())
-                points.push_back({r.iteration, r.residual});
+        if (!solver) return {};
+        std::vector<vec2> points{{0, startResidual_}};
+        for (const IterationRecord& r : solver->history())
+            points.push_back({r.iteration, r.residual});
         return points;
     }
 
@@ -220,7 +239,8 @@ class FullSolveDemo : public Demo {
     std::unique_ptr<RadiositySystem> system_;
     std::unique_ptr<GaussSeidel> gaussSeidel_;
     std::unique_ptr<Jacobi> jacobi_;
-    double meanRowSum_ = 0, startResidual_ = 0;
+    double startResidual_ = 0, fillStart_ = 0;
+    FormFactorChecks checks_;
     bool useJacobi_ = false;
     int band_ = 0; // 0 all, 1 red, 2 green, 3 blue
 };

@@ -14,6 +14,7 @@
 //
 // Keys: g flat / Gouraud, w wireframe, b coloured / grey walls (colour bleeding),
 // ↑ ↓ ← → PgUp PgDn walk through the box; and the shell's keys (h lists them).
+#include "core/base/stopwatch.h"
 #include "core/display/camera_matrices.h"
 #include "core/display/tonemap.h"
 #include "core/scene/builtin_scenes.h"
@@ -39,24 +40,32 @@ Scene greyWalls(Scene scene) {
     return scene;
 }
 
-// Progressive radiosity to 1 % of the emitted power left unshot.
-std::vector<Radiosity> solve(const Mesh& mesh) {
-    HemicubeRow rows(mesh);
-    ProgressiveSolver solver(mesh, rows);
-    solver.solve();
-    std::printf("08_display: %d shots, %.2f %% left unshot\n", solver.shots(),
-                100 * solver.unshotFraction());
-    return solver.radiosity();
-}
+// Progressive radiosity to 1 % of the emitted power left unshot, run a slice per frame so that
+// the window shows the box lighting up with a progress line (at once offscreen).
+struct LiveSolve {
+    explicit LiveSolve(const Scene& scene)
+        : mesh(meshScene(scene, {patchSize, elementSize})), rows(mesh), solver(mesh, rows) {}
+    // Shoots for at most `seconds`; true when finished.
+    bool run(double seconds) {
+        const Stopwatch clock;
+        while (!solver.converged() && clock.seconds() < seconds)
+            if (solver.shoot() < 0) return true;
+        return solver.converged();
+    }
+    Mesh mesh;
+    HemicubeRow rows;
+    ProgressiveSolver solver;
+};
 
 class DisplayDemo : public Demo {
   public:
     int courseStep() const override { return 8; }
 
-    void setup(App&) override {
+    void setup(App& app) override {
         mesh_ = meshScene(scene_, {patchSize, elementSize});
-        coloured_ = solve(mesh_);
+        live_ = std::make_unique<LiveSolve>(scene_); // solved in draw(), a slice per frame
         renderer_ = std::make_unique<SceneRenderer>(mesh_);
+        if (app.offscreen()) advance(app, 0);
         style_.tonemap.exposure = equilibriumExposure(mesh_);
         style_.wireColour = Rgb(0.15); // dark outlines over the light walls
     }
@@ -66,8 +75,22 @@ class DisplayDemo : public Demo {
         zoom(app.camera(), 1.1);
         style_.shading = Shading::flat;
         style_.wireframe = false;
+        if (grey_ && live_) live_.reset(); // a grey solve under way is given up
         grey_ = false;
-        showRadiosity(*renderer_, mesh_, coloured_);
+        if (!coloured_.empty()) showRadiosity(*renderer_, mesh_, coloured_);
+    }
+
+    bool cancel(App& app) override { // Esc: keep the coloured solution as far as it went
+        if (!live_) return false;
+        if (grey_) {
+            grey_ = false;
+            showRadiosity(*renderer_, mesh_, coloured_);
+        } else {
+            coloured_ = live_->solver.radiosity();
+        }
+        live_.reset();
+        app.animate(false);
+        return true;
     }
 
     void step(App& app) override { key(app, 'g'); }
@@ -78,10 +101,12 @@ class DisplayDemo : public Demo {
         } else if (k == 'w') {
             style_.wireframe = !style_.wireframe;
         } else if (k == 'b') {
+            if (live_) return true; // a solve is running: b waits for it
             grey_ = !grey_;
             if (grey_ && greySolution_.empty()) // the same mesh, solved with grey walls
-                greySolution_ = solve(meshScene(greyScene_, {patchSize, elementSize}));
-            showRadiosity(*renderer_, mesh_, grey_ ? greySolution_ : coloured_);
+                live_ = std::make_unique<LiveSolve>(greyScene_), advance(app, 0);
+            else
+                showRadiosity(*renderer_, mesh_, grey_ ? greySolution_ : coloured_);
         } else {
             return walkKey(app.camera(), k, 40); // 4 cm a step
         }
@@ -89,6 +114,7 @@ class DisplayDemo : public Demo {
     }
 
     void draw(App& app) override {
+        if (live_) advance(app, 0.05), frames_ = 0;
         // The display alone, timed to its end (glFinish): what a frame of the walkthrough costs.
         const double start = app.now();
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
@@ -107,7 +133,14 @@ class DisplayDemo : public Demo {
                                "Gouraud: B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ at the vertices v, interpolated"));
         o.value(std::to_string(mesh_.elements.size()) + app.tr(" éléments, ", " elements, ") +
                 std::to_string(renderer_->triangleCount()) + app.tr(" triangles", " triangles"));
-        if (app.offscreen())
+        if (live_)
+            o.value(app.tr("calcul de la solution", "computing the solution") +
+                    (grey_ ? app.tr(" (murs gris)", " (grey walls)") : "") + " : " +
+                    std::to_string(live_->solver.shots()) +
+                    app.tr(" tirs, non émis ", " shots, unshot ") +
+                    app.number(100 * live_->solver.unshotFraction(), 3) +
+                    app.tr(" % (arrêt à 1 %, Échap : arrêter)", " % (stops at 1 %, Esc: stop)"));
+        else if (app.offscreen())
             o.value(
                 app.tr("affichage : mesuré dans la fenêtre", "display: measured in the window"));
         else if (frameTime_ == 0)
@@ -117,7 +150,7 @@ class DisplayDemo : public Demo {
             o.value(app.tr("affichage : ", "display: ") + app.number(1000 * frameTime_, 3) +
                     app.tr(" ms par image (", " ms per frame (") + app.number(1 / frameTime_, 3) +
                     app.tr(" images/s), sans nouvelle solution", " frames/s), no new solution"));
-        o.note(grey_ ? app.tr("murs gris de même luminance : plus de débordement de couleur",
+        o.note(grey_ ? app.tr("murs gris de même luminance : sans réflexions colorées",
                               "grey walls of the same luminance: no colour bleeding")
                      : app.tr("murs rouge et vert : ils teintent le sol, le plafond, les blocs",
                               "red and green walls: they tint the floor, ceiling and blocks"));
@@ -132,9 +165,23 @@ class DisplayDemo : public Demo {
     }
 
   private:
+    // The solve under way: a slice of `seconds`, then the box shows what it has so far.
+    void advance(App& app, double seconds) {
+        const bool done = live_->run(app.offscreen() ? 1e300 : seconds);
+        showRadiosity(*renderer_, mesh_, live_->solver.radiosity());
+        if (done) {
+            std::printf("08_display: %d shots, %.2f %% left unshot\n", live_->solver.shots(),
+                        100 * live_->solver.unshotFraction());
+            (grey_ ? greySolution_ : coloured_) = live_->solver.radiosity();
+            live_.reset();
+        }
+        app.animate(live_ != nullptr);
+    }
+
     Scene scene_ = cornellBox(), greyScene_ = greyWalls(cornellBox());
     Mesh mesh_;
     std::vector<Radiosity> coloured_, greySolution_;
+    std::unique_ptr<LiveSolve> live_; // the solve under way, if any
     std::unique_ptr<SceneRenderer> renderer_;
     SceneStyle style_;
     bool grey_ = false;

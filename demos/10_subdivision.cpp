@@ -39,6 +39,9 @@ class SubdivisionDemo : public Demo {
     int courseStep() const override { return 10; }
 
     void reset(App& app) override {
+        app.animate(false);
+        stopped_ = false;
+        regathered_ = 0;
         app.camera() = scene_.viewCamera();
         zoom(app.camera(), 1.1);
         threshold_ = 0.45;
@@ -55,20 +58,35 @@ class SubdivisionDemo : public Demo {
             scene_, options, [](const Mesh& m) { return std::make_unique<HemicubeRow>(m); });
         pipeline_->start();
         pipeline_->solve();
-        uniformElements_ = pipeline_->mesh().elements.size();
+        coarseElements_ = pipeline_->mesh().elements.size();
+        coarseShots_ = pipeline_->solver().iterations();
         style_.tonemap.exposure = equilibriumExposure(pipeline_->mesh());
         upload();
     }
 
-    void step(App&) override {
-        // One pass: split where neighbours differ, then continue the solution on the new mesh.
+    void step(App& app) override {
+        // One pass: split where neighbours differ, then continue the solution on the new mesh,
+        // a slice per frame (all at once offscreen). A pass already running goes on.
+        if (pipeline_->adaptivePassRunning()) return;
         AdaptiveOptions options;
         options.threshold = threshold_;
         options.minSize = minSize;
-        lastSplit_ = pipeline_->adaptivePass(options).split;
+        lastSplit_ = pipeline_->beginAdaptivePass(options).split;
         ++passes_;
-        uniformElements_ *= 4;
-        if (lastSplit_ > 0) upload();
+        stopped_ = false;
+        if (lastSplit_ == 0) return;
+        upload(); // the new mesh, the new elements showing their parent's radiosity
+        if (app.offscreen()) finishSlice(app, 1e300);
+        app.animate(pipeline_->adaptivePassRunning());
+    }
+
+    bool cancel(App& app) override { // Esc: the new elements not gathered keep their parent's B
+        if (!pipeline_->adaptivePassRunning() || stopped_) return false;
+        stoppedAt_ = pipeline_->adaptivePassRowsDone();
+        stopped_ = true;
+        pipeline_->stopAdaptivePass();
+        finishSlice(app, 1e300);
+        return true;
     }
 
     bool key(App&, int k) override {
@@ -84,6 +102,7 @@ class SubdivisionDemo : public Demo {
     }
 
     void draw(App& app) override {
+        if (pipeline_->adaptivePassRunning()) finishSlice(app, 0.04);
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
     }
 
@@ -92,17 +111,41 @@ class SubdivisionDemo : public Demo {
                          "split neighbours i and j if |Bᵢ − Bⱼ| > threshold × max(Bᵢ, Bⱼ)"));
         o.value(app.tr("seuil = ", "threshold = ") + app.number(threshold_, 3) +
                 app.tr("   passes : ", "   passes: ") + std::to_string(passes_) +
-                app.tr(", dernière : ", ", last: ") + std::to_string(lastSplit_) +
-                app.tr(" éléments divisés", " elements split"));
+                (passes_ == 0 ? std::string()
+                 : lastSplit_ > 0
+                     ? app.tr(", dernière : ", ", last: ") + std::to_string(lastSplit_) +
+                           app.tr(" éléments divisés", " elements split")
+                     : app.tr(", la dernière n’a rien divisé (seuil ou taille minimale)",
+                              ", the last split nothing (threshold or smallest size)")));
         const Mesh& mesh = pipeline_->mesh();
+        int finest = 0; // a uniform mesh as fine as the finest element: 4 elements per level
+        for (const Element& e : mesh.elements) finest = std::max(finest, e.level);
         o.value(std::to_string(mesh.elements.size()) +
                 app.tr(" éléments (uniforme aussi fin : ", " elements (uniform as fine: ") +
-                std::to_string(uniformElements_) + app.tr("), ", "), ") +
+                std::to_string(coarseElements_ << (2 * finest)) + app.tr("), ", "), ") +
                 std::to_string(mesh.hanging.size()) + app.tr(" sommets en T", " T-vertices"));
         const Solver& solver = pipeline_->solver();
-        o.value(app.tr("solution : ", "solution: ") + std::to_string(solver.iterations()) +
-                app.tr(" tirs, énergie non émise ", " shots, unshot energy ") +
+        if (pipeline_->adaptivePassRunning())
+            o.value(app.tr("passe en cours : ", "pass running: ") +
+                    std::to_string(pipeline_->adaptivePassRowsDone()) + app.tr(" sur ", " of ") +
+                    std::to_string(pipeline_->adaptivePassRows()) +
+                    app.tr(" nouveaux éléments ont recueilli leur B (Échap : arrêter)",
+                           " new elements have gathered their B (Esc: stop)"));
+        o.value(app.tr("solution : ", "solution: ") + std::to_string(coarseShots_) +
+                app.tr(" tirs", " shots") +
+                (regathered_ ? app.tr(" puis ", " then ") + std::to_string(regathered_) +
+                                   app.tr(" éléments recueillis (un hémicube chacun), ",
+                                          " elements gathered (one hemicube each), ") +
+                                   std::to_string(solver.iterations() - coarseShots_) +
+                                   app.tr(" tirs de plus", " more shots")
+                             : std::string()) +
+                app.tr(", énergie non émise ", ", unshot energy ") +
                 app.number(100 * solver.measure(), 2) + " %");
+        if (stopped_)
+            o.note(app.tr("passe arrêtée après ", "pass stopped after ") +
+                   std::to_string(stoppedAt_) +
+                   app.tr(" éléments : les autres gardent le B de leur parent",
+                          " elements: the others keep their parent's B"));
     }
 
     std::vector<KeyHelp> keys() const override {
@@ -113,6 +156,14 @@ class SubdivisionDemo : public Demo {
     }
 
   private:
+    // Continues the running pass for at most `seconds`; shows the new values either way.
+    void finishSlice(App& app, double seconds) {
+        const size_t rows = pipeline_->adaptivePassRows();
+        if (pipeline_->continueAdaptivePass(seconds)) regathered_ += stopped_ ? stoppedAt_ : rows;
+        showRadiosity(*renderer_, pipeline_->mesh(), pipeline_->solver().radiosity());
+        app.animate(pipeline_->adaptivePassRunning());
+    }
+
     void upload() {
         renderer_ = std::make_unique<SceneRenderer>(pipeline_->mesh());
         showRadiosity(*renderer_, pipeline_->mesh(), pipeline_->solver().radiosity());
@@ -124,7 +175,9 @@ class SubdivisionDemo : public Demo {
     SceneStyle style_;
     double threshold_ = 0.45;
     int passes_ = 0;
-    size_t lastSplit_ = 0, uniformElements_ = 0;
+    size_t lastSplit_ = 0, coarseElements_ = 0, regathered_ = 0, stoppedAt_ = 0;
+    int coarseShots_ = 0;
+    bool stopped_ = false;
 };
 
 } // namespace

@@ -120,15 +120,30 @@ class ScenesDemo : public Demo {
         o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver.iterations()) +
                 app.tr(", énergie non émise ", ", unshot energy ") +
                 app.number(100 * solver.measure(), 3) + " %" + state);
-        const std::string drawn = std::to_string(renderer_->lastDraw().triangles),
+        // What each part of the display leaves out, counted separately: back faces and what is
+        // out of view, then the blocks of the level of detail (none where every element spans
+        // more than lodPixels, as in a small example at a small size).
+        const auto& last = renderer_->lastDraw();
+        const std::string drawn = std::to_string(last.triangles),
                           all = std::to_string(renderer_->triangleCount());
-        o.note(style_.lodPixels > 0
-                   ? app.tr("niveau de détail : " + drawn + " triangles dessinés sur " + all +
-                                " (d : tous les éléments)",
-                            "level of detail: " + drawn + " of " + all +
-                                " triangles drawn (d: every element)")
-                   : app.tr("tous les éléments : " + all + " triangles (d : niveau de détail)",
-                            "every element: " + all + " triangles (d: level of detail)"));
+        if (style_.lodPixels > 0) {
+            o.note(app.tr("triangles dessinés : " + drawn + " sur " + all +
+                              " ; laissés de côté (dos, hors champ) : " +
+                              std::to_string(last.culledElements) + " éléments",
+                          "triangles drawn: " + drawn + " of " + all +
+                              "; left out (back faces, out of view): " +
+                              std::to_string(last.culledElements) + " elements"));
+            o.note(app.tr("niveau de détail : " + std::to_string(last.mergedElements) +
+                              " éléments fondus en " + std::to_string(last.coarseBlocks) +
+                              " blocs (d : tous les éléments)",
+                          "level of detail: " + std::to_string(last.mergedElements) +
+                              " elements merged into " + std::to_string(last.coarseBlocks) +
+                              " blocks (d: every element)"));
+        } else {
+            o.note(app.tr("niveau de détail coupé : les " + all +
+                              " triangles envoyés (d : le remettre)",
+                          "level of detail off: all " + all + " triangles sent (d: turn it on)"));
+        }
         o.note(ambient_ ? app.tr("avec le terme ambiant (a : sans)",
                                  "with the ambient term (a: without)")
                         : app.tr("sans terme ambiant (a : avec)", "no ambient term (a: with it)"));

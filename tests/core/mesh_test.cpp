@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -126,4 +127,40 @@ TEST(Mesh, TrianglesAreCutIntoPatchesEvenWhenTheCutsDoNotDivide) {
     }
     EXPECT_NEAR(total, 4.5, 1e-12);
     EXPECT_EQ(sizes, (std::multiset<size_t>{1, 1, 1, 3, 3, 4, 4, 4, 4}));
+}
+
+TEST(Mesh, TheRedWallsTwoTrianglesAreMeshedAsOneGridOfQuads) {
+    // The Cornell red wall is a quad 1.6 mm out of plane, split into two triangles when read;
+    // two triangular grids would meet along the diagonal in slivers. Meshed as the one convex
+    // quad they make: every element has four corners, none is a sliver (its sides differ by less
+    // than the wall's own 559 / 549 ratio allows with whole cuts: at most 1.5 : 1 here), and the
+    // areas still add up to the two triangles' (the bilinear grid is within 1.6 mm of their
+    // planes, so to 1e-4 relative).
+    Scene s = cornellBox();
+    int wall = -1;
+    for (size_t i = 0; i < s.surfaces.size(); ++i)
+        if (s.surfaces[i].name == "left_wall") wall = int(i);
+    ASSERT_GE(wall, 0);
+    ASSERT_EQ(s.surfaces[size_t(wall)].polygons.size(), 2u); // still two triangles in the scene
+    double wallArea = 0;
+    for (const Polygon& p : s.surfaces[size_t(wall)].polygons) wallArea += p.area;
+    for (double size : {110.0, 55.0, 28.0}) {
+        Mesh m = meshScene(s, {2 * size, size});
+        double area = 0;
+        int count = 0;
+        for (const Element& e : m.elements) {
+            if (e.surface != wall) continue;
+            ++count, area += e.area;
+            ASSERT_EQ(e.cornerCount, 4) << size;
+            double shortest = 1e300, longest = 0;
+            for (int k = 0; k < 4; ++k) {
+                double l = glm::length(m.vertices[size_t(e.corners[size_t((k + 1) % 4)])] -
+                                       m.vertices[size_t(e.corners[size_t(k)])]);
+                shortest = std::min(shortest, l), longest = std::max(longest, l);
+            }
+            EXPECT_LT(longest / shortest, 1.5) << size;
+        }
+        EXPECT_GT(count, 0);
+        EXPECT_NEAR(area, wallArea, 1e-4 * wallArea) << size;
+    }
 }

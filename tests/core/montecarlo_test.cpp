@@ -5,6 +5,7 @@
 
 #include "core/base/error.h"
 #include "core/formfactors/formfactor_analytic.h"
+#include "core/formfactors/lambert.h"
 #include "core/scene/builtin_scenes.h"
 #include "support/polygon.h"
 
@@ -48,6 +49,31 @@ TEST(MonteCarlo, MatchesC11AndC14WithinThreeStandardErrors) {
     EXPECT_NEAR(f21.value, formFactorC14(1, 1, 2), 3 * f21.standardError);
     EXPECT_NEAR(2 * f12.value, 1 * f21.value,
                 3 * std::hypot(2 * f12.standardError, f21.standardError));
+}
+
+TEST(MonteCarlo, PointToAreaMatchesLambertAndSeesOcclusion) {
+    // From the centre of the bottom unit square to the top one a unit above: Lambert's contour
+    // formula is exact without occlusion; within 3 standard errors (seeded, reproducible).
+    MonteCarloOptions o;
+    o.rays = 400000;
+    o.seed = 5;
+    auto two = polygonsOf(twoSquares());
+    const point3 at = two[0].centroid;
+    const double exact = pointToPolygon(at, two[0].normal, two[1].vertices);
+    MonteCarloEstimate e = monteCarloPointToArea(at, two[0].normal, 1, two, o);
+    EXPECT_NEAR(e.value, exact, 3 * e.standardError);
+    EXPECT_NEAR(e.standardError, std::sqrt(exact * (1 - exact) / double(o.rays)), 1e-5);
+    // A small plate just above the point hides the cone it subtends: its own factor from the
+    // point (Lambert again, exact) is what the top square loses.
+    std::vector<Polygon> scene = two;
+    scene.push_back(polygon({{at.x - 0.05, at.y - 0.05, 0.2},
+                             {at.x - 0.05, at.y + 0.05, 0.2},
+                             {at.x + 0.05, at.y + 0.05, 0.2},
+                             {at.x + 0.05, at.y - 0.05, 0.2}})); // faces down, towards the point
+    const double hidden = pointToPolygon(at, two[0].normal, scene[2].vertices);
+    e = monteCarloPointToArea(at, two[0].normal, 1, scene, o);
+    ASSERT_GT(hidden, 0.1 * exact); // a plate that matters
+    EXPECT_NEAR(e.value, exact - hidden, 3 * e.standardError);
 }
 
 TEST(MonteCarlo, OcclusionAndBackFaces) {

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace rad;
 using namespace radtest;
@@ -219,6 +220,56 @@ TEST(Pipeline, AStageAtATimeIsTheWholeRun) {
     ASSERT_EQ(p.mesh().elements.size(), whole.pipeline->mesh().elements.size());
     EXPECT_EQ(p.solver().iterations(), whole.pipeline->solver().iterations());
     EXPECT_EQ(p.solver().radiosity(), whole.pipeline->solver().radiosity());
+}
+
+TEST(Pipeline, AnAdaptivePassInSlicesIsTheWholePass) {
+    // A window runs a pass a slice per frame (beginAdaptivePass, continueAdaptivePass): the same
+    // arithmetic in the same order as adaptivePass, so the same mesh and the same radiosities,
+    // bit for bit.
+    const CubeRun whole = runCube(SolveMethod::progressive);
+    const PipelineOptions o = cubeOptions(SolveMethod::progressive);
+    SolvePipeline p(emittingFloorCube(), o,
+                    [](const Mesh& m) { return std::make_unique<ExactRow>(m); });
+    p.start();
+    p.solve();
+    for (int pass = 0; pass < o.adaptivePasses; ++pass) {
+        const PassRecord record = p.beginAdaptivePass(*o.adaptive);
+        ASSERT_GT(record.split, 0u);
+        EXPECT_TRUE(p.adaptivePassRunning());
+        EXPECT_EQ(p.adaptivePassRowsDone(), 0u);
+        int slices = 0;
+        while (!p.continueAdaptivePass(0)) { // no time at all: a few rows, or one shot, a call
+            ASSERT_LE(p.adaptivePassRowsDone(), p.adaptivePassRows());
+            ASSERT_LT(++slices, 100000);
+        }
+        EXPECT_GT(slices, 1); // it did come back between slices
+        EXPECT_FALSE(p.adaptivePassRunning());
+    }
+    ASSERT_EQ(p.mesh().elements.size(), whole.pipeline->mesh().elements.size());
+    EXPECT_EQ(p.solver().iterations(), whole.pipeline->solver().iterations());
+    EXPECT_EQ(p.solver().radiosity(), whole.pipeline->solver().radiosity());
+}
+
+TEST(Pipeline, AStoppedPassKeepsTheParentsRadiosity) {
+    // Esc during a pass: the new elements not yet gathered keep what they inherited (their
+    // parent's B), the solution stays finite and the pass ends.
+    const PipelineOptions o = cubeOptions(SolveMethod::progressive);
+    SolvePipeline p(emittingFloorCube(), o,
+                    [](const Mesh& m) { return std::make_unique<ExactRow>(m); });
+    p.start();
+    p.solve();
+    const std::vector<Radiosity> before = p.solver().radiosity();
+    ASSERT_GT(p.beginAdaptivePass(*o.adaptive).split, 0u);
+    // The inherited values, before any row: every element has its parent's B.
+    const std::vector<Radiosity> inherited = p.solver().radiosity();
+    p.stopAdaptivePass();
+    EXPECT_EQ(p.solver().refineRowsLeft(), 0u);
+    while (!p.continueAdaptivePass(60)) {
+    }
+    EXPECT_FALSE(p.adaptivePassRunning());
+    for (size_t e = 0; e < before.size(); ++e) // kept indices: the parent's value or itself
+        EXPECT_EQ(inherited[e], before[e]) << e;
+    for (const Radiosity& b : p.solver().radiosity()) EXPECT_TRUE(std::isfinite(b.r) && b.r >= 0);
 }
 
 TEST(Pipeline, RefusesAFullMatrixTooLargeBeforeAnyRow) {

@@ -46,9 +46,10 @@ uint64_t rowSeed(uint64_t seed, const Polygon& shooter) {
 }
 
 // Casts the rays of one shooter; counts[j] = rays whose first hit is the front of receiver j.
+// With `fromPoint`, every ray leaves that point of the shooter's plane (a differential area).
 void castRays(const Polygon& shooter, const std::vector<Polygon>& scene,
               const std::vector<char>& ignore, const MonteCarloOptions& options,
-              std::vector<long long>& counts) {
+              std::vector<long long>& counts, const point3* fromPoint = nullptr) {
     if (options.rays < 1) throw InputError("Monte Carlo needs at least one ray per row");
     counts.assign(scene.size(), 0);
     std::mt19937_64 rng(rowSeed(options.seed, shooter));
@@ -62,7 +63,7 @@ void castRays(const Polygon& shooter, const std::vector<Polygon>& scene,
     for (long long r = 0; r < options.rays; ++r) {
         // A uniform point of the patch and a cosine-distributed direction (Malley's method).
         double u1 = uniform(rng), u2 = uniform(rng), u3 = uniform(rng);
-        point3 o = uniformPointOn(shooter, u1, u2, u3);
+        point3 o = fromPoint ? *fromPoint : uniformPointOn(shooter, u1, u2, u3);
         double a = uniform(rng), phi = 2 * pi * uniform(rng), s = std::sqrt(a);
         vec3 d =
             s * std::cos(phi) * frame.u + s * std::sin(phi) * frame.v + std::sqrt(1 - a) * frame.n;
@@ -82,6 +83,29 @@ MonteCarloEstimate monteCarloAreaToArea(const Polygon& from, int fromIndex, int 
     if (fromIndex >= 0 && size_t(fromIndex) < scene.size()) ignore[size_t(fromIndex)] = 1;
     std::vector<long long> counts;
     castRays(from, scene, ignore, options, counts);
+    MonteCarloEstimate e;
+    e.rays = options.rays;
+    e.value = double(counts[size_t(to)]) / double(options.rays);
+    e.standardError = std::sqrt(e.value * (1 - e.value) / double(options.rays));
+    return e;
+}
+
+MonteCarloEstimate monteCarloPointToArea(const point3& at, const vec3& normal, int to,
+                                         const std::vector<Polygon>& scene,
+                                         const MonteCarloOptions& options) {
+    // A tiny square about the point stands for dA: it seeds the generator and gives the frame;
+    // every ray leaves the point itself.
+    TangentFrame frame = tangentFrame(at, normal);
+    const double half = 1e-6;
+    Polygon dA; // counter-clockwise about the normal (u x v = n)
+    dA.vertices = {at - half * frame.u - half * frame.v, at + half * frame.u - half * frame.v,
+                   at + half * frame.u + half * frame.v, at - half * frame.u + half * frame.v};
+    dA.init();
+    dA.normal = normal;
+    dA.centroid = at;
+    std::vector<char> ignore(scene.size(), 0);
+    std::vector<long long> counts;
+    castRays(dA, scene, ignore, options, counts, &at);
     MonteCarloEstimate e;
     e.rays = options.rays;
     e.value = double(counts[size_t(to)]) / double(options.rays);

@@ -35,6 +35,14 @@ MonteCarloEstimate monteCarloAreaToArea(const Polygon& from, int fromIndex, int 
                                         const std::vector<Polygon>& scene,
                                         const MonteCarloOptions& options = {});
 
+// F(dA -> scene[to]) from the differential area at `at` facing the unit `normal`, with occlusion
+// by every polygon of `scene`: cosine-distributed rays from the point, the fraction whose first
+// hit is the front of scene[to]. What one hemicube at `at` estimates, with the ray count's error
+// instead of the cells' aliasing.
+MonteCarloEstimate monteCarloPointToArea(const point3& at, const vec3& normal, int to,
+                                         const std::vector<Polygon>& scene,
+                                         const MonteCarloOptions& options = {});
+
 // The Monte-Carlo row: one batch of rays per shooter; the receivers are also the occluders.
 // The shooter's own receivers (skipReceivers) are neither hit nor counted. Shooter::samples is
 // not used (the estimate is area-to-area).

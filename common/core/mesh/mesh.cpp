@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <tuple>
 
 namespace rad {
@@ -103,6 +104,27 @@ std::vector<std::array<int, 4>> conformingCuts(const std::vector<const Polygon*>
         for (size_t k = 0; k < std::min<size_t>(4, polys[i]->vertices.size()); ++k)
             cuts[i][k] = shared[edgeKey(*polys[i], k)];
     return cuts;
+}
+
+// Two triangles that share an edge and together make a convex quadrilateral (a slightly
+// non-planar quad that Scene::addSurface split, as the Cornell box's red wall), as that
+// quadrilateral, counter-clockwise like them; nothing otherwise. Meshed whole, it is a grid of
+// well-shaped quads, where two triangular grids would meet along the diagonal in slivers.
+std::optional<Polygon> joinedQuad(const Polygon& a, const Polygon& b, double quantum) {
+    if (a.vertices.size() != 3 || b.vertices.size() != 3) return std::nullopt;
+    const auto& u = a.vertices;
+    const auto& w = b.vertices;
+    for (size_t k = 0; k < 3; ++k) // the edge u[k] -> u[k + 1], which b runs the other way
+        for (size_t m = 0; m < 3; ++m)
+            if (keyOf(w[m], quantum) == keyOf(u[(k + 1) % 3], quantum) &&
+                keyOf(w[(m + 1) % 3], quantum) == keyOf(u[k], quantum)) {
+                Polygon quad;
+                quad.vertices = {u[k], w[(m + 2) % 3], u[(k + 1) % 3], u[(k + 2) % 3]};
+                quad.init();
+                if (!quad.isConvex()) return std::nullopt;
+                return quad;
+            }
+    return std::nullopt;
 }
 
 struct Builder {
@@ -218,12 +240,18 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
         for (auto& [r, group] : pieces) planes.push_back(group);
         for (auto& group : planes) {
             const int plane = nextPlane++; // unique over the whole mesh
+            // Each polygon's index in the surface; a joined quad takes its first triangle's.
+            std::vector<int> source;
+            for (const Polygon* p : group) source.push_back(int(p - surf.polygons.data()));
+            std::optional<Polygon> joined;
+            if (group.size() == 2) joined = joinedQuad(*group[0], *group[1], quantum);
+            if (joined) group = {&*joined}, source.resize(1);
             auto cuts = conformingCuts(group, elementSize, quantum);
             for (size_t gi = 0; gi < group.size(); ++gi)
                 meshed += elementsOf(group[gi]->vertices.size(), cuts[gi][0], cuts[gi][1]);
             checkElementCount(meshed, options, "the mesh");
             for (size_t gi = 0; gi < group.size(); ++gi) {
-                b.polygon = int(group[gi] - surf.polygons.data());
+                b.polygon = source[gi];
                 const auto& v = group[gi]->vertices;
                 if (v.size() == 4) {
                     int nu = cuts[gi][0], nv = cuts[gi][1];

@@ -106,6 +106,46 @@ PassRecord SolvePipeline::adaptivePass(const AdaptiveOptions& adaptive,
     return record;
 }
 
+PassRecord SolvePipeline::beginAdaptivePass(const AdaptiveOptions& adaptive) {
+    Stopwatch clock;
+    const Refinement refinement = subdivide(mesh_, solver_->radiosity(), adaptive);
+    const PassRecord record{++passesTried_, refinement.split, mesh_.elements.size()};
+    if (refinement.split > 0) {
+        stats_.passes.push_back(record);
+        std::unique_ptr<FormFactorRow> rows = makeRows_(mesh_);
+        solver_->beginRefine(refinement, *rows);
+        rows_ = std::move(rows);
+        passRunning_ = true;
+        passRows_ = refinement.changed.size();
+    }
+    stats_.adaptiveSeconds += clock.seconds();
+    return record;
+}
+
+bool SolvePipeline::continueAdaptivePass(double seconds) {
+    // Every call does some work (a few rows, or one shot), however short `seconds`
+    if (!passRunning_) return true;
+    const Stopwatch clock;
+    if (solver_->refineRowsLeft() > 0) {
+        while (solver_->refineStep(4) > 0 && clock.seconds() < seconds) {
+        }
+        stats_.adaptiveSeconds += clock.seconds();
+        if (solver_->refineRowsLeft() > 0) return false;
+    }
+    const Stopwatch solving;
+    bool more = true, first = true;
+    while (more && !solver_->converged() && (first || clock.seconds() < seconds))
+        more = solver_->step(), first = false;
+    stats_.solveSeconds += solving.seconds();
+    if (more && !solver_->converged()) return false;
+    passRunning_ = false;
+    return true;
+}
+
+void SolvePipeline::stopAdaptivePass() {
+    solver_->stopRefine();
+}
+
 void SolvePipeline::run(const ProgressCallback& progress, const PassCallback& passDone) {
     start(progress);
     solve(progress);

@@ -93,6 +93,19 @@ class SolvePipeline {
     PassRecord adaptivePass(const AdaptiveOptions& adaptive, const ProgressCallback& progress = {},
                             const PassCallback& passDone = {});
 
+    // adaptivePass a slice at a time, for a window that keeps drawing: beginAdaptivePass splits
+    // and makes the rows of the refined mesh (when it split nothing, the pass is over);
+    // continueAdaptivePass gathers the new elements, then solves, for at most `seconds`, and
+    // returns true once the pass is finished; stopAdaptivePass ends it at once (the elements not
+    // yet gathered keep their parent's radiosity; the solve still runs at the next continue).
+    PassRecord beginAdaptivePass(const AdaptiveOptions& adaptive);
+    bool continueAdaptivePass(double seconds);
+    void stopAdaptivePass();
+    bool adaptivePassRunning() const { return passRunning_; }
+    // The pass begun: its rows (one per new element) gathered so far and in all.
+    size_t adaptivePassRowsDone() const { return passRows_ - solver_->refineRowsLeft(); }
+    size_t adaptivePassRows() const { return passRows_; }
+
     const Mesh& mesh() const { return mesh_; }
     bool started() const { return solver_ != nullptr; }
     Solver& solver() { return *solver_; } // after start()
@@ -109,6 +122,8 @@ class SolvePipeline {
     std::unique_ptr<Solver> solver_;
     PipelineStats stats_;
     int passesTried_ = 0; // adaptive passes so far, whether they split or not
+    bool passRunning_ = false;
+    size_t passRows_ = 0;
 };
 
 } // namespace rad

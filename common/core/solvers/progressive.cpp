@@ -205,6 +205,14 @@ EnergyBalance ProgressiveSolver::energy() const {
 
 void ProgressiveSolver::refine(const Refinement& refinement, FormFactorRow& rows,
                                const ProgressCallback& progress) {
+    beginRefine(refinement, rows);
+    const size_t total = pending_.size();
+    while (refineStep(16) > 0)
+        if (progress) progress({"regather", pendingDone_, total, unshotFraction()});
+    if (progress && total > 0) progress({"regather", total, total, unshotFraction()});
+}
+
+void ProgressiveSolver::beginRefine(const Refinement& refinement, FormFactorRow& rows) {
     rows_ = &rows;
     const size_t n = mesh_.elements.size();
     if (rows.receiverCount() != n)
@@ -217,20 +225,25 @@ void ProgressiveSolver::refine(const Refinement& refinement, FormFactorRow& rows
         const int parent = refinement.parentOf[j];
         if (parent != int(j)) B_[j] = B_[size_t(parent)], dB_[j] = dB_[size_t(parent)];
     }
+    pending_ = refinement.changed;
+    pendingDone_ = 0;
+}
+
+size_t ProgressiveSolver::refineStep(size_t count) {
     // Each new element gathers from the patches: B_e = E_e + rho_e sum_p F_ep Bshot_p
-    std::vector<double> row;
-    size_t done = 0;
-    for (int e : refinement.changed) {
+    const size_t n = mesh_.elements.size();
+    for (size_t k = 0; k < count && pendingDone_ < pending_.size(); ++k) {
+        const int e = pending_[pendingDone_++];
         const Element& el = mesh_.elements[size_t(e)];
         Shooter shooter{mesh_.elementPolygon(e), options_.samples, {e}, {}};
-        rows.computeRow(shooter, row);
+        rows_->computeRow(shooter, row_);
         Rgb gathered{0, 0, 0};
         for (size_t j = 0; j < n; ++j)
-            if (row[j] != 0) gathered += row[j] * shotB_[size_t(mesh_.elements[j].patch)];
+            if (row_[j] != 0) gathered += row_[j] * shotB_[size_t(mesh_.elements[j].patch)];
         B_[size_t(e)] = mesh_.emission(el) + mesh_.rho(el) * gathered;
-        if (progress && ((++done & 15) == 0 || done == refinement.changed.size()))
-            progress({"regather", done, refinement.changed.size(), unshotFraction()});
     }
+    if (pendingDone_ == pending_.size()) stopRefine();
+    return refineRowsLeft();
 }
 
 } // namespace rad

@@ -77,6 +77,11 @@ class ProgressiveSolver : public Solver {
     // (B_e = E_e + rho_e sum_p F_ep Bshot_p). `rows` is the source for the refined mesh.
     void refine(const Refinement& refinement, FormFactorRow& rows,
                 const ProgressCallback& progress = {}) override;
+    // The same in pieces: one row per new element, `count` at a time (core/solvers/solver.h).
+    void beginRefine(const Refinement& refinement, FormFactorRow& rows) override;
+    size_t refineStep(size_t count) override;
+    size_t refineRowsLeft() const override { return pending_.size() - pendingDone_; }
+    void stopRefine() override { pending_.clear(), pendingDone_ = 0; }
 
   private:
     std::vector<SamplePoint> shootingPoints(int p) const; // where patch p's unshot energy is
@@ -90,6 +95,8 @@ class ProgressiveSolver : public Solver {
     int lastSequential_ = -1;
     BoundedHistory<ShotRecord> history_; // at most BoundedHistory::maxRecords lines
     std::vector<double> row_;
+    std::vector<int> pending_; // elements of the refinement still to gather, from pendingDone_
+    size_t pendingDone_ = 0;
 };
 
 } // namespace rad

@@ -103,4 +103,23 @@ EnergyBalance RadiositySystem::energy(const std::vector<Radiosity>& B) const {
     return e;
 }
 
+FormFactorChecks checkFormFactors(const RadiositySystem& system) {
+    FormFactorChecks c;
+    const size_t n = system.size();
+    std::vector<double> gaps;
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = 0; j < n; ++j) {
+            const double f = system.formFactor(i, j);
+            c.meanRowSum += f / double(n);
+            if (i == j) c.largestSelf = std::max(c.largestSelf, f);
+            const double a = system.area(i) * f, b = system.area(j) * system.formFactor(j, i);
+            if (j > i && std::max(a, b) > 0) gaps.push_back(std::abs(a - b) / std::max(a, b));
+        }
+    if (!gaps.empty()) {
+        std::nth_element(gaps.begin(), gaps.begin() + long(gaps.size() / 2), gaps.end());
+        c.medianReciprocity = gaps[gaps.size() / 2];
+    }
+    return c;
+}
+
 } // namespace rad

@@ -73,4 +73,14 @@ class RadiositySystem {
     double squareMetresPerUnit_ = 1;
 };
 
+// What the course says of F, measured on an assembled matrix: the rows sum to at most 1 (to 1
+// in a closed scene), F_ii = 0 for a plane element, and reciprocity A_i F_ij = A_j F_ji.
+struct FormFactorChecks {
+    double meanRowSum = 0;        // mean over i of sum_j F_ij
+    double largestSelf = 0;       // the largest F_ii
+    double medianReciprocity = 0; // median over pairs i < j seen either way of
+                                  // |A_i F_ij - A_j F_ji| / max(A_i F_ij, A_j F_ji)
+};
+FormFactorChecks checkFormFactors(const RadiositySystem& system);
+
 } // namespace rad

@@ -47,6 +47,17 @@ class Solver {
     // solution on the refined mesh; `rows` has one receiver per element of it.
     virtual void refine(const Refinement& refinement, FormFactorRow& rows,
                         const ProgressCallback& progress = {}) = 0;
+    // refine() a piece at a time, for a window that keeps drawing (SolvePipeline's
+    // beginAdaptivePass): beginRefine does everything but the rows still to compute,
+    // refineStep(count) computes up to `count` of them and returns how many remain, stopRefine
+    // gives up the rest (their elements keep the radiosity inherited from their parent). By
+    // default beginRefine is the whole refine() and nothing remains.
+    virtual void beginRefine(const Refinement& refinement, FormFactorRow& rows) {
+        refine(refinement, rows);
+    }
+    virtual size_t refineStep(size_t /*count*/) { return 0; }
+    virtual size_t refineRowsLeft() const { return 0; }
+    virtual void stopRefine() {}
 };
 
 } // namespace rad

@@ -116,6 +116,9 @@ class Demo {
     virtual void draw(App& app) = 0;                         // the picture, cleared beforehand
     virtual void overlay(App&, Overlay&) {}                  // formulas and live values
     virtual std::vector<KeyHelp> keys() const { return {}; } // its own keys, for the help
+    // Esc while long work runs in slices between frames: stop it (keeping what is done) and
+    // return true; Esc quits only when this returns false.
+    virtual bool cancel(App&) { return false; }
 };
 
 // A bounded setting changed by a key (+ / - doubling a resolution, a step of a height): `value`

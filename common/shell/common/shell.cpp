@@ -246,8 +246,10 @@ ShellAction Shell::key(int k) {
     case 'l':
         language_ = language_ == Language::fr ? Language::en : Language::fr;
         return ShellAction::none;
-    case 'q':
     case key::escape:
+        if (demo_->cancel(*this)) return ShellAction::none; // long work stopped, not the program
+        return ShellAction::quit;
+    case 'q':
         return ShellAction::quit;
     default:
         keyUnused_ = !demo_->key(*this, k);
