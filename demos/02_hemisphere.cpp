@@ -93,10 +93,21 @@ class HemisphereDemo : public Demo {
                     if (glm::dot(q, q) > 1) continue;
                     bool covered = insideConvex(projection_.onDisk, q);
                     double x0 = -1 + a * c, y0 = -1 + b * c, e = grid_ <= 64 ? c * 0.06 : 0;
-                    paint.quad(world({x0 + e, y0 + e, 0.002}), world({x0 + c - e, y0 + e, 0.002}),
-                               world({x0 + c - e, y0 + c - e, 0.002}),
-                               world({x0 + e, y0 + c - e, 0.002}),
-                               covered ? jColour : Rgba(0.35f, 0.4f, 0.5f));
+                    // The cell, cut at the disk's edge where it reaches past it.
+                    std::vector<point3> cell{{x0 + e, y0 + e, 0.002},
+                                             {x0 + c - e, y0 + e, 0.002},
+                                             {x0 + c - e, y0 + c - e, 0.002},
+                                             {x0 + e, y0 + c - e, 0.002}};
+                    if (std::abs(x0 + c / 2) + c / 2 > 0.7 || std::abs(y0 + c / 2) + c / 2 > 0.7)
+                        for (int k = 0; k < n && cell.size() >= 3; ++k) {
+                            vec3 p{std::cos(2 * pi * k / n), std::sin(2 * pi * k / n), 0},
+                                q{std::cos(2 * pi * (k + 1) / n), std::sin(2 * pi * (k + 1) / n),
+                                  0};
+                            cell = clipToHalfSpace(cell, p, glm::cross(vec3(0, 0, 1), q - p));
+                        }
+                    if (cell.size() < 3) continue;
+                    for (point3& v : cell) v = world(v);
+                    paint.polygon(cell, covered ? jColour : Rgba(0.35f, 0.4f, 0.5f));
                 }
         }
         paint.polygon(j_.vertices, jColour.withAlpha(0.9f));
@@ -148,9 +159,11 @@ class HemisphereDemo : public Demo {
     void overlay(App& app, Overlay& o) override {
         o.formula(app.tr("F(dAᵢ→Aⱼ) = aire de la projection sur le disque / π",
                          "F(dAᵢ→Aⱼ) = area of the projection on the disk / π"));
-        o.value(app.tr("aire projetée / π = ", "projected area / π = ") +
-                app.number(projection_.formFactor, 5) +
-                app.tr("    exact (Lambert) : ", "    exact (Lambert): ") + app.number(exact_, 5));
+        if (stage_ >= 1) // the projection on the disk is the answer: shown once it is drawn
+            o.value(app.tr("aire projetée / π = ", "projected area / π = ") +
+                    app.number(projection_.formFactor, 5) +
+                    app.tr("    exact (Lambert) : ", "    exact (Lambert): ") +
+                    app.number(exact_, 5));
         if (stage_ == 2)
             o.value(app.tr("grille ", "grid ") + std::to_string(grid_) + "×" +
                     std::to_string(grid_) + app.tr(" : estimation ", ": estimate ") +

@@ -7,7 +7,8 @@
 // half side faces, cut into identical square cells. Each cell p carries its delta form factor
 //     ΔFp = cos θi cos θp / (π r²) · ΔA
 // which, for a unit hemicube and a cell centre (x, y, z), is ΔA / (π (x² + y² + 1)²) on the top
-// and z ΔA / (π (y² + z² + 1)²) on a side. The colours show them (log scale, see the legend):
+// and z ΔA / (π (y² + z² + 1)²) on the sides x = ±1, z ΔA / (π (x² + z² + 1)²) on the sides
+// y = ±1. The colours show them (log scale, see the legend):
 // largest straight above dAi, smallest near the horizon. Together they add up to 1: the sum of
 // the course's cell-centre values approaches 1 as the cells shrink, the exact cell integrals
 // give 1 at any resolution; the overlay shows both, and each face's share.
@@ -70,9 +71,11 @@ class HemicubeCellsDemo : public Demo {
         drawHemicubeCells(paint, cube, frame_, view, [&](HemicubeFace f, int i, int j) {
             return Rgba(scaleColour(scale_.position(cube.cellDelta(f, i, j))));
         });
+        // dAi, at the centre of the base: inside the folded cube the faces hide it (drawn over
+        // them it would seem to lie on the front face); unfolded, on the top face.
+        paint.point(frame_.origin + frame_.n * (unfolded_ ? 0.01 : 0.0), Rgba(1, 1, 1), 10);
         paint.flush();
         paint.arrow(frame_.origin, frame_.toWorld({0, 0, unfolded_ ? 0.8 : 1.5}), Rgba(1, 1, 1), 3);
-        paint.point(frame_.origin, Rgba(1, 1, 1), 10);
         paint.flush({false, false});
         app.label(frame_.toWorld({0.15, 0.15, unfolded_ ? 0.9 : 1.6}), "n", Rgba(1, 1, 1), 32);
         // The legend, at the right.
@@ -91,8 +94,10 @@ class HemicubeCellsDemo : public Demo {
         const Hemicube& cube = exactTable_ ? exact_ : centre_;
         o.formula(
             app.tr("dessus : ΔF = ΔA / (π (x² + y² + 1)²)", "top: ΔF = ΔA / (π (x² + y² + 1)²)"));
-        o.formula(app.tr("côtés : ΔF = z ΔA / (π (y² + z² + 1)²)",
-                         "sides: ΔF = z ΔA / (π (y² + z² + 1)²)"));
+        o.formula(app.tr("côtés ±u (x = ±1) : ΔF = z ΔA / (π (y² + z² + 1)²)",
+                         "sides ±u (x = ±1): ΔF = z ΔA / (π (y² + z² + 1)²)"));
+        o.formula(app.tr("côtés ±v (y = ±1) : ΔF = z ΔA / (π (x² + z² + 1)²)",
+                         "sides ±v (y = ±1): ΔF = z ΔA / (π (x² + z² + 1)²)"));
         o.value(app.tr("résolution R = ", "resolution R = ") + std::to_string(resolution_) + "  (" +
                 std::to_string(resolution_ * resolution_ * 3) + app.tr(" cellules)", " cells)"));
         o.value(app.tr("Σ ΔF, valeurs au centre des cellules = ", "Σ ΔF, cell-centre values = ") +

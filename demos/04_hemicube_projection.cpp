@@ -79,11 +79,15 @@ class HemicubeProjectionDemo : public Demo {
         paint.polygon(j_.vertices, jColour.withAlpha(0.85f));
         paint.flush();
         paint.outline(j_.vertices, white, 2);
+        paint.flush();
+        // dAi and its rays to j's corners, seen through the folded cube's faces (inside it they
+        // would be hidden): where a ray crosses a face is where j's corner lands.
         for (const point3& v : j_.vertices)
             paint.line(frame_.origin, v, white.withAlpha(0.5f), 1.5);
         paint.point(frame_.origin, white, 10);
-        paint.flush();
+        paint.flush({false, false});
         app.label(j_.vertices[2] + vec3(0.1, 0.08, 0), "j", white, 44);
+        app.label(frame_.origin + frame_.u * 0.35 - frame_.v * 0.35, "dAᵢ", white, 32);
         // The error against R, on log axes.
         double s = app.uiScale();
         paint.begin2D(app.width(), app.height());

@@ -4,16 +4,16 @@
 // nextShooter, ambient, displayRadiosity).
 //
 // No matrix: one row of form factors at a time, computed when it is used. Two arrays, B (the
-// radiosity so far) and ΔB (received but not yet shot), both start at E. Each `space` is one
-// shot: the patch p with the most unshot energy ΔB·A (outlined in pink, its bar pink in the chart
-// at the bottom) computes its row Fₚⱼ with one hemicube (then outlined in yellow, its hemicube
-// drawn at its centre; top right, what each cell of that hemicube sees) and gives every
-// element j its share
+// radiosity so far) and ΔB (received but not yet shot), both start at E; the bars at the bottom
+// show both per patch ((B − E)·A, ΔB·A). Each `space` is one shot: the patch p with the most
+// ΔB·A (pink) computes its row Fₚⱼ with one hemicube (then yellow, its hemicube drawn at its
+// centre; top right, what its cells see) and gives every element j its share
 //     ΔR = ρⱼ ΔBₚ Fₚⱼ Aₚ / Aⱼ ;   ΔBⱼ += ΔR ;   Bⱼ += ΔR ;   then ΔBₚ = 0.
 // The first shots light the box directly, the next ones bounce the light. The ambient term
 // (key a) spreads the energy not yet shot evenly over the room, for display only, so the early
 // pictures are not too dark. The plot shows the unshot fraction against the shots; key o
-// restarts in sequential order (patches in turn), slower, its curve kept beside the other.
+// restarts in sequential order (patches in turn), slower, its curve kept beside the other. A
+// patch that receives after shooting shoots again: the overlay counts those repeat shots.
 //
 // Keys: space one shot, t ten shots, a ambient term, o largest-first / sequential order;
 // and the shell's keys (h lists them).
@@ -66,18 +66,17 @@ class ProgressiveDemo : public Demo {
     void step(App&) override { shoot(1); }
 
     bool key(App&, int k) override {
-        if (k == 't') {
+        if (k == 't')
             shoot(10);
-        } else if (k == 'a') {
+        else if (k == 'a')
             ambient_ = !ambient_;
-        } else if (k == 'o') {
+        else if (k == 'o') {
             other_ = curve(); // keep this order's curve to compare
             order_ = order_ == ShootingOrder::LargestUnshot ? ShootingOrder::Sequential
                                                             : ShootingOrder::LargestUnshot;
             restart();
-        } else {
+        } else
             return false;
-        }
         return true;
     }
 
@@ -107,16 +106,15 @@ class ProgressiveDemo : public Demo {
         }
         paint.flush({false, false});
         const double s = app.uiScale(), side = 330 * s, x = app.width() - side - 24 * s;
-        if (shooter_ >= 0) { // what the shooter's hemicube saw, as the unfolded cross
+        if (shooter_ >= 0) // what the shooter's hemicube saw, as the unfolded cross
             items_->draw(x, 24 * s, side, side, app.width(), app.height());
-        }
         paint.begin2D(app.width(), app.height());
         if (shooter_ >= 0) {
             paint.frame(x, 24 * s, side, side, yellow, 2 * s);
             app.text().add(app.tr("l’hémicube de l’émetteur", "the shooter’s hemicube"), x,
                            24 * s + side + 28 * s, 22 * s, Rgba(0.9f, 0.9f, 0.9f));
         }
-        drawBars(app, 24 * s, app.height() - 250 * s, app.width() - 640 * s, 160 * s);
+        drawBars(app, 24 * s, app.height() - 300 * s, app.width() - 640 * s, 210 * s);
         Plot plot;
         plot.title = app.tr("énergie non émise / émise", "unshot / emitted energy");
         plot.xLabel = app.tr("tirs", "shots");
@@ -139,6 +137,8 @@ class ProgressiveDemo : public Demo {
                 std::to_string(mesh_.elements.size()) +
                 app.tr(" éléments reçoivent", " elements receive"));
         o.value(app.tr("tirs : ", "shots: ") + std::to_string(solver_->shots()) +
+                app.tr(" (dont ", " (") + std::to_string(solver_->repeatShots()) +
+                app.tr(" d’un patch qui avait déjà tiré)", " by a patch that had shot before)") +
                 app.tr(", énergie non émise : ", ", unshot energy: ") +
                 app.number(100 * solver_->unshotFraction(), 3) + " %");
         o.note(app.tr(order_ == ShootingOrder::LargestUnshot
@@ -192,28 +192,37 @@ class ProgressiveDemo : public Demo {
         items_->set(image);
     }
 
-    // One bar per patch: its unshot energy ΔB·A (all bands), in its surface's colour, relative
-    // to the largest; the next shooter's bar in pink.
+    // The two arrays, a bar per patch in its surface's colour, each row relative to its largest:
+    // (B − E)·A (received so far), then ΔB·A (not shot yet; the next shooter's bar pink).
     void drawBars(App& app, double x, double y, double w, double h) {
         Painter& paint = app.painter();
         const double s = app.uiScale();
         paint.rect(x, y, w, h, Rgba(0, 0, 0, 0.65f));
-        std::vector<double> unshot(mesh_.patches.size(), 0.0);
-        for (size_t p = 0; p < unshot.size(); ++p) unshot[p] = solver_->patchUnshotPower(int(p));
-        const double largest = *std::max_element(unshot.begin(), unshot.end());
+        const size_t n = mesh_.patches.size();
+        std::vector<double> rows[2];
+        for (size_t p = 0; p < n; ++p)
+            rows[0].push_back(solver_->patchReceivedPower(int(p))),
+                rows[1].push_back(solver_->patchUnshotPower(int(p)));
         const int next = solver_->nextShooter();
-        const double pad = 10 * s, barW = (w - 2 * pad) / double(unshot.size());
-        for (size_t p = 0; p < unshot.size() && largest > 0; ++p) {
-            double bh = (h - 2 * pad - 30 * s) * unshot[p] / largest;
-            Rgb rho = mesh_.surfaceRho[size_t(mesh_.patches[p].surface)];
-            Rgba colour = int(p) == next
-                              ? pink
-                              : Rgba(glm::sqrt(rho / std::max({rho.r, rho.g, rho.b})) * 0.8);
-            paint.rect(x + pad + barW * double(p), y + h - pad - bh, std::max(barW - 1, 1.0), bh,
-                       colour);
+        const double pad = 10 * s, barW = (w - 2 * pad) / double(n), rowH = (h - 2 * pad) / 2;
+        const char* names[2][2] = {
+            {"(B − E)·A : reçu, par patch", "(B − E)·A: received, per patch"},
+            {"ΔB·A : pas encore émis", "ΔB·A: not shot yet"}};
+        for (int r = 0; r < 2; ++r) {
+            const double largest = *std::max_element(rows[r].begin(), rows[r].end()),
+                         base = y + pad + rowH * (r + 1) - 2 * s;
+            for (size_t p = 0; p < n && largest > 0; ++p) {
+                double bh = (rowH - 30 * s) * rows[r][p] / largest;
+                Rgb rho = mesh_.surfaceRho[size_t(mesh_.patches[p].surface)];
+                Rgba colour = r == 1 && int(p) == next
+                                  ? pink
+                                  : Rgba(glm::sqrt(rho / std::max({rho.r, rho.g, rho.b})) * 0.8);
+                paint.rect(x + pad + barW * double(p), base - bh, std::max(barW - 1, 1.0), bh,
+                           colour);
+            }
+            app.text().add(app.tr(names[r][0], names[r][1]), x + pad, y + pad + rowH * r + 20 * s,
+                           22 * s, Rgba(0.9f, 0.9f, 0.9f));
         }
-        app.text().add(app.tr("ΔB·A non émise, par patch", "unshot ΔB·A, per patch"), x + pad,
-                       y + pad + 20 * s, 22 * s, Rgba(0.9f, 0.9f, 0.9f));
     }
 
     std::vector<vec2> curve() const {

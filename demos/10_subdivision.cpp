@@ -15,7 +15,11 @@
 // more. A split element's neighbour left whole has a T-vertex on its edge: Gouraud shading
 // interpolates it along that edge, so no crack shows.
 //
-// Keys: space one subdivision pass, + / - threshold, w mesh overlay, g flat / Gouraud;
+// The course names a second criterion, the form factors: key c compares instead each element's
+// form factor to the light (with occlusion), which gathers the mesh at the shadow edges of the
+// direct light alone.
+//
+// Keys: space one subdivision pass, + / - threshold, c criterion, w mesh overlay, g flat / Gouraud;
 // and the shell's keys (h lists them).
 #include "core/display/camera_matrices.h"
 #include "core/scene/builtin_scenes.h"
@@ -45,6 +49,7 @@ class SubdivisionDemo : public Demo {
         app.camera() = scene_.viewCamera();
         zoom(app.camera(), 1.1);
         threshold_ = 0.45;
+        formFactorCriterion_ = false;
         passes_ = 0;
         lastSplit_ = 0;
         style_.shading = Shading::gouraud;
@@ -71,7 +76,10 @@ class SubdivisionDemo : public Demo {
         AdaptiveOptions options;
         options.threshold = threshold_;
         options.minSize = minSize;
-        lastSplit_ = pipeline_->beginAdaptivePass(options).split;
+        const std::vector<Radiosity> toLight =
+            formFactorCriterion_ ? formFactorsToLight() : std::vector<Radiosity>();
+        lastSplit_ =
+            pipeline_->beginAdaptivePass(options, formFactorCriterion_ ? &toLight : nullptr).split;
         ++passes_;
         stopped_ = false;
         if (lastSplit_ == 0) return;
@@ -94,6 +102,8 @@ class SubdivisionDemo : public Demo {
             setBounded(threshold_, k == '+' ? threshold_ * 1.5 : threshold_ / 1.5, 0.01, 1.0);
         else if (k == 'w')
             style_.wireframe = !style_.wireframe;
+        else if (k == 'c') // used at the next space
+            formFactorCriterion_ = !formFactorCriterion_;
         else if (k == 'g')
             style_.shading = style_.shading == Shading::flat ? Shading::gouraud : Shading::flat;
         else
@@ -107,8 +117,13 @@ class SubdivisionDemo : public Demo {
     }
 
     void overlay(App& app, Overlay& o) override {
-        o.formula(app.tr("diviser i et j voisins si |Bᵢ − Bⱼ| > seuil × max(Bᵢ, Bⱼ)",
-                         "split neighbours i and j if |Bᵢ − Bⱼ| > threshold × max(Bᵢ, Bⱼ)"));
+        if (formFactorCriterion_) // the course's other criterion: what each element sees
+            o.formula(app.tr(
+                "diviser i et j voisins si |F(i→L) − F(j→L)| > seuil × max (L : la lumière)",
+                "split neighbours i and j if |F(i→L) − F(j→L)| > threshold × max (L: the light)"));
+        else
+            o.formula(app.tr("diviser i et j voisins si |Bᵢ − Bⱼ| > seuil × max(Bᵢ, Bⱼ)",
+                             "split neighbours i and j if |Bᵢ − Bⱼ| > threshold × max(Bᵢ, Bⱼ)"));
         o.value(app.tr("seuil = ", "threshold = ") + app.number(threshold_, 3) +
                 app.tr("   passes : ", "   passes: ") + std::to_string(passes_) +
                 (passes_ == 0 ? std::string()
@@ -152,10 +167,29 @@ class SubdivisionDemo : public Demo {
         return {{"espace", "une passe de subdivision", "one subdivision pass"},
                 {"+ / -", "seuil plus grand / plus petit", "larger / smaller threshold"},
                 {"w", "maillage affiché / caché", "show / hide the mesh"},
+                {"c", "critère : radiosité / facteur de forme vers la lumière",
+                 "criterion: radiosity / form factor to the light"},
                 {"g", "plat / Gouraud", "flat / Gouraud"}};
     }
 
   private:
+    // Each element's form factor to the light, with occlusion, from the light's own hemicube
+    // rows by reciprocity: F(e→L) = Σₚ F(p→e) Aₚ / Aₑ over the light's patches p.
+    std::vector<Radiosity> formFactorsToLight() const {
+        const Mesh& mesh = pipeline_->mesh();
+        HemicubeRow rows(mesh);
+        std::vector<Radiosity> toLight(mesh.elements.size(), Radiosity(0));
+        std::vector<double> row;
+        for (const Patch& p : mesh.patches) {
+            const Rgb e = mesh.surfaceEmission[size_t(p.surface)];
+            if (e.r + e.g + e.b <= 0) continue;
+            rows.computeRow(Shooter{p.polygon, 1, p.elements, {}}, row);
+            for (size_t j = 0; j < row.size(); ++j)
+                toLight[j] += Radiosity(row[j] * p.polygon.area / mesh.elements[j].area);
+        }
+        return toLight;
+    }
+
     // Continues the running pass for at most `seconds`; shows the new values either way.
     void finishSlice(App& app, double seconds) {
         const size_t rows = pipeline_->adaptivePassRows();
@@ -177,7 +211,7 @@ class SubdivisionDemo : public Demo {
     int passes_ = 0;
     size_t lastSplit_ = 0, coarseElements_ = 0, regathered_ = 0, stoppedAt_ = 0;
     int coarseShots_ = 0;
-    bool stopped_ = false;
+    bool stopped_ = false, formFactorCriterion_ = false;
 };
 
 } // namespace

@@ -106,9 +106,11 @@ PassRecord SolvePipeline::adaptivePass(const AdaptiveOptions& adaptive,
     return record;
 }
 
-PassRecord SolvePipeline::beginAdaptivePass(const AdaptiveOptions& adaptive) {
+PassRecord SolvePipeline::beginAdaptivePass(const AdaptiveOptions& adaptive,
+                                            const std::vector<Radiosity>* values) {
     Stopwatch clock;
-    const Refinement refinement = subdivide(mesh_, solver_->radiosity(), adaptive);
+    const Refinement refinement =
+        subdivide(mesh_, values ? *values : solver_->radiosity(), adaptive);
     const PassRecord record{++passesTried_, refinement.split, mesh_.elements.size()};
     if (refinement.split > 0) {
         stats_.passes.push_back(record);

@@ -98,7 +98,10 @@ class SolvePipeline {
     // continueAdaptivePass gathers the new elements, then solves, for at most `seconds`, and
     // returns true once the pass is finished; stopAdaptivePass ends it at once (the elements not
     // yet gathered keep their parent's radiosity; the solve still runs at the next continue).
-    PassRecord beginAdaptivePass(const AdaptiveOptions& adaptive);
+    // Neighbours are compared on their radiosity, or on `values` when given (one per element:
+    // the course's other criterion, e.g. each element's form factor to the light).
+    PassRecord beginAdaptivePass(const AdaptiveOptions& adaptive,
+                                 const std::vector<Radiosity>* values = nullptr);
     bool continueAdaptivePass(double seconds);
     void stopAdaptivePass();
     bool adaptivePassRunning() const { return passRunning_; }

@@ -37,6 +37,15 @@ double ProgressiveSolver::patchUnshotPower(int p) const {
     return power;
 }
 
+double ProgressiveSolver::patchReceivedPower(int p) const {
+    double power = 0;
+    for (int e : mesh_.patches[size_t(p)].elements) {
+        const Element& el = mesh_.elements[size_t(e)];
+        power += bandSum(B_[size_t(e)] - mesh_.emission(el)) * el.area;
+    }
+    return power;
+}
+
 int ProgressiveSolver::nextShooter() const {
     const int n = int(mesh_.patches.size());
     if (options_.order == ShootingOrder::Sequential) {
@@ -117,6 +126,8 @@ int ProgressiveSolver::shoot() {
     shotB_[size_t(p)] += dBp;
     lastSequential_ = p;
     history_.add({shots() + 1, p, unshotFraction()});
+    if (shotCount_.size() < mesh_.patches.size()) shotCount_.resize(mesh_.patches.size(), 0);
+    repeatShots_ += shotCount_[size_t(p)]++ > 0;
     return p;
 }
 

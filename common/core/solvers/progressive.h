@@ -53,6 +53,10 @@ class ProgressiveSolver : public Solver {
     const std::vector<Radiosity>& radiosity() const override { return B_; } // per element, W/m²
     const std::vector<Radiosity>& unshotRadiosity() const { return dB_; }
     double patchUnshotPower(int p) const; // patch p's unshot dB A, summed over bands (scene units)
+    double patchReceivedPower(int p) const; // patch p's (B - E) A so far, summed over bands
+    // Shots by a patch that had shot before (it shoots again what it received since): the cost
+    // of shooting in turn rather than all at once.
+    int repeatShots() const { return repeatShots_; }
     // The ambient term (Cohen et al. 1988): the unshot radiosity spread evenly, reflected
     // 1/(1 - mean rho) times. For display while converging, never added to the solution.
     Rgb ambient() const;
@@ -95,6 +99,8 @@ class ProgressiveSolver : public Solver {
     int lastSequential_ = -1;
     BoundedHistory<ShotRecord> history_; // at most BoundedHistory::maxRecords lines
     std::vector<double> row_;
+    std::vector<int> shotCount_; // shots per patch
+    int repeatShots_ = 0;
     std::vector<int> pending_; // elements of the refinement still to gather, from pendingDone_
     size_t pendingDone_ = 0;
 };
