@@ -124,3 +124,19 @@ TEST(SolverCube, JacobiAndGaussSeidelIteratesMatchTheTable) {
     expectFaces(surfaceMeans(mesh, converged.radiosity()), 1.09090910, 0.18174583, 0.18183627,
                 1e-6);
 }
+
+TEST(SolverCube, FormFactorChecksSeeClosureSelfAndReciprocity) {
+    // The closed unit cube, one element per face, rows averaged over 16 x 16 points: every row
+    // sums to 1 (closed; the midpoint rule leaves under 1e-3, measured above on F_opp: 3e-4),
+    // F_ii = 0 exactly (a face never sees itself: the exact row skips it), and A_i F_ij = A_j F_ji
+    // holds to the same sampling error (equal areas, so the gap is |F_ij - F_ji| / F, < 1%).
+    Mesh mesh = meshScene(emittingFloorCube(), {0, 0});
+    ExactRow rows(mesh);
+    SystemOptions so;
+    so.samples = 16;
+    RadiositySystem system(mesh, rows, so);
+    const FormFactorChecks c = checkFormFactors(system);
+    EXPECT_NEAR(c.meanRowSum, 1.0, 2e-3);
+    EXPECT_EQ(c.largestSelf, 0.0);
+    EXPECT_LT(c.medianReciprocity, 0.01);
+}
