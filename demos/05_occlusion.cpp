@@ -106,6 +106,11 @@ class OcclusionDemo : public Demo {
         o.value("R = " + std::to_string(resolution_) +
                 app.tr("   (écart du Z-buffer : les cellules, il diminue avec R)",
                        "   (the Z-buffer's error: the cells, it falls with R)"));
+        o.note(
+            app.tr("limite : un obstacle plus fin qu’une cellule peut ne couvrir aucun centre de "
+                   "cellule, et son ombre disparaît",
+                   "a drawback: an occluder thinner than a cell may cover no cell centre, and "
+                   "its shadow vanishes"));
         o.note(app.tr(zBuffer_ ? "espace : revenir à la projection seule"
                                : "espace : dessiner la scène avec le Z-buffer",
                       zBuffer_ ? "space: back to the projection alone"

@@ -147,8 +147,11 @@ class ScenesDemo : public Demo {
         o.note(ambient_ ? app.tr("avec le terme ambiant (a : sans)",
                                  "with the ambient term (a: without)")
                         : app.tr("sans terme ambiant (a : avec)", "no ambient term (a: with it)"));
-        o.note(app.tr("lumière diffuse seulement : pas de reflets ni de transparence",
-                      "diffuse light only: no highlights, no transparency"));
+        o.note(
+            app.tr("lumière diffuse seulement : pas de reflets ni de transparence ; souvent, une "
+                   "passe de lancer de rayons les ajoute ensuite",
+                   "diffuse light only: no highlights, no transparency; often a ray-traced pass "
+                   "adds them afterwards"));
     }
 
     std::vector<KeyHelp> keys() const override {
