@@ -53,6 +53,10 @@ class ProgressiveSolver : public Solver {
     const std::vector<Radiosity>& radiosity() const override { return B_; } // per element, W/m²
     const std::vector<Radiosity>& unshotRadiosity() const { return dB_; }
     double patchUnshotPower(int p) const; // patch p's unshot dB A, summed over bands (scene units)
+    double patchReceivedPower(int p) const; // patch p's (B - E) A so far, summed over bands
+    // Shots by a patch that had shot before (it shoots again what it received since): the cost
+    // of shooting in turn rather than all at once.
+    int repeatShots() const { return repeatShots_; }
     // The ambient term (Cohen et al. 1988): the unshot radiosity spread evenly, reflected
     // 1/(1 - mean rho) times. For display while converging, never added to the solution.
     Rgb ambient() const;
@@ -77,6 +81,11 @@ class ProgressiveSolver : public Solver {
     // (B_e = E_e + rho_e sum_p F_ep Bshot_p). `rows` is the source for the refined mesh.
     void refine(const Refinement& refinement, FormFactorRow& rows,
                 const ProgressCallback& progress = {}) override;
+    // The same in pieces: one row per new element, `count` at a time (core/solvers/solver.h).
+    void beginRefine(const Refinement& refinement, FormFactorRow& rows) override;
+    size_t refineStep(size_t count) override;
+    size_t refineRowsLeft() const override { return pending_.size() - pendingDone_; }
+    void stopRefine() override { pending_.clear(), pendingDone_ = 0; }
 
   private:
     std::vector<SamplePoint> shootingPoints(int p) const; // where patch p's unshot energy is
@@ -90,6 +99,10 @@ class ProgressiveSolver : public Solver {
     int lastSequential_ = -1;
     BoundedHistory<ShotRecord> history_; // at most BoundedHistory::maxRecords lines
     std::vector<double> row_;
+    std::vector<int> shotCount_; // shots per patch
+    int repeatShots_ = 0;
+    std::vector<int> pending_; // elements of the refinement still to gather, from pendingDone_
+    size_t pendingDone_ = 0;
 };
 
 } // namespace rad

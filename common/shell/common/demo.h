@@ -146,6 +146,9 @@ class Demo {
     // The demo's own overlays (plot, legend, inset), each named with its size in 1080p pixels;
     // the shell places them (App::panel) before draw(). The demo never places a panel itself.
     virtual void panels(App&, std::vector<PanelRequest>&) {}
+    // Esc while long work runs in slices between frames: stop it (keeping what is done) and
+    // return true; Esc quits only when this returns false.
+    virtual bool cancel(App&) { return false; }
 };
 
 // A bounded setting changed by a key (+ / - doubling a resolution, a step of a height): `value`
