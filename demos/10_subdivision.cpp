@@ -61,18 +61,19 @@ class SubdivisionDemo : public Demo {
         options.mesh = {patchSize, patchSize};
         pipeline_ = std::make_unique<SolvePipeline>(
             scene_, options, [](const Mesh& m) { return std::make_unique<HemicubeRow>(m); });
-        pipeline_->start();
-        pipeline_->solve();
+        pipeline_->start(); // solved in draw(), a slice per frame (at once offscreen)
+        if (app.offscreen()) pipeline_->solve();
         coarseElements_ = pipeline_->mesh().elements.size();
         coarseShots_ = pipeline_->solver().iterations();
         style_.tonemap.exposure = equilibriumExposure(pipeline_->mesh());
         upload();
+        app.animate(!pipeline_->solver().converged());
     }
 
     void step(App& app) override {
         // One pass: split where neighbours differ, then continue the solution on the new mesh,
         // a slice per frame (all at once offscreen). A pass already running goes on.
-        if (pipeline_->adaptivePassRunning()) return;
+        if (pipeline_->adaptivePassRunning() || !pipeline_->solver().converged()) return;
         AdaptiveOptions options;
         options.threshold = threshold_;
         options.minSize = minSize;
@@ -113,6 +114,12 @@ class SubdivisionDemo : public Demo {
 
     void draw(App& app) override {
         if (pipeline_->adaptivePassRunning()) finishSlice(app, 0.04);
+        if (passes_ == 0 && !pipeline_->solver().converged()) { // the coarse solve, shot by shot
+            pipeline_->solveFor(0.04);
+            coarseShots_ = pipeline_->solver().iterations();
+            showRadiosity(*renderer_, pipeline_->mesh(), pipeline_->solver().radiosity());
+            app.animate(!pipeline_->solver().converged());
+        }
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
     }
 
