@@ -100,10 +100,10 @@ class HemisphereDemo : public Demo {
                                              {x0 + e, y0 + c - e, 0.002}};
                     if (std::abs(x0 + c / 2) + c / 2 > 0.7 || std::abs(y0 + c / 2) + c / 2 > 0.7)
                         for (int k = 0; k < n && cell.size() >= 3; ++k) {
-                            vec3 p{std::cos(2 * pi * k / n), std::sin(2 * pi * k / n), 0},
-                                q{std::cos(2 * pi * (k + 1) / n), std::sin(2 * pi * (k + 1) / n),
-                                  0};
-                            cell = clipToHalfSpace(cell, p, glm::cross(vec3(0, 0, 1), q - p));
+                            vec3 e0{std::cos(2 * pi * k / n), std::sin(2 * pi * k / n), 0},
+                                e1{std::cos(2 * pi * (k + 1) / n), std::sin(2 * pi * (k + 1) / n),
+                                   0};
+                            cell = clipToHalfSpace(cell, e0, glm::cross(vec3(0, 0, 1), e1 - e0));
                         }
                     if (cell.size() < 3) continue;
                     for (point3& v : cell) v = world(v);
