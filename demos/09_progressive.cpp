@@ -81,14 +81,10 @@ class ProgressiveDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
-        return renderer_->bounds(); // the box
-    }
-
-    void panels(App&, std::vector<PanelRequest>& p) override {
-        if (shooter_ >= 0) p.push_back({"inset", 330, 380}); // the hemicube, its caption
-        p.push_back({"bars", 760, 170});
-        p.push_back({"plot", 560, 340});
+    Bounds subject(App&) const override { return renderer_->bounds(); } // the box
+    void panels(App&, std::vector<PanelRequest>& p) override { // inset: the hemicube, caption
+        if (shooter_ >= 0) p.push_back({"inset", 330, 380});
+        p.insert(p.end(), {{"bars", 760, 170}, {"plot", 560, 340}});
     }
 
     void draw(App& app) override {

@@ -1,5 +1,6 @@
 // A course step as the shell runs it. A demo is a small class with a fixed set of callbacks
-// (setup, reset, step, key, click, draw, overlay, keys); the shell owns everything else: the
+// (setup, reset, step, key, click, draw, overlay, keys, subject, panels); the shell owns
+// everything else, the layout of every overlay included (shell/common/layout.h): the
 // window or the offscreen context, the camera's mouse moves, the shared keys, the overlay with
 // the step's title and the help, screenshots, the language, and `n`/`p` to the next or previous
 // course step. The same demo file builds a freeglut program and an offscreen twin:
