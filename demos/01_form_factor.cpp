@@ -70,7 +70,7 @@ class FormFactorDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         Bounds box; // the two patches and their normals
         for (const Polygon* p : {&i_, &j_})
             for (const point3& v : p->vertices) box.add(v), box.add(v + p->normal * 0.45);

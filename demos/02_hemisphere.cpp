@@ -74,7 +74,7 @@ class HemisphereDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         Bounds box{{-1, 0, -1}, {1, 1.35, 1}}; // the hemisphere and the normal, then j
         for (const point3& v : j_.vertices) box.add(v);
         return box;

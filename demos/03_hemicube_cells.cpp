@@ -61,7 +61,7 @@ class HemicubeCellsDemo : public Demo {
 
     void step(App& app) override { key(app, 'u'); }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         return Bounds{{-1, 0, -1}, {1, 1.5, 1}}; // the cube (or its cross) and the normal
     }
 

@@ -64,7 +64,7 @@ class HemicubeProjectionDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         Bounds box{{-1, 0, -1}, {1, 1, 1}}; // the hemicube, then j
         for (const point3& v : j_.vertices) box.add(v);
         return box;

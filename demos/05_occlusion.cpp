@@ -61,7 +61,7 @@ class OcclusionDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         Bounds box{{-0.45, 0, -0.45}, {0.45, 0.45, 0.45}}; // the hemicube, j, the occluder
         for (const Polygon* p : {&j_, &occluder_})
             for (const point3& v : p->vertices) box.add(v);

@@ -86,7 +86,7 @@ class HemicubeRowDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         return display_->bounds(); // the room
     }
 

@@ -87,7 +87,7 @@ class FullSolveDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         return renderer_->bounds(); // the box
     }
 

@@ -88,7 +88,7 @@ class DisplayDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         return renderer_->bounds(); // the scene
     }
 

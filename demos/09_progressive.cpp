@@ -81,7 +81,7 @@ class ProgressiveDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override { return renderer_->bounds(); } // the box
+    Bounds subject(const App&) const override { return renderer_->bounds(); } // the box
     void panels(App&, std::vector<PanelRequest>& p) override { // inset: the hemicube, caption
         if (shooter_ >= 0) p.push_back({"inset", 330, 380});
         p.insert(p.end(), {{"bars", 760, 170}, {"plot", 560, 340}});

@@ -83,7 +83,7 @@ class SubdivisionDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         return renderer_->bounds(); // the scene
     }
 

@@ -79,7 +79,7 @@ class ScenesDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         return renderer_->bounds(); // the scene
     }
 

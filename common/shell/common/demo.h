@@ -143,7 +143,7 @@ class Demo {
     // The step's subject, the world box of what it is about: the shell projects it through the
     // camera each frame, places every overlay off it and frames the view to leave it room. An
     // empty box (the default): no subject.
-    virtual Bounds subject(App&) const { return {}; }
+    virtual Bounds subject(const App&) const { return {}; }
     // The demo's own overlays (plot, legend, inset), each named with its size in 1080p pixels;
     // the shell places them (App::panel) before draw(). The demo never places a panel itself.
     virtual void panels(App&, std::vector<PanelRequest>&) {}

@@ -213,7 +213,7 @@ void Shell::render(bool capture) {
 }
 
 ScreenRect Shell::subjectOnScreen() const {
-    const Bounds box = demo_->subject(const_cast<Shell&>(*this));
+    const Bounds box = demo_->subject(*this);
     if (!(box.lo.x <= box.hi.x && box.lo.y <= box.hi.y && box.lo.z <= box.hi.z)) return {};
     const ScreenRect screen{0, 0, double(width_), double(height_)};
     const point3& e = camera_.eye;
