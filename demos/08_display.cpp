@@ -113,7 +113,7 @@ class DisplayDemo : public Demo {
         return true;
     }
 
-    Bounds subject(App&) const override {
+    Bounds subject(const App&) const override {
         return renderer_->bounds(); // the scene
     }
 

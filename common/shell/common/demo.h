@@ -1,5 +1,6 @@
 // A course step as the shell runs it. A demo is a small class with a fixed set of callbacks
-// (setup, reset, step, key, click, draw, overlay, keys); the shell owns everything else: the
+// (setup, reset, step, key, click, draw, overlay, keys, subject, panels); the shell owns
+// everything else, the layout of every overlay included (shell/common/layout.h): the
 // window or the offscreen context, the camera's mouse moves, the shared keys, the overlay with
 // the step's title and the help, screenshots, the language, and `n`/`p` to the next or previous
 // course step. The same demo file builds a freeglut program and an offscreen twin:
@@ -142,7 +143,7 @@ class Demo {
     // The step's subject, the world box of what it is about: the shell projects it through the
     // camera each frame, places every overlay off it and frames the view to leave it room. An
     // empty box (the default): no subject.
-    virtual Bounds subject(App&) const { return {}; }
+    virtual Bounds subject(const App&) const { return {}; }
     // The demo's own overlays (plot, legend, inset), each named with its size in 1080p pixels;
     // the shell places them (App::panel) before draw(). The demo never places a panel itself.
     virtual void panels(App&, std::vector<PanelRequest>&) {}
