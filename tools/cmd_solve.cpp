@@ -15,6 +15,7 @@
 #include "core/mesh/surface_means.h"
 #include "core/mesh/vertex_radiosity.h"
 #include "core/scene/builtin_scenes.h"
+#include "core/solvers/final_gather.h"
 #include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/render_target_limits.h"
@@ -38,7 +39,9 @@ struct SolveArgs {
     std::string scene;
     std::string method = "progressive";
     std::string order = "largest";
-    std::string hemicube = "128";
+    std::string hemicube; // empty: 128, or 256 at --quality high
+    std::string quality = "normal";
+    std::string finalGather = "2";
     std::string patchSize, elementSize; // empty: chosen from the scene's size
     std::string adaptive;               // empty: no adaptive subdivision
     std::string adaptivePasses = "2";
@@ -153,6 +156,7 @@ struct SolvePlan {
     Camera camera;
     Shading shading = Shading::gouraud;
     std::optional<double> exposure;
+    std::optional<FinalGatherOptions> gather; // radiosity gathered at the display vertices
 };
 
 // The mesh, the method, its stopping rule and the adaptive subdivision.
@@ -175,11 +179,13 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
         throw InputError("--order: expected largest or sequential, got '" + a.order + "'");
 
     // Mesh sizes: by default elements of 1/20 of the scene's diagonal, patches twice that
+    // (--quality high: elements of 1/40 of the diagonal)
     const double diagonal = scene.bounds().diagonal();
     if (!a.elementSize.empty()) p.mesh.elementSize = nonNegative(a.elementSize, "--element-size");
     if (!a.patchSize.empty()) p.mesh.patchSize = nonNegative(a.patchSize, "--patch-size");
     if (a.elementSize.empty())
-        p.mesh.elementSize = a.patchSize.empty() ? diagonal / 20 : p.mesh.patchSize / 2;
+        p.mesh.elementSize =
+            a.patchSize.empty() ? diagonal / (a.quality == "high" ? 40 : 20) : p.mesh.patchSize / 2;
     if (a.patchSize.empty()) p.mesh.patchSize = 2 * p.mesh.elementSize;
     p.mesh.sizeHint = "raise --element-size (or --patch-size)";
     if (p.mesh.patchSize > 0 && p.mesh.elementSize > p.mesh.patchSize)
@@ -200,8 +206,9 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
         p.progressive.stopFraction = t;
         p.iterative.tolerance = t;
     } else {
-        p.progressive.stopFraction = 0.01; // 1% of the emitted power left unshot
-        p.iterative.tolerance = 1e-4;      // relative residual
+        // 1% of the emitted power left unshot (0.1% at --quality high)
+        p.progressive.stopFraction = a.quality == "high" ? 0.001 : 0.01;
+        p.iterative.tolerance = 1e-4; // relative residual
     }
     if (!a.maxIterations.empty()) {
         const long n = parseInteger(a.maxIterations, "--max-iterations", 1, 100000000);
@@ -265,12 +272,24 @@ void checkView(const SolveArgs& a, const Scene& scene, SolvePlan& p) {
 SolvePlan check(const SolveArgs& a, const Scene& scene) {
     SolvePlan p;
     p.solve = checkSolve(a, scene);
-    const long r = parseInteger(a.hemicube, "--hemicube", 2, HemicubeSettings::maxResolution);
+    if (a.quality != "normal" && a.quality != "high")
+        throw InputError("--quality: expected normal or high, got '" + a.quality + "'");
+    const std::string hemicube =
+        !a.hemicube.empty() ? a.hemicube : (a.quality == "high" ? "256" : "128");
+    const long r = parseInteger(hemicube, "--hemicube", 2, HemicubeSettings::maxResolution);
     if (r % 2 != 0)
         throw InputError(
             "--hemicube: expected an even resolution (the side faces are R x R/2 cells), got '" +
             a.hemicube + "'");
     p.hemicube.resolution = int(r);
+    // The final gather at the display vertices: on by default, more rays at --quality high
+    const long passes = parseInteger(a.finalGather, "--final-gather", 0, 16);
+    if (passes > 0) {
+        FinalGatherOptions g;
+        g.passes = int(passes);
+        if (a.quality == "high") g.lightSamples = 256, g.indirectRays = 1024;
+        p.gather = g;
+    }
     checkView(a, scene, p);
     return p;
 }
@@ -469,7 +488,11 @@ void writeOutputs(Outputs& out, const SolveArgs& args, const SolvePlan& plan, co
     const Mesh& mesh = pipeline.mesh();
     const double t0 = clock.seconds();
     const std::vector<Radiosity>& B = pipeline.solver().radiosity();
-    const std::vector<Radiosity> vertexB = vertexRadiosity(mesh, B);
+    FinalGatherStats gathered;
+    const std::vector<Radiosity> vertexB =
+        plan.gather ? gatherAtVertices(scene, mesh, B, *plan.gather, &gathered)
+                    : vertexRadiosity(mesh, B);
+    if (plan.gather) seconds["final_gather"] = gathered.seconds;
     const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
     // T-vertices (adaptive) are drawn through: no pixel cracks
     const DisplayMesh display = conformingDisplayMesh(mesh);
@@ -548,7 +571,14 @@ void addSolveCommand(CLI::App& app) {
     cmd->add_option("--method", a->method, "progressive (default), gauss-seidel or jacobi");
     cmd->add_option("--order", a->order,
                     "progressive shooting order: largest (unshot power, default) or sequential");
-    cmd->add_option("--hemicube", a->hemicube, "hemicube resolution R, even (default 128)");
+    cmd->add_option("--hemicube", a->hemicube,
+                    "hemicube resolution R, even (default 128; 256 at --quality high)");
+    cmd->add_option("--quality", a->quality,
+                    "normal (default) or high: elements of diagonal/40, hemicube 256, "
+                    "tolerance 0.001, 4x the final gather's rays");
+    cmd->add_option("--final-gather", a->finalGather,
+                    "passes of the final gather at the display vertices, by rays (exact direct "
+                    "light and shadows; default 2); 0: average the elements around them");
     cmd->add_option("--samples", a->samples,
                     "k: hemicubes at k x k points of each shooter (default 1)");
     cmd->add_option(

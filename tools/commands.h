@@ -9,5 +9,7 @@ namespace rad {
 void addInfoCommand(CLI::App& app);
 void addSolveCommand(CLI::App& app);
 void addFormFactorsCommand(CLI::App& app);
+void addPathTraceCommand(CLI::App& app);
+void addCompareCommand(CLI::App& app);
 
 } // namespace rad

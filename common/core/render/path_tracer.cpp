@@ -184,6 +184,26 @@ PathTraceImage PathTracer::render(const Camera& camera, const PathTraceOptions& 
     return out;
 }
 
+std::vector<int> cameraSurfaceIds(const Scene& scene, const Camera& camera, int w, int h) {
+    const ScenePolygons polys = scenePolygons(scene);
+    const RayCaster caster(polys.polygons);
+    const vec3 f = camera.forward();
+    const vec3 r = glm::normalize(glm::cross(f, camera.up));
+    const vec3 u = glm::cross(r, f);
+    const double tanY = std::tan(glm::radians(camera.fovYDegrees) / 2);
+    const double tanX = tanY * double(w) / double(h);
+    std::vector<int> ids(size_t(w) * size_t(h), -1);
+    parallelFor(size_t(h), [&](size_t y) {
+        for (int x = 0; x < w; ++x) {
+            const double sx = (2 * (x + 0.5) / w - 1) * tanX, sy = (1 - 2 * (y + 0.5) / h) * tanY;
+            const auto hit =
+                caster.intersect(camera.eye, glm::normalize(f + sx * r + sy * u), 0, 1e30);
+            if (hit) ids[y * size_t(w) + size_t(x)] = polys.surface[size_t(hit->polygon)];
+        }
+    });
+    return ids;
+}
+
 void surfacePixelMeans(const ImageF& image, const std::vector<int>& surface, int surfaces,
                        std::vector<Rgb>& means, std::vector<int>& counts) {
     means.assign(size_t(surfaces), Rgb(0));

@@ -62,6 +62,10 @@ class PathTracer {
     double scale_ = 1;
 };
 
+// The surface the centre ray of each pixel meets (-1: none), for a w x h image of the camera:
+// the same rays as render()'s surface ids, without the light (cheap, for comparing images).
+std::vector<int> cameraSurfaceIds(const Scene& scene, const Camera& camera, int width, int height);
+
 // The per-pixel mean over pixels of each surface that are not on a silhouette or a surface
 // boundary (the centre pixel and its 8 neighbours see the same surface): what "the camera-seen
 // mean radiance of a surface" means in the comparisons. counts[s] = pixels used.

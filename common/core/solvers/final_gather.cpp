@@ -1,0 +1,212 @@
+#include "core/solvers/final_gather.h"
+
+#include "core/base/parallel_for.h"
+#include "core/base/stopwatch.h"
+#include "core/geometry/ray_caster.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rad {
+
+namespace {
+
+double uniform01(std::uint64_t& s) {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return double(z >> 11) * 0x1.0p-53;
+}
+
+// A piece of an emitter: a quad (a, b, c, d), a triangle being the quad (a, b, c, c). The
+// bilinear map of the unit square onto it, and its Jacobian (area per unit of s t).
+struct LightPiece {
+    point3 a, b, c, d;
+    vec3 normal;
+    Rgb emission;
+    int samples = 1; // k x k
+    point3 at(double s, double t) const {
+        return (1 - s) * (1 - t) * a + s * (1 - t) * b + s * t * c + (1 - s) * t * d;
+    }
+    double jacobian(double s, double t) const {
+        const vec3 ds = (1 - t) * (b - a) + t * (c - d), dt = (1 - s) * (d - a) + s * (c - b);
+        return glm::length(glm::cross(ds, dt));
+    }
+};
+
+vec3 cosineDirection(const vec3& n, const vec3& t1, const vec3& t2, double u1, double u2) {
+    const double sr = std::sqrt(u1), phi = 2 * pi * u2;
+    return sr * std::cos(phi) * t1 + sr * std::sin(phi) * t2 + std::sqrt(std::max(0.0, 1 - u1)) * n;
+}
+
+} // namespace
+
+std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
+                                        const std::vector<Radiosity>& B,
+                                        const FinalGatherOptions& options,
+                                        FinalGatherStats* stats) {
+    const Stopwatch clock;
+    const size_t nv = mesh.vertices.size(), ne = mesh.elements.size();
+    // The emitters, from the scene's polygons (exact geometry), split into quads and triangles
+    std::vector<LightPiece> lights;
+    double lightArea = 0;
+    for (const Surface& surface : scene.surfaces) {
+        const Rgb e = scene.materialOf(surface).emission;
+        if (!(e.r > 0 || e.g > 0 || e.b > 0)) continue;
+        for (const Polygon& p : surface.polygons) {
+            const auto& v = p.vertices;
+            if (v.size() == 4) {
+                lights.push_back({v[0], v[1], v[2], v[3], p.normal, e, 1});
+            } else {
+                for (size_t f = 1; f + 1 < v.size(); ++f)
+                    lights.push_back({v[0], v[f], v[f + 1], v[f + 1], p.normal, e, 1});
+            }
+            lightArea += p.area;
+        }
+    }
+    for (LightPiece& l : lights) {
+        const double area = l.c == l.d ? 0.5 * glm::length(glm::cross(l.b - l.a, l.c - l.a))
+                                       : 0.5 * glm::length(glm::cross(l.c - l.a, l.d - l.b));
+        const double share = lightArea > 0 ? options.lightSamples * area / lightArea : 1;
+        l.samples = std::max(1, int(std::lround(std::sqrt(share))));
+    }
+    // The elements as the caster's polygons: a hit names the element
+    std::vector<Polygon> polys(ne);
+    for (size_t e = 0; e < ne; ++e) polys[e] = mesh.elementPolygon(int(e));
+    const RayCaster caster(polys);
+    // Shadow rays end on an emitter: cast against the other elements only, so that a ray
+    // grazing the emitter's own plane is not stopped by it in the kernel's single precision
+    std::vector<Polygon> blockers;
+    for (size_t e = 0; e < ne; ++e) {
+        const Rgb em = mesh.emission(mesh.elements[e]);
+        if (!(em.r > 0 || em.g > 0 || em.b > 0)) blockers.push_back(polys[e]);
+    }
+    const RayCaster shadows(blockers);
+    // Each vertex: its normal and surface, and a point nudged into its elements
+    std::vector<int> owner(nv, -1);
+    std::vector<vec3> inward(nv, vec3(0));
+    std::vector<std::vector<int>> neighbours(nv);
+    for (size_t e = 0; e < ne; ++e) {
+        const Element& el = mesh.elements[e];
+        for (int k = 0; k < el.cornerCount; ++k) {
+            const int v = el.corners[size_t(k)];
+            if (owner[size_t(v)] < 0) owner[size_t(v)] = int(e);
+            inward[size_t(v)] += el.centre - mesh.vertices[size_t(v)];
+            neighbours[size_t(v)].push_back(el.corners[size_t((k + 1) % el.cornerCount)]);
+            neighbours[size_t(v)].push_back(
+                el.corners[size_t((k + el.cornerCount - 1) % el.cornerCount)]);
+        }
+    }
+    const double lift = 1e-5 * scene.bounds().diagonal();
+    const int side = std::max(1, int(std::lround(std::sqrt(double(options.indirectRays)))));
+    std::vector<Radiosity> out(nv, Radiosity(0));
+    std::vector<char> buried(nv, 0);
+    std::vector<double> rayCount(nv, 0);
+    size_t buriedCount = 0;
+    std::vector<Rgb> directAt(nv, Rgb(0));
+    const std::vector<LightPiece> noLights;
+    auto gatherPass = [&](int pass, const std::vector<Radiosity>& Bin) {
+        parallelFor(nv, [&](size_t v) {
+            if (owner[v] < 0) return;
+            const Element& el = mesh.elements[size_t(owner[v])];
+            const vec3 n = el.normal;
+            const double len = glm::length(inward[v]);
+            const point3 x = mesh.vertices[v] +
+                             (len > 0 ? 1e-3 * inward[v] / len * std::sqrt(el.area) : vec3(0)) +
+                             lift * n;
+            std::uint64_t s = (options.seed + std::uint64_t(pass) * 7919) * 0x2545F4914F6CDD1Dull +
+                              v * 0x9E3779B97F4A7C15ull;
+            double rays = 0;
+            // Direct light (the same in every pass: computed in the first)
+            Rgb& direct = directAt[v];
+            for (const LightPiece& l : pass > 0 ? noLights : lights) {
+                const int k = l.samples;
+                Rgb sum(0);
+                for (int j = 0; j < k; ++j)
+                    for (int i = 0; i < k; ++i) {
+                        const double su = (i + uniform01(s)) / k, tv = (j + uniform01(s)) / k;
+                        const point3 y = l.at(su, tv);
+                        vec3 d = y - x;
+                        const double r2 = glm::dot(d, d), r = std::sqrt(r2);
+                        if (!(r > 0)) continue;
+                        d /= r;
+                        const double cx = glm::dot(n, d), cy = -glm::dot(l.normal, d);
+                        if (cx <= 0 || cy <= 0) continue;
+                        ++rays;
+                        if (shadows.occluded(x, d, 0, r)) continue;
+                        sum += l.emission * (cx * cy / (pi * r2) * l.jacobian(su, tv));
+                    }
+                direct += sum / double(k * k);
+            }
+            // One bounce from the solved elements
+            const vec3 t1 = std::abs(n.x) > 0.5 ? glm::normalize(glm::cross(n, vec3(0, 1, 0)))
+                                                : glm::normalize(glm::cross(n, vec3(1, 0, 0)));
+            const vec3 t2 = glm::cross(n, t1);
+            Rgb indirect(0);
+            int back = 0;
+            for (int j = 0; j < side; ++j)
+                for (int i = 0; i < side; ++i) {
+                    const vec3 d = cosineDirection(n, t1, t2, (i + uniform01(s)) / side,
+                                                   (j + uniform01(s)) / side);
+                    ++rays;
+                    const auto hit = caster.intersect(x, d, 0, 1e30);
+                    if (!hit) continue;
+                    const Element& h = mesh.elements[size_t(hit->polygon)];
+                    if (glm::dot(h.normal, d) >= 0) {
+                        ++back;
+                        continue;
+                    }
+                    indirect += Bin[size_t(hit->polygon)] - mesh.emission(h);
+                }
+            indirect /= double(side * side);
+            out[v] = mesh.emission(el) + mesh.rho(el) * (direct + indirect);
+            buried[v] = back * 2 > side * side;
+            rayCount[v] += rays;
+        });
+        // Buried vertices: the mean of their unburied neighbours (a few sweeps reach inward)
+        buriedCount = 0;
+        for (size_t v = 0; v < nv; ++v) buriedCount += buried[v] != 0;
+        for (int sweep = 0; sweep < 64; ++sweep) {
+            bool changed = false, left = false;
+            std::vector<char> next = buried;
+            for (size_t v = 0; v < nv; ++v) {
+                if (!buried[v]) continue;
+                Radiosity sum(0);
+                int count = 0;
+                for (int u : neighbours[v])
+                    if (!buried[size_t(u)]) sum += out[size_t(u)], ++count;
+                if (count > 0) {
+                    out[v] = sum / double(count);
+                    next[v] = 0;
+                    changed = true;
+                } else {
+                    left = true;
+                }
+            }
+            buried = next;
+            if (!changed || !left) break;
+        }
+    };
+    std::vector<Radiosity> solved = B; // the element radiosities the indirect bounce reads
+    for (int pass = 0; pass < std::max(1, options.passes); ++pass) {
+        if (pass > 0)
+            for (size_t e = 0; e < ne; ++e) {
+                const Element& el = mesh.elements[e];
+                Radiosity sum(0);
+                for (int k = 0; k < el.cornerCount; ++k) sum += out[size_t(el.corners[size_t(k)])];
+                solved[e] = sum / double(el.cornerCount);
+            }
+        gatherPass(pass, solved);
+    }
+    if (stats) {
+        stats->seconds = clock.seconds();
+        stats->rays = 0;
+        for (double r : rayCount) stats->rays += r;
+        stats->vertices = nv;
+        stats->buried = buriedCount;
+    }
+    return out;
+}
+
+} // namespace rad

@@ -1,0 +1,159 @@
+// radiosity compare SCENE solved.pfm reference.pfm: how far a solved image is from a reference
+// (e.g. `radiosity pathtrace`) of the same scene and view. Measures, over the pixels of each
+// surface that are away from its silhouette and boundaries (core/render/path_tracer.h,
+// surfacePixelMeans: the centre ray of the pixel and its 8 neighbours meet the same surface):
+//  - per surface, the camera-seen mean radiance of each band, and its relative error, counted
+//    in the worst when the reference band is above 5% of the brightest non-emitting band;
+//  - the image RMSE: root-mean-square of the per-pixel, per-band difference over those pixels of
+//    the non-emitting surfaces, relative to the reference's mean over the same pixels.
+// Prints a table, or JSON with --json; --max-error and --max-rmse make it a check (exit 1).
+#include "camera_args.h"
+#include "commands.h"
+
+#include "core/base/error.h"
+#include "core/io/image.h"
+#include "core/io/output_set.h"
+#include "core/io/text_parse.h"
+#include "core/render/path_tracer.h"
+#include "core/scene/builtin_scenes.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace rad {
+
+namespace {
+
+struct CompareArgs {
+    std::string scene, solved, reference;
+    CameraArgs camera;
+    std::string maxError, maxRmse;
+    bool json = false;
+};
+
+void runCompare(const CompareArgs& a) {
+    Scene scene = loadSceneArgument(a.scene);
+    scene.validate();
+    const ImageF solved = readPfm(a.solved), reference = readPfm(a.reference);
+    if (solved.width != reference.width || solved.height != reference.height)
+        throw InputError(a.solved + " is " + std::to_string(solved.width) + "x" +
+                         std::to_string(solved.height) + " but " + a.reference + " is " +
+                         std::to_string(reference.width) + "x" + std::to_string(reference.height) +
+                         ": compare needs the same size");
+    CameraArgs view = a.camera;
+    view.size = std::to_string(solved.width) + "x" + std::to_string(solved.height);
+    const Camera camera = checkCamera(view, scene);
+    const int w = solved.width, h = solved.height;
+    const int surfaces = int(scene.surfaces.size());
+    const std::vector<int> ids = cameraSurfaceIds(scene, camera, w, h);
+    std::vector<Rgb> mine, ref;
+    std::vector<int> counts;
+    surfacePixelMeans(solved, ids, surfaces, mine, counts);
+    surfacePixelMeans(reference, ids, surfaces, ref, counts);
+    auto emits = [&](int s) {
+        const Rgb e = scene.materialOf(scene.surfaces[size_t(s)]).emission;
+        return e.r > 0 || e.g > 0 || e.b > 0;
+    };
+    double brightest = 0;
+    for (int s = 0; s < surfaces; ++s)
+        if (counts[size_t(s)] > 0 && !emits(s))
+            brightest = std::max({brightest, ref[size_t(s)].r, ref[size_t(s)].g, ref[size_t(s)].b});
+    // The image RMSE over the interior pixels of the non-emitting surfaces
+    double sq = 0, sum = 0, n = 0;
+    for (int y = 1; y + 1 < h; ++y)
+        for (int x = 1; x + 1 < w; ++x) {
+            const int s = ids[size_t(y) * size_t(w) + size_t(x)];
+            if (s < 0 || emits(s)) continue;
+            bool interior = true;
+            for (int dy = -1; dy <= 1 && interior; ++dy)
+                for (int dx = -1; dx <= 1 && interior; ++dx)
+                    interior = ids[size_t(y + dy) * size_t(w) + size_t(x + dx)] == s;
+            if (!interior) continue;
+            const float *p = solved.at(x, y), *q = reference.at(x, y);
+            for (int c = 0; c < 3; ++c) sq += double(p[c] - q[c]) * (p[c] - q[c]), sum += q[c];
+            n += 3;
+        }
+    if (n == 0) throw InputError(a.scene + ": no surface's interior pixels are in view");
+    const double rmse = std::sqrt(sq / n) / std::max(sum / n, 1e-300);
+
+    nlohmann::json j;
+    j["rmse"] = rmse;
+    j["surfaces"] = nlohmann::json::array();
+    double worst = 0;
+    std::string worstName;
+    if (!a.json)
+        std::printf("%-14s %7s  %-30s %s\n", "surface", "pixels", "error R G B (reference)", "");
+    for (int s = 0; s < surfaces; ++s) {
+        const std::string& name = scene.surfaces[size_t(s)].name;
+        if (counts[size_t(s)] == 0) continue;
+        const double m[3] = {mine[size_t(s)].r, mine[size_t(s)].g, mine[size_t(s)].b};
+        const double r[3] = {ref[size_t(s)].r, ref[size_t(s)].g, ref[size_t(s)].b};
+        nlohmann::json err = nlohmann::json::array();
+        std::string line;
+        double surfaceWorst = 0;
+        for (int c = 0; c < 3; ++c) {
+            const double e = r[c] > 0 ? m[c] / r[c] - 1 : 0;
+            const bool counted = r[c] > 0.05 * brightest;
+            err.push_back(counted ? nlohmann::json(e) : nlohmann::json(nullptr));
+            char buf[32];
+            if (counted)
+                std::snprintf(buf, sizeof buf, "%+7.2f%% ", 100 * e);
+            else
+                std::snprintf(buf, sizeof buf, "%7s  ", "-");
+            line += buf;
+            if (counted && std::fabs(e) > std::fabs(surfaceWorst)) surfaceWorst = e;
+        }
+        if (std::fabs(surfaceWorst) > std::fabs(worst)) worst = surfaceWorst, worstName = name;
+        j["surfaces"].push_back({{"name", name},
+                                 {"pixels", counts[size_t(s)]},
+                                 {"mean", {m[0], m[1], m[2]}},
+                                 {"reference", {r[0], r[1], r[2]}},
+                                 {"error", err},
+                                 {"emits", emits(s)}});
+        if (!a.json)
+            std::printf("%-14s %7d  %s (%.4g %.4g %.4g)\n", name.c_str(), counts[size_t(s)],
+                        line.c_str(), r[0], r[1], r[2]);
+    }
+    j["worst"] = {{"surface", worstName}, {"error", worst}};
+    if (a.json)
+        std::cout << j.dump(2) << "\n";
+    else
+        std::printf("worst surface: %s %+.2f%%   image RMSE: %.2f%%\n", worstName.c_str(),
+                    100 * worst, 100 * rmse);
+    bool failed = false;
+    if (!a.maxError.empty() && std::fabs(worst) > parseNumber(a.maxError, "--max-error"))
+        failed = true;
+    if (!a.maxRmse.empty() && rmse > parseNumber(a.maxRmse, "--max-rmse")) failed = true;
+    if (failed)
+        throw InputError("the solved image is farther from the reference than --max-error / "
+                         "--max-rmse allow");
+}
+
+} // namespace
+
+void addCompareCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand(
+        "compare", "Per-surface error and image RMSE of a solved HDR image against a reference");
+    auto a = std::make_shared<CompareArgs>();
+    cmd->add_option("SCENE", a->scene, "the scene both images show")->required();
+    cmd->add_option("SOLVED", a->solved, "the image to judge (PFM, e.g. solve --hdr)")->required();
+    cmd->add_option("REFERENCE", a->reference, "the reference (PFM, e.g. pathtrace --hdr)")
+        ->required();
+    CameraArgs& c = a->camera;
+    cmd->add_option("--eye", c.eye, "camera position x,y,z (as given to solve and pathtrace)");
+    cmd->add_option("--target", c.target, "point looked at x,y,z");
+    cmd->add_option("--up", c.up, "up direction x,y,z");
+    cmd->add_option("--fov", c.fov, "vertical field of view, degrees");
+    cmd->add_option("--max-error", a->maxError,
+                    "fail (exit 1) when a surface's worst band error exceeds this fraction");
+    cmd->add_option("--max-rmse", a->maxRmse, "fail (exit 1) when the image RMSE exceeds this");
+    cmd->add_flag("--json", a->json, "print the measures as JSON");
+    cmd->callback([a] { runCompare(*a); });
+}
+
+} // namespace rad
