@@ -33,6 +33,7 @@ struct CompareArgs {
     std::string scene, solved, reference;
     CameraArgs camera;
     std::string maxError, maxRmse;
+    std::string reference2; // a second reference, independent noise: the RMSE less its noise
     bool json = false;
 };
 
@@ -40,6 +41,9 @@ void runCompare(const CompareArgs& a) {
     Scene scene = loadSceneArgument(a.scene);
     scene.validate();
     const ImageF solved = readPfm(a.solved), reference = readPfm(a.reference);
+    const ImageF second = a.reference2.empty() ? reference : readPfm(a.reference2);
+    if (second.width != reference.width || second.height != reference.height)
+        throw InputError(a.reference2 + ": not the size of " + a.reference);
     if (solved.width != reference.width || solved.height != reference.height)
         throw InputError(a.solved + " is " + std::to_string(solved.width) + "x" +
                          std::to_string(solved.height) + " but " + a.reference + " is " +
@@ -64,7 +68,7 @@ void runCompare(const CompareArgs& a) {
         if (counts[size_t(s)] > 0 && !emits(s))
             brightest = std::max({brightest, ref[size_t(s)].r, ref[size_t(s)].g, ref[size_t(s)].b});
     // The image RMSE over the interior pixels of the non-emitting surfaces
-    double sq = 0, sum = 0, n = 0;
+    double sq = 0, sum = 0, n = 0, cross = 0, noise = 0;
     for (int y = 1; y + 1 < h; ++y)
         for (int x = 1; x + 1 < w; ++x) {
             const int s = ids[size_t(y) * size_t(w) + size_t(x)];
@@ -74,15 +78,25 @@ void runCompare(const CompareArgs& a) {
                 for (int dx = -1; dx <= 1 && interior; ++dx)
                     interior = ids[size_t(y + dy) * size_t(w) + size_t(x + dx)] == s;
             if (!interior) continue;
-            const float *p = solved.at(x, y), *q = reference.at(x, y);
-            for (int c = 0; c < 3; ++c) sq += double(p[c] - q[c]) * (p[c] - q[c]), sum += q[c];
+            const float *p = solved.at(x, y), *q = reference.at(x, y), *q2 = second.at(x, y);
+            for (int c = 0; c < 3; ++c) {
+                sq += double(p[c] - q[c]) * (p[c] - q[c]), sum += q[c];
+                // Two references with independent noise: E[(p - q)(p - q2)] is the squared
+                // error against the noiseless image; (q - q2)² / 2 the squared noise of one
+                cross += double(p[c] - q[c]) * (p[c] - q2[c]);
+                noise += 0.5 * double(q[c] - q2[c]) * (q[c] - q2[c]);
+            }
             n += 3;
         }
     if (n == 0) throw InputError(a.scene + ": no surface's interior pixels are in view");
-    const double rmse = std::sqrt(sq / n) / std::max(sum / n, 1e-300);
+    const double meanRef = std::max(sum / n, 1e-300);
+    const double rmse = a.reference2.empty() ? std::sqrt(sq / n) / meanRef
+                                             : std::sqrt(std::max(0.0, cross / n)) / meanRef;
+    const double referenceNoise = std::sqrt(noise / n) / meanRef;
 
     nlohmann::json j;
     j["rmse"] = rmse;
+    if (!a.reference2.empty()) j["reference_noise"] = referenceNoise;
     j["surfaces"] = nlohmann::json::array();
     double worst = 0;
     std::string worstName;
@@ -123,8 +137,13 @@ void runCompare(const CompareArgs& a) {
     if (a.json)
         std::cout << j.dump(2) << "\n";
     else
-        std::printf("worst surface: %s %+.2f%%   image RMSE: %.2f%%\n", worstName.c_str(),
-                    100 * worst, 100 * rmse);
+        std::printf("worst surface: %s %+.2f%%   image RMSE: %.2f%%%s\n", worstName.c_str(),
+                    100 * worst, 100 * rmse,
+                    a.reference2.empty()
+                        ? ""
+                        : ("  (less the references' noise, " +
+                           std::to_string(100 * referenceNoise).substr(0, 4) + "% per pixel)")
+                              .c_str());
     bool failed = false;
     if (!a.maxError.empty() && std::fabs(worst) > parseNumber(a.maxError, "--max-error"))
         failed = true;
@@ -152,6 +171,9 @@ void addCompareCommand(CLI::App& app) {
     cmd->add_option("--max-error", a->maxError,
                     "fail (exit 1) when a surface's worst band error exceeds this fraction");
     cmd->add_option("--max-rmse", a->maxRmse, "fail (exit 1) when the image RMSE exceeds this");
+    cmd->add_option("--reference2", a->reference2,
+                    "a second reference with independent noise (pathtrace --seed 2): the RMSE "
+                    "is then that of the noiseless reference");
     cmd->add_flag("--json", a->json, "print the measures as JSON");
     cmd->callback([a] { runCompare(*a); });
 }

@@ -25,7 +25,9 @@ struct LightPiece {
     point3 a, b, c, d;
     vec3 normal;
     Rgb emission;
-    int samples = 1; // k x k
+    int samples = 1;                // k x k
+    int surface = -1, polygon = -1; // where it came from (Scene::surfaces, its polygons)
+    double area = 0;
     point3 at(double s, double t) const {
         return (1 - s) * (1 - t) * a + s * (1 - t) * b + s * t * c + (1 - s) * t * d;
     }
@@ -51,16 +53,20 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
     // The emitters, from the scene's polygons (exact geometry), split into quads and triangles
     std::vector<LightPiece> lights;
     double lightArea = 0;
-    for (const Surface& surface : scene.surfaces) {
+    for (size_t si = 0; si < scene.surfaces.size(); ++si) {
+        const Surface& surface = scene.surfaces[si];
         const Rgb e = scene.materialOf(surface).emission;
         if (!(e.r > 0 || e.g > 0 || e.b > 0)) continue;
-        for (const Polygon& p : surface.polygons) {
+        for (size_t pi_ = 0; pi_ < surface.polygons.size(); ++pi_) {
+            const Polygon& p = surface.polygons[pi_];
             const auto& v = p.vertices;
+            const int sIndex = int(si), pIndex = int(pi_);
             if (v.size() == 4) {
-                lights.push_back({v[0], v[1], v[2], v[3], p.normal, e, 1});
+                lights.push_back({v[0], v[1], v[2], v[3], p.normal, e, 1, sIndex, pIndex, 0});
             } else {
                 for (size_t f = 1; f + 1 < v.size(); ++f)
-                    lights.push_back({v[0], v[f], v[f + 1], v[f + 1], p.normal, e, 1});
+                    lights.push_back(
+                        {v[0], v[f], v[f + 1], v[f + 1], p.normal, e, 1, sIndex, pIndex, 0});
             }
             lightArea += p.area;
         }
@@ -68,9 +74,25 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
     for (LightPiece& l : lights) {
         const double area = l.c == l.d ? 0.5 * glm::length(glm::cross(l.b - l.a, l.c - l.a))
                                        : 0.5 * glm::length(glm::cross(l.c - l.a, l.d - l.b));
+        l.area = area;
         const double share = lightArea > 0 ? options.lightSamples * area / lightArea : 1;
         l.samples = std::max(1, int(std::lround(std::sqrt(share))));
     }
+    // The piece of an emitter polygon that holds point y (a fan's triangle, by its areas)
+    auto pieceOf = [&](int surface, int polygon, const point3& y) -> const LightPiece* {
+        const LightPiece* found = nullptr;
+        for (const LightPiece& l : lights) {
+            if (l.surface != surface || l.polygon != polygon) continue;
+            if (!found) found = &l;
+            if (l.c != l.d) return &l;
+            const double whole = glm::length(glm::cross(l.b - l.a, l.c - l.a));
+            const double parts = glm::length(glm::cross(l.a - y, l.b - y)) +
+                                 glm::length(glm::cross(l.b - y, l.c - y)) +
+                                 glm::length(glm::cross(l.c - y, l.a - y));
+            if (parts <= whole * (1 + 1e-9)) return &l;
+        }
+        return found;
+    };
     // The elements as the caster's polygons: a hit names the element
     std::vector<Polygon> polys(ne);
     for (size_t e = 0; e < ne; ++e) polys[e] = mesh.elementPolygon(int(e));
@@ -89,10 +111,14 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
     std::vector<std::vector<int>> neighbours(nv);
     for (size_t e = 0; e < ne; ++e) {
         const Element& el = mesh.elements[e];
+        point3 centre(0);
+        for (int k = 0; k < el.cornerCount; ++k)
+            centre += mesh.vertices[size_t(el.corners[size_t(k)])];
+        centre /= double(el.cornerCount);
         for (int k = 0; k < el.cornerCount; ++k) {
             const int v = el.corners[size_t(k)];
             if (owner[size_t(v)] < 0) owner[size_t(v)] = int(e);
-            inward[size_t(v)] += el.centre - mesh.vertices[size_t(v)];
+            inward[size_t(v)] += centre - mesh.vertices[size_t(v)];
             neighbours[size_t(v)].push_back(el.corners[size_t((k + 1) % el.cornerCount)]);
             neighbours[size_t(v)].push_back(
                 el.corners[size_t((k + el.cornerCount - 1) % el.cornerCount)]);
@@ -135,7 +161,10 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
                         if (cx <= 0 || cy <= 0) continue;
                         ++rays;
                         if (shadows.occluded(x, d, 0, r)) continue;
-                        sum += l.emission * (cx * cy / (pi * r2) * l.jacobian(su, tv));
+                        // Balance heuristic against the cosine rays, which also meet emitters
+                        const double fl = k * k * r2 / (cy * l.area), fc = side * side * cx / pi;
+                        sum += l.emission *
+                               (cx * cy / (pi * r2) * l.jacobian(su, tv) * fl / (fl + fc));
                     }
                 direct += sum / double(k * k);
             }
@@ -158,6 +187,19 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
                         continue;
                     }
                     indirect += Bin[size_t(hit->polygon)] - mesh.emission(h);
+                    const Rgb em = mesh.emission(h);
+                    if (em.r > 0 || em.g > 0 || em.b > 0) {
+                        // The emitter met: its light, weighted against the light samples
+                        const point3 y = x + hit->t * d;
+                        const LightPiece* l = pieceOf(h.surface, h.polygon, y);
+                        if (!l) continue;
+                        const double r2 = hit->t * hit->t, cy = -glm::dot(l->normal, d);
+                        const double cx = glm::dot(n, d);
+                        if (cy <= 0 || cx <= 0) continue;
+                        const double fl = l->samples * l->samples * r2 / (cy * l->area),
+                                     fc = side * side * cx / pi;
+                        indirect += em * (fc / (fl + fc));
+                    }
                 }
             indirect /= double(side * side);
             out[v] = mesh.emission(el) + mesh.rho(el) * (direct + indirect);

@@ -1,0 +1,80 @@
+// The defaults against an independent method: `radiosity solve` with no options, on the built-in
+// Cornell box and on the same box read from scenes/cornell.obj, compared by `radiosity compare`
+// with the path tracer's image (core/render/path_tracer.h: no mesh, no form factor, no hemicube)
+// of the same camera. Measures: per surface, the camera-seen mean radiance of every band above
+// 5% of the brightest; the image RMSE over the surfaces' interior pixels, relative to the
+// reference's mean, with the references' own noise taken out (two tracer images with
+// independent seeds: E[(a - r1)(a - r2)] is the squared error against the noiseless image).
+//
+// The reference: 128 x 128 pixels, 256 stratified paths per pixel, two seeds. Its per-pixel
+// noise is about 7.5% of the mean (compare prints it); a surface's mean over its >= 700
+// interior pixels has a standard error of about 7.5% / sqrt(700) = 0.3%, and the noise-corrected
+// RMSE an uncertainty of a few tenths of a percent: both well inside the margins below.
+//
+// Tolerances: what the defaults (final gather, two passes) reach at this image size with a
+// margin for the reference's noise: 4.5% per surface, 8% RMSE. The element-averaged display the
+// suite used before fails both (tall block -6.0%, RMSE 9.6% at this size). The stated goal of
+// 2% and 5% is not reached yet (docs/BENCHMARKS.md, "Accuracy at the defaults").
+#include "support/run_command.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+using namespace radtest;
+
+namespace {
+const std::string exe = binary("radiosity");
+const std::string out = std::string(RAD_TEST_OUT) + "/accuracy_";
+const std::string objBox = std::string(RAD_REFERENCE_DIR) + "/../../scenes/cornell.obj";
+const std::string publishedCamera = " --eye 278,273,-800 --target 278,273,0 --fov 39.3077";
+const std::string size = " --size 128x128";
+
+// The two references, rendered once for every test of this file.
+const std::string& references() {
+    static const std::string refs = [] {
+        for (int seed : {1, 2}) {
+            auto r = runCommand(exe + " pathtrace cornell" + size + " --spp 256 --quiet --seed " +
+                                std::to_string(seed) + " --hdr " + out + "ref" +
+                                std::to_string(seed) + ".pfm");
+            EXPECT_EQ(r.status, 0) << r.err;
+        }
+        return out + "ref1.pfm " + out + "ref2.pfm";
+    }();
+    return refs;
+}
+
+nlohmann::json compare(const std::string& scene, const std::string& solveOptions,
+                       const std::string& name) {
+    auto s = runCommand(exe + " solve " + scene + size + solveOptions + " --quiet --hdr " + out +
+                        name + ".pfm");
+    EXPECT_EQ(s.status, 0) << s.err;
+    std::string refs = references();
+    const std::string second = refs.substr(refs.find(' ') + 1);
+    refs = refs.substr(0, refs.find(' '));
+    auto c = runCommand(exe + " compare cornell " + out + name + ".pfm " + refs + " --reference2 " +
+                        second + " --json");
+    EXPECT_EQ(c.status, 0) << c.err;
+    return nlohmann::json::parse(c.out);
+}
+
+void expectWithin(const nlohmann::json& j, double perSurface, double rmse) {
+    for (auto& s : j["surfaces"])
+        for (auto& e : s["error"])
+            if (!e.is_null()) {
+                EXPECT_LE(std::fabs(e.get<double>()), perSurface) << s["name"] << ": " << e;
+            }
+    EXPECT_LE(j["rmse"].get<double>(), rmse);
+    // The references' own noise, per pixel: below the RMSE asked of the solution
+    EXPECT_LT(j["reference_noise"].get<double>(), 0.1);
+}
+} // namespace
+
+TEST(CliAccuracy, DefaultsMatchThePathTracerOnTheBuiltInBox) {
+    expectWithin(compare("cornell", "", "builtin"), 0.045, 0.08);
+}
+
+TEST(CliAccuracy, DefaultsMatchThePathTracerOnTheBoxReadFromObj) {
+    expectWithin(compare(objBox, publishedCamera, "obj"), 0.045, 0.08);
+}
