@@ -490,7 +490,10 @@ void writeOutputs(Outputs& out, const SolveArgs& args, const SolvePlan& plan, co
     const std::vector<Radiosity>& B = pipeline.solver().radiosity();
     FinalGatherStats gathered;
     const std::vector<Radiosity> vertexB =
-        plan.gather ? gatherAtVertices(scene, mesh, B, *plan.gather, &gathered)
+        // The gather reads its bounce from the solution with the ambient term (the unshot
+        // light a progressive solve has not yet shot, spread evenly)
+        plan.gather ? gatherAtVertices(scene, mesh, pipeline.solver().displayRadiosity(),
+                                       *plan.gather, &gathered)
                     : vertexRadiosity(mesh, B);
     if (plan.gather) seconds["final_gather"] = gathered.seconds;
     const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
