@@ -65,8 +65,9 @@ TEST(RayCaster, NearestHitMatchesTheExactTestOnEveryPolygon) {
         }
         // Blocked just beyond the hit, free just before it (margins of single precision).
         const double margin = 2e-5 * diag;
-        if (tExact > 2 * margin)
+        if (tExact > 2 * margin) {
             EXPECT_FALSE(caster.occluded(o, d, 0, tExact - margin, from)) << "ray " << k;
+        }
         EXPECT_TRUE(caster.occluded(o, d, 0, tExact + margin, from)) << "ray " << k;
     }
     // The box is open at the front: about a fifth of the rays leave it. Ties at shared edges
