@@ -239,6 +239,20 @@ void HierarchicalSolver::estimate(const Candidate& c, HierarchicalLink& out) con
         }
         F /= double(r.poly.vertices.size());
         out.spread = float(hi - lo);
+        // A node that crosses the other's plane: its part behind sends or receives nothing, yet
+        // its mean radiosity (source) or the irradiance pushed to all its leaves (receiver)
+        // counts it as a whole
+        auto crosses = [](const Polygon& a, const Polygon& plane) {
+            const double tol = 1e-9 * std::sqrt(plane.area + a.area);
+            bool front = false, back = false;
+            for (const point3& v : a.vertices) {
+                const double d = glm::dot(plane.normal, v - plane.centroid);
+                front = front || d > tol;
+                back = back || d < -tol;
+            }
+            return front && back;
+        };
+        out.straddles = crosses(s.poly, r.poly) || crosses(r.poly, s.poly);
     } else {
         const vec3 d = s.poly.centroid - r.poly.centroid;
         const double d2 = glm::dot(d, d);
@@ -280,7 +294,8 @@ double HierarchicalSolver::linkPower(int receiver, int source, const Hierarchica
     const HierarchicalNode& s = nodes_[size_t(source)];
     const double rho = r.cluster() ? maxRho_ : maxBand(rhoOf(receiver));
     const double F = double(l.F), spread = double(l.spread);
-    const double error = maxBand(s.B) * (F + 2 * spread) + F * std::max(0.0, s.bHigh - s.bLow);
+    const double error = maxBand(s.B) * (F * (l.straddles ? 2 : 1) + 2 * spread) +
+                         F * std::max(0.0, s.bHigh - s.bLow);
     return rho * error * r.poly.area * areaScale_;
 }
 

@@ -72,9 +72,10 @@ struct HierarchicalNode {
 struct HierarchicalLink {
     int receiver = -1;
     int source = -1;
-    float F = 0;          // receiver -> source, unoccluded
-    float visibility = 1; // fraction of the rays that got through (the link carries F x this)
-    float spread = 0;     // largest minus smallest F over the receiver's points (its error)
+    float F = 0;            // receiver -> source, unoccluded
+    float visibility = 1;   // fraction of the rays that got through (the link carries F x this)
+    float spread = 0;       // largest minus smallest F over the receiver's points (its error)
+    bool straddles = false; // either end crosses the other's plane (part of it is behind)
 };
 
 struct HierarchicalStats {
