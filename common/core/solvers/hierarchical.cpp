@@ -272,18 +272,27 @@ void HierarchicalSolver::estimate(const Candidate& c, HierarchicalLink& out) con
     // Only pairs of points that face each other count: a point of the source behind the
     // receiver's plane (or the reverse) sends nothing whatever lies between, and the ray through
     // a solid block from there would count as a shadow the form factor never had.
-    int open = 0, valid = 0;
+    // Each ray weighs what its pair of points exchanges (cos cos / r², clusters' cosines 1/2):
+    // the rays that a block stops are mostly the long, grazing ones, and an unweighted count
+    // would take the shadow for larger than it is.
+    double open = 0, weight = 0;
+    int valid = 0;
     const int ix = r.cluster() ? -1 : r.polygon, iy = s.cluster() ? -1 : s.polygon;
     for (int k = 0; k < 4 * options_.visibilityRays && valid < options_.visibilityRays; ++k) {
         const point3 x = randomPoint(c.receiver, state), y = randomPoint(c.source, state);
-        if (!r.cluster() && glm::dot(r.poly.normal, y - x) <= 0) continue;
-        if (!s.cluster() && glm::dot(s.poly.normal, x - y) <= 0) continue;
+        const vec3 d = y - x;
+        const double d2 = glm::dot(d, d);
+        const double cx = r.cluster() ? 0.5 * std::sqrt(d2) : glm::dot(r.poly.normal, d);
+        const double cy = s.cluster() ? 0.5 * std::sqrt(d2) : -glm::dot(s.poly.normal, d);
+        if (cx <= 0 || cy <= 0 || d2 <= 0) continue;
         ++valid;
+        const double w = cx * cy / (d2 * d2);
+        weight += w;
         // From cluster points the polygons they lie on are unknown: a short margin skips them
         const double margin = 1e-5;
-        if (!caster_->occluded(x, y - x, margin, 1 - margin, ix, iy)) ++open;
+        if (!caster_->occluded(x, d, margin, 1 - margin, ix, iy)) open += w;
     }
-    out.visibility = valid > 0 ? float(open) / float(valid) : 1.0f;
+    out.visibility = weight > 0 ? float(open / weight) : 1.0f;
 }
 
 // The error a link may make, in watts: the power it carries (BF refinement) with two more terms,
