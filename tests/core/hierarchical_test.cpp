@@ -154,3 +154,31 @@ TEST(Hierarchical, BadOptionsAreRefused) {
     o.minArea = -1;
     EXPECT_THROW(HierarchicalSolver(scene, o), std::exception);
 }
+
+TEST(Hierarchical, ClusteringStartsFromOneLinkAndKeepsFewer) {
+    // The factory: hundreds of polygons. Without clusters the first candidates are every pair
+    // of polygons (n²); with them, one link from the root cluster to itself, opened only where
+    // the isotropic bound of its power exceeds epsilon. Cluster links replace whole blocks of
+    // polygon pairs, so the final count is lower. The isotropic estimate (cosines taken as 1/2)
+    // is not exact: the surfaces' area means agree with the unclustered solve within 15%
+    // (measured on factory:4: 5% area-weighted, 8% at most).
+    const Scene scene = loadSceneArgument("factory:1");
+    HierarchicalOptions o;
+    HierarchicalSolver flat(scene, o);
+    flat.solve();
+    o.clustering = true;
+    HierarchicalSolver clustered(scene, o);
+    clustered.solve();
+    EXPECT_GT(clustered.stats().clusterLinks, 0u);
+    EXPECT_LT(clustered.stats().links, flat.stats().links);
+    const std::vector<Rgb> a = surfaceMeans(flat.leafMesh(), flat.leafRadiosity());
+    const std::vector<Rgb> b = surfaceMeans(clustered.leafMesh(), clustered.leafRadiosity());
+    double diff = 0, area = 0;
+    const std::vector<double> areas = surfaceAreas(flat.leafMesh());
+    for (size_t s = 0; s < a.size(); ++s)
+        if (a[s].g > 0) diff += areas[s] * std::fabs(b[s].g - a[s].g) / a[s].g, area += areas[s];
+    std::printf("factory:1: links %zu flat, %zu clustered (%zu cluster links); mean diff %.3f\n",
+                flat.stats().links, clustered.stats().links, clustered.stats().clusterLinks,
+                diff / area);
+    EXPECT_LT(diff / area, 0.15);
+}
