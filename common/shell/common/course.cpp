@@ -20,6 +20,7 @@ const std::vector<CourseStep>& courseSteps() {
         {9, "09_progressive", "La radiosité progressive", "Progressive radiosity"},
         {10, "10_subdivision", "La discrétisation adaptative", "Adaptive discretisation"},
         {11, "11_scenes", "Exemples : grandes scènes", "Examples: large scenes"},
+        {12, "12_hierarchical", "La radiosité hiérarchique", "Hierarchical radiosity"},
     };
     return steps;
 }

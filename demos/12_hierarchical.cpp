@@ -1,0 +1,193 @@
+// Step 12 — hierarchical radiosity, with clustering.
+//
+// In the library: core/solvers/hierarchical.h (HierarchicalSolver: the trees, the links, the
+// oracle, gather and push-pull; leafMesh for the display), core/geometry/ray_caster.h (the
+// visibility rays).
+//
+// Each polygon of the Cornell box is the root of a quadtree; light travels along links between
+// nodes of any two trees, each link at the coarsest level where the power it carries (and what
+// it may get wrong) stays below ε of the emitted power. The leaves are the elements drawn: fine
+// along the shadows and the corners, coarse elsewhere. The highlighted element shows the links
+// it gathers through, its own and its ancestors' (one colour per level of the receiving node):
+// coarse links to far surfaces, fine ones near shadow boundaries. Click another element to see
+// its links. `space` is one sweep (gather over every link, then push-pull in each tree); when
+// the sweeps have converged, the links are judged again with the new radiosities. The plot is
+// the residual of each sweep; the counts compare the links with the n² of a full matrix.
+//
+// Keys: space one sweep, s solve, + / - ε (solved again), c clustering on / off, w mesh;
+// and the shell's keys (h lists them).
+#include "core/geometry/ray_polygon.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/hierarchical.h"
+#include "gl/plot.h"
+#include "gl/radiosity_display.h"
+#include "shell/common/demo.h"
+
+#include <memory>
+
+namespace {
+
+using namespace rad;
+
+class HierarchicalDemo : public Demo {
+  public:
+    int courseStep() const override { return 12; }
+
+    void reset(App& app) override {
+        app.camera() = scene_.viewCamera();
+        epsilon_ = 2e-4;
+        clustering_ = false;
+        style_.shading = Shading::gouraud;
+        style_.wireframe = true;
+        style_.wireColour = Rgb(0.15);
+        rebuild(true);
+    }
+
+    void step(App&) override {
+        if (solver_->converged()) {
+            if (solver_->refine() == 0) return; // nothing left to refine at this epsilon
+        }
+        solver_->iterate();
+        upload();
+    }
+
+    bool key(App&, int k) override {
+        if (k == '+' || k == '-') {
+            setBounded(epsilon_, k == '+' ? epsilon_ * 2 : epsilon_ / 2, 1e-6, 1e-1);
+            rebuild(true);
+        } else if (k == 'c') {
+            clustering_ = !clustering_;
+            rebuild(true);
+        } else if (k == 's') {
+            solver_->solve();
+            upload();
+        } else if (k == 'w')
+            style_.wireframe = !style_.wireframe;
+        else
+            return false;
+        return true;
+    }
+
+    bool click(App& app, int x, int y) override {
+        // The leaf under the cursor: a ray from the eye through the pixel, first hit
+        const glm::dmat4 worldFromClip = glm::inverse(app.clipFromWorld(renderer_->bounds()));
+        const double nx = (x + 0.5) / app.width() * 2 - 1, ny = 1 - (y + 0.5) / app.height() * 2;
+        const glm::dvec4 a = worldFromClip * glm::dvec4(nx, ny, -1, 1),
+                         b = worldFromClip * glm::dvec4(nx, ny, 1, 1);
+        const point3 o = point3(a) / a.w;
+        double t = 0;
+        const int e = firstHit(outlines_, o, glm::normalize(point3(b) / b.w - o), 0, t);
+        if (e < 0) return false;
+        selected_ = leaves_[size_t(e)];
+        return true;
+    }
+
+    void draw(App& app) override {
+        const glm::dmat4 clip = app.clipFromWorld(renderer_->bounds());
+        renderer_->draw(clip, style_);
+        // The selected leaf and the links it gathers through, at every level above it
+        Painter& paint = app.painter();
+        paint.begin3D(clip, app.width(), app.height());
+        const auto& nodes = solver_->nodes();
+        const Rgba levels[4] = {
+            {1, 0.85f, 0.2f}, {0.3f, 0.9f, 1}, {1, 0.4f, 0.9f}, {0.5f, 1, 0.4f}};
+        for (int n = selected_; n >= 0; n = nodes[size_t(n)].parent) {
+            const Rgba colour = levels[size_t(nodes[size_t(n)].level % 4)];
+            const point3 from = nodes[size_t(n)].poly.centroid;
+            for (const HierarchicalLink& l : solver_->links())
+                if (l.receiver == n)
+                    paint.line(from, nodes[size_t(l.source)].poly.centroid, colour.withAlpha(0.6f),
+                               1.5);
+        }
+        if (selected_ >= 0) paint.outline(nodes[size_t(selected_)].poly.vertices, Rgba(1, 1, 1), 4);
+        paint.flush({false, false});
+        // The residual of each sweep
+        const double s = app.uiScale();
+        paint.begin2D(app.width(), app.height());
+        Plot plot;
+        plot.title = app.tr("résidu par balayage", "residual per sweep");
+        plot.xLabel = app.tr("balayages", "sweeps");
+        plot.logY = true;
+        PlotSeries series;
+        const auto& history = solver_->stats().history;
+        for (size_t i = 0; i < history.size(); ++i)
+            if (history[i] > 0) series.points.push_back({double(i + 1), history[i]});
+        plot.series.push_back(series);
+        PlotFrame frame{app.width() - 504 * s, app.height() - 324 * s, 480 * s, 300 * s, 22 * s};
+        drawPlot(paint, app.text(), plot, frame, [&](double v) { return app.number(v, 2); });
+        paint.flush({false, false});
+    }
+
+    void overlay(App& app, Overlay& o) override {
+        o.formula(
+            app.tr("raffiner le lien si ρ B F A > ε × puissance émise ;  Bᵢ = Eᵢ + ρᵢ Σⱼ F V Bⱼ",
+                   "refine a link if ρ B F A > ε × emitted power;  Bᵢ = Eᵢ + ρᵢ Σⱼ F V Bⱼ"));
+        const HierarchicalStats& st = solver_->stats();
+        const double n = double(st.leaves);
+        o.value(std::to_string(st.leaves) + app.tr(" éléments, ", " elements, ") +
+                std::to_string(st.links) +
+                app.tr(" liens (matrice pleine : ", " links (full matrix: ") +
+                app.number(n * n, 3) + ")" + app.tr(", dont ", ", of which ") +
+                std::to_string(st.clusterLinks) + app.tr(" entre grappes", " with clusters"));
+        o.value("ε = " + app.number(epsilon_, 2) + app.tr("   grappes : ", "   clustering: ") +
+                (clustering_ ? app.tr("oui", "on") : app.tr("non", "off")) +
+                app.tr("   balayages : ", "   sweeps: ") + std::to_string(st.iterations) +
+                app.tr(", résidu ", ", residual ") + app.number(st.residual, 2));
+        if (selected_ >= 0)
+            o.note(
+                app.tr("l’élément choisi rassemble par les liens dessinés (une couleur par niveau)",
+                       "the chosen element gathers through the links drawn (one colour a level)"));
+    }
+
+    std::vector<KeyHelp> keys() const override {
+        return {{"espace", "un balayage (puis raffinement)", "one sweep (then refinement)"},
+                {"s", "résoudre", "solve"},
+                {"+ / -", "ε plus grand / plus petit", "larger / smaller ε"},
+                {"c", "grappes oui / non", "clustering on / off"},
+                {"w", "maillage affiché / caché", "show / hide the mesh"},
+                {"clic", "les liens d’un élément", "an element's links"}};
+    }
+
+  private:
+    void rebuild(bool solve) {
+        HierarchicalOptions options;
+        options.epsilon = epsilon_;
+        options.clustering = clustering_;
+        solver_ = std::make_unique<HierarchicalSolver>(scene_, options);
+        if (solve) solver_->solve();
+        upload();
+        // Start on a floor element at the short block's shadow edge (x 300 mm, z 150 mm)
+        selected_ = -1;
+        double best = 1e300;
+        for (int i : leaves_) {
+            const HierarchicalNode& n = solver_->nodes()[size_t(i)];
+            const double d = glm::length(n.poly.centroid - point3(300, 0, 150));
+            if (n.surface == 0 && d < best) best = d, selected_ = i;
+        }
+    }
+
+    void upload() {
+        const Mesh mesh = solver_->leafMesh();
+        leaves_ = solver_->leafNodes();
+        outlines_.clear();
+        for (size_t e = 0; e < mesh.elements.size(); ++e)
+            outlines_.push_back(mesh.elementPolygon(int(e)));
+        renderer_ = std::make_unique<SceneRenderer>(mesh);
+        showRadiosity(*renderer_, mesh, solver_->leafRadiosity());
+        style_.tonemap.exposure = equilibriumExposure(mesh);
+    }
+
+    Scene scene_ = cornellBox();
+    std::unique_ptr<HierarchicalSolver> solver_;
+    std::unique_ptr<SceneRenderer> renderer_;
+    std::vector<int> leaves_;       // the node of each displayed element
+    std::vector<Polygon> outlines_; // the elements' outlines, for picking
+    SceneStyle style_;
+    double epsilon_ = 2e-4;
+    bool clustering_ = false;
+    int selected_ = -1;
+};
+
+} // namespace
+
+RAD_DEMO_MAIN(HierarchicalDemo)
