@@ -309,9 +309,9 @@ double HierarchicalSolver::linkPower(int receiver, int source, const Hierarchica
 }
 
 // Which end of the link to split (-1: keep it). Clusters whose spheres overlap are always
-// opened (their isotropic estimate means nothing there); else the oracle: the power the link
-// would carry unoccluded when its visibility is partial or nil (what a finer link might find),
-// its occluded power when it is wholly visible.
+// opened (their isotropic estimate means nothing there); else the oracle: linkPower, taken
+// unoccluded (a link seen as shadowed by a few rays may be lit at a finer level), against
+// epsilon x the emitted power. The larger end that can still be split is split.
 int HierarchicalSolver::decide(int receiver, int source, const HierarchicalLink& link) const {
     const HierarchicalNode& r = nodes_[size_t(receiver)];
     const HierarchicalNode& s = nodes_[size_t(source)];

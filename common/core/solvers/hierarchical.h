@@ -8,19 +8,21 @@
 //
 // The oracle (BF refinement): a link whose transported power rho·B_source·F·A_receiver exceeds
 // epsilon (a fraction of the emitted power) is replaced by links from the children of the larger
-// node, down to a smallest area. A solve alternates a few sweeps (gather over every link, then
-// push-pull through each tree: what a node gathered is pushed down to its leaves, the leaves'
-// radiosities are pulled up as area means) with re-refinement of the links as B changes.
-// The leaves are the elements: leafMesh() returns them as a Mesh (T-vertices in Mesh::hanging),
-// so the suite's display, images and exports work on the result.
+// node, down to a smallest area. The power is counted with what the link may get wrong: the
+// spread of F over the receiver's points, the spread of B over the source's leaves, and double
+// when one end crosses the other's plane (part of it sees nothing). A solve alternates a few sweeps
+// (gather over every link, then push-pull through each tree: what a node gathered is pushed down to
+// its leaves, the leaves' radiosities are pulled up as area means) with re-refinement of the links
+// as B changes. The leaves are the elements: leafMesh() returns them as a Mesh (T-vertices in
+// Mesh::hanging), so the suite's display, images and exports work on the result.
 //
 // Clustering (Smits, Arvo and Greenberg 1994): with options.clustering the trees of the polygons
 // hang under a hierarchy of clusters (a bounding-volume hierarchy of their bounds). The first
-// link is one, from the root cluster to itself; a cluster link carries an isotropic bound of the
-// exchange (the receiver's and source's areas seen over their distance, unoccluded) and is
-// refined until it joins two polygons or two clusters small and far enough that their power is
-// below epsilon. A cluster link then transports light as an isotropic volume: each leaf polygon
-// of the receiving cluster gets the source's mean radiosity times the cluster estimate.
+// link is one, from the root cluster to itself; a link with a cluster at an end is estimated as
+// an isotropic exchange, A_source cos_r cos_s / (pi d²) with a cluster's cosine taken as 1/2,
+// times the visibility of a few rays, and is refined (the cluster opened) while the two are too
+// close (their bounding spheres overlap) or its power exceeds epsilon. What a cluster gathers is
+// pushed to every polygon under it, each reflecting it with its own rho.
 #pragma once
 
 #include "core/geometry/math.h"
