@@ -9,5 +9,6 @@ namespace rad {
 void addInfoCommand(CLI::App& app);
 void addSolveCommand(CLI::App& app);
 void addFormFactorsCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 } // namespace rad

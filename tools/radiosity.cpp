@@ -2,6 +2,7 @@
 //   radiosity info SCENE | info --list      what a scene holds
 //   radiosity solve SCENE [options]          mesh, form factors, solve, image/HDR/PLY/stats
 //   radiosity formfactors SCENE [--method hemicube|analytic|montecarlo] ...  the matrix F[i][j]
+//   radiosity render SCENE [options]         two-pass: radiosity, then ray tracing (step 13)
 // Errors: one line naming what is wrong, a usage line for bad options, non-zero exit: 1 bad
 // input (and output lost on a full or closed standard output), 2 bad command line, 3 no GL
 // context, 4 out of memory. A solve stopped by --max-iterations exits 0 with a warning on
@@ -46,6 +47,7 @@ int run(int argc, char** argv) {
     rad::addInfoCommand(app);
     rad::addSolveCommand(app);
     rad::addFormFactorsCommand(app);
+    rad::addRenderCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -123,8 +123,8 @@ bool PathTracer::throughSpecular(int& here, point3& x, vec3& d, Rgb& throughput,
     return false;
 }
 
-Rgb PathTracer::reflectedLight(int here, point3 x, std::uint64_t& s, int maxDepth,
-                               double& rays) const {
+Rgb PathTracer::reflectedLight(int here, point3 x, std::uint64_t& s, int maxDepth, double& rays,
+                               bool specularAfterDiffuse) const {
     const double emitterArea = emitterCdf_.empty() ? 0 : emitterCdf_.back();
     Rgb total{0, 0, 0}, throughput{1, 1, 1};
     for (int depth = 0; depth < maxDepth; ++depth) {
@@ -160,6 +160,7 @@ Rgb PathTracer::reflectedLight(int here, point3 x, std::uint64_t& s, int maxDept
         int next = hit->polygon;
         point3 y = x + hit->t * d;
         if (isSpecular(specular_[size_t(next)])) {
+            if (!specularAfterDiffuse) break;
             vec3 dir = d;
             if (!throughSpecular(next, y, dir, throughput, total, s, rays)) break;
         } else if (glm::dot(polys_.polygons[size_t(next)].normal, d) >= 0) {
@@ -177,7 +178,7 @@ Rgb PathTracer::reflectedLight(int here, point3 x, std::uint64_t& s, int maxDept
 }
 
 Rgb PathTracer::radiance(const point3& o, const vec3& d, std::uint64_t& s, int maxDepth,
-                         double& rays) const {
+                         double& rays, bool specularAfterDiffuse) const {
     ++rays;
     const auto hit = caster_.intersect(o, d, 0, 1e30);
     if (!hit) return {0, 0, 0};
@@ -188,10 +189,13 @@ Rgb PathTracer::radiance(const point3& o, const vec3& d, std::uint64_t& s, int m
         Rgb total{0, 0, 0}, throughput{1, 1, 1};
         vec3 dir = d;
         if (!throughSpecular(p, x, dir, throughput, total, s, rays)) return total / pi;
-        return (total + throughput * reflectedLight(p, x, s, maxDepth, rays)) / pi;
+        return (total +
+                throughput * reflectedLight(p, x, s, maxDepth, rays, specularAfterDiffuse)) /
+               pi;
     }
     if (glm::dot(polys_.polygons[size_t(p)].normal, d) >= 0) return {0, 0, 0}; // a back face
-    return (emission_[size_t(p)] + reflectedLight(p, x, s, maxDepth, rays)) / pi;
+    return (emission_[size_t(p)] + reflectedLight(p, x, s, maxDepth, rays, specularAfterDiffuse)) /
+           pi;
 }
 
 PathTraceImage PathTracer::render(const Camera& camera, const PathTraceOptions& options,
@@ -229,8 +233,8 @@ PathTraceImage PathTracer::render(const Camera& camera, const PathTraceOptions& 
                     for (int i = 0; i < side; ++i) {
                         const double px = x + (i + uniform01(s)) / side;
                         const double py = double(y) + (j + uniform01(s)) / side;
-                        sum +=
-                            radiance(camera.eye, direction(px, py), s, options.maxDepth, rowRays);
+                        sum += radiance(camera.eye, direction(px, py), s, options.maxDepth, rowRays,
+                                        options.specularAfterDiffuse);
                     }
                 const Rgb l = sum / double(side * side);
                 float* o = out.radiance.at(x, int(y));

@@ -44,6 +44,11 @@ struct PathTraceOptions {
     int samplesPerPixel = 64; // stratified over the pixel (rounded to a square)
     std::uint64_t seed = 1;
     int maxDepth = 1000; // bounces before a path stops (roulette ends most paths far earlier)
+    // false: a path that leaves a diffuse point and meets a mirror or glass ends there (they are
+    // black occluders to diffuse light, as in the radiosity pass), so only the paths the
+    // two-pass method computes remain: eye, mirror and glass bounces, then diffuse ones. The
+    // difference from true is the light delivered through specular bounces (caustics).
+    bool specularAfterDiffuse = true;
 };
 
 struct PathTraceImage {
@@ -63,8 +68,8 @@ class PathTracer {
                           const std::function<void(double)>& progress = {}) const;
 
     // Radiance reaching the eye along o + t d (t > 0), one sample; rng state in `state`.
-    Rgb radiance(const point3& o, const vec3& d, std::uint64_t& state, int maxDepth,
-                 double& rays) const;
+    Rgb radiance(const point3& o, const vec3& d, std::uint64_t& state, int maxDepth, double& rays,
+                 bool specularAfterDiffuse = true) const;
 
     const Scene& scene() const { return scene_; }
 
@@ -74,7 +79,8 @@ class PathTracer {
     // total; false when the path ends (escape, a back face, too many bounces).
     bool throughSpecular(int& here, point3& x, vec3& d, Rgb& throughput, Rgb& total,
                          std::uint64_t& state, double& rays) const;
-    Rgb reflectedLight(int here, point3 x, std::uint64_t& state, int maxDepth, double& rays) const;
+    Rgb reflectedLight(int here, point3 x, std::uint64_t& state, int maxDepth, double& rays,
+                       bool specularAfterDiffuse) const;
 
     const Scene& scene_;
     ScenePolygons polys_;
