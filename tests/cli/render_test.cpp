@@ -1,0 +1,83 @@
+// `radiosity render`, the two-pass method of step 13, run as a user would: the two-pass image,
+// its HDR radiance and the radiosity-only view beside it, the progress bar, and one clear
+// message for each bad option.
+#include "support/run_command.h"
+
+#include "core/io/image.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace radtest;
+
+namespace {
+const std::string exe = binary("radiosity");
+const std::string out = std::string(RAD_TEST_OUT) + "/render_";
+} // namespace
+
+TEST(CliRender, CornellSpecularWritesTwoPassHdrAndRadiosityView) {
+    auto r = runCommand(exe + " render cornell-specular --element-size 60 --size 96x72 --spp 1 " +
+                        "--image " + out + "a.png --hdr " + out + "a.pfm --radiosity-image " + out +
+                        "r.png");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("ray trace"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("100%"), std::string::npos) << r.err;
+    const rad::ImageF hdr = rad::readPfm(out + "a.pfm");
+    ASSERT_EQ(hdr.width, 96);
+    ASSERT_EQ(hdr.height, 72);
+    // The light is seen: its radiance is at least its emitted E/pi = (17, 12, 4).
+    float brightest = 0;
+    for (size_t i = 0; i < hdr.rgb.size(); i += 3) brightest = std::max(brightest, hdr.rgb[i]);
+    EXPECT_GE(brightest, 17.0f);
+    // The spheres are black in the radiosity-only view (no diffuse part) and not in the
+    // two-pass image (a mirror and glass show the room).
+    const rad::Image8 two = rad::readPng(out + "a.png"), rad = rad::readPng(out + "r.png");
+    ASSERT_EQ(two.width, rad.width);
+    ASSERT_EQ(two.height, rad.height);
+    int filled = 0;
+    for (size_t p = 0; p + 3 < two.rgba.size(); p += 4) {
+        const bool blackRad = rad.rgba[p] + rad.rgba[p + 1] + rad.rgba[p + 2] == 0;
+        const bool blackTwo = two.rgba[p] + two.rgba[p + 1] + two.rgba[p + 2] == 0;
+        if (blackRad && !blackTwo) ++filled;
+    }
+    // Each sphere is about 1/25 of the view: several hundred pixels between them.
+    EXPECT_GT(filled, 300);
+}
+
+TEST(CliRender, BadOptionsAreOneClearMessage) {
+    const std::string base = exe + " render cornell-specular --image " + out + "bad.png ";
+    struct Case {
+        std::string args, fragment;
+    };
+    for (const Case& c : std::vector<Case>{{"--spp 0", "--spp"},
+                                           {"--spp x", "--spp"},
+                                           {"--depth 65", "--depth"},
+                                           {"--size 0x4", "--size"},
+                                           {"--fov 200", "--fov"},
+                                           {"--up 0,0,1", "--up"},
+                                           {"--exposure -1", "--exposure"},
+                                           {"--element-size -2", "--element-size"},
+                                           {"--tolerance 2", "--tolerance"}}) {
+        auto r = runCommand(base + c.args);
+        EXPECT_NE(r.status, 0) << c.args;
+        EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
+        EXPECT_EQ(r.err.find("ray trace"), std::string::npos) << "checked before the work";
+    }
+    auto none = runCommand(exe + " render cornell-specular");
+    EXPECT_EQ(none.status, 1);
+    EXPECT_NE(none.err.find("nothing to write"), std::string::npos) << none.err;
+    auto missing = runCommand(exe + " render no-such-scene --image " + out + "x.png");
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_NE(missing.err.find("no-such-scene"), std::string::npos) << missing.err;
+    // A bad material names its file and line.
+    {
+        std::ofstream(out + "glass.obj") << "mtllib render_glass.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\n"
+                                         << "usemtl g\nf 1 2 3\n";
+        std::ofstream(out + "glass.mtl") << "newmtl g\nKd 0 0 0\nillum 4\n";
+    }
+    auto glass = runCommand(exe + " render " + out + "glass.obj --image " + out + "x.png");
+    EXPECT_EQ(glass.status, 1);
+    EXPECT_NE(glass.err.find("render_glass.mtl:3"), std::string::npos) << glass.err;
+    EXPECT_NE(glass.err.find("needs Ni"), std::string::npos) << glass.err;
+}
