@@ -118,7 +118,9 @@ TEST(TwoPassReference, CornellSpecularMatchesThePathTracerAwayFromTheCaustic) {
             // Full transport only adds light (16 paths a pixel: 3% of noise allowed).
             EXPECT_GT(all, 0.97 * ref) << name << " band " << c;
             // The caustic: light focused by the glass, which the two-pass method misses.
-            if (s == caustic) EXPECT_GT(all, 1.5 * got) << "band " << c;
+            if (s == caustic) {
+                EXPECT_GT(all, 1.5 * got) << "band " << c;
+            }
         }
     }
 }
