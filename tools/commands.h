@@ -11,5 +11,6 @@ void addSolveCommand(CLI::App& app);
 void addFormFactorsCommand(CLI::App& app);
 void addPathTraceCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 } // namespace rad
