@@ -94,8 +94,8 @@ class FullSolveDemo : public Demo {
     }
 
     void panels(App&, std::vector<PanelRequest>& p) override {
-        p.push_back({"matrix", 400, 480}); // F, then its caption
-        p.push_back({"plot", 560, 340});
+        p.push_back({"matrix", 340, 440}); // F, then its caption
+        p.push_back({"plot", 480, 300});
     }
 
     void draw(App& app) override {
@@ -109,16 +109,17 @@ class FullSolveDemo : public Demo {
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
         // The matrix F, top right: row i (shooter) downwards, column j (receiver) across.
         const PlacedPanel at = app.panel("matrix");
-        const double s = at.scale, side = 400 * s, x = at.rect.x, y = at.rect.y;
+        const double s = at.scale, side = at.rect.w, x = at.rect.x, y = at.rect.y;
+        const double line = (at.rect.h - side) / 2.6; // the caption's two lines below F
         matrix_->draw(x, y, side, side, app.width(), app.height());
         Painter& paint = app.painter();
         paint.begin2D(app.width(), app.height());
         paint.frame(x, y, side, side, Rgba(0.8f, 0.8f, 0.8f), 2 * s);
         const Rgba ink(0.9f, 0.9f, 0.9f);
-        app.text().add(app.tr("F (ligne i : émetteur,", "F (row i: shooter,"), x, y + side + 30 * s,
+        app.text().add(app.tr("F (ligne i : émetteur,", "F (row i: shooter,"), x, y + side + line,
                        24 * s, ink);
         app.text().add(app.tr("colonne j : récepteur)", "column j: receiver)"), x,
-                       y + side + 62 * s, 24 * s, ink);
+                       y + side + 2.2 * line, 24 * s, ink);
         // The residual of each solver against its sweeps.
         Plot plot;
         plot.title = app.tr("résidu relatif", "relative residual");

@@ -82,6 +82,9 @@ class HierarchicalDemo : public Demo {
         return true;
     }
 
+    Bounds subject(const App&) const override { return renderer_->bounds(); } // the box
+    void panels(App&, std::vector<PanelRequest>& p) override { p.push_back({"plot", 480, 300}); }
+
     void draw(App& app) override {
         const glm::dmat4 clip = app.clipFromWorld(renderer_->bounds());
         renderer_->draw(clip, style_);
@@ -102,7 +105,7 @@ class HierarchicalDemo : public Demo {
         if (selected_ >= 0) paint.outline(nodes[size_t(selected_)].poly.vertices, Rgba(1, 1, 1), 4);
         paint.flush({false, false});
         // The residual of each sweep
-        const double s = app.uiScale();
+        const PlacedPanel at = app.panel("plot");
         paint.begin2D(app.width(), app.height());
         Plot plot;
         plot.title = app.tr("résidu par balayage", "residual per sweep");
@@ -113,7 +116,7 @@ class HierarchicalDemo : public Demo {
         for (size_t i = 0; i < history.size(); ++i)
             if (history[i] > 0) series.points.push_back({double(i + 1), history[i]});
         plot.series.push_back(series);
-        PlotFrame frame{app.width() - 504 * s, app.height() - 324 * s, 480 * s, 300 * s, 22 * s};
+        PlotFrame frame{at.rect.x, at.rect.y, at.rect.w, at.rect.h, 24 * at.scale};
         drawPlot(paint, app.text(), plot, frame, [&](double v) { return app.number(v, 2); });
         paint.flush({false, false});
     }
