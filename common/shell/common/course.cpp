@@ -21,6 +21,8 @@ const std::vector<CourseStep>& courseSteps() {
         {10, "10_subdivision", "La discrétisation adaptative", "Adaptive discretisation"},
         {11, "11_scenes", "Exemples : grandes scènes", "Examples: large scenes"},
         {12, "12_hierarchical", "La radiosité hiérarchique", "Hierarchical radiosity"},
+        {13, "13_two_pass", "Deux passes : radiosité, puis lancer de rayons",
+         "Two passes: radiosity, then ray tracing"},
     };
     return steps;
 }

@@ -1,0 +1,268 @@
+// Step 13 — the two-pass method: radiosity first, then ray tracing for what radiosity cannot do.
+//
+// In the library: core/render/two_pass.h (TwoPassRenderer), core/solvers/progressive.h (the
+// first pass), gl/image_quad.h (the traced picture shown as a texture).
+//
+// A Cornell box with a mirror sphere and a glass sphere. The first pass solves the diffuse light
+// once, for every viewer; the spheres are black occluders to it. The second pass traces the view:
+// an eye ray meeting a diffuse surface reads the solution's B/π there; at the mirror it is
+// reflected, at the glass it splits into reflected and refracted rays (Fresnel), to a depth
+// limit. The picture fills in row by row over the radiosity-only view. A click draws a pixel's
+// ray tree: eye ray (white), reflections (yellow), refractions (cyan), a dot where B/π was read.
+// Still missing: diffuse light after a specular bounce — the glass's caustic on the floor, the
+// light the mirror throws on the ceiling.
+//
+// Keys: t two-pass / split / radiosity only, click a pixel's ray tree; and the shell's keys.
+#include "core/base/stopwatch.h"
+#include "core/display/tonemap.h"
+#include "core/render/two_pass.h"
+#include "core/scene/builtin_scenes.h"
+#include "core/solvers/progressive.h"
+#include "gl/hemicube_renderer.h"
+#include "gl/image_quad.h"
+#include "gl/radiosity_display.h"
+#include "shell/common/demo.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+
+namespace {
+
+using namespace rad;
+
+constexpr double patchSize = 110;  // mm: the patches that shoot
+constexpr double elementSize = 28; // mm: the elements that receive and are displayed
+
+struct LiveSolve { // progressive radiosity to 1 % unshot, a slice per frame (as step 8)
+    explicit LiveSolve(const Mesh& m) : rows(m), solver(m, rows) {}
+    bool run(double seconds) {
+        const Stopwatch clock;
+        while (!solver.converged() && clock.seconds() < seconds)
+            if (solver.shoot() < 0) return true;
+        return solver.converged();
+    }
+    HemicubeRow rows;
+    ProgressiveSolver solver;
+};
+
+class TwoPassDemo : public Demo {
+  public:
+    int courseStep() const override { return 13; }
+
+    void setup(App& app) override {
+        mesh_ = meshScene(scene_, {patchSize, elementSize});
+        renderer_ = std::make_unique<SceneRenderer>(mesh_);
+        live_ = std::make_unique<LiveSolve>(mesh_);
+        quad_ = std::make_unique<ImageQuad>();
+        if (app.offscreen()) solve(app, 1e300);
+    }
+
+    void reset(App& app) override {
+        app.camera() = scene_.viewCamera();
+        mode_ = twoPass;
+        style_.shading = Shading::gouraud;
+        // The first ray tree: the pixel that sees the glass sphere a little above its centre
+        pick(app.camera().eye, point3(170, 130, 170) - app.camera().eye);
+    }
+
+    bool cancel(App& app) override { // Esc: keep the solution as far as it went
+        if (!live_) return false;
+        finish(app);
+        return true;
+    }
+
+    bool key(App&, int k) override {
+        if (k != 't') return false;
+        mode_ = Mode((mode_ + 1) % 3);
+        return true;
+    }
+
+    bool click(App& app, int x, int y) override {
+        const glm::dmat4 worldFromClip = glm::inverse(app.clipFromWorld(renderer_->bounds()));
+        const double nx = (x + 0.5) / app.width() * 2 - 1, ny = 1 - (y + 0.5) / app.height() * 2;
+        const glm::dvec4 b = worldFromClip * glm::dvec4(nx, ny, 1, 1);
+        return pick(app.camera().eye, point3(b) / b.w - app.camera().eye);
+    }
+
+    Bounds subject(const App&) const override { return renderer_->bounds(); }
+
+    void draw(App& app) override {
+        if (live_) solve(app, 0.05);
+        const glm::dmat4 clip = app.clipFromWorld(renderer_->bounds());
+        renderer_->draw(clip, style_);
+        if (!tracer_) return;
+        const Camera& c = app.camera();
+        update(app);
+        // The camera's image lands on the screen where the layout framed it: its corners
+        Painter& paint = app.painter();
+        paint.begin3D(clip, app.width(), app.height());
+        vec2 lo, hi;
+        const double W = options_.width, H = options_.height;
+        auto corner = [&](double px, double py, vec2& at) {
+            return paint.toPixels(
+                c.eye + TwoPassRenderer::pixelDirection(c, options_.width, options_.height, px, py),
+                at);
+        };
+        if (mode_ != radiosityOnly && rows_ > 0 && corner(0, 0, lo) && corner(W, H, hi)) {
+            const int x0 = mode_ == split ? options_.width / 2 : 0;
+            Image8 part(options_.width - x0, rows_);
+            for (int y = 0; y < rows_; ++y)
+                std::copy_n(shown_.at(x0, y), 4 * part.width, part.at(0, y));
+            float clear[4]; // where the rays met nothing: the window's background
+            glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+            for (size_t i = 0; i < part.rgba.size(); i += 4)
+                if (part.rgba[i + 3] == 0)
+                    for (int band = 0; band < 4; ++band)
+                        part.rgba[i + size_t(band)] = std::uint8_t(255 * clear[band] + 0.5f);
+            const double sx = (hi.x - lo.x) / W, sy = (hi.y - lo.y) / H;
+            quad_->set(part);
+            quad_->draw(lo.x + sx * x0, lo.y, sx * part.width, sy * rows_, app.width(),
+                        app.height());
+        }
+        // The ray tree of the chosen pixel, over everything
+        const Rgba colours[3] = {{1, 1, 1}, {1, 0.85f, 0.2f}, {0.3f, 0.9f, 1}};
+        for (const RaySegment& s : tree_) {
+            paint.line(s.from, s.to, colours[s.kind].withAlpha(float(0.4 + 0.6 * s.weight)), 2.5);
+            if (s.diffuse) paint.point(s.to, Rgba(1, 0.45f, 0.1f), 12);
+        }
+        paint.flush({false, false});
+        for (const RaySegment& s : tree_)
+            if (s.diffuse && s.depth == deepestDiffuse_)
+                app.label(s.to, app.tr("B/π lu ici", "B/π read here"), Rgba(1, 0.6f, 0.3f), 26);
+    }
+
+    void overlay(App& app, Overlay& o) override {
+        update(app); // before the text, so that it shows this frame's rows
+        o.formula(app.tr("L = B/π (1ʳᵉ passe) + Kₛ L(réfléchi) + (1−F) L(réfracté) (2ᵉ passe)",
+                         "L = B/π (pass 1) + Kₛ L(reflected) + (1−F) L(refracted) (pass 2)"));
+        const char* shown[3][2] = {
+            {"deux passes", "two-pass"},
+            {"gauche radiosité, droite deux passes", "left radiosity, right two-pass"},
+            {"radiosité seule", "radiosity only"}};
+        std::string line = app.tr("vue : ", "view: ") + app.tr(shown[mode_][0], shown[mode_][1]);
+        if (live_)
+            line += app.tr(" — 1ʳᵉ passe : ", " — pass 1: ") +
+                    app.count(long(live_->solver.shots())) +
+                    app.tr(" tirs, non émis ", " shots, unshot ") +
+                    app.number(100 * live_->solver.unshotFraction(), 3) + " %";
+        else if (rows_ < options_.height)
+            line += app.tr(" — 2ᵉ passe : ligne ", " — pass 2: row ") + std::to_string(rows_) +
+                    " / " + std::to_string(options_.height);
+        else
+            line += app.tr(" — 2ᵉ passe : ", " — pass 2: ") + app.number(rays_, 3) +
+                    app.tr(" rayons", " rays");
+        o.value(line);
+        o.note(app.tr("manque encore : la caustique du verre sur le sol, la lumière du miroir "
+                      "au plafond (lumière diffuse après un rebond spéculaire)",
+                      "still missing: the glass's caustic on the floor, the mirror's light on the "
+                      "ceiling (diffuse light after a specular bounce)"));
+    }
+
+    std::vector<KeyHelp> keys() const override {
+        return {
+            {"t", "deux passes / partagé / radiosité seule", "two-pass / split / radiosity only"},
+            {"clic", "l’arbre de rayons d’un pixel", "a pixel's ray tree"}};
+    }
+
+  private:
+    enum Mode { twoPass, split, radiosityOnly };
+
+    void solve(App& app, double seconds) {
+        if (live_->run(seconds))
+            finish(app);
+        else
+            showRadiosity(*renderer_, mesh_, live_->solver.radiosity());
+        app.animate(live_ != nullptr);
+    }
+
+    void finish(App& app) {
+        B_ = live_->solver.radiosity();
+        std::printf("13_two_pass: %d shots, %.2f %% left unshot\n", live_->solver.shots(),
+                    100 * live_->solver.unshotFraction());
+        live_.reset();
+        showRadiosity(*renderer_, mesh_, B_);
+        std::vector<double> lum; // the exposure of `radiosity render`, for both views
+        for (size_t i = 0; i < mesh_.elements.size(); ++i)
+            if (luminance(mesh_.emission(mesh_.elements[i])) <= 0)
+                lum.push_back(luminance(B_[i] / pi));
+        style_.tonemap.exposure = autoExposure(lum, 0.95, 0.9);
+        tracer_ = std::make_unique<TwoPassRenderer>(scene_, mesh_, B_);
+        if (!tree_.empty()) pick(tree_[0].from, tree_[0].to - tree_[0].from);
+        restart(app);
+    }
+
+    void restart(App& app) {
+        shot_ = app.camera();
+        options_.width = app.width(), options_.height = app.height();
+        image_ = ImageF(options_.width, options_.height);
+        shown_ = Image8(options_.width, options_.height);
+        rows_ = 0, rays_ = 0;
+    }
+
+    // A new picture when the camera or the window changed; then this frame's rows
+    void update(App& app) {
+        if (!tracer_) return;
+        const Camera& c = app.camera();
+        if (c.eye != shot_.eye || c.target != shot_.target || c.up != shot_.up ||
+            c.fovYDegrees != shot_.fovYDegrees || app.width() != options_.width ||
+            app.height() != options_.height)
+            restart(app);
+        trace(app);
+    }
+
+    // Rows in slices of 16 until this frame's 60 ms are spent (all of them offscreen)
+    void trace(App& app) {
+        const Stopwatch clock;
+        const int begin = rows_;
+        while (rows_ < options_.height && (app.offscreen() || clock.seconds() < 0.06)) {
+            const int end = std::min(rows_ + 16, options_.height);
+            rays_ += tracer_->renderRows(shot_, options_, image_, rows_, end);
+            rows_ = end;
+        }
+        const Tonemap tm{style_.tonemap.exposure};
+        for (int y = begin; y < rows_; ++y)
+            for (int x = 0; x < options_.width; ++x) {
+                const float* L = image_.at(x, y);
+                std::uint8_t* p = shown_.at(x, y);
+                for (int band = 0; band < 3; ++band) p[band] = toByte(L[band], tm);
+                p[3] = L[0] + L[1] + L[2] > 0 ? 255 : 0; // 0: nothing met
+            }
+        const bool busy = rows_ < options_.height;
+        app.animate(busy);
+        app.progress(busy ? app.tr("2ᵉ passe : ", "pass 2: ") + std::to_string(rows_) + " / " +
+                                std::to_string(options_.height) + app.tr(" lignes", " rows")
+                          : "");
+    }
+
+    bool pick(const point3& eye, const vec3& d) {
+        tree_ = {{RaySegment::eye, eye, eye + d}}; // kept until the solution can trace it
+        if (!tracer_) return true;
+        tree_ = tracer_->rayTree(eye, glm::normalize(d), options_);
+        deepestDiffuse_ = -1;
+        for (const RaySegment& s : tree_)
+            if (s.diffuse) deepestDiffuse_ = std::max(deepestDiffuse_, s.depth);
+        return true;
+    }
+
+    Scene scene_ = cornellSpecular();
+    Mesh mesh_;
+    std::vector<Radiosity> B_;
+    std::unique_ptr<LiveSolve> live_; // the first pass under way, if any
+    std::unique_ptr<SceneRenderer> renderer_;
+    std::unique_ptr<TwoPassRenderer> tracer_;
+    std::unique_ptr<ImageQuad> quad_;
+    SceneStyle style_;
+    TwoPassOptions options_;
+    Camera shot_; // the camera the traced image is for
+    ImageF image_;
+    Image8 shown_;
+    int rows_ = 0, deepestDiffuse_ = -1;
+    double rays_ = 0;
+    std::vector<RaySegment> tree_;
+    Mode mode_ = twoPass;
+};
+
+} // namespace
+
+RAD_DEMO_MAIN(TwoPassDemo)
