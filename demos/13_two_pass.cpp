@@ -1,7 +1,5 @@
 // Step 13 — the two-pass method: radiosity first, then ray tracing for what radiosity cannot do.
-//
-// In the library: core/render/two_pass.h (TwoPassRenderer), core/solvers/progressive.h (the
-// first pass), gl/image_quad.h (the traced picture shown as a texture).
+// In the library: core/render/two_pass.h, core/solvers/progressive.h, gl/image_quad.h.
 //
 // A Cornell box with a mirror sphere and a glass sphere. The first pass solves the diffuse light
 // once, for every viewer; the spheres are black occluders to it. The second pass traces the view:
@@ -9,11 +7,11 @@
 // reflected, at the glass it splits into reflected and refracted rays (Fresnel), to a depth
 // limit. The picture fills in row by row over the radiosity-only view. A click draws a pixel's
 // ray tree: eye ray (white), reflections (yellow), refractions (cyan), a dot where B/π was read.
-// Still missing: diffuse light after a specular bounce — the glass's caustic on the floor, the
-// light the mirror throws on the ceiling.
+// Still missing: diffuse light after a specular bounce (the glass's caustic on the floor).
 //
 // Keys: t two-pass / split / radiosity only, click a pixel's ray tree; and the shell's keys.
 #include "core/base/stopwatch.h"
+#include "core/display/equilibrium_exposure.h"
 #include "core/display/tonemap.h"
 #include "core/render/two_pass.h"
 #include "core/scene/builtin_scenes.h"
@@ -24,7 +22,6 @@
 #include "shell/common/demo.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <memory>
 
 namespace {
@@ -73,9 +70,8 @@ class TwoPassDemo : public Demo {
     }
 
     bool key(App&, int k) override {
-        if (k != 't') return false;
-        mode_ = Mode((mode_ + 1) % 3);
-        return true;
+        if (k == 't') mode_ = Mode((mode_ + 1) % 3);
+        return k == 't';
     }
 
     bool click(App& app, int x, int y) override {
@@ -93,7 +89,6 @@ class TwoPassDemo : public Demo {
         renderer_->draw(clip, style_);
         if (!tracer_) return;
         const Camera& c = app.camera();
-        update(app);
         // The camera's image lands on the screen where the layout framed it: its corners
         Painter& paint = app.painter();
         paint.begin3D(clip, app.width(), app.height());
@@ -127,14 +122,16 @@ class TwoPassDemo : public Demo {
             if (s.diffuse) paint.point(s.to, Rgba(1, 0.45f, 0.1f), 12);
         }
         paint.flush({false, false});
-        for (const RaySegment& s : tree_)
-            if (s.diffuse && s.depth == deepestDiffuse_)
+        for (const RaySegment& s : tree_) // the first place the solution was read
+            if (s.diffuse) {
                 app.label(s.to, app.tr("B/π lu ici", "B/π read here"), Rgba(1, 0.6f, 0.3f), 26);
+                break;
+            }
     }
 
     void overlay(App& app, Overlay& o) override {
         update(app); // before the text, so that it shows this frame's rows
-        o.formula(app.tr("L = B/π (1ʳᵉ passe) + Kₛ L(réfléchi) + (1−F) L(réfracté) (2ᵉ passe)",
+        o.formula(app.tr("L = B/π (1re passe) + Kₛ L(réfléchi) + (1−F) L(réfracté) (2e passe)",
                          "L = B/π (pass 1) + Kₛ L(reflected) + (1−F) L(refracted) (pass 2)"));
         const char* shown[3][2] = {
             {"deux passes", "two-pass"},
@@ -142,15 +139,15 @@ class TwoPassDemo : public Demo {
             {"radiosité seule", "radiosity only"}};
         std::string line = app.tr("vue : ", "view: ") + app.tr(shown[mode_][0], shown[mode_][1]);
         if (live_)
-            line += app.tr(" — 1ʳᵉ passe : ", " — pass 1: ") +
+            line += app.tr(" — 1re passe : ", " — pass 1: ") +
                     app.count(long(live_->solver.shots())) +
                     app.tr(" tirs, non émis ", " shots, unshot ") +
                     app.number(100 * live_->solver.unshotFraction(), 3) + " %";
         else if (rows_ < options_.height)
-            line += app.tr(" — 2ᵉ passe : ligne ", " — pass 2: row ") + std::to_string(rows_) +
+            line += app.tr(" — 2e passe : ligne ", " — pass 2: row ") + std::to_string(rows_) +
                     " / " + std::to_string(options_.height);
         else
-            line += app.tr(" — 2ᵉ passe : ", " — pass 2: ") + app.number(rays_, 3) +
+            line += app.tr(" — 2e passe : ", " — pass 2: ") + app.number(rays_, 3) +
                     app.tr(" rayons", " rays");
         o.value(line);
         o.note(app.tr("manque encore : la caustique du verre sur le sol, la lumière du miroir "
@@ -169,24 +166,16 @@ class TwoPassDemo : public Demo {
     enum Mode { twoPass, split, radiosityOnly };
 
     void solve(App& app, double seconds) {
-        if (live_->run(seconds))
-            finish(app);
-        else
-            showRadiosity(*renderer_, mesh_, live_->solver.radiosity());
+        showRadiosity(*renderer_, mesh_, live_->solver.radiosity()); // as far as it went
+        if (live_->run(seconds)) finish(app);
         app.animate(live_ != nullptr);
     }
 
     void finish(App& app) {
         B_ = live_->solver.radiosity();
-        std::printf("13_two_pass: %d shots, %.2f %% left unshot\n", live_->solver.shots(),
-                    100 * live_->solver.unshotFraction());
         live_.reset();
         showRadiosity(*renderer_, mesh_, B_);
-        std::vector<double> lum; // the exposure of `radiosity render`, for both views
-        for (size_t i = 0; i < mesh_.elements.size(); ++i)
-            if (luminance(mesh_.emission(mesh_.elements[i])) <= 0)
-                lum.push_back(luminance(B_[i] / pi));
-        style_.tonemap.exposure = autoExposure(lum, 0.95, 0.9);
+        style_.tonemap.exposure = equilibriumExposure(mesh_, 0.45); // both views
         tracer_ = std::make_unique<TwoPassRenderer>(scene_, mesh_, B_);
         if (!tree_.empty()) pick(tree_[0].from, tree_[0].to - tree_[0].from);
         restart(app);
@@ -228,20 +217,13 @@ class TwoPassDemo : public Demo {
                 for (int band = 0; band < 3; ++band) p[band] = toByte(L[band], tm);
                 p[3] = L[0] + L[1] + L[2] > 0 ? 255 : 0; // 0: nothing met
             }
-        const bool busy = rows_ < options_.height;
-        app.animate(busy);
-        app.progress(busy ? app.tr("2ᵉ passe : ", "pass 2: ") + std::to_string(rows_) + " / " +
-                                std::to_string(options_.height) + app.tr(" lignes", " rows")
-                          : "");
+        app.animate(rows_ < options_.height);
     }
 
     bool pick(const point3& eye, const vec3& d) {
         tree_ = {{RaySegment::eye, eye, eye + d}}; // kept until the solution can trace it
         if (!tracer_) return true;
         tree_ = tracer_->rayTree(eye, glm::normalize(d), options_);
-        deepestDiffuse_ = -1;
-        for (const RaySegment& s : tree_)
-            if (s.diffuse) deepestDiffuse_ = std::max(deepestDiffuse_, s.depth);
         return true;
     }
 
@@ -257,7 +239,7 @@ class TwoPassDemo : public Demo {
     Camera shot_; // the camera the traced image is for
     ImageF image_;
     Image8 shown_;
-    int rows_ = 0, deepestDiffuse_ = -1;
+    int rows_ = 0;
     double rays_ = 0;
     std::vector<RaySegment> tree_;
     Mode mode_ = twoPass;
