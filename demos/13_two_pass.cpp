@@ -168,7 +168,7 @@ class TwoPassDemo : public Demo {
     void solve(App& app, double seconds) {
         showRadiosity(*renderer_, mesh_, live_->solver.radiosity()); // as far as it went
         if (live_->run(seconds)) finish(app);
-        app.animate(live_ != nullptr);
+        app.animate(true); // and the second pass follows
     }
 
     void finish(App& app) {
