@@ -106,7 +106,8 @@ class HemicubeProjectionDemo : public Demo {
                   true,
                   {},
                   {}};
-        plot.series.push_back({errors_, Rgba(0.5f, 0.8f, 1.0f), ""});
+        plot.integerX = true;
+        plot.series.push_back({errors_, Rgba(0.5f, 0.8f, 1.0f), app.tr("hémicube", "hemicube")});
         for (const vec2& e : errors_)
             if (int(e.x) == resolution_) plot.marks.push_back(e);
         PlotFrame frame{at.rect.x, at.rect.y, at.rect.w, at.rect.h, 26 * at.scale};

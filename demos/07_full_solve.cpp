@@ -124,7 +124,7 @@ class FullSolveDemo : public Demo {
         Plot plot;
         plot.title = app.tr("résidu relatif", "relative residual");
         plot.xLabel = app.tr("balayages", "sweeps");
-        plot.logY = true;
+        plot.logY = true, plot.integerX = true;
         plot.series.push_back({curve(gaussSeidel_.get()), Rgba(1, 0.8f, 0.3f), "Gauss-Seidel"});
         plot.series.push_back({curve(jacobi_.get()), Rgba(0.4f, 0.8f, 1), "Jacobi"});
         const PlacedPanel box = app.panel("plot");

@@ -127,7 +127,7 @@ class ProgressiveDemo : public Demo {
         Plot plot;
         plot.title = app.tr("énergie non émise / émise", "unshot / emitted energy");
         plot.xLabel = app.tr("tirs", "shots");
-        plot.logY = true;
+        plot.logY = true, plot.integerX = true;
         const bool largest = order_ == ShootingOrder::LargestUnshot;
         const char* names[2] = {"ΔB·A max", "séquentiel"};
         const char* namesEn[2] = {"ΔB·A max", "sequential"};

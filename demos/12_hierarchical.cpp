@@ -110,8 +110,9 @@ class HierarchicalDemo : public Demo {
         Plot plot;
         plot.title = app.tr("résidu par balayage", "residual per sweep");
         plot.xLabel = app.tr("balayages", "sweeps");
-        plot.logY = true;
+        plot.logY = true, plot.integerX = true;
         PlotSeries series;
+        series.name = app.tr("hiérarchique", "hierarchical");
         const auto& history = solver_->stats().history;
         for (size_t i = 0; i < history.size(); ++i)
             if (history[i] > 0) series.points.push_back({double(i + 1), history[i]});

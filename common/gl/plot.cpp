@@ -24,7 +24,12 @@ void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
     for (const vec2& q : plot.marks) include(q);
     if (x0 > x1) x0 = 0, x1 = 1;
     if (y0 > y1) y0 = 0, y1 = 1;
-    if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
+    if (x1 - x0 < 1e-12) {
+        if (plot.integerX && !plot.logX)
+            x1 = x0 + 1; // one count shown: the axis runs to the next whole number
+        else
+            x0 -= 0.5, x1 += 0.5;
+    }
     if (y1 - y0 < 1e-12) y0 -= 0.5, y1 += 0.5;
     if (!plot.logY && y0 > 0 && y0 < 0.5 * y1) y0 = 0; // start linear y at zero when it is close
     // The drawing area inside the panel: room for the title above, labels left and below.
@@ -40,9 +45,11 @@ void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
     p.line({left, bottom, 0}, {left, top, 0}, ink, 1.5);
     const double xEnd = plot.logX ? std::pow(10.0, x0) : x0,
                  yEnd = plot.logY ? std::pow(10.0, y0) : y0;
-    for (double xv : axisTicks(x0, x1, plot.logX)) {
+    const std::vector<double> xt =
+        plot.integerX ? integerTicks(x0, x1, plot.logX) : axisTicks(x0, x1, plot.logX);
+    for (double xv : xt) {
         const point3 xp = px({xv, yEnd});
-        const std::string xs = format(xv);
+        const std::string xs = plot.integerX ? std::to_string(std::llround(xv)) : format(xv);
         t.add(xs, xp.x - t.width(xs, ts * 0.85) / 2, bottom + t.lineHeight(ts * 0.85), ts * 0.85,
               ink);
     }
@@ -72,6 +79,26 @@ void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
     }
     for (const vec2& q : plot.marks)
         if ((!plot.logX || q.x > 0) && (!plot.logY || q.y > 0)) p.point(px(q), Rgba(1, 1, 1), 12);
+    // The key: a short line in each named series' colour and its name, right-aligned at the top
+    // right of the drawing area, on a dark backing so a curve passing beneath does not hide it.
+    const double ks = ts * 0.85, row = t.lineHeight(ks), swatch = 1.6 * ks, gap = 0.4 * ks;
+    double keyWidth = 0;
+    int entries = 0;
+    for (const auto& s : plot.series)
+        if (!s.name.empty() && !s.points.empty())
+            keyWidth = std::max(keyWidth, t.width(s.name, ks)), ++entries;
+    if (entries == 0) return;
+    const double kx = right - gap - keyWidth - gap - swatch, ky = top + gap;
+    p.rect(kx - gap, ky - gap * 0.5, right - kx + gap * 0.5, entries * row + gap,
+           Rgba(0, 0, 0, 0.7f));
+    double y = ky;
+    for (const auto& s : plot.series) {
+        if (s.name.empty() || s.points.empty()) continue;
+        const double mid = y + 0.5 * row;
+        p.line({kx, mid, 0}, {kx + swatch, mid, 0}, s.colour, 3);
+        t.add(s.name, kx + swatch + gap, mid + t.ascent(ks) * 0.4, ks, ink);
+        y += row;
+    }
 }
 
 } // namespace rad

@@ -51,3 +51,22 @@ TEST(ScaleTicks, ALinearScaleIsLabelledInEvenSteps) {
     s.lo = 10, s.hi = 20, s.log = false;
     expectTicks(scaleTicks(s, 5), {10, 12.5, 15, 17.5, 20});
 }
+
+TEST(PlotTicks, ACountingAxisTicksWholeNumbersOnly) {
+    // Sweeps 1 to 6: the ends and the whole middle 4 (3.5 rounded half away from zero), not 3.5.
+    expectTicks(integerTicks(1, 6, false), {1, 4, 6});
+    // One sweep shown (the plot widens the range to 0..1): both ends, the middle 0.5 rounds to 1
+    // and is kept once, so no "0,50 sweeps".
+    expectTicks(integerTicks(0, 1, false), {0, 1});
+    // A range strictly inside [2, 3] holds no whole number: the nearest one alone.
+    expectTicks(integerTicks(2.2, 2.4, false), {2});
+    // A fractional range is cut to the whole numbers inside it: 0.5..9.5 -> 1, 5, 9.
+    expectTicks(integerTicks(0.5, 9.5, false), {1, 5, 9});
+}
+
+TEST(PlotTicks, ACountingLogAxisRoundsItsEnds) {
+    // Demo 4's resolutions 2..256 on a log axis: log10 then pow leaves 255.99999..., shown 256.
+    const auto t = integerTicks(std::log10(2.0), std::log10(256.0), true);
+    expectTicks(t, {2, 10, 100, 256});
+    for (double v : t) EXPECT_EQ(v, std::round(v)) << v;
+}

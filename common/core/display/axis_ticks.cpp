@@ -19,6 +19,23 @@ std::vector<double> axisTicks(double lo, double hi, bool log) {
     return v;
 }
 
+std::vector<double> integerTicks(double lo, double hi, bool log) {
+    std::vector<double> v;
+    auto add = [&](double x) {
+        if (v.empty() || x > v.back()) v.push_back(x);
+    };
+    if (log) {
+        for (double x : axisTicks(lo, hi, true)) add(std::round(x));
+        return v;
+    }
+    const double a = std::ceil(lo - 1e-9), b = std::floor(hi + 1e-9);
+    if (b < a) return {std::round(0.5 * (lo + hi))}; // no whole number inside: the nearest one
+    add(a);
+    add(std::round(0.5 * (a + b)));
+    add(b);
+    return v;
+}
+
 std::vector<double> scaleTicks(const ColourScale& scale, int linearTicks) {
     std::vector<double> values;
     if (scale.log) {

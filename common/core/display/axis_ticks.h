@@ -13,6 +13,11 @@ namespace rad {
 // (logarithmic; the middle rounded to 1, 2 or 5 x 10^k when the range holds none). In data units.
 std::vector<double> axisTicks(double lo, double hi, bool log);
 
+// The same for an axis that counts things (sweeps, shots, a resolution): whole numbers only, each
+// once. Linear: the first and last whole numbers in the range and the whole middle between them;
+// logarithmic: axisTicks rounded to whole numbers. In data units.
+std::vector<double> integerTicks(double lo, double hi, bool log);
+
 // The legend's values of a colour scale: its whole decades on a log scale (its ends when it holds
 // fewer than two), `linearTicks` evenly spaced values from lo to hi on a linear one.
 std::vector<double> scaleTicks(const ColourScale& scale, int linearTicks);
