@@ -99,14 +99,14 @@ class HemicubeProjectionDemo : public Demo {
         // The error against R, on log axes.
         const PlacedPanel at = app.panel("plot");
         paint.begin2D(app.width(), app.height());
-        Plot plot{app.tr("erreur relative selon R", "relative error against R"),
-                  "R",
-                  "",
-                  true,
-                  true,
-                  {},
-                  {}};
-        plot.integerX = true;
+        Plot plot{.title = app.tr("erreur relative selon R", "relative error against R"),
+                  .xLabel = "R",
+                  .yLabel = "",
+                  .logX = true,
+                  .logY = true,
+                  .integerX = true, // R counts cells along an edge
+                  .series = {},
+                  .marks = {}};
         plot.series.push_back({errors_, Rgba(0.5f, 0.8f, 1.0f), app.tr("hémicube", "hemicube")});
         for (const vec2& e : errors_)
             if (int(e.x) == resolution_) plot.marks.push_back(e);
