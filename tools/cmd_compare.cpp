@@ -1,7 +1,8 @@
 // radiosity compare SCENE solved.pfm reference.pfm: how far a solved image is from a reference
 // (e.g. `radiosity pathtrace`) of the same scene and view. Measures, over the pixels of each
 // surface that are away from its silhouette and boundaries (core/render/path_tracer.h,
-// surfacePixelMeans: the centre ray of the pixel and its 8 neighbours meet the same surface):
+// surfacePixelMeans: the centre ray of the pixel and its 8 neighbours meet the same flat piece
+// of the same surface, so silhouettes, boundaries and folds are left out):
 //  - per surface, the camera-seen mean radiance of each band, and its relative error, counted
 //    in the worst when the reference band is above 5% of the brightest non-emitting band;
 //  - the image RMSE: root-mean-square of the per-pixel, per-band difference over those pixels of
@@ -54,11 +55,15 @@ void runCompare(const CompareArgs& a) {
     const Camera camera = checkCamera(view, scene);
     const int w = solved.width, h = solved.height;
     const int surfaces = int(scene.surfaces.size());
+    // Pixels inside one flat piece of one surface: a pixel on a fold (a block's top against its
+    // side) mixes two very different radiances in the tracer's pixel-wide samples, and the
+    // rasterised image shows one of them
     const std::vector<int> ids = cameraSurfaceIds(scene, camera, w, h);
+    const std::vector<int> pieces = cameraSurfaceIds(scene, camera, w, h, true);
     std::vector<Rgb> mine, ref;
     std::vector<int> counts;
-    surfacePixelMeans(solved, ids, surfaces, mine, counts);
-    surfacePixelMeans(reference, ids, surfaces, ref, counts);
+    surfacePixelMeans(solved, ids, surfaces, mine, counts, &pieces);
+    surfacePixelMeans(reference, ids, surfaces, ref, counts, &pieces);
     auto emits = [&](int s) {
         const Rgb e = scene.materialOf(scene.surfaces[size_t(s)]).emission;
         return e.r > 0 || e.g > 0 || e.b > 0;
@@ -72,12 +77,7 @@ void runCompare(const CompareArgs& a) {
     for (int y = 1; y + 1 < h; ++y)
         for (int x = 1; x + 1 < w; ++x) {
             const int s = ids[size_t(y) * size_t(w) + size_t(x)];
-            if (s < 0 || emits(s)) continue;
-            bool interior = true;
-            for (int dy = -1; dy <= 1 && interior; ++dy)
-                for (int dx = -1; dx <= 1 && interior; ++dx)
-                    interior = ids[size_t(y + dy) * size_t(w) + size_t(x + dx)] == s;
-            if (!interior) continue;
+            if (s < 0 || emits(s) || !interiorPixel(ids, &pieces, w, h, x, y)) continue;
             const float *p = solved.at(x, y), *q = reference.at(x, y), *q2 = second.at(x, y);
             for (int c = 0; c < 3; ++c) {
                 sq += double(p[c] - q[c]) * (p[c] - q[c]), sum += q[c];

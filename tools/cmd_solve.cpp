@@ -36,14 +36,18 @@ namespace rad {
 
 namespace {
 
+// --quality high: elements of 1/60 of the scene's diagonal
+constexpr double highElementDivisor = 60;
+
 // The options as typed; checked and converted by check().
 struct SolveArgs {
     std::string scene;
     std::string method = "progressive";
     std::string order = "largest";
-    std::string hemicube; // empty: 128, or 256 at --quality high
+    std::string hemicube; // empty: 128
     std::string quality = "normal";
     std::string finalGather = "2";
+    std::string contactCuts = "on";
     std::string patchSize, elementSize; // empty: chosen from the scene's size
     std::string adaptive;               // empty: no adaptive subdivision
     std::string adaptivePasses = "2";
@@ -182,15 +186,20 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
     else
         throw InputError("--order: expected largest or sequential, got '" + a.order + "'");
 
-    // Mesh sizes: by default elements of 1/20 of the scene's diagonal, patches twice that
-    // (--quality high: elements of 1/40 of the diagonal)
+    // Mesh sizes: by default elements of 1/40 of the scene's diagonal (1/60 at --quality high)
+    // and patches of 1/10 (four times the element size when only that is given). The final
+    // gather recomputes the direct light and the first bounce at the vertices, so the elements
+    // set how finely the light is drawn and the patches only how finely the later bounces are
+    // solved: small elements, large patches (docs/BENCHMARKS.md, "Accuracy at the defaults").
     const double diagonal = scene.bounds().diagonal();
     if (!a.elementSize.empty()) p.mesh.elementSize = nonNegative(a.elementSize, "--element-size");
     if (!a.patchSize.empty()) p.mesh.patchSize = nonNegative(a.patchSize, "--patch-size");
     if (a.elementSize.empty())
-        p.mesh.elementSize =
-            a.patchSize.empty() ? diagonal / (a.quality == "high" ? 40 : 20) : p.mesh.patchSize / 2;
-    if (a.patchSize.empty()) p.mesh.patchSize = 2 * p.mesh.elementSize;
+        p.mesh.elementSize = a.patchSize.empty()
+                                 ? diagonal / (a.quality == "high" ? highElementDivisor : 40)
+                                 : p.mesh.patchSize / 4;
+    if (a.patchSize.empty())
+        p.mesh.patchSize = a.elementSize.empty() ? diagonal / 10 : 4 * p.mesh.elementSize;
     p.mesh.sizeHint = "raise --element-size (or --patch-size)";
     if (p.mesh.patchSize > 0 && p.mesh.elementSize > p.mesh.patchSize)
         throw InputError("--element-size (" + number(p.mesh.elementSize) +
@@ -210,8 +219,9 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
         p.progressive.stopFraction = t;
         p.iterative.tolerance = t;
     } else {
-        // 1% of the emitted power left unshot (0.1% at --quality high)
-        p.progressive.stopFraction = a.quality == "high" ? 0.001 : 0.01;
+        // 1% of the emitted power left unshot: the final gather computes the first bounce
+        // itself, the solution only feeds the later ones
+        p.progressive.stopFraction = 0.01;
         p.iterative.tolerance = 1e-4; // relative residual
     }
     if (!a.maxIterations.empty()) {
@@ -230,6 +240,9 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
     p.system.memoryLimit = std::uint64_t(mib * 1024 * 1024);
     p.system.raiseHint = "raise it with --matrix-memory MiB";
 
+    if (a.contactCuts != "on" && a.contactCuts != "off")
+        throw InputError("--contact-cuts: expected on or off, got '" + a.contactCuts + "'");
+    p.contactCuts = a.contactCuts == "on";
     if (!a.adaptive.empty()) {
         AdaptiveOptions ao;
         ao.threshold = positive(a.adaptive, "--adaptive", "a threshold (relative difference)");
@@ -278,8 +291,7 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
     p.solve = checkSolve(a, scene);
     if (a.quality != "normal" && a.quality != "high")
         throw InputError("--quality: expected normal or high, got '" + a.quality + "'");
-    const std::string hemicube =
-        !a.hemicube.empty() ? a.hemicube : (a.quality == "high" ? "256" : "128");
+    const std::string hemicube = !a.hemicube.empty() ? a.hemicube : "128";
     const long r = parseInteger(hemicube, "--hemicube", 2, HemicubeSettings::maxResolution);
     if (r % 2 != 0)
         throw InputError(
@@ -431,6 +443,13 @@ void writeStats(Outputs& out, const SolveArgs& args, const SolvePlan& plan, cons
     j["element_size"] = plan.solve.mesh.elementSize;
     j["elements"] = mesh.elements.size();
     j["patches"] = mesh.patches.size();
+    if (plan.solve.contactCuts) {
+        const ContactCutStats& c = pipeline.stats().contacts;
+        j["contact_cuts"] = {{"segments", c.segments},
+                             {"cut_elements", c.cutElements},
+                             {"buried_dropped", c.buriedElements},
+                             {"elements_before", c.elementsBefore}};
+    }
     if (const auto& adaptive = plan.solve.adaptive)
         j["adaptive"] = {{"threshold", adaptive->threshold},
                          {"min_element_size", adaptive->minSize},
@@ -710,21 +729,24 @@ void addSolveCommand(CLI::App& app) {
                     "hierarchical: on or off (default): clusters of polygons above their trees");
     cmd->add_option("--order", a->order,
                     "progressive shooting order: largest (unshot power, default) or sequential");
-    cmd->add_option("--hemicube", a->hemicube,
-                    "hemicube resolution R, even (default 128; 256 at --quality high)");
+    cmd->add_option("--hemicube", a->hemicube, "hemicube resolution R, even (default 128)");
     cmd->add_option("--quality", a->quality,
-                    "normal (default) or high: elements of diagonal/40, hemicube 256, "
-                    "tolerance 0.001, 4x the final gather's rays");
+                    "normal (default) or high: elements of diagonal/60 (not /40), 4x the final "
+                    "gather's rays");
     cmd->add_option("--final-gather", a->finalGather,
                     "passes of the final gather at the display vertices, by rays (exact direct "
                     "light and shadows; default 2); 0: average the elements around them");
+    cmd->add_option("--contact-cuts", a->contactCuts,
+                    "on (default) or off: element edges on the lines where surfaces touch (a "
+                    "block's outline on the floor), buried pieces dropped");
     cmd->add_option("--samples", a->samples,
                     "k: hemicubes at k x k points of each shooter (default 1)");
     cmd->add_option(
         "--patch-size", a->patchSize,
-        "largest patch edge, scene units (default 2 x element size; 0: one per polygon)");
+        "largest patch edge, scene units (default diagonal/10, or 4 x --element-size; 0: "
+        "one per polygon)");
     cmd->add_option("--element-size", a->elementSize,
-                    "largest element edge, scene units (default diagonal/20; 0: one per patch)");
+                    "largest element edge, scene units (default diagonal/40; 0: one per patch)");
     cmd->add_option("--adaptive", a->adaptive,
                     "adaptive subdivision: split neighbours differing by more than this fraction");
     cmd->add_option("--adaptive-passes", a->adaptivePasses,

@@ -2,6 +2,7 @@
 
 #include "core/base/parallel_for.h"
 #include "core/base/stopwatch.h"
+#include "core/base/stream_seed.h"
 #include "core/display/camera_matrices.h"
 
 #include <algorithm>
@@ -225,9 +226,8 @@ PathTraceImage PathTracer::render(const Camera& camera, const PathTraceOptions& 
         [&](size_t y) {
             double rowRays = 0;
             for (int x = 0; x < w; ++x) {
-                std::uint64_t s = options.seed * 0x2545F4914F6CDD1Dull +
-                                  (std::uint64_t(y) * std::uint64_t(w) + std::uint64_t(x)) *
-                                      0x9E3779B97F4A7C15ull;
+                std::uint64_t s = streamSeed(options.seed, std::uint64_t(y) * std::uint64_t(w) +
+                                                               std::uint64_t(x));
                 Rgb sum{0, 0, 0};
                 for (int j = 0; j < side; ++j)
                     for (int i = 0; i < side; ++i) {
@@ -260,9 +260,27 @@ PathTraceImage PathTracer::render(const Camera& camera, const PathTraceOptions& 
     return out;
 }
 
-std::vector<int> cameraSurfaceIds(const Scene& scene, const Camera& camera, int w, int h) {
+std::vector<int> cameraSurfaceIds(const Scene& scene, const Camera& camera, int w, int h,
+                                  bool flatPieces) {
     const ScenePolygons polys = scenePolygons(scene);
     const RayCaster caster(polys.polygons);
+    // The id of each polygon: its surface, or the first polygon of its surface in its plane
+    std::vector<int> idOf(polys.polygons.size());
+    const double tol = 1e-6 * scene.bounds().diagonal();
+    for (size_t i = 0; i < idOf.size(); ++i) {
+        idOf[i] = polys.surface[i];
+        if (!flatPieces) continue;
+        idOf[i] = int(i);
+        const Polygon& p = polys.polygons[i];
+        for (size_t j = 0; j < i; ++j) {
+            const Polygon& q = polys.polygons[j];
+            if (polys.surface[j] == polys.surface[i] && glm::dot(p.normal, q.normal) > 1 - 1e-6 &&
+                std::abs(glm::dot(p.normal, q.vertices[0] - p.vertices[0])) < tol) {
+                idOf[i] = idOf[j];
+                break;
+            }
+        }
+    }
     const vec3 f = camera.forward();
     const vec3 r = glm::normalize(glm::cross(f, camera.up));
     const vec3 u = glm::cross(r, f);
@@ -274,26 +292,34 @@ std::vector<int> cameraSurfaceIds(const Scene& scene, const Camera& camera, int 
             const double sx = (2 * (x + 0.5) / w - 1) * tanX, sy = (1 - 2 * (y + 0.5) / h) * tanY;
             const auto hit =
                 caster.intersect(camera.eye, glm::normalize(f + sx * r + sy * u), 0, 1e30);
-            if (hit) ids[y * size_t(w) + size_t(x)] = polys.surface[size_t(hit->polygon)];
+            if (hit) ids[y * size_t(w) + size_t(x)] = idOf[size_t(hit->polygon)];
         }
     });
     return ids;
 }
 
+bool interiorPixel(const std::vector<int>& ids, const std::vector<int>* pieces, int w, int h, int x,
+                   int y) {
+    if (x < 1 || y < 1 || x + 1 >= w || y + 1 >= h) return false;
+    const size_t at = size_t(y) * size_t(w) + size_t(x);
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const size_t n = size_t(y + dy) * size_t(w) + size_t(x + dx);
+            if (ids[n] != ids[at] || (pieces && (*pieces)[n] != (*pieces)[at])) return false;
+        }
+    return true;
+}
+
 void surfacePixelMeans(const ImageF& image, const std::vector<int>& surface, int surfaces,
-                       std::vector<Rgb>& means, std::vector<int>& counts) {
+                       std::vector<Rgb>& means, std::vector<int>& counts,
+                       const std::vector<int>* pieces) {
     means.assign(size_t(surfaces), Rgb(0));
     counts.assign(size_t(surfaces), 0);
     const int w = image.width, h = image.height;
     for (int y = 1; y + 1 < h; ++y)
         for (int x = 1; x + 1 < w; ++x) {
             const int s = surface[size_t(y) * size_t(w) + size_t(x)];
-            if (s < 0 || s >= surfaces) continue;
-            bool interior = true;
-            for (int dy = -1; dy <= 1 && interior; ++dy)
-                for (int dx = -1; dx <= 1 && interior; ++dx)
-                    interior = surface[size_t(y + dy) * size_t(w) + size_t(x + dx)] == s;
-            if (!interior) continue;
+            if (s < 0 || s >= surfaces || !interiorPixel(surface, pieces, w, h, x, y)) continue;
             const float* p = image.at(x, y);
             means[size_t(s)] += Rgb(p[0], p[1], p[2]);
             ++counts[size_t(s)];

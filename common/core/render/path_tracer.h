@@ -94,12 +94,22 @@ class PathTracer {
 
 // The surface the centre ray of each pixel meets (-1: none), for a w x h image of the camera:
 // the same rays as render()'s surface ids, without the light (cheap, for comparing images).
-std::vector<int> cameraSurfaceIds(const Scene& scene, const Camera& camera, int width, int height);
+// flatPieces: instead of the surface, the flat piece of it (its polygons in one plane share an
+// id): the pixels where a surface folds, as a block's top meets its side, can then be told apart.
+std::vector<int> cameraSurfaceIds(const Scene& scene, const Camera& camera, int width, int height,
+                                  bool flatPieces = false);
 
-// The per-pixel mean over pixels of each surface that are not on a silhouette or a surface
-// boundary (the centre pixel and its 8 neighbours see the same surface): what "the camera-seen
-// mean radiance of a surface" means in the comparisons. counts[s] = pixels used.
+// Whether pixel (x, y) of a w x h id image lies inside one region: it and its 8 neighbours carry
+// the same id in `ids` and, when given, in `pieces` (not on a silhouette, a surface boundary or,
+// with pieces, a fold). False on the image's border.
+bool interiorPixel(const std::vector<int>& ids, const std::vector<int>* pieces, int w, int h, int x,
+                   int y);
+
+// The per-pixel mean over the interior pixels of each surface (interiorPixel, with `pieces` if
+// given): what "the camera-seen mean radiance of a surface" means in the comparisons.
+// counts[s] = pixels used.
 void surfacePixelMeans(const ImageF& image, const std::vector<int>& surface, int surfaces,
-                       std::vector<Rgb>& means, std::vector<int>& counts);
+                       std::vector<Rgb>& means, std::vector<int>& counts,
+                       const std::vector<int>* pieces = nullptr);
 
 } // namespace rad

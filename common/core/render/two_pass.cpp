@@ -1,6 +1,7 @@
 #include "core/render/two_pass.h"
 
 #include "core/base/parallel_for.h"
+#include "core/base/stream_seed.h"
 #include "core/base/stopwatch.h"
 #include "core/mesh/vertex_radiosity.h"
 #include "core/render/path_tracer.h"
@@ -177,9 +178,8 @@ double TwoPassRenderer::renderRows(const Camera& camera, const TwoPassOptions& o
             const int y = rowBegin + int(row);
             double rays = 0;
             for (int x = 0; x < w; ++x) {
-                std::uint64_t s = options.seed * 0x2545F4914F6CDD1Dull +
-                                  (std::uint64_t(y) * std::uint64_t(w) + std::uint64_t(x)) *
-                                      0x9E3779B97F4A7C15ull;
+                std::uint64_t s = streamSeed(
+                    options.seed, std::uint64_t(y) * std::uint64_t(w) + std::uint64_t(x));
                 Rgb sum{0, 0, 0};
                 for (int j = 0; j < side; ++j)
                     for (int i = 0; i < side; ++i) {

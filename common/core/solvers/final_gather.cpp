@@ -1,6 +1,7 @@
 #include "core/solvers/final_gather.h"
 
 #include "core/base/parallel_for.h"
+#include "core/base/stream_seed.h"
 #include "core/base/stopwatch.h"
 #include "core/geometry/ray_caster.h"
 
@@ -141,8 +142,7 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
             const point3 x = mesh.vertices[v] +
                              (len > 0 ? 1e-3 * inward[v] / len * std::sqrt(el.area) : vec3(0)) +
                              lift * n;
-            std::uint64_t s = (options.seed + std::uint64_t(pass) * 7919) * 0x2545F4914F6CDD1Dull +
-                              v * 0x9E3779B97F4A7C15ull;
+            std::uint64_t s = streamSeed(options.seed + std::uint64_t(pass) * 7919, v);
             double rays = 0;
             // Direct light (the same in every pass: computed in the first)
             Rgb& direct = directAt[v];

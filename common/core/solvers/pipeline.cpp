@@ -20,6 +20,7 @@ SolvePipeline::SolvePipeline(const Scene& scene, const PipelineOptions& options,
     // Mesh: patches shoot, elements receive
     const Stopwatch clock;
     mesh_ = meshScene(scene, options_.mesh);
+    if (options_.contactCuts) stats_.contacts = cutAlongContacts(scene, mesh_);
     stats_.meshSeconds = clock.seconds();
     stats_.uniformElements = mesh_.elements.size();
     // A full matrix is refused before any of it is computed

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "core/mesh/adaptive.h"
+#include "core/mesh/contact_cuts.h"
 #include "core/mesh/mesh.h"
 #include "core/scene/scene.h"
 #include "core/solvers/progressive.h"
@@ -33,6 +34,7 @@ struct PipelineOptions {
     SystemOptions system;                          // gauss-seidel, jacobi: samples, memory
     std::optional<AdaptiveOptions> adaptive;       // run(): subdivide after solving (or not)
     int adaptivePasses = 2;                        // run(): at most this many subdivisions
+    bool contactCuts = false; // cut the mesh where surfaces touch (core/mesh/contact_cuts.h)
 };
 
 // The form-factor rows for a mesh: one receiver per element (e.g. the hemicube of
@@ -51,11 +53,12 @@ using PassCallback = std::function<void(const PassRecord&)>;
 
 // Seconds per phase of the wall clock, and what subdivision did.
 struct PipelineStats {
-    double meshSeconds = 0;         // meshing the scene
+    double meshSeconds = 0;         // meshing the scene (contact cuts included)
     double matrixSeconds = 0;       // assembling the full matrices (gauss-seidel, jacobi)
     double solveSeconds = 0;        // shots or sweeps
     double adaptiveSeconds = 0;     // subdividing, and the progressive regathering after it
     size_t uniformElements = 0;     // elements of the mesh before any subdivision
+    ContactCutStats contacts;       // what the contact cuts did (when asked)
     double adaptiveWorstCase = 0;   // elements if every pass split every element (up front)
     size_t adaptiveCap = 0;         // the most elements subdivision may reach (its maxElements)
     std::vector<PassRecord> passes; // the passes that split elements
