@@ -7,14 +7,16 @@
 // independent seeds: E[(a - r1)(a - r2)] is the squared error against the noiseless image).
 //
 // The reference: 128 x 128 pixels, 256 stratified paths per pixel, two seeds. Its per-pixel
-// noise is about 7.5% of the mean (compare prints it); a surface's mean over its >= 700
-// interior pixels has a standard error of about 7.5% / sqrt(700) = 0.3%, and the noise-corrected
-// RMSE an uncertainty of a few tenths of a percent: both well inside the margins below.
+// noise is about 7.5% of the mean (compare prints it); each pixel has its own random stream
+// (core/base/stream_seed.h), so a surface's mean over its >= 700 interior pixels has a standard
+// error of about 7.5% / sqrt(700) = 0.3%, and the noise-corrected RMSE an uncertainty of a few
+// tenths of a percent. Everything here is seeded: the same build gives the same numbers.
 //
-// Tolerances: what the defaults (final gather, two passes) reach at this image size with a
-// margin for the reference's noise: 4.5% per surface, 8% RMSE. The element-averaged display the
-// suite used before fails both (tall block -6.0%, RMSE 9.6% at this size). The stated goal of
-// 2% and 5% is not reached yet (docs/BENCHMARKS.md, "Accuracy at the defaults").
+// Tolerances: the goals of the defaults, 2% per surface and 5% RMSE (measured: worst surface
+// 1.4% on the built-in box and 1.1% on the OBJ copy, RMSE 2.5% and 2.6%), and of
+// --quality high, 1% and 3.5% (measured on the built-in box: 0.4%, RMSE 0.8%). Before the
+// contact cuts, the decorrelated streams and the new mesh sizes, the defaults gave 3.1% and
+// 6.4% at 256 x 256 (docs/BENCHMARKS.md, "Accuracy at the defaults").
 #include "support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -72,9 +74,13 @@ void expectWithin(const nlohmann::json& j, double perSurface, double rmse) {
 } // namespace
 
 TEST(CliAccuracy, DefaultsMatchThePathTracerOnTheBuiltInBox) {
-    expectWithin(compare("cornell", "", "builtin"), 0.045, 0.08);
+    expectWithin(compare("cornell", "", "builtin"), 0.02, 0.05);
 }
 
 TEST(CliAccuracy, DefaultsMatchThePathTracerOnTheBoxReadFromObj) {
-    expectWithin(compare(objBox, publishedCamera, "obj"), 0.045, 0.08);
+    expectWithin(compare(objBox, publishedCamera, "obj"), 0.02, 0.05);
+}
+
+TEST(CliAccuracy, QualityHighMatchesThePathTracerWithinOnePercent) {
+    expectWithin(compare("cornell", " --quality high", "high"), 0.01, 0.035);
 }

@@ -48,8 +48,11 @@ TEST(CliSolve, CornellWritesImageHdrStatsAndPly) {
     for (const char* phase : {"mesh", "solve", "total"})
         EXPECT_TRUE(j["seconds"].contains(phase)) << phase;
     ASSERT_EQ(j["surfaces"].size(), 8u);
-    // Areas as published (docs/ANALYTIC.md §4.2, mm²); the ceiling less the light's hole.
-    EXPECT_NEAR(surface(j, "floor")["area"].get<double>(), 308231.04, 1);
+    // Areas as published (docs/ANALYTIC.md §4.2, mm²); the ceiling less the light's hole; the
+    // floor less the blocks' footprints, which the contact cuts drop (their top faces' outlines
+    // in x z by the shoelace formula: 27 633 and 27 626.5 mm²); a cut is refused only where it
+    // would leave a piece under a millionth of an element (< 0.001 mm² here), so 1 mm² is ample.
+    EXPECT_NEAR(surface(j, "floor")["area"].get<double>(), 308231.04 - 27633 - 27626.5, 1);
     EXPECT_NEAR(surface(j, "light")["area"].get<double>(), 13650, 1e-6);
     EXPECT_NEAR(surface(j, "ceiling")["area"].get<double>(), 310915.2 - 13650, 1);
     // Emitted power: E A = pi (17, 12, 4) W/m² x 0.01365 m².
@@ -98,13 +101,15 @@ TEST(CliSolve, CornellWritesImageHdrStatsAndPly) {
     rad::Image8 png = rad::readPng(out + "c.png");
     EXPECT_EQ(png.width, 128);
 
-    // PLY: header with colours and float radiosity; one face per element.
+    // PLY: header with colours and float radiosity; one face per element, or more where an
+    // element is fanned around its T-vertices (the contact cuts leave some) to draw no crack.
     std::string ply = slurp(out + "c.ply");
     EXPECT_EQ(ply.rfind("ply\nformat ascii 1.0\n", 0), 0u);
     EXPECT_NE(ply.find("property uchar red"), std::string::npos);
     EXPECT_NE(ply.find("property float radiosity_r"), std::string::npos);
-    EXPECT_NE(ply.find("element face " + std::to_string(j["elements"].get<int>()) + "\n"),
-              std::string::npos);
+    const size_t at = ply.find("element face ");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_GE(std::stoul(ply.substr(at + 13)), j["elements"].get<size_t>());
 }
 
 TEST(CliSolve, FurnaceGivesEOverOneMinusRhoWithEveryMethod) {

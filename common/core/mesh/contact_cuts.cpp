@@ -227,7 +227,7 @@ ContactCutStats cutAlongContacts(const Scene& scene, Mesh& mesh) {
         std::vector<Outline> pieces(1);
         for (int k = 0; k < e.cornerCount; ++k)
             pieces[0].push_back(mesh.vertices[size_t(e.corners[size_t(k)])]);
-        const double minArea = 1e-3 * e.area;
+        const double minArea = 1e-6 * e.area; // no sliver, and the area kept exact
         bool cut = false;
         for (const Segment& s : c->second) {
             std::vector<Outline> next;
