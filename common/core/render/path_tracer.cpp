@@ -1,8 +1,9 @@
 #include "core/render/path_tracer.h"
 
 #include "core/base/parallel_for.h"
+#include "core/base/random.h"
 #include "core/base/stopwatch.h"
-#include "core/display/camera_matrices.h"
+#include "core/render/render_rows.h"
 
 #include <algorithm>
 #include <atomic>
@@ -12,16 +13,6 @@
 namespace rad {
 
 namespace {
-
-// A small fast generator (SplitMix64): each pixel seeds its own stream, so an image does not
-// depend on how the threads share the rows.
-double uniform01(std::uint64_t& s) {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return double(z >> 11) * 0x1.0p-53;
-}
 
 point3 pointInConvex(const Polygon& p, double u, double v, double w) {
     // A triangle of the fan by area (u), then a uniform point in it (v, w).
@@ -38,14 +29,6 @@ point3 pointInConvex(const Polygon& p, double u, double v, double w) {
     }
     const double r1 = std::sqrt(v);
     return (1 - r1) * vs[0] + r1 * (1 - w) * vs[f] + r1 * w * vs[f + 1];
-}
-
-vec3 cosineDirection(const vec3& n, double u1, double u2) {
-    const double sr = std::sqrt(u1), phi = 2 * pi * u2;
-    const vec3 t1 = std::abs(n.x) > 0.5 ? glm::normalize(glm::cross(n, vec3(0, 1, 0)))
-                                        : glm::normalize(glm::cross(n, vec3(1, 0, 0)));
-    const vec3 t2 = glm::cross(n, t1);
-    return sr * std::cos(phi) * t1 + sr * std::sin(phi) * t2 + std::sqrt(1 - u1) * n;
 }
 
 bool isSpecular(const Specular& sp) {
@@ -205,75 +188,43 @@ PathTraceImage PathTracer::render(const Camera& camera, const PathTraceOptions& 
     const int w = options.width, h = options.height;
     out.radiance = ImageF(w, h);
     out.surface.assign(size_t(w) * size_t(h), -1);
-    // The eye's frame, as the GL display's lookAt and perspective (core/display/camera_matrices).
-    const vec3 f = camera.forward();
-    const vec3 r = glm::normalize(glm::cross(f, camera.up));
-    const vec3 u = glm::cross(r, f);
-    const double tanY = std::tan(glm::radians(camera.fovYDegrees) / 2);
-    const double tanX = tanY * double(w) / double(h);
-    const int side = std::max(1, int(std::lround(std::sqrt(double(options.samplesPerPixel)))));
+    const EyeRays eye(camera, w, h);
     std::atomic<int> rowsDone{0};
     const std::thread::id caller = std::this_thread::get_id();
     Stopwatch sinceReport;
-    std::atomic<double> rays{0};
-    auto direction = [&](double px, double py) {
-        const double sx = (2 * px / w - 1) * tanX, sy = (1 - 2 * py / h) * tanY;
-        return glm::normalize(f + sx * r + sy * u);
+    auto sample = [&](double px, double py, std::uint64_t& s, double& rays) {
+        return radiance(camera.eye, eye.direction(px, py), s, options.maxDepth, rays,
+                        options.specularAfterDiffuse);
     };
-    parallelFor(
-        size_t(h),
-        [&](size_t y) {
-            double rowRays = 0;
-            for (int x = 0; x < w; ++x) {
-                std::uint64_t s = options.seed * 0x2545F4914F6CDD1Dull +
-                                  (std::uint64_t(y) * std::uint64_t(w) + std::uint64_t(x)) *
-                                      0x9E3779B97F4A7C15ull;
-                Rgb sum{0, 0, 0};
-                for (int j = 0; j < side; ++j)
-                    for (int i = 0; i < side; ++i) {
-                        const double px = x + (i + uniform01(s)) / side;
-                        const double py = double(y) + (j + uniform01(s)) / side;
-                        sum += radiance(camera.eye, direction(px, py), s, options.maxDepth, rowRays,
-                                        options.specularAfterDiffuse);
-                    }
-                const Rgb l = sum / double(side * side);
-                float* o = out.radiance.at(x, int(y));
-                o[0] = float(l.r), o[1] = float(l.g), o[2] = float(l.b);
-                const auto centre =
-                    caster_.intersect(camera.eye, direction(x + 0.5, y + 0.5), 0, 1e30);
-                if (centre)
-                    out.surface[y * size_t(w) + size_t(x)] =
-                        polys_.surface[size_t(centre->polygon)];
-            }
-            double expected = rays.load();
-            while (!rays.compare_exchange_weak(expected, expected + rowRays)) {
-            }
-            const int done = rowsDone.fetch_add(1) + 1;
-            if (progress && std::this_thread::get_id() == caller && sinceReport.seconds() > 0.25) {
-                progress(double(done) / h);
-                sinceReport = Stopwatch();
-            }
-        },
-        1);
+    auto afterRow = [&](int y) {
+        for (int x = 0; x < w; ++x) {
+            const auto centre =
+                caster_.intersect(camera.eye, eye.direction(x + 0.5, y + 0.5), 0, 1e30);
+            if (centre)
+                out.surface[size_t(y) * size_t(w) + size_t(x)] =
+                    polys_.surface[size_t(centre->polygon)];
+        }
+        const int done = rowsDone.fetch_add(1) + 1;
+        if (progress && std::this_thread::get_id() == caller && sinceReport.seconds() > 0.25) {
+            progress(double(done) / h);
+            sinceReport = Stopwatch();
+        }
+    };
+    out.raysCast = renderPixelRows(out.radiance, 0, h, options.samplesPerPixel, options.seed,
+                                   sample, afterRow);
     out.seconds = clock.seconds();
-    out.raysCast = rays.load();
     return out;
 }
 
 std::vector<int> cameraSurfaceIds(const Scene& scene, const Camera& camera, int w, int h) {
     const ScenePolygons polys = scenePolygons(scene);
     const RayCaster caster(polys.polygons);
-    const vec3 f = camera.forward();
-    const vec3 r = glm::normalize(glm::cross(f, camera.up));
-    const vec3 u = glm::cross(r, f);
-    const double tanY = std::tan(glm::radians(camera.fovYDegrees) / 2);
-    const double tanX = tanY * double(w) / double(h);
+    const EyeRays eye(camera, w, h);
     std::vector<int> ids(size_t(w) * size_t(h), -1);
     parallelFor(size_t(h), [&](size_t y) {
         for (int x = 0; x < w; ++x) {
-            const double sx = (2 * (x + 0.5) / w - 1) * tanX, sy = (1 - 2 * (y + 0.5) / h) * tanY;
             const auto hit =
-                caster.intersect(camera.eye, glm::normalize(f + sx * r + sy * u), 0, 1e30);
+                caster.intersect(camera.eye, eye.direction(x + 0.5, double(y) + 0.5), 0, 1e30);
             if (hit) ids[y * size_t(w) + size_t(x)] = polys.surface[size_t(hit->polygon)];
         }
     });

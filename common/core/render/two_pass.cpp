@@ -4,11 +4,10 @@
 #include "core/base/stopwatch.h"
 #include "core/mesh/vertex_radiosity.h"
 #include "core/render/path_tracer.h"
+#include "core/render/render_rows.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 namespace rad {
 
@@ -19,15 +18,6 @@ std::vector<Polygon> elementPolygons(const Mesh& mesh) {
     out.reserve(mesh.elements.size());
     for (size_t e = 0; e < mesh.elements.size(); ++e) out.push_back(mesh.elementPolygon(int(e)));
     return out;
-}
-
-// SplitMix64, one stream per pixel: the image does not depend on how threads share the rows.
-double uniform01(std::uint64_t& s) {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return double(z >> 11) * 0x1.0p-53;
 }
 
 double maxBand(const Rgb& c) {
@@ -154,14 +144,7 @@ std::vector<RaySegment> TwoPassRenderer::rayTree(const point3& o, const vec3& d,
 
 vec3 TwoPassRenderer::pixelDirection(const Camera& camera, int width, int height, double px,
                                      double py) {
-    // The eye's frame, as the GL display's lookAt and perspective (core/display/camera_matrices).
-    const vec3 f = camera.forward();
-    const vec3 r = glm::normalize(glm::cross(f, camera.up));
-    const vec3 u = glm::cross(r, f);
-    const double tanY = std::tan(glm::radians(camera.fovYDegrees) / 2);
-    const double tanX = tanY * double(width) / double(height);
-    const double sx = (2 * px / width - 1) * tanX, sy = (1 - 2 * py / height) * tanY;
-    return glm::normalize(f + sx * r + sy * u);
+    return EyeRays(camera, width, height).direction(px, py);
 }
 
 double TwoPassRenderer::renderRows(const Camera& camera, const TwoPassOptions& options,
@@ -169,35 +152,12 @@ double TwoPassRenderer::renderRows(const Camera& camera, const TwoPassOptions& o
     const int w = options.width, h = options.height;
     if (image.width != w || image.height != h) image = ImageF(w, h);
     rowBegin = std::clamp(rowBegin, 0, h), rowEnd = std::clamp(rowEnd, rowBegin, h);
-    const int side = std::max(1, int(std::lround(std::sqrt(double(options.samplesPerPixel)))));
-    std::atomic<double> total{0};
-    parallelFor(
-        size_t(rowEnd - rowBegin),
-        [&](size_t row) {
-            const int y = rowBegin + int(row);
-            double rays = 0;
-            for (int x = 0; x < w; ++x) {
-                std::uint64_t s = options.seed * 0x2545F4914F6CDD1Dull +
-                                  (std::uint64_t(y) * std::uint64_t(w) + std::uint64_t(x)) *
-                                      0x9E3779B97F4A7C15ull;
-                Rgb sum{0, 0, 0};
-                for (int j = 0; j < side; ++j)
-                    for (int i = 0; i < side; ++i) {
-                        const double px = x + (i + uniform01(s)) / side;
-                        const double py = y + (j + uniform01(s)) / side;
-                        sum += radiance(camera.eye, pixelDirection(camera, w, h, px, py), options,
-                                        rays);
-                    }
-                const Rgb l = sum / double(side * side);
-                float* o = image.at(x, y);
-                o[0] = float(l.r), o[1] = float(l.g), o[2] = float(l.b);
-            }
-            double expected = total.load();
-            while (!total.compare_exchange_weak(expected, expected + rays)) {
-            }
-        },
-        1);
-    return total.load();
+    const EyeRays eye(camera, w, h);
+    auto sample = [&](double px, double py, std::uint64_t&, double& rays) {
+        return radiance(camera.eye, eye.direction(px, py), options, rays);
+    };
+    return renderPixelRows(image, rowBegin, rowEnd, options.samplesPerPixel, options.seed, sample,
+                           [](int) {});
 }
 
 TwoPassImage TwoPassRenderer::render(const Camera& camera, const TwoPassOptions& options,
@@ -213,10 +173,11 @@ TwoPassImage TwoPassRenderer::render(const Camera& camera, const TwoPassOptions&
         if (progress) progress(double(std::min(h, y + slice)) / h);
     }
     out.surface.assign(size_t(w) * size_t(h), -1);
+    const EyeRays eye(camera, w, h);
     parallelFor(size_t(h), [&](size_t y) {
         for (int x = 0; x < w; ++x) {
-            const auto hit = caster_.intersect(
-                camera.eye, pixelDirection(camera, w, h, x + 0.5, double(y) + 0.5), 0, 1e30);
+            const auto hit =
+                caster_.intersect(camera.eye, eye.direction(x + 0.5, double(y) + 0.5), 0, 1e30);
             if (hit)
                 out.surface[y * size_t(w) + size_t(x)] =
                     mesh_.elements[size_t(hit->polygon)].surface;
@@ -228,9 +189,10 @@ TwoPassImage TwoPassRenderer::render(const Camera& camera, const TwoPassOptions&
 
 ImageF TwoPassRenderer::radiosityView(const Camera& camera, int width, int height) const {
     ImageF image(width, height);
+    const EyeRays eye(camera, width, height);
     parallelFor(size_t(height), [&](size_t y) {
         for (int x = 0; x < width; ++x) {
-            const vec3 d = pixelDirection(camera, width, height, x + 0.5, double(y) + 0.5);
+            const vec3 d = eye.direction(x + 0.5, double(y) + 0.5);
             const auto hit = caster_.intersect(camera.eye, d, 0, 1e30);
             if (!hit) continue;
             const int e = hit->polygon;
