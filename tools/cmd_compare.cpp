@@ -37,48 +37,71 @@ struct CompareArgs {
     bool json = false;
 };
 
-void runCompare(const CompareArgs& a) {
-    Scene scene = loadSceneArgument(a.scene);
-    scene.validate();
-    const ImageF solved = readPfm(a.solved), reference = readPfm(a.reference);
-    const ImageF second = a.reference2.empty() ? reference : readPfm(a.reference2);
-    if (second.width != reference.width || second.height != reference.height)
+// The images read and checked: the same size, the second reference as the first if none.
+struct CompareImages {
+    ImageF solved, reference, second;
+};
+
+CompareImages readImages(const CompareArgs& a) {
+    CompareImages im{readPfm(a.solved), readPfm(a.reference), {}};
+    im.second = a.reference2.empty() ? im.reference : readPfm(a.reference2);
+    const ImageF &solved = im.solved, &reference = im.reference;
+    if (im.second.width != reference.width || im.second.height != reference.height)
         throw InputError(a.reference2 + ": not the size of " + a.reference);
     if (solved.width != reference.width || solved.height != reference.height)
         throw InputError(a.solved + " is " + std::to_string(solved.width) + "x" +
                          std::to_string(solved.height) + " but " + a.reference + " is " +
                          std::to_string(reference.width) + "x" + std::to_string(reference.height) +
                          ": compare needs the same size");
-    CameraArgs view = a.camera;
-    view.size = std::to_string(solved.width) + "x" + std::to_string(solved.height);
-    const Camera camera = checkCamera(view, scene);
-    const int w = solved.width, h = solved.height;
-    const int surfaces = int(scene.surfaces.size());
-    const std::vector<int> ids = cameraSurfaceIds(scene, camera, w, h);
+    return im;
+}
+
+// Per surface, the mean of its interior pixels in both images, and whether it emits.
+struct SurfaceMeans {
+    std::vector<int> ids; // per pixel
     std::vector<Rgb> mine, ref;
     std::vector<int> counts;
-    surfacePixelMeans(solved, ids, surfaces, mine, counts);
-    surfacePixelMeans(reference, ids, surfaces, ref, counts);
-    auto emits = [&](int s) {
+    std::vector<char> emits;
+    double brightest = 0; // the brightest band of a non-emitting surface in the reference
+};
+
+SurfaceMeans surfaceMeansOf(const Scene& scene, const Camera& camera, const CompareImages& im) {
+    SurfaceMeans m;
+    const int surfaces = int(scene.surfaces.size());
+    m.ids = cameraSurfaceIds(scene, camera, im.solved.width, im.solved.height);
+    surfacePixelMeans(im.solved, m.ids, surfaces, m.mine, m.counts);
+    surfacePixelMeans(im.reference, m.ids, surfaces, m.ref, m.counts);
+    for (int s = 0; s < surfaces; ++s) {
         const Rgb e = scene.materialOf(scene.surfaces[size_t(s)]).emission;
-        return e.r > 0 || e.g > 0 || e.b > 0;
-    };
-    double brightest = 0;
+        m.emits.push_back(e.r > 0 || e.g > 0 || e.b > 0);
+    }
     for (int s = 0; s < surfaces; ++s)
-        if (counts[size_t(s)] > 0 && !emits(s))
-            brightest = std::max({brightest, ref[size_t(s)].r, ref[size_t(s)].g, ref[size_t(s)].b});
-    // The image RMSE over the interior pixels of the non-emitting surfaces
+        if (m.counts[size_t(s)] > 0 && !m.emits[size_t(s)])
+            m.brightest =
+                std::max({m.brightest, m.ref[size_t(s)].r, m.ref[size_t(s)].g, m.ref[size_t(s)].b});
+    return m;
+}
+
+// The image RMSE over the interior pixels of the non-emitting surfaces, relative to the
+// reference's mean there (less the references' noise when there are two), and that noise.
+struct ImageError {
+    double rmse = 0, referenceNoise = 0;
+};
+
+ImageError imageError(const CompareArgs& a, const CompareImages& im, const SurfaceMeans& m) {
+    const int w = im.solved.width, h = im.solved.height;
     double sq = 0, sum = 0, n = 0, cross = 0, noise = 0;
     for (int y = 1; y + 1 < h; ++y)
         for (int x = 1; x + 1 < w; ++x) {
-            const int s = ids[size_t(y) * size_t(w) + size_t(x)];
-            if (s < 0 || emits(s)) continue;
+            const int s = m.ids[size_t(y) * size_t(w) + size_t(x)];
+            if (s < 0 || m.emits[size_t(s)]) continue;
             bool interior = true;
             for (int dy = -1; dy <= 1 && interior; ++dy)
                 for (int dx = -1; dx <= 1 && interior; ++dx)
-                    interior = ids[size_t(y + dy) * size_t(w) + size_t(x + dx)] == s;
+                    interior = m.ids[size_t(y + dy) * size_t(w) + size_t(x + dx)] == s;
             if (!interior) continue;
-            const float *p = solved.at(x, y), *q = reference.at(x, y), *q2 = second.at(x, y);
+            const float *p = im.solved.at(x, y), *q = im.reference.at(x, y),
+                        *q2 = im.second.at(x, y);
             for (int c = 0; c < 3; ++c) {
                 sq += double(p[c] - q[c]) * (p[c] - q[c]), sum += q[c];
                 // Two references with independent noise: E[(p - q)(p - q2)] is the squared
@@ -90,29 +113,31 @@ void runCompare(const CompareArgs& a) {
         }
     if (n == 0) throw InputError(a.scene + ": no surface's interior pixels are in view");
     const double meanRef = std::max(sum / n, 1e-300);
-    const double rmse = a.reference2.empty() ? std::sqrt(sq / n) / meanRef
-                                             : std::sqrt(std::max(0.0, cross / n)) / meanRef;
-    const double referenceNoise = std::sqrt(noise / n) / meanRef;
+    ImageError e;
+    e.rmse = a.reference2.empty() ? std::sqrt(sq / n) / meanRef
+                                  : std::sqrt(std::max(0.0, cross / n)) / meanRef;
+    e.referenceNoise = std::sqrt(noise / n) / meanRef;
+    return e;
+}
 
-    nlohmann::json j;
-    j["rmse"] = rmse;
-    if (!a.reference2.empty()) j["reference_noise"] = referenceNoise;
+// The per-surface table (printed unless --json) and its JSON; the worst error and its surface.
+double surfaceErrors(const CompareArgs& a, const Scene& scene, const SurfaceMeans& m,
+                     nlohmann::json& j, std::string& worstName) {
     j["surfaces"] = nlohmann::json::array();
     double worst = 0;
-    std::string worstName;
     if (!a.json)
         std::printf("%-14s %7s  %-30s %s\n", "surface", "pixels", "error R G B (reference)", "");
-    for (int s = 0; s < surfaces; ++s) {
-        const std::string& name = scene.surfaces[size_t(s)].name;
-        if (counts[size_t(s)] == 0) continue;
-        const double m[3] = {mine[size_t(s)].r, mine[size_t(s)].g, mine[size_t(s)].b};
-        const double r[3] = {ref[size_t(s)].r, ref[size_t(s)].g, ref[size_t(s)].b};
+    for (size_t s = 0; s < scene.surfaces.size(); ++s) {
+        const std::string& name = scene.surfaces[s].name;
+        if (m.counts[s] == 0) continue;
+        const double mine[3] = {m.mine[s].r, m.mine[s].g, m.mine[s].b};
+        const double r[3] = {m.ref[s].r, m.ref[s].g, m.ref[s].b};
         nlohmann::json err = nlohmann::json::array();
         std::string line;
         double surfaceWorst = 0;
         for (int c = 0; c < 3; ++c) {
-            const double e = r[c] > 0 ? m[c] / r[c] - 1 : 0;
-            const bool counted = r[c] > 0.05 * brightest;
+            const double e = r[c] > 0 ? mine[c] / r[c] - 1 : 0;
+            const bool counted = r[c] > 0.05 * m.brightest;
             err.push_back(counted ? nlohmann::json(e) : nlohmann::json(nullptr));
             char buf[32];
             if (counted)
@@ -124,30 +149,48 @@ void runCompare(const CompareArgs& a) {
         }
         if (std::fabs(surfaceWorst) > std::fabs(worst)) worst = surfaceWorst, worstName = name;
         j["surfaces"].push_back({{"name", name},
-                                 {"pixels", counts[size_t(s)]},
-                                 {"mean", {m[0], m[1], m[2]}},
+                                 {"pixels", m.counts[s]},
+                                 {"mean", {mine[0], mine[1], mine[2]}},
                                  {"reference", {r[0], r[1], r[2]}},
                                  {"error", err},
-                                 {"emits", emits(s)}});
+                                 {"emits", bool(m.emits[s])}});
         if (!a.json)
-            std::printf("%-14s %7d  %s (%.4g %.4g %.4g)\n", name.c_str(), counts[size_t(s)],
-                        line.c_str(), r[0], r[1], r[2]);
+            std::printf("%-14s %7d  %s (%.4g %.4g %.4g)\n", name.c_str(), m.counts[s], line.c_str(),
+                        r[0], r[1], r[2]);
     }
+    return worst;
+}
+
+void runCompare(const CompareArgs& a) {
+    Scene scene = loadSceneArgument(a.scene);
+    scene.validate();
+    const CompareImages im = readImages(a);
+    CameraArgs view = a.camera;
+    view.size = std::to_string(im.solved.width) + "x" + std::to_string(im.solved.height);
+    const Camera camera = checkCamera(view, scene);
+    const SurfaceMeans means = surfaceMeansOf(scene, camera, im);
+    const ImageError e = imageError(a, im, means);
+
+    nlohmann::json j;
+    j["rmse"] = e.rmse;
+    if (!a.reference2.empty()) j["reference_noise"] = e.referenceNoise;
+    std::string worstName;
+    const double worst = surfaceErrors(a, scene, means, j, worstName);
     j["worst"] = {{"surface", worstName}, {"error", worst}};
     if (a.json)
         std::cout << j.dump(2) << "\n";
     else
         std::printf("worst surface: %s %+.2f%%   image RMSE: %.2f%%%s\n", worstName.c_str(),
-                    100 * worst, 100 * rmse,
+                    100 * worst, 100 * e.rmse,
                     a.reference2.empty()
                         ? ""
                         : ("  (less the references' noise, " +
-                           std::to_string(100 * referenceNoise).substr(0, 4) + "% per pixel)")
+                           std::to_string(100 * e.referenceNoise).substr(0, 4) + "% per pixel)")
                               .c_str());
     bool failed = false;
     if (!a.maxError.empty() && std::fabs(worst) > parseNumber(a.maxError, "--max-error"))
         failed = true;
-    if (!a.maxRmse.empty() && rmse > parseNumber(a.maxRmse, "--max-rmse")) failed = true;
+    if (!a.maxRmse.empty() && e.rmse > parseNumber(a.maxRmse, "--max-rmse")) failed = true;
     if (failed)
         throw InputError("the solved image is farther from the reference than --max-error / "
                          "--max-rmse allow");

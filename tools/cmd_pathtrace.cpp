@@ -2,6 +2,7 @@
 // tracer (core/render/path_tracer.h: no mesh, no form factor), in the units of `solve --hdr`
 // (radiance B/pi per pixel), from the same camera options, for `radiosity compare`.
 #include "camera_args.h"
+#include "command_support.h"
 #include "commands.h"
 
 #include "core/base/error.h"
@@ -39,12 +40,7 @@ void runPathTrace(const PathTraceArgs& a) {
     o.seed = std::uint64_t(parseInteger(a.seed, "--seed", 0, 1L << 62));
     if (a.hdr.empty() && a.image.empty())
         throw InputError("nothing to write: give --hdr FILE.pfm and/or --image FILE.png");
-    std::optional<double> exposure;
-    if (!a.exposure.empty()) {
-        exposure = parseNumber(a.exposure, "--exposure");
-        if (!(*exposure > 0))
-            throw InputError("--exposure: expected an exposure > 0, got '" + a.exposure + "'");
-    }
+    const std::optional<double> exposure = exposureOption(a.exposure);
     OutputSet out;
     std::optional<size_t> hdr, image;
     if (!a.hdr.empty()) hdr = out.add("--hdr", a.hdr);

@@ -3,6 +3,7 @@
 // pass: ray trace the view over the solved mesh (core/render/two_pass.h): B/pi interpolated at
 // diffuse hits, mirrors and glass followed to --depth, --spp stratified samples per pixel.
 // Writes a tone-mapped PNG, the HDR radiance (PFM), and on request the radiosity-only view.
+#include "command_support.h"
 #include "commands.h"
 
 #include "core/base/error.h"
@@ -31,58 +32,20 @@ struct RenderArgs {
     std::string scene;
     std::string elementSize, patchSize, tolerance = "0.01", hemicube = "128";
     std::string size = "640x480", spp = "4", depth = "8", seed = "1";
-    std::string eye, target, up, fov, exposure;
+    ViewArgs view;
+    std::string exposure;
     std::string image, hdr, radiosityImage;
     bool quiet = false;
 };
 
 // The largest image side: 16384 (a 1 GiB float image at most).
 constexpr int maxSide = 16384;
-constexpr double maxCameraDiagonals = 1000;
-
-std::string number(double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", x);
-    return buf;
-}
 
 double sizeOption(const std::string& text, const std::string& option) {
     const double x = parseNumber(text, option);
     if (!(x > 0))
         throw InputError(option + ": expected a size > 0 (scene units), got '" + text + "'");
     return x;
-}
-
-vec3 cameraPoint(const std::string& text, const std::string& option, const Scene& scene) {
-    const vec3 p = parseVector3(text, option);
-    const Bounds box = scene.bounds();
-    const double reach = maxCameraDiagonals * std::max(box.diagonal(), 1e-30);
-    for (int i = 0; i < 3; ++i)
-        if (!(std::fabs(p[i] - box.centre()[i]) <= reach))
-            throw InputError(option + ": '" + text + "' is farther than 1000 scene diagonals (" +
-                             number(reach) + " scene units) from the scene's centre");
-    return p;
-}
-
-Camera checkCamera(const RenderArgs& a, const Scene& scene) {
-    Camera c = scene.viewCamera();
-    if (!a.eye.empty()) c.eye = cameraPoint(a.eye, "--eye", scene);
-    if (!a.target.empty()) c.target = cameraPoint(a.target, "--target", scene);
-    if (!a.up.empty()) c.up = parseVector3(a.up, "--up");
-    if (!a.fov.empty()) {
-        const double fov = parseNumber(a.fov, "--fov");
-        if (!(fov >= 0.01 && fov <= 175))
-            throw InputError("--fov: expected degrees in [0.01, 175], got '" + a.fov + "'");
-        c.fovYDegrees = fov;
-    }
-    const vec3 view = c.target - c.eye;
-    if (!(glm::length(view) > 1e-6 * scene.bounds().diagonal()))
-        throw InputError("--eye and --target: the camera needs them apart");
-    if (!(glm::length(c.up) > 0)) throw InputError("--up: must not be zero");
-    c.up = glm::normalize(c.up);
-    if (!(glm::length(glm::cross(glm::normalize(view), c.up)) > std::sin(0.001 * pi / 180)))
-        throw InputError("--up: must not be along the view direction (from --eye to --target)");
-    return c;
 }
 
 // The progress bar on stderr: [#####.....] 42%  1.3 s
@@ -95,13 +58,18 @@ void progressBar(const char* what, double fraction, double seconds) {
     std::fflush(stderr);
 }
 
-void runRender(const RenderArgs& a) {
-    Stopwatch clock;
-    Scene scene = loadSceneArgument(a.scene);
-    scene.validate();
+// What the run will do, checked.
+struct RenderPlan {
+    PipelineOptions solve;
+    HemicubeSettings hemicube;
+    TwoPassOptions trace;
+    Camera camera;
+    std::optional<double> exposure;
+};
 
-    // Every option checked, and every output path, before any work.
-    PipelineOptions po;
+// The first pass: the mesh sizes, the stopping rule, the hemicube.
+void checkFirstPass(const RenderArgs& a, const Scene& scene, RenderPlan& p) {
+    PipelineOptions& po = p.solve;
     const double diagonal = scene.bounds().diagonal();
     po.mesh.elementSize =
         a.elementSize.empty() ? diagonal / 20 : sizeOption(a.elementSize, "--element-size");
@@ -109,89 +77,101 @@ void runRender(const RenderArgs& a) {
         a.patchSize.empty() ? 2 * po.mesh.elementSize : sizeOption(a.patchSize, "--patch-size");
     po.mesh.sizeHint = "raise --element-size (or --patch-size)";
     if (po.mesh.elementSize > po.mesh.patchSize)
-        throw InputError("--element-size (" + number(po.mesh.elementSize) +
-                         ") is larger than --patch-size (" + number(po.mesh.patchSize) +
+        throw InputError("--element-size (" + shortNumber(po.mesh.elementSize) +
+                         ") is larger than --patch-size (" + shortNumber(po.mesh.patchSize) +
                          "): elements subdivide patches");
-    const double tol = parseNumber(a.tolerance, "--tolerance");
-    if (!(tol > 0 && tol < 1))
-        throw InputError("--tolerance: expected a fraction in (0, 1) of the emitted power left "
-                         "unshot, got '" +
-                         a.tolerance + "'");
-    po.progressive.stopFraction = tol;
+    po.progressive.stopFraction = fractionOption(
+        a.tolerance, "--tolerance", "a fraction in (0, 1) of the emitted power left unshot");
     po.progressive.maxShots = 100000;
-    HemicubeSettings hs;
     const long r = parseInteger(a.hemicube, "--hemicube", 2, HemicubeSettings::maxResolution);
     if (r % 2 != 0)
         throw InputError("--hemicube: expected an even resolution, got '" + a.hemicube + "'");
-    hs.resolution = int(r);
+    p.hemicube.resolution = int(r);
+}
+
+// Every option checked, in the order of the command's help, before any work.
+RenderPlan checkRender(const RenderArgs& a, const Scene& scene) {
+    RenderPlan p;
+    checkFirstPass(a, scene, p);
     const ImageSize size = parseImageSize(a.size, "--size", maxSide);
-    TwoPassOptions to;
+    TwoPassOptions& to = p.trace;
     to.width = size.width, to.height = size.height;
     to.samplesPerPixel = int(parseInteger(a.spp, "--spp", 1, 1024));
     to.maxDepth = int(parseInteger(a.depth, "--depth", 0, 64));
     to.seed = std::uint64_t(parseInteger(a.seed, "--seed", 0, 2147483647));
-    const Camera camera = checkCamera(a, scene);
-    std::optional<double> exposure;
-    if (!a.exposure.empty()) {
-        exposure = parseNumber(a.exposure, "--exposure");
-        if (!(*exposure > 0))
-            throw InputError("--exposure: expected an exposure > 0, got '" + a.exposure + "'");
-    }
+    p.camera = checkViewCamera(a.view, scene);
+    p.camera.up = glm::normalize(p.camera.up);
+    p.exposure = exposureOption(a.exposure);
     if (a.image.empty() && a.hdr.empty() && a.radiosityImage.empty())
         throw InputError("nothing to write: give --image, --hdr or --radiosity-image");
-    OutputSet out;
-    std::optional<size_t> image, hdr, radiosity;
-    if (!a.image.empty()) image = out.add("--image", a.image);
-    if (!a.hdr.empty()) hdr = out.add("--hdr", a.hdr);
-    if (!a.radiosityImage.empty()) radiosity = out.add("--radiosity-image", a.radiosityImage);
+    return p;
+}
 
-    // First pass: the diffuse light.
-    std::unique_ptr<SolvePipeline> pipeline;
-    {
-        const auto context = makeHeadlessContext(64, 64);
-        pipeline = std::make_unique<SolvePipeline>(
-            scene, po, [&](const Mesh& m) { return std::make_unique<HemicubeRow>(m, hs); });
-        if (pipeline->mesh().elements.empty())
-            throw InputError(a.scene + ": the mesh has no elements");
-        if (!a.quiet)
-            std::fprintf(stderr, "radiosity render: %s, %zu elements, %dx%d, %d spp, depth %d\n",
-                         scene.name.c_str(), pipeline->mesh().elements.size(), to.width, to.height,
-                         to.samplesPerPixel, to.maxDepth);
-        const double solveStart = clock.seconds();
-        // The unshot fraction falls from 1 to --tolerance: the bar is its logarithm's progress.
-        pipeline->run([&](const SolverProgress& p) {
-            if (a.quiet || !(p.measure > 0)) return;
-            const double f = std::clamp(std::log(p.measure) / std::log(tol), 0.0, 1.0);
-            progressBar("radiosity", f, clock.seconds() - solveStart);
-        });
-        if (!a.quiet)
-            progressBar("radiosity", 1, clock.seconds() - solveStart), std::fputc('\n', stderr);
-    }
+// Every output path checked before the work, as one set: all written, or none.
+struct RenderOutputs {
+    OutputSet set;
+    std::optional<size_t> image, hdr, radiosity;
+};
+
+void checkOutputs(const RenderArgs& a, RenderOutputs& out) {
+    if (!a.image.empty()) out.image = out.set.add("--image", a.image);
+    if (!a.hdr.empty()) out.hdr = out.set.add("--hdr", a.hdr);
+    if (!a.radiosityImage.empty())
+        out.radiosity = out.set.add("--radiosity-image", a.radiosityImage);
+}
+
+// The first pass in a headless context of its own: the diffuse light.
+std::unique_ptr<SolvePipeline> solveDiffuse(const RenderArgs& a, const RenderPlan& plan,
+                                            const Scene& scene, const Stopwatch& clock) {
+    const auto context = makeHeadlessContext(64, 64);
+    auto pipeline = hemicubePipeline(scene, plan.solve, plan.hemicube, a.scene);
+    const TwoPassOptions& to = plan.trace;
+    if (!a.quiet)
+        std::fprintf(stderr, "radiosity render: %s, %zu elements, %dx%d, %d spp, depth %d\n",
+                     scene.name.c_str(), pipeline->mesh().elements.size(), to.width, to.height,
+                     to.samplesPerPixel, to.maxDepth);
+    const double solveStart = clock.seconds();
+    const double tol = plan.solve.progressive.stopFraction;
+    // The unshot fraction falls from 1 to --tolerance: the bar is its logarithm's progress.
+    pipeline->run([&](const SolverProgress& p) {
+        if (a.quiet || !(p.measure > 0)) return;
+        const double f = std::clamp(std::log(p.measure) / std::log(tol), 0.0, 1.0);
+        progressBar("radiosity", f, clock.seconds() - solveStart);
+    });
+    if (!a.quiet)
+        progressBar("radiosity", 1, clock.seconds() - solveStart), std::fputc('\n', stderr);
+    return pipeline;
+}
+
+void runRender(const RenderArgs& a) {
+    Stopwatch clock;
+    Scene scene = loadSceneArgument(a.scene);
+    scene.validate();
+    const RenderPlan plan = checkRender(a, scene);
+    RenderOutputs out;
+    checkOutputs(a, out);
+
+    const std::unique_ptr<SolvePipeline> pipeline = solveDiffuse(a, plan, scene, clock);
     const Mesh& mesh = pipeline->mesh();
     const std::vector<Radiosity>& B = pipeline->solver().radiosity();
 
     // Second pass: the view.
     const TwoPassRenderer renderer(scene, mesh, B);
     const double traceStart = clock.seconds();
-    const TwoPassImage traced = renderer.render(camera, to, [&](double f) {
+    const TwoPassImage traced = renderer.render(plan.camera, plan.trace, [&](double f) {
         if (!a.quiet) progressBar("ray trace", f, clock.seconds() - traceStart);
     });
     if (!a.quiet) std::fputc('\n', stderr);
 
-    if (!exposure) {
-        std::vector<double> lum;
-        for (size_t i = 0; i < mesh.elements.size(); ++i)
-            if (luminance(mesh.emission(mesh.elements[i])) <= 0)
-                lum.push_back(luminance(B[i] / pi));
-        exposure = autoExposure(lum, 0.95, 0.9);
+    const Tonemap tm{plan.exposure ? *plan.exposure : automaticExposure(mesh, B)};
+    if (out.image) out.set.stage(*out.image, pngBytes(tonemapImage(traced.radiance, tm)));
+    if (out.hdr) out.set.stage(*out.hdr, pfmBytes(traced.radiance));
+    if (out.radiosity) {
+        const ImageF view =
+            renderer.radiosityView(plan.camera, plan.trace.width, plan.trace.height);
+        out.set.stage(*out.radiosity, pngBytes(tonemapImage(view, tm)));
     }
-    const Tonemap tm{*exposure};
-    if (image) out.stage(*image, pngBytes(tonemapImage(traced.radiance, tm)));
-    if (hdr) out.stage(*hdr, pfmBytes(traced.radiance));
-    if (radiosity)
-        out.stage(*radiosity,
-                  pngBytes(tonemapImage(renderer.radiosityView(camera, to.width, to.height), tm)));
-    out.commit();
+    out.set.commit();
     if (!a.quiet)
         std::fprintf(stderr, "done in %.2f s: ray trace %.2f s, %.3g rays (%.3g rays/s)\n",
                      clock.seconds(), traced.seconds, traced.raysCast,
@@ -215,10 +195,7 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--spp", a->spp, "stratified samples per pixel, 1-1024 (default 4)");
     cmd->add_option("--depth", a->depth, "mirror and glass bounces, 0-64 (default 8)");
     cmd->add_option("--seed", a->seed, "seed of the sample jitter (default 1)");
-    cmd->add_option("--eye", a->eye, "camera position x,y,z (default: the scene's camera)");
-    cmd->add_option("--target", a->target, "point looked at x,y,z");
-    cmd->add_option("--up", a->up, "up direction x,y,z");
-    cmd->add_option("--fov", a->fov, "vertical field of view, degrees");
+    addViewOptions(*cmd, a->view);
     cmd->add_option("--exposure", a->exposure,
                     "display value = exposure x radiance (default: automatic)");
     cmd->add_option("--image", a->image, "write the two-pass image (PNG)");

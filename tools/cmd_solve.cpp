@@ -2,6 +2,7 @@
 // solve (progressive refinement, Gauss-Seidel or Jacobi), optionally refine adaptively (all in
 // core/solvers/pipeline.h), and write the results: a tone-mapped PNG, an HDR image of radiance
 // B/pi, a PLY mesh, a JSON summary.
+#include "command_support.h"
 #include "commands.h"
 
 #include "core/base/error.h"
@@ -53,7 +54,7 @@ struct SolveArgs {
     std::string samples = "1";
     std::string image, hdr, stats, exportPly;
     std::string size = "512x512";
-    std::string eye, target, up, fov;
+    ViewArgs view;
     std::string shading = "gouraud";
     std::string exposure;
     std::string epsilon, minArea, clustering = "off"; // --method hierarchical
@@ -103,12 +104,6 @@ class ProgressLine {
     double lastPrint_ = -1;
 };
 
-std::string number(double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", x);
-    return buf;
-}
-
 double nonNegative(const std::string& text, const std::string& option) {
     double x = parseNumber(text, option);
     if (x < 0)
@@ -116,40 +111,7 @@ double nonNegative(const std::string& text, const std::string& option) {
     return x;
 }
 
-double positive(const std::string& text, const std::string& option, const std::string& what) {
-    double x = parseNumber(text, option);
-    if (x <= 0) throw InputError(option + ": expected " + what + " > 0, got '" + text + "'");
-    return x;
-}
-
 constexpr double maxMatrixMiB = 1099511627776.0; // 2^40 MiB: 2^60 bytes fit in 64 bits
-
-// The camera stays within this many scene diagonals of the scene's centre (farther, the scene is
-// less than a pixel and the depth range loses it).
-constexpr double maxCameraDiagonals = 1000;
-// The field of view a pinhole camera draws, degrees: below, the image is one texel of a polygon;
-// above, the scene shrinks to a dot (tan of half the angle grows without bound).
-constexpr double minFovDegrees = 0.01, maxFovDegrees = 175;
-
-// A point of the camera, within maxCameraDiagonals of the scene's centre.
-vec3 cameraPoint(const std::string& text, const std::string& option, const Scene& scene) {
-    const vec3 p = parseVector3(text, option);
-    const Bounds box = scene.bounds();
-    const double reach = maxCameraDiagonals * std::max(box.diagonal(), 1e-30);
-    const vec3 d = p - box.centre();
-    for (int i = 0; i < 3; ++i)
-        if (!(std::fabs(d[i]) <= reach))
-            throw InputError(option + ": '" + text + "' is farther than " +
-                             number(maxCameraDiagonals) + " scene diagonals (" + number(reach) +
-                             " scene units) from the scene's centre");
-    return p;
-}
-
-// A direction scaled by its largest component: its length neither overflows nor underflows.
-vec3 unitDirection(const vec3& v) {
-    const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-    return m > 0 ? glm::normalize(v / m) : vec3{0, 0, 0};
-}
 
 // What the run will do, checked.
 struct SolvePlan {
@@ -162,9 +124,8 @@ struct SolvePlan {
     std::optional<FinalGatherOptions> gather; // radiosity gathered at the display vertices
 };
 
-// The mesh, the method, its stopping rule and the adaptive subdivision.
-PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
-    PipelineOptions p;
+// The method and the progressive shooting order.
+void checkMethod(const SolveArgs& a, PipelineOptions& p) {
     if (a.method == "progressive")
         p.method = SolveMethod::progressive;
     else if (a.method == "gauss-seidel")
@@ -181,10 +142,11 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
         p.progressive.order = ShootingOrder::Sequential;
     else
         throw InputError("--order: expected largest or sequential, got '" + a.order + "'");
+}
 
-    // Mesh sizes: by default elements of 1/20 of the scene's diagonal, patches twice that
-    // (--quality high: elements of 1/40 of the diagonal)
-    const double diagonal = scene.bounds().diagonal();
+// Mesh sizes: by default elements of 1/20 of the scene's diagonal, patches twice that
+// (--quality high: elements of 1/40 of the diagonal).
+void checkMeshSizes(const SolveArgs& a, double diagonal, PipelineOptions& p) {
     if (!a.elementSize.empty()) p.mesh.elementSize = nonNegative(a.elementSize, "--element-size");
     if (!a.patchSize.empty()) p.mesh.patchSize = nonNegative(a.patchSize, "--patch-size");
     if (a.elementSize.empty())
@@ -193,20 +155,22 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
     if (a.patchSize.empty()) p.mesh.patchSize = 2 * p.mesh.elementSize;
     p.mesh.sizeHint = "raise --element-size (or --patch-size)";
     if (p.mesh.patchSize > 0 && p.mesh.elementSize > p.mesh.patchSize)
-        throw InputError("--element-size (" + number(p.mesh.elementSize) +
-                         ") is larger than --patch-size (" + number(p.mesh.patchSize) +
+        throw InputError("--element-size (" + shortNumber(p.mesh.elementSize) +
+                         ") is larger than --patch-size (" + shortNumber(p.mesh.patchSize) +
                          "): elements subdivide patches");
+}
 
+// The hemicubes per shooter, and when the solve stops.
+void checkStopping(const SolveArgs& a, PipelineOptions& p) {
     p.progressive.samples = p.system.samples = int(parseInteger(a.samples, "--samples", 1, 16));
     if (!a.tolerance.empty()) {
         // A fraction of the emitted power, or a relative residual: in (0, 1)
-        const double t = parseNumber(a.tolerance, "--tolerance");
-        if (!(t > 0 && t < 1))
-            throw InputError("--tolerance: expected a fraction in (0, 1) (" +
-                             std::string(a.method == "progressive" ? "of the emitted power left "
-                                                                     "unshot"
-                                                                   : "relative residual") +
-                             "), got '" + a.tolerance + "'");
+        const double t =
+            fractionOption(a.tolerance, "--tolerance",
+                           std::string("a fraction in (0, 1) (") +
+                               (a.method == "progressive" ? "of the emitted power left unshot"
+                                                          : "relative residual") +
+                               ")");
         p.progressive.stopFraction = t;
         p.iterative.tolerance = t;
     } else {
@@ -222,8 +186,17 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
         p.progressive.maxShots = 100000;
         p.iterative.maxIterations = 1000;
     }
+}
+
+// The mesh, the method, its stopping rule, the matrix's memory and the adaptive subdivision.
+PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
+    PipelineOptions p;
+    checkMethod(a, p);
+    const double diagonal = scene.bounds().diagonal();
+    checkMeshSizes(a, diagonal, p);
+    checkStopping(a, p);
     // At most 2^40 MiB (an exabyte): the bytes stay within 64 bits
-    const double mib = positive(a.matrixMemory, "--matrix-memory", "a size in MiB");
+    const double mib = positiveOption(a.matrixMemory, "--matrix-memory", "a size in MiB");
     if (mib > maxMatrixMiB)
         throw InputError("--matrix-memory: expected at most 2^40 MiB (an exabyte), got '" +
                          a.matrixMemory + "'");
@@ -232,10 +205,11 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
 
     if (!a.adaptive.empty()) {
         AdaptiveOptions ao;
-        ao.threshold = positive(a.adaptive, "--adaptive", "a threshold (relative difference)");
+        ao.threshold =
+            positiveOption(a.adaptive, "--adaptive", "a threshold (relative difference)");
         ao.minSize = a.minElementSize.empty()
                          ? (p.mesh.elementSize > 0 ? p.mesh.elementSize / 8 : diagonal / 160)
-                         : positive(a.minElementSize, "--min-element-size", "a size");
+                         : positiveOption(a.minElementSize, "--min-element-size", "a size");
         p.adaptive = ao;
         p.adaptivePasses = int(parseInteger(a.adaptivePasses, "--adaptive-passes", 1, 20));
     }
@@ -245,32 +219,14 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
 // The image: its size, the camera, the shading and the exposure.
 void checkView(const SolveArgs& a, const Scene& scene, SolvePlan& p) {
     p.size = parseImageSize(a.size, "--size", maxHeadlessSize());
-    p.camera = scene.viewCamera();
-    if (!a.eye.empty()) p.camera.eye = cameraPoint(a.eye, "--eye", scene);
-    if (!a.target.empty()) p.camera.target = cameraPoint(a.target, "--target", scene);
-    if (!a.up.empty()) p.camera.up = unitDirection(parseVector3(a.up, "--up"));
-    if (!a.fov.empty()) {
-        const double fov = parseNumber(a.fov, "--fov");
-        if (!(fov >= minFovDegrees && fov <= maxFovDegrees))
-            throw InputError("--fov: expected degrees in [" + number(minFovDegrees) + ", " +
-                             number(maxFovDegrees) + "], got '" + a.fov + "'");
-        p.camera.fovYDegrees = fov;
-    }
-    // The eye and the target a millionth of the scene apart at least; up at least 0.001
-    // degrees from the view direction
-    const vec3 view = p.camera.target - p.camera.eye;
-    if (!(glm::length(view) > 1e-6 * scene.bounds().diagonal()))
-        throw InputError("--eye and --target: the camera needs them apart");
-    if (glm::length(p.camera.up) <= 0) throw InputError("--up: must not be zero");
-    if (!(glm::length(glm::cross(unitDirection(view), p.camera.up)) > std::sin(0.001 * pi / 180)))
-        throw InputError("--up: must not be along the view direction (from --eye to --target)");
+    p.camera = checkViewCamera(a.view, scene);
     if (a.shading == "gouraud")
         p.shading = Shading::gouraud;
     else if (a.shading == "flat")
         p.shading = Shading::flat;
     else
         throw InputError("--shading: expected flat or gouraud, got '" + a.shading + "'");
-    if (!a.exposure.empty()) p.exposure = positive(a.exposure, "--exposure", "an exposure");
+    p.exposure = exposureOption(a.exposure);
 }
 
 SolvePlan check(const SolveArgs& a, const Scene& scene) {
@@ -354,18 +310,6 @@ nlohmann::json solutionSummary(const Solver& solver, const SolvePlan& plan, cons
     return out;
 }
 
-// An exposure that shows the lit surfaces well: the 95th percentile of the non-emitting
-// elements' radiance (B/pi), by area, maps to 0.9 of the display range.
-double automaticExposure(const Mesh& mesh, const std::vector<Radiosity>& B) {
-    std::vector<double> lum;
-    for (size_t i = 0; i < mesh.elements.size(); ++i) {
-        const Element& e = mesh.elements[i];
-        if (luminance(mesh.emission(e)) > 0) continue;
-        lum.push_back(luminance(B[i] / pi));
-    }
-    return autoExposure(lum, 0.95, 0.9);
-}
-
 // What the camera sees of each surface: its pixels and their mean radiance (for a path tracer).
 struct CameraSurfaces {
     std::vector<long> pixels;
@@ -416,6 +360,26 @@ CameraSurfaces writeImages(Outputs& out, const SolvePlan& plan, const Scene& sce
     return cameraSurfaces(renderer, display, plan, radiance, scene.surfaces.size());
 }
 
+// The end of both JSON summaries: the exposure, the units, the energy balance and each
+// surface's means (and what the camera saw of it, when an image was drawn).
+void addSolutionTail(nlohmann::json& j, const Scene& scene, const Mesh& mesh,
+                     const std::vector<Radiosity>& B, const EnergyBalance& energy, double exposure,
+                     const std::optional<CameraSurfaces>& seen) {
+    j["exposure"] = exposure;
+    j["metres_per_unit"] = scene.metresPerUnit;
+    j["energy_watts"] = {{"emitted", rgbJson(energy.emitted)},
+                         {"absorbed", rgbJson(energy.absorbed)},
+                         {"unshot", rgbJson(energy.unshot)},
+                         {"escaped", rgbJson(energy.escaped())}};
+    j["units"] = {{"radiosity", "W/m^2"}, {"radiance", "W/(m^2 sr)"}, {"area", "scene units^2"}};
+    j["surfaces"] = surfaceSummary(scene, mesh, B);
+    if (seen)
+        for (size_t k = 0; k < scene.surfaces.size(); ++k) {
+            j["surfaces"][k]["camera_pixels"] = seen->pixels[k];
+            j["surfaces"][k]["camera_mean_radiance"] = rgbJson(seen->meanRadiance[k]);
+        }
+}
+
 // The JSON summary: the run's settings, the solution, the energy balance, per surface means.
 void writeStats(Outputs& out, const SolveArgs& args, const SolvePlan& plan, const Scene& scene,
                 const SolvePipeline& pipeline, const nlohmann::json& seconds, double exposure,
@@ -439,20 +403,8 @@ void writeStats(Outputs& out, const SolveArgs& args, const SolvePlan& plan, cons
     const nlohmann::json solution = solutionSummary(pipeline.solver(), plan, args);
     for (auto& [k, v] : solution.items()) j[k] = v;
     j["seconds"] = seconds;
-    j["exposure"] = exposure;
-    j["metres_per_unit"] = scene.metresPerUnit;
-    const EnergyBalance energy = pipeline.solver().energy();
-    j["energy_watts"] = {{"emitted", rgbJson(energy.emitted)},
-                         {"absorbed", rgbJson(energy.absorbed)},
-                         {"unshot", rgbJson(energy.unshot)},
-                         {"escaped", rgbJson(energy.escaped())}};
-    j["units"] = {{"radiosity", "W/m^2"}, {"radiance", "W/(m^2 sr)"}, {"area", "scene units^2"}};
-    j["surfaces"] = surfaceSummary(scene, mesh, pipeline.solver().radiosity());
-    if (seen)
-        for (size_t k = 0; k < scene.surfaces.size(); ++k) {
-            j["surfaces"][k]["camera_pixels"] = seen->pixels[k];
-            j["surfaces"][k]["camera_mean_radiance"] = rgbJson(seen->meanRadiance[k]);
-        }
+    addSolutionTail(j, scene, mesh, pipeline.solver().radiosity(), pipeline.solver().energy(),
+                    exposure, seen);
     out.set.stage(*out.stats, j.dump(2) + "\n");
 }
 
@@ -470,8 +422,9 @@ void announce(ProgressLine& progress, const SolvePlan& plan, const Scene& scene,
         const double shots = estimatedShots(mesh, plan.solve.progressive.stopFraction);
         if (shots > plan.solve.progressive.maxShots)
             progress.warn("the scene reflects so much light that reaching --tolerance " +
-                          number(plan.solve.progressive.stopFraction) + " needs about " +
-                          number(shots) + " shots in a closed room, more than --max-iterations " +
+                          shortNumber(plan.solve.progressive.stopFraction) + " needs about " +
+                          shortNumber(shots) +
+                          " shots in a closed room, more than --max-iterations " +
                           std::to_string(plan.solve.progressive.maxShots) +
                           ": the run will be slow and may stop before converging");
     }
@@ -484,6 +437,22 @@ void announce(ProgressLine& progress, const SolvePlan& plan, const Scene& scene,
                            : " (the largest matrix within --matrix-memory)"));
     if (luminance(scene.emittedPower()) <= 0)
         progress.warn("the scene emits no light: every radiosity is 0");
+}
+
+// The display of a solution: the images and the PLY asked for, staged; returns what the camera
+// saw of each surface when an image was drawn.
+std::optional<CameraSurfaces> stageDisplay(Outputs& out, const SolvePlan& plan, const Scene& scene,
+                                           const Mesh& mesh, const std::vector<Radiosity>& B,
+                                           const std::vector<Radiosity>& vertexB, double exposure) {
+    // T-vertices (adaptive) are drawn through: no pixel cracks
+    const DisplayMesh display = conformingDisplayMesh(mesh);
+    std::optional<CameraSurfaces> seen;
+    if (out.image || out.hdr)
+        seen = writeImages(out, plan, scene, display, mesh, B, vertexB, exposure);
+    if (out.ply)
+        out.set.stage(*out.ply,
+                      plyText(display.mesh, display.vertexValues(vertexB, mesh), exposure));
+    return seen;
 }
 
 // The display of the solution and every file asked for, staged, then written together.
@@ -501,18 +470,22 @@ void writeOutputs(Outputs& out, const SolveArgs& args, const SolvePlan& plan, co
                     : vertexRadiosity(mesh, B);
     if (plan.gather) seconds["final_gather"] = gathered.seconds;
     const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
-    // T-vertices (adaptive) are drawn through: no pixel cracks
-    const DisplayMesh display = conformingDisplayMesh(mesh);
-    std::optional<CameraSurfaces> seen;
-    if (out.image || out.hdr)
-        seen = writeImages(out, plan, scene, display, mesh, B, vertexB, exposure);
-    if (out.ply)
-        out.set.stage(*out.ply,
-                      plyText(display.mesh, display.vertexValues(vertexB, mesh), exposure));
+    const std::optional<CameraSurfaces> seen =
+        stageDisplay(out, plan, scene, mesh, B, vertexB, exposure);
     seconds["output"] = clock.seconds() - t0;
     seconds["total"] = clock.seconds();
     if (out.stats) writeStats(out, args, plan, scene, pipeline, seconds, exposure, seen);
     out.set.commit();
+}
+
+// The context the hemicube and the display draw in, made before the rows and given back after
+// the images; the image's size checked against what it allocates, before the solve.
+std::unique_ptr<HeadlessContext> drawingContext(const SolvePlan& plan) {
+    auto context = makeHeadlessContext(64, 64);
+    if (const std::string why = renderTargetProblem(plan.size.width, plan.size.height);
+        !why.empty())
+        throw InputError("--size: " + why);
+    return context;
 }
 
 void runHierarchical(const SolveArgs& args);
@@ -528,35 +501,28 @@ void runSolve(const SolveArgs& args) {
     Outputs out;
     checkOutputs(args, out);
 
-    // The hemicube draws in a GL context: made before the rows, given back after them
-    const auto context = makeHeadlessContext(64, 64);
-    // The image's size against what this context allocates, before the solve
-    if (const std::string why = renderTargetProblem(plan.size.width, plan.size.height);
-        !why.empty())
-        throw InputError("--size: " + why);
-    SolvePipeline pipeline(scene, plan.solve, [&](const Mesh& m) {
-        return std::make_unique<HemicubeRow>(m, plan.hemicube);
-    });
-    const Mesh& mesh = pipeline.mesh();
-    if (mesh.elements.empty()) throw InputError(args.scene + ": the mesh has no elements");
-    announce(progress, plan, scene, pipeline);
+    const auto context = drawingContext(plan);
+    const std::unique_ptr<SolvePipeline> pipeline =
+        hemicubePipeline(scene, plan.solve, plan.hemicube, args.scene);
+    const Mesh& mesh = pipeline->mesh();
+    announce(progress, plan, scene, *pipeline);
 
     // Solve, subdivide, solve again
-    pipeline.run([&](const SolverProgress& p) { progress(p); },
-                 [&](const PassRecord& r) {
-                     progress.note("adaptive pass " + std::to_string(r.pass) + ": split " +
-                                   std::to_string(r.split) + " elements, now " +
-                                   std::to_string(r.elements));
-                 });
+    pipeline->run([&](const SolverProgress& p) { progress(p); },
+                  [&](const PassRecord& r) {
+                      progress.note("adaptive pass " + std::to_string(r.pass) + ": split " +
+                                    std::to_string(r.split) + " elements, now " +
+                                    std::to_string(r.elements));
+                  });
     progress.end();
-    const Solver& solver = pipeline.solver();
-    const PipelineStats& stats = pipeline.stats();
+    const Solver& solver = pipeline->solver();
+    const PipelineStats& stats = pipeline->stats();
     nlohmann::json seconds = {{"mesh", stats.meshSeconds},
                               {"matrix", stats.matrixSeconds},
                               {"solve", stats.solveSeconds}};
     if (plan.solve.adaptive) seconds["adaptive"] = stats.adaptiveSeconds;
 
-    writeOutputs(out, args, plan, scene, pipeline, seconds, clock);
+    writeOutputs(out, args, plan, scene, *pipeline, seconds, clock);
 
     if (!solver.converged())
         progress.warn("not converged: stopped after --max-iterations " +
@@ -571,6 +537,58 @@ void runSolve(const SolveArgs& args) {
     }
 }
 
+// --method hierarchical: its own options, checked.
+HierarchicalOptions checkHierarchical(const SolveArgs& args) {
+    HierarchicalOptions ho;
+    if (!args.epsilon.empty())
+        ho.epsilon =
+            fractionOption(args.epsilon, "--epsilon", "a fraction of the emitted power in (0, 1)");
+    if (!args.minArea.empty())
+        ho.minArea =
+            fractionOption(args.minArea, "--min-area", "a fraction of the scene's area in (0, 1)");
+    if (args.clustering == "on")
+        ho.clustering = true;
+    else if (args.clustering != "off")
+        throw InputError("--clustering: expected on or off, got '" + args.clustering + "'");
+    if (!args.tolerance.empty())
+        ho.tolerance = fractionOption(args.tolerance, "--tolerance",
+                                      "a fraction in (0, 1) (relative change of a sweep)");
+    if (!args.maxIterations.empty())
+        ho.maxIterations = int(parseInteger(args.maxIterations, "--max-iterations", 1, 100000000));
+    return ho;
+}
+
+// The JSON summary of a hierarchical solve: its settings, its links and sweeps, the solution.
+nlohmann::json hierarchicalStats(const HierarchicalSolver& solver, const HierarchicalOptions& ho,
+                                 const Scene& scene, const Mesh& mesh,
+                                 const std::vector<Radiosity>& B, const nlohmann::json& seconds,
+                                 double exposure, const std::optional<CameraSurfaces>& seen) {
+    const HierarchicalStats& st = solver.stats();
+    nlohmann::json j;
+    j["scene"] = scene.name;
+    j["method"] = "hierarchical";
+    j["epsilon"] = ho.epsilon;
+    j["min_area"] = ho.minArea;
+    j["clustering"] = ho.clustering;
+    j["elements"] = mesh.elements.size();
+    j["leaves"] = st.leaves;
+    j["nodes"] = st.nodes;
+    j["links"] = st.links;
+    j["initial_links"] = st.initialLinks;
+    j["cluster_links"] = st.clusterLinks;
+    j["t_vertices"] = mesh.hanging.size();
+    j["iterations"] = st.iterations;
+    j["refinements"] = st.refinements;
+    j["residual"] = st.residual;
+    j["converged"] = solver.converged();
+    j["tolerance"] = ho.tolerance;
+    j["history"] = st.history;
+    j["ray_kernel"] = RayCaster::kernelName();
+    j["seconds"] = seconds;
+    addSolutionTail(j, scene, mesh, B, solver.energy(), exposure, seen);
+    return j;
+}
+
 // --method hierarchical (core/solvers/hierarchical.h): no mesh up front and no hemicube; the
 // leaves of the trees are the elements written out, through the same display and files.
 void runHierarchical(const SolveArgs& args) {
@@ -578,45 +596,15 @@ void runHierarchical(const SolveArgs& args) {
     ProgressLine progress(args.quiet, clock);
     Scene scene = loadSceneArgument(args.scene);
     scene.validate();
-    HierarchicalOptions ho;
-    if (!args.epsilon.empty()) {
-        ho.epsilon = parseNumber(args.epsilon, "--epsilon");
-        if (!(ho.epsilon > 0 && ho.epsilon < 1))
-            throw InputError(
-                "--epsilon: expected a fraction of the emitted power in (0, 1), got '" +
-                args.epsilon + "'");
-    }
-    if (!args.minArea.empty()) {
-        ho.minArea = parseNumber(args.minArea, "--min-area");
-        if (!(ho.minArea > 0 && ho.minArea < 1))
-            throw InputError(
-                "--min-area: expected a fraction of the scene's area in (0, 1), got '" +
-                args.minArea + "'");
-    }
-    if (args.clustering == "on")
-        ho.clustering = true;
-    else if (args.clustering != "off")
-        throw InputError("--clustering: expected on or off, got '" + args.clustering + "'");
-    if (!args.tolerance.empty()) {
-        ho.tolerance = parseNumber(args.tolerance, "--tolerance");
-        if (!(ho.tolerance > 0 && ho.tolerance < 1))
-            throw InputError("--tolerance: expected a fraction in (0, 1) (relative change of a "
-                             "sweep), got '" +
-                             args.tolerance + "'");
-    }
-    if (!args.maxIterations.empty())
-        ho.maxIterations = int(parseInteger(args.maxIterations, "--max-iterations", 1, 100000000));
+    const HierarchicalOptions ho = checkHierarchical(args);
     SolvePlan plan;
     checkView(args, scene, plan);
     Outputs out;
     checkOutputs(args, out);
-    const auto context = makeHeadlessContext(64, 64);
-    if (const std::string why = renderTargetProblem(plan.size.width, plan.size.height);
-        !why.empty())
-        throw InputError("--size: " + why);
+    const auto context = drawingContext(plan);
 
     progress.note("radiosity solve: " + scene.name + ", " + std::to_string(scene.polygonCount()) +
-                  " polygons, hierarchical, epsilon " + number(ho.epsilon) + ", clustering " +
+                  " polygons, hierarchical, epsilon " + shortNumber(ho.epsilon) + ", clustering " +
                   args.clustering);
     if (luminance(scene.emittedPower()) <= 0)
         progress.warn("the scene emits no light: every radiosity is 0");
@@ -626,58 +614,19 @@ void runHierarchical(const SolveArgs& args) {
     const HierarchicalStats& st = solver.stats();
     const Mesh mesh = solver.leafMesh();
     const std::vector<Radiosity> B = solver.leafRadiosity();
-    const std::vector<Radiosity> vertexB = vertexRadiosity(mesh, B);
     const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
-    const DisplayMesh display = conformingDisplayMesh(mesh);
-    std::optional<CameraSurfaces> seen;
     const double t0 = clock.seconds();
-    if (out.image || out.hdr)
-        seen = writeImages(out, plan, scene, display, mesh, B, vertexB, exposure);
-    if (out.ply)
-        out.set.stage(*out.ply,
-                      plyText(display.mesh, display.vertexValues(vertexB, mesh), exposure));
+    const std::optional<CameraSurfaces> seen =
+        stageDisplay(out, plan, scene, mesh, B, vertexRadiosity(mesh, B), exposure);
     if (out.stats) {
-        nlohmann::json j;
-        j["scene"] = scene.name;
-        j["method"] = "hierarchical";
-        j["epsilon"] = ho.epsilon;
-        j["min_area"] = ho.minArea;
-        j["clustering"] = ho.clustering;
-        j["elements"] = mesh.elements.size();
-        j["leaves"] = st.leaves;
-        j["nodes"] = st.nodes;
-        j["links"] = st.links;
-        j["initial_links"] = st.initialLinks;
-        j["cluster_links"] = st.clusterLinks;
-        j["t_vertices"] = mesh.hanging.size();
-        j["iterations"] = st.iterations;
-        j["refinements"] = st.refinements;
-        j["residual"] = st.residual;
-        j["converged"] = solver.converged();
-        j["tolerance"] = ho.tolerance;
-        j["history"] = st.history;
-        j["ray_kernel"] = RayCaster::kernelName();
-        j["seconds"] = {{"links", st.refineSeconds},
-                        {"solve", st.refineSeconds + st.solveSeconds},
-                        {"sweeps", st.solveSeconds},
-                        {"output", clock.seconds() - t0},
-                        {"total", clock.seconds()}};
-        j["exposure"] = exposure;
-        j["metres_per_unit"] = scene.metresPerUnit;
-        const EnergyBalance energy = solver.energy();
-        j["energy_watts"] = {{"emitted", rgbJson(energy.emitted)},
-                             {"absorbed", rgbJson(energy.absorbed)},
-                             {"unshot", rgbJson(energy.unshot)},
-                             {"escaped", rgbJson(energy.escaped())}};
-        j["units"] = {
-            {"radiosity", "W/m^2"}, {"radiance", "W/(m^2 sr)"}, {"area", "scene units^2"}};
-        j["surfaces"] = surfaceSummary(scene, mesh, B);
-        if (seen)
-            for (size_t k = 0; k < scene.surfaces.size(); ++k) {
-                j["surfaces"][k]["camera_pixels"] = seen->pixels[k];
-                j["surfaces"][k]["camera_mean_radiance"] = rgbJson(seen->meanRadiance[k]);
-            }
-        out.set.stage(*out.stats, j.dump(2) + "\n");
+        const nlohmann::json seconds = {{"links", st.refineSeconds},
+                                        {"solve", st.refineSeconds + st.solveSeconds},
+                                        {"sweeps", st.solveSeconds},
+                                        {"output", clock.seconds() - t0},
+                                        {"total", clock.seconds()}};
+        out.set.stage(
+            *out.stats,
+            hierarchicalStats(solver, ho, scene, mesh, B, seconds, exposure, seen).dump(2) + "\n");
     }
     out.set.commit();
     if (!solver.converged())
@@ -740,10 +689,7 @@ void addSolveCommand(CLI::App& app) {
     cmd->add_option("--image", a->image, "write the tone-mapped image (PNG)");
     cmd->add_option("--hdr", a->hdr, "write linear radiance B/pi per pixel (PFM)");
     cmd->add_option("--size", a->size, "image size WxH (default 512x512)");
-    cmd->add_option("--eye", a->eye, "camera position x,y,z (default: the scene's camera)");
-    cmd->add_option("--target", a->target, "point looked at x,y,z");
-    cmd->add_option("--up", a->up, "up direction x,y,z");
-    cmd->add_option("--fov", a->fov, "vertical field of view, degrees");
+    addViewOptions(*cmd, a->view);
     cmd->add_option("--shading", a->shading, "flat or gouraud (default)");
     cmd->add_option("--exposure", a->exposure,
                     "display value = exposure x radiance (default: automatic)");

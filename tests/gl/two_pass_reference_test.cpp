@@ -25,6 +25,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 using namespace rad;
 
@@ -39,11 +41,15 @@ glm::dvec2 causticCentre() {
 }
 constexpr double causticRadius = 200;
 
-} // namespace
+// The three images of the same view: the two-pass one over a progressive hemicube solve, and the
+// path tracer's restricted (the two-pass paths only) and full-transport references.
+struct Renders {
+    TwoPassImage twoPass;
+    PathTraceImage restricted, full;
+};
 
-TEST(TwoPassReference, CornellSpecularMatchesThePathTracerAwayFromTheCaustic) {
+Renders renderAll(const Scene& scene, const Camera& camera, int w, int h) {
     const auto ctx = makeHeadlessContext(16, 16);
-    const Scene scene = cornellSpecular();
     const Mesh mesh = meshScene(scene, {100, 25}); // as the Cornell reference test
     HemicubeSettings hs;
     hs.resolution = 128;
@@ -53,31 +59,31 @@ TEST(TwoPassReference, CornellSpecularMatchesThePathTracerAwayFromTheCaustic) {
     ProgressiveSolver solver(mesh, rows, po);
     solver.solve();
 
-    const Camera camera = scene.viewCamera();
-    const int w = 200, h = 200;
+    Renders r;
     const TwoPassRenderer twoPass(scene, mesh, solver.radiosity());
     TwoPassOptions to;
     to.width = w, to.height = h, to.samplesPerPixel = 64;
-    const TwoPassImage a = twoPass.render(camera, to);
+    r.twoPass = twoPass.render(camera, to);
     const PathTracer tracer(scene);
     PathTraceOptions pt;
     pt.width = w, pt.height = h, pt.samplesPerPixel = 64, pt.seed = 7;
     pt.specularAfterDiffuse = false;
-    const PathTraceImage b = tracer.render(camera, pt);
+    r.restricted = tracer.render(camera, pt);
     pt.samplesPerPixel = 16, pt.seed = 8, pt.specularAfterDiffuse = true;
-    const PathTraceImage full = tracer.render(camera, pt);
+    r.full = tracer.render(camera, pt);
+    return r;
+}
 
-    // The caustic pixels: floor pixels whose centre ray meets the floor inside the disc.
-    int floorId = -1, mirrorId = -1, glassId = -1;
-    for (size_t s = 0; s < scene.surfaces.size(); ++s) {
-        const std::string& n = scene.surfaces[s].name;
-        if (n == "floor") floorId = int(s);
-        if (n == "mirror_sphere") mirrorId = int(s);
-        if (n == "glass_sphere") glassId = int(s);
-    }
-    const int surfaces = int(scene.surfaces.size()), caustic = surfaces; // an id of its own
-    std::vector<int> ids = b.surface;
-    ASSERT_EQ(ids, a.surface) << "the two renderers see different surfaces at pixel centres";
+int surfaceNamed(const Scene& scene, const std::string& name) {
+    for (size_t s = 0; s < scene.surfaces.size(); ++s)
+        if (scene.surfaces[s].name == name) return int(s);
+    return -1;
+}
+
+// The caustic pixels: floor pixels whose centre ray meets the floor inside the disc get the id
+// `caustic`; returns how many.
+int markCaustic(std::vector<int>& ids, int floorId, int caustic, const Camera& camera, int w,
+                int h) {
     int causticPixels = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
@@ -88,12 +94,28 @@ TEST(TwoPassReference, CornellSpecularMatchesThePathTracerAwayFromTheCaustic) {
             if (glm::length(glm::dvec2(p.x, p.z) - causticCentre()) < causticRadius)
                 id = caustic, ++causticPixels;
         }
-    ASSERT_GT(causticPixels, 500);
+    return causticPixels;
+}
+
+} // namespace
+
+TEST(TwoPassReference, CornellSpecularMatchesThePathTracerAwayFromTheCaustic) {
+    const Scene scene = cornellSpecular();
+    const Camera camera = scene.viewCamera();
+    const int w = 200, h = 200;
+    const Renders r = renderAll(scene, camera, w, h);
+    const int mirrorId = surfaceNamed(scene, "mirror_sphere");
+    const int glassId = surfaceNamed(scene, "glass_sphere");
+    const int surfaces = int(scene.surfaces.size()), caustic = surfaces; // an id of its own
+    std::vector<int> ids = r.restricted.surface;
+    ASSERT_EQ(ids, r.twoPass.surface)
+        << "the two renderers see different surfaces at pixel centres";
+    ASSERT_GT(markCaustic(ids, surfaceNamed(scene, "floor"), caustic, camera, w, h), 500);
     std::vector<Rgb> meanA, meanB, meanFull;
     std::vector<int> countA, countB, countFull;
-    surfacePixelMeans(a.radiance, ids, surfaces + 1, meanA, countA);
-    surfacePixelMeans(b.radiance, ids, surfaces + 1, meanB, countB);
-    surfacePixelMeans(full.radiance, ids, surfaces + 1, meanFull, countFull);
+    surfacePixelMeans(r.twoPass.radiance, ids, surfaces + 1, meanA, countA);
+    surfacePixelMeans(r.restricted.radiance, ids, surfaces + 1, meanB, countB);
+    surfacePixelMeans(r.full.radiance, ids, surfaces + 1, meanFull, countFull);
     for (int s = 0; s <= surfaces; ++s) {
         const std::string name = s == caustic ? "caustic" : scene.surfaces[size_t(s)].name;
         if (countA[size_t(s)] < 50) continue; // the ceiling's thin strips
