@@ -49,28 +49,31 @@ std::vector<NamedPatch> patchesOf(const Scene& scene) {
     return out;
 }
 
-void run(const FormFactorsOptions& o) {
+// The numbers of the options, checked.
+struct FormFactorsPlan {
+    long R = 0, K = 0, N = 0, S = 0; // --hemicube, --samples, --rays, --seed
+};
+
+FormFactorsPlan checkOptions(const FormFactorsOptions& o) {
     // Validate every option before any work, each with a message that names it.
     if (o.method != "hemicube" && o.method != "analytic" && o.method != "montecarlo")
         throw InputError("--method: '" + o.method +
                          "' is not one of hemicube, analytic, montecarlo");
+    FormFactorsPlan p;
     const long maxR = std::min<long>(HemicubeSettings::maxResolution, maxHeadlessSize() / 2);
-    long R = parseInteger(o.resolution, "--hemicube", 2, maxR);
-    if (R % 2 != 0)
+    p.R = parseInteger(o.resolution, "--hemicube", 2, maxR);
+    if (p.R % 2 != 0)
         throw InputError("--hemicube: " + o.resolution +
                          " is odd; the side faces are R x R/2, so R must be even");
-    long K = parseInteger(o.samples, "--samples", 1, 1000);
-    long N = parseInteger(o.rays, "--rays", 1, 1000000000000L);
-    long S = parseInteger(o.seed, "--seed", 0, 0x7FFFFFFFFFFFFFFFL);
+    p.K = parseInteger(o.samples, "--samples", 1, 1000);
+    p.N = parseInteger(o.rays, "--rays", 1, 1000000000000L);
+    p.S = parseInteger(o.seed, "--seed", 0, 0x7FFFFFFFFFFFFFFFL);
+    return p;
+}
 
-    Scene scene = loadSceneArgument(o.scene);
-    std::vector<NamedPatch> patches = patchesOf(scene);
-    std::vector<Polygon> polygons;
-    for (auto& p : patches) polygons.push_back(p.polygon);
-    const size_t n = patches.size();
-
-    // The matrix (and its JSON) is refused before any of it is computed, as for the solvers:
-    // F in double, Monte Carlo's errors beside it, a JSON value and its text per entry
+// The matrix (and its JSON) is refused before any of it is computed, as for the solvers:
+// F in double, Monte Carlo's errors beside it, a JSON value and its text per entry.
+void checkMatrixMemory(const FormFactorsOptions& o, size_t n) {
     SystemOptions memory;
     const double mib = parseNumber(o.matrixMemory, "--matrix-memory");
     if (!(mib > 0 && mib <= 1099511627776.0))
@@ -84,49 +87,63 @@ void run(const FormFactorsOptions& o) {
                      "the form-factor matrix of " + std::to_string(n) + " patches" +
                          (o.json ? " with its JSON" : ""),
                      memory);
+}
 
-    // One row per sending patch.
-    std::vector<std::vector<double>> F(n), errors;
+// One row per sending patch (and Monte Carlo's standard errors beside them).
+void computeRows(const FormFactorsOptions& o, const FormFactorsPlan& p,
+                 const std::vector<Polygon>& polygons, std::vector<std::vector<double>>& F,
+                 std::vector<std::vector<double>>& errors) {
+    const size_t n = polygons.size();
+    F.assign(n, {});
+    const int K = int(p.K);
     if (o.method == "hemicube") {
         const auto context = makeHeadlessContext(16, 16);
         HemicubeSettings settings;
-        settings.resolution = int(R);
+        settings.resolution = int(p.R);
         HemicubeRenderer renderer(polygons, settings);
         HemicubeRow row(renderer);
-        for (size_t i = 0; i < n; ++i) row.computeRow({polygons[i], int(K), {int(i)}, {}}, F[i]);
+        for (size_t i = 0; i < n; ++i) row.computeRow({polygons[i], K, {int(i)}, {}}, F[i]);
     } else if (o.method == "analytic") {
         AnalyticRow row(polygons);
-        for (size_t i = 0; i < n; ++i) row.computeRow({polygons[i], int(K), {int(i)}, {}}, F[i]);
+        for (size_t i = 0; i < n; ++i) row.computeRow({polygons[i], K, {int(i)}, {}}, F[i]);
     } else {
         MonteCarloOptions mc;
-        mc.rays = N;
-        mc.seed = uint64_t(S);
+        mc.rays = p.N;
+        mc.seed = uint64_t(p.S);
         MonteCarloRow row(polygons, mc);
         errors.resize(n);
         for (size_t i = 0; i < n; ++i) {
-            row.computeRow({polygons[i], int(K), {int(i)}, {}}, F[i]);
+            row.computeRow({polygons[i], K, {int(i)}, {}}, F[i]);
             errors[i] = row.standardErrors();
         }
     }
+}
 
-    if (o.json) {
-        nlohmann::ordered_json j;
-        j["method"] = o.method;
-        j["resolution"] =
-            o.method == "hemicube" ? nlohmann::ordered_json(R) : nlohmann::ordered_json(nullptr);
-        j["patches"] = nlohmann::ordered_json::array();
-        for (auto& p : patches)
-            j["patches"].push_back({{"name", p.name}, {"area", p.polygon.area}});
-        j["F"] = F;
-        std::printf("%s\n", j.dump().c_str());
-        return;
-    }
-    // A readable table: one row per sending patch, its sum last.
+void printJson(const FormFactorsOptions& o, const FormFactorsPlan& p,
+               const std::vector<NamedPatch>& patches, const std::vector<std::vector<double>>& F) {
+    nlohmann::ordered_json j;
+    j["method"] = o.method;
+    j["resolution"] =
+        o.method == "hemicube" ? nlohmann::ordered_json(p.R) : nlohmann::ordered_json(nullptr);
+    j["patches"] = nlohmann::ordered_json::array();
+    for (auto& patch : patches)
+        j["patches"].push_back({{"name", patch.name}, {"area", patch.polygon.area}});
+    j["F"] = F;
+    std::printf("%s\n", j.dump().c_str());
+}
+
+// A readable table: one row per sending patch, its sum last.
+void printTable(const FormFactorsOptions& o, const FormFactorsPlan& p, const Scene& scene,
+                const std::vector<NamedPatch>& patches, const std::vector<std::vector<double>>& F,
+                const std::vector<std::vector<double>>& errors) {
+    const size_t n = patches.size();
     std::printf("form factors of %s by %s", scene.name.c_str(), o.method.c_str());
-    if (o.method == "hemicube") std::printf(" (R = %ld, %ld x %ld samples per patch)", R, K, K);
-    if (o.method == "analytic") std::printf(" (no occlusion, %ld x %ld samples per patch)", K, K);
+    if (o.method == "hemicube")
+        std::printf(" (R = %ld, %ld x %ld samples per patch)", p.R, p.K, p.K);
+    if (o.method == "analytic")
+        std::printf(" (no occlusion, %ld x %ld samples per patch)", p.K, p.K);
     if (o.method == "montecarlo")
-        std::printf(" (%ld rays per patch, seed %ld; standard errors below)", N, S);
+        std::printf(" (%ld rays per patch, seed %ld; standard errors below)", p.N, p.S);
     std::printf("\nF[i][j]: fraction of the energy leaving patch i that reaches patch j\n");
     std::printf("%4s %-18s %12s", "i", "patch", "area");
     for (size_t j = 0; j < n; ++j) std::printf(" %9zu", j);
@@ -142,6 +159,21 @@ void run(const FormFactorsOptions& o) {
             std::printf("\n");
         }
     }
+}
+
+void run(const FormFactorsOptions& o) {
+    const FormFactorsPlan plan = checkOptions(o);
+    Scene scene = loadSceneArgument(o.scene);
+    const std::vector<NamedPatch> patches = patchesOf(scene);
+    std::vector<Polygon> polygons;
+    for (auto& p : patches) polygons.push_back(p.polygon);
+    checkMatrixMemory(o, patches.size());
+    std::vector<std::vector<double>> F, errors;
+    computeRows(o, plan, polygons, F, errors);
+    if (o.json)
+        printJson(o, plan, patches, F);
+    else
+        printTable(o, plan, scene, patches, F, errors);
 }
 
 } // namespace
