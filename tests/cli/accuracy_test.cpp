@@ -8,7 +8,7 @@
 //
 // The reference: 128 x 128 pixels, 256 stratified paths per pixel, two seeds. Its per-pixel
 // noise is about 7.5% of the mean (compare prints it); each pixel has its own random stream
-// (core/base/stream_seed.h), so a surface's mean over its >= 700 interior pixels has a standard
+// (core/base/random.h, streamSeed), so a surface's mean over its >= 700 interior pixels has a standard
 // error of about 7.5% / sqrt(700) = 0.3%, and the noise-corrected RMSE an uncertainty of a few
 // tenths of a percent. Everything here is seeded: the same build gives the same numbers.
 //

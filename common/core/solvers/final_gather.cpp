@@ -1,7 +1,7 @@
 #include "core/solvers/final_gather.h"
 
 #include "core/base/parallel_for.h"
-#include "core/base/stream_seed.h"
+#include "core/base/random.h"
 #include "core/base/stopwatch.h"
 #include "core/geometry/ray_caster.h"
 
@@ -11,14 +11,6 @@
 namespace rad {
 
 namespace {
-
-double uniform01(std::uint64_t& s) {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return double(z >> 11) * 0x1.0p-53;
-}
 
 // A piece of an emitter: a quad (a, b, c, d), a triangle being the quad (a, b, c, c). The
 // bilinear map of the unit square onto it, and its Jacobian (area per unit of s t).
@@ -37,11 +29,6 @@ struct LightPiece {
         return glm::length(glm::cross(ds, dt));
     }
 };
-
-vec3 cosineDirection(const vec3& n, const vec3& t1, const vec3& t2, double u1, double u2) {
-    const double sr = std::sqrt(u1), phi = 2 * pi * u2;
-    return sr * std::cos(phi) * t1 + sr * std::sin(phi) * t2 + std::sqrt(std::max(0.0, 1 - u1)) * n;
-}
 
 } // namespace
 
@@ -169,9 +156,8 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
                 direct += sum / double(k * k);
             }
             // One bounce from the solved elements
-            const vec3 t1 = std::abs(n.x) > 0.5 ? glm::normalize(glm::cross(n, vec3(0, 1, 0)))
-                                                : glm::normalize(glm::cross(n, vec3(1, 0, 0)));
-            const vec3 t2 = glm::cross(n, t1);
+            const ShadingBasis basis = shadingBasis(n);
+            const vec3 &t1 = basis.t1, &t2 = basis.t2;
             Rgb indirect(0);
             int back = 0;
             for (int j = 0; j < side; ++j)
