@@ -75,6 +75,8 @@ HierarchicalSolver::HierarchicalSolver(const Scene& scene, const HierarchicalOpt
     threshold_ = options.epsilon * std::max(maxBand(scene.emittedPower()), 1e-300);
     minArea_ = options.minArea * scene.totalArea();
     for (auto& m : scene.materials) maxRho_ = std::max(maxRho_, maxBand(m.rho));
+    rayLength_ = 4 * std::max(scene.bounds().diagonal(), 1e-30);
+    for (const Polygon& p : flat.polygons) normalOf_.push_back(p.normal);
 
     // Flat pieces: polygons of one surface in one plane share vertices in the leaf mesh
     const double tol = 1e-9 * std::max(scene.bounds().diagonal(), 1e-30);
@@ -110,6 +112,10 @@ HierarchicalSolver::HierarchicalSolver(const Scene& scene, const HierarchicalOpt
             for (size_t f = 1; f + 1 < p.vertices.size(); ++f)
                 addRoot({p.vertices[0], p.vertices[f], p.vertices[f + 1]});
     }
+    parallelFor(roots_.size(), [&](size_t i) {
+        HierarchicalNode& n = nodes_[size_t(roots_[i])];
+        n.exposed = exposedFraction(n.poly, n.polygon);
+    });
     if (options.clustering) buildClusters();
     // B = E everywhere before the first links are made (the oracle reads B)
     double change = 0, total = 0;
@@ -150,6 +156,8 @@ void HierarchicalSolver::buildClusters() {
         n.poly.area = l.poly.area + r.poly.area;
         n.poly.centroid = (l.poly.area * l.poly.centroid + r.poly.area * r.poly.centroid) /
                           std::max(n.poly.area, 1e-300);
+        n.exposed =
+            (l.poly.area * l.exposed + r.poly.area * r.exposed) / std::max(n.poly.area, 1e-300);
         // The sphere around both children's spheres
         const double d = glm::length(r.centre - l.centre);
         if (d + r.radius <= l.radius) {
@@ -199,13 +207,69 @@ bool HierarchicalSolver::split(int node) {
         child.parent = node;
         child.level = level + 1;
         child.B = B;
+        child.exposed = -1; // measured by settleExposure() before the child is linked
         setSphere(child);
         nodes_[size_t(node)].child[c] = int(nodes_.size());
         nodes_.push_back(std::move(child));
     }
     nodes_[size_t(node)].childCount = int(parts.size());
     linksOf_.resize(nodes_.size());
+    splitNodes_.push_back(node);
     return true;
+}
+
+// The fraction of a polygon open to the room, at 16 stratified points: a ray along the normal
+// (tilted a little, so that it does not run along an edge of the scene) that first meets the
+// back of a polygon starts inside a solid (a point of the floor under a block meets the block's
+// top from below); one that meets a front, or nothing, starts in the open.
+double HierarchicalSolver::exposedFraction(const Polygon& poly, int polygon) const {
+    const auto& v = poly.vertices;
+    const vec3 n = poly.normal;
+    const vec3 t = glm::normalize(v[1] - v[0]), b = glm::cross(n, t);
+    const vec3 dir = rayLength_ * glm::normalize(n + 0.0123 * t + 0.0071 * b);
+    constexpr int side = 4;
+    int open = 0;
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j) {
+            const double u = (i + 0.5) / side, w = (j + 0.5) / side;
+            point3 p;
+            if (v.size() == 3) {
+                const double r = std::sqrt(u); // uniform by area over the triangle
+                p = (1 - r) * v[0] + r * (1 - w) * v[1] + r * w * v[2];
+            } else
+                p = (1 - u) * ((1 - w) * v[0] + w * v[1]) + u * ((1 - w) * v[3] + w * v[2]);
+            const auto hit = caster_->intersect(p, dir, 1e-7, 1, polygon);
+            if (!hit || glm::dot(normalOf_[size_t(hit->polygon)], dir) < 0) ++open;
+        }
+    return double(open) / (side * side);
+}
+
+// The nodes split since the last call: their children's fractions (in parallel), then each
+// split node's and its ancestors' fractions as area means of their children's, so that a tree
+// counts the same open area at every level (what a node gathers per open m² is pushed down).
+void HierarchicalSolver::settleExposure() {
+    if (splitNodes_.empty()) return;
+    std::vector<int> fresh;
+    for (int p : splitNodes_)
+        for (int c = 0; c < nodes_[size_t(p)].childCount; ++c)
+            if (nodes_[size_t(nodes_[size_t(p)].child[size_t(c)])].exposed < 0)
+                fresh.push_back(nodes_[size_t(p)].child[size_t(c)]);
+    parallelFor(fresh.size(), [&](size_t i) {
+        HierarchicalNode& n = nodes_[size_t(fresh[i])];
+        n.exposed = exposedFraction(n.poly, n.polygon);
+    });
+    for (int p : splitNodes_)
+        for (int a = p; a >= 0; a = nodes_[size_t(a)].parent) {
+            HierarchicalNode& n = nodes_[size_t(a)];
+            double open = 0, area = 0;
+            for (int c = 0; c < n.childCount; ++c) {
+                const HierarchicalNode& k = nodes_[size_t(n.child[size_t(c)])];
+                open += k.poly.area * k.exposed;
+                area += k.poly.area;
+            }
+            n.exposed = area > 0 ? open / area : 1;
+        }
+    splitNodes_.clear();
 }
 
 point3 HierarchicalSolver::randomPoint(int node, std::uint64_t& state) const {
@@ -332,6 +396,7 @@ int HierarchicalSolver::decide(int receiver, int source, const HierarchicalLink&
 
 void HierarchicalSolver::refineCandidates(std::vector<Candidate> candidates) {
     while (!candidates.empty()) {
+        settleExposure();
         std::vector<HierarchicalLink> made(candidates.size());
         parallelFor(candidates.size(), [&](size_t i) { estimate(candidates[i], made[i]); });
         std::vector<Candidate> next;
@@ -340,6 +405,8 @@ void HierarchicalSolver::refineCandidates(std::vector<Candidate> candidates) {
             const int r = l.receiver, s = l.source;
             const bool clusterEnd = nodes_[size_t(r)].cluster() || nodes_[size_t(s)].cluster();
             if (!(l.F > 0) && !(clusterEnd && r == s)) continue; // exchanges nothing
+            // A node wholly inside a solid neither sends nor receives
+            if (!(nodes_[size_t(r)].exposed > 0) || !(nodes_[size_t(s)].exposed > 0)) continue;
             const int which = decide(r, s, l);
             if (which < 0 || !split(which)) {
                 if (!(l.F > 0) || r == s) continue;
@@ -360,6 +427,7 @@ void HierarchicalSolver::refineCandidates(std::vector<Candidate> candidates) {
         }
         candidates = std::move(next);
     }
+    settleExposure();
 }
 
 size_t HierarchicalSolver::refine() {
@@ -427,23 +495,32 @@ Radiosity HierarchicalSolver::pushPull(int node, const Rgb& down, double& change
     HierarchicalNode& n = nodes_[size_t(node)];
     const Rgb here = down + n.gathered;
     if (n.childCount == 0) {
-        n.irradiance = here;
-        const Radiosity B = emissionOf(node) + rhoOf(node) * here;
-        change += n.poly.area * maxBand(glm::abs(B - n.B));
-        total += n.poly.area * maxBand(glm::abs(B));
+        // A leaf inside a solid gets nothing (what reaches its node is per open m²)
+        n.irradiance = n.exposed > 0 ? here : Rgb(0.0);
+        const Radiosity B = emissionOf(node) + rhoOf(node) * n.irradiance;
+        const double open = n.poly.area * n.exposed;
+        change += open * maxBand(glm::abs(B - n.B));
+        total += open * maxBand(glm::abs(B));
         n.B = B;
         n.bLow = n.bHigh = maxBand(B);
+        if (!(n.exposed > 0)) n.bLow = 1e300, n.bHigh = -1e300; // its B is never seen
         return B;
     }
-    Radiosity sum(0.0);
-    double low = 1e300, high = -1e300;
+    // The mean over the open area: a hidden part sends nothing, and its rays are the ones
+    // the link's visibility already counts as blocked
+    Radiosity sum(0.0), plain(0.0);
+    double open = 0, low = 1e300, high = -1e300;
     for (int c = 0; c < n.childCount; ++c) {
         const int k = n.child[size_t(c)];
-        sum += nodes_[size_t(k)].poly.area * pushPull(k, here, change, total);
-        low = std::min(low, nodes_[size_t(k)].bLow);
-        high = std::max(high, nodes_[size_t(k)].bHigh);
+        const Radiosity Bk = pushPull(k, here, change, total);
+        const HierarchicalNode& child = nodes_[size_t(k)];
+        sum += child.poly.area * child.exposed * Bk;
+        plain += child.poly.area * Bk;
+        open += child.poly.area * child.exposed;
+        low = std::min(low, child.bLow);
+        high = std::max(high, child.bHigh);
     }
-    n.B = sum / std::max(n.poly.area, 1e-300);
+    n.B = open > 0 ? sum / open : plain / std::max(n.poly.area, 1e-300);
     n.bLow = low;
     n.bHigh = high;
     return n.B;
@@ -454,15 +531,17 @@ void HierarchicalSolver::pullClusters() {
     for (auto& n : nodes_) {
         if (!n.cluster()) continue;
         Radiosity sum(0.0);
+        double open = 0;
         n.bLow = 1e300;
         n.bHigh = -1e300;
         for (int c = 0; c < n.childCount; ++c) {
             const auto& k = nodes_[size_t(n.child[size_t(c)])];
-            sum += k.poly.area * k.B;
+            sum += k.poly.area * k.exposed * k.B;
+            open += k.poly.area * k.exposed;
             n.bLow = std::min(n.bLow, k.bLow);
             n.bHigh = std::max(n.bHigh, k.bHigh);
         }
-        n.B = sum / std::max(n.poly.area, 1e-300);
+        n.B = open > 0 ? sum / open : Radiosity(0.0);
     }
 }
 
@@ -475,7 +554,8 @@ double HierarchicalSolver::iterate() {
             const HierarchicalLink& l = links_[size_t(li)];
             g += double(l.F) * double(l.visibility) * nodes_[size_t(l.source)].B;
         }
-        nodes_[i].gathered = g;
+        // Per open m²: the rays from the node's hidden part were blocked
+        nodes_[i].gathered = nodes_[i].exposed > 0 ? g / nodes_[i].exposed : Rgb(0.0);
     });
     // Push-pull, one tree at a time; a root's start is what its clusters gathered
     std::vector<double> change(roots_.size(), 0.0), total(roots_.size(), 0.0);
@@ -527,6 +607,7 @@ EnergyBalance HierarchicalSolver::energy() const {
             const HierarchicalLink& l = links_[size_t(li)];
             gathered[i] += double(l.F) * double(l.visibility) * nodes_[size_t(l.source)].B;
         }
+        if (nodes_[i].exposed > 0) gathered[i] /= nodes_[i].exposed;
     });
     EnergyBalance e;
     for (size_t i = 0; i < nodes_.size(); ++i) {
@@ -534,7 +615,8 @@ EnergyBalance HierarchicalSolver::energy() const {
         if (n.cluster() || n.childCount > 0) continue;
         Rgb H(0.0);
         for (int p = int(i); p >= 0; p = nodes_[size_t(p)].parent) H += gathered[size_t(p)];
-        const double a = n.poly.area * areaScale_;
+        if (!(n.exposed > 0)) H = Rgb(0.0);
+        const double a = n.poly.area * n.exposed * areaScale_; // the open area
         const Rgb E = emissionOf(int(i)), rho = rhoOf(int(i));
         e.emitted += E * a;
         e.absorbed += (Rgb(1.0) - rho) * H * a;

@@ -67,6 +67,10 @@ struct HierarchicalNode {
     Rgb irradiance{0, 0, 0};    // leaves: everything gathered at it and above it (W/m²)
     point3 centre{0, 0, 0};     // of its bounding sphere
     double radius = 0;
+    // The fraction of its area that is open to the room: a floor under a block, a wall behind
+    // a cupboard touching it, sends and receives nothing there (polygons: the mean over its
+    // leaves of a ray test at 16 points; clusters: 1)
+    double exposed = 1;
     bool cluster() const { return surface < 0; }
 };
 
@@ -133,6 +137,8 @@ class HierarchicalSolver {
     Radiosity pushPull(int node, const Rgb& down, double& change, double& total);
     void pullClusters();
     point3 randomPoint(int node, std::uint64_t& state) const;
+    double exposedFraction(const Polygon& poly, int polygon) const;
+    void settleExposure(); // the fractions of new nodes, and their ancestors' area means
     Rgb rhoOf(int node) const;
     Rgb emissionOf(int node) const;
 
@@ -150,6 +156,9 @@ class HierarchicalSolver {
     double maxRho_ = 0;             // the largest reflectance of any band (a cluster's bound)
     std::vector<int> planeOf_;      // per scene polygon, its flat piece (vertex sharing)
     std::vector<int> localPolygon_; // per scene polygon, its index in its surface
+    std::vector<vec3> normalOf_;    // per scene polygon, its normal (a hit on its back: inside)
+    double rayLength_ = 1;          // longer than the scene's diagonal
+    std::vector<int> splitNodes_;   // split since the last settleExposure()
     bool refinedOnce_ = false;
     HierarchicalStats stats_;
 };
