@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 using namespace rad;
@@ -181,4 +182,67 @@ TEST(Hierarchical, ClusteringStartsFromOneLinkAndKeepsFewer) {
                 flat.stats().links, clustered.stats().links, clustered.stats().clusterLinks,
                 diff / area);
     EXPECT_LT(diff / area, 0.15);
+}
+
+namespace {
+// The form factor from the whole of surface `from` to the whole of surface `to` that the links
+// carry: the links partition the pairs of points (receiver, source) of the two trees, so the
+// area-weighted sum of their factors over the receiver's area is the factor of the two roots.
+double linkedFactor(const HierarchicalSolver& solver, int from, int to, bool withVisibility) {
+    const auto& nodes = solver.nodes();
+    double sum = 0, area = 0;
+    for (const HierarchicalNode& n : nodes)
+        if (n.surface == from && n.parent < 0) area += n.poly.area;
+    for (const HierarchicalLink& l : solver.links()) {
+        const HierarchicalNode& r = nodes[size_t(l.receiver)];
+        const HierarchicalNode& s = nodes[size_t(l.source)];
+        if (r.surface != from || s.surface != to) continue;
+        sum += r.poly.area * double(l.F) * (withVisibility ? double(l.visibility) : 1.0);
+    }
+    return sum / area;
+}
+} // namespace
+
+TEST(Hierarchical, TwoSquaresLinksCarryTheClosedForm) {
+    // docs/ANALYTIC.md §1(c): parallel unit squares one apart, C11(1,1,1) = 0.1998248957, both
+    // ways (equal areas). Nothing occludes, so every link's visibility is 1. Each link's factor
+    // is Lambert's exact point value averaged at 4 points of its receiver (the midpoint rule of
+    // a smooth integrand), and the solve refines where B x F is large: 0.5% is asserted once
+    // solved (measured +0.06%).
+    const Scene scene = twoSquares();
+    HierarchicalOptions coarse;
+    coarse.epsilon = 0.5; // nothing is refined: one link each way
+    HierarchicalSolver one(scene, coarse);
+    HierarchicalSolver refined(scene, {});
+    refined.solve(); // refinement follows B: the emitter's links from the top wait for its light
+    const double exact = 0.1998248957;
+    const double f1 = linkedFactor(one, 1, 0, true), f2 = linkedFactor(refined, 1, 0, true);
+    std::printf("two squares: one link %.6f, %zu links %.6f, exact %.6f\n", f1,
+                refined.links().size(), f2, exact);
+    EXPECT_EQ(one.links().size(), 2u);
+    // 4 points over the whole square, where the point factor falls from 0.38 at the centre to
+    // 0.14 at the corners: measured +4.0%, 5% allowed; the refined links must do 8 times better
+    EXPECT_NEAR(f1, exact, 0.05 * exact);
+    EXPECT_LT(std::fabs(f2 - exact), std::fabs(f1 - exact) / 8);
+    EXPECT_NEAR(f2, exact, 0.005 * exact);
+    EXPECT_NEAR(linkedFactor(refined, 0, 1, true), exact, 0.005 * exact);
+    for (const HierarchicalLink& l : refined.links()) EXPECT_EQ(l.visibility, 1.0f);
+}
+
+TEST(Hierarchical, PerpendicularSquaresLinksCarryTheClosedForm) {
+    // docs/ANALYTIC.md §1(c): unit squares at 90 degrees sharing an edge, C14(1,1,1) =
+    // 0.2000437761. The point factor rises to 1/2 at the common edge (a kink the 4-point rule
+    // misses), so the oracle's spread term refines the links there; what is left is bounded by
+    // the smallest nodes along the edge: 1% asserted once solved at the default options
+    // (measured +0.25% and +0.15%).
+    const Scene scene = perpendicularSquares();
+    HierarchicalSolver solver(scene, {});
+    solver.solve();
+    const double exact = 0.2000437761;
+    const double f01 = linkedFactor(solver, 0, 1, true), f10 = linkedFactor(solver, 1, 0, true);
+    std::printf(
+        "perpendicular squares: %zu links, floor->wall %.6f, wall->floor %.6f, exact %.6f\n",
+        solver.links().size(), f01, f10, exact);
+    EXPECT_NEAR(f01, exact, 0.01 * exact);
+    EXPECT_NEAR(f10, exact, 0.01 * exact);
 }
