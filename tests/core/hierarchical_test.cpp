@@ -97,16 +97,26 @@ TEST(Hierarchical, ClosedCubeFaceMeansMatchTheTrueMeans) {
 
 TEST(Hierarchical, CornellBoxMatchesThePathTracer) {
     // Each surface's area mean against the path tracer, which shares nothing with the solver but
-    // the scene. Tolerance: 4 standard errors of the tracer plus 6%. Measured at the default
-    // options: -4.6% (short block) to +0.3%, every surface but the light low by 1-4.6%, which
-    // finer epsilon and minimum area reduce only slowly: the solver is not yet at the 2% goal
-    // (the remaining deficit sits on the faces of the blocks that see the floor next to them).
+    // the scene. Tolerance: 2 standard errors of the tracer plus 2.5%. Measured at the default
+    // options: -2.7% (ceiling, red) to +0.9%; before the solver counted the open part of the
+    // floor nodes under the blocks and kept links whose receiver crosses the source's plane,
+    // -4.6% to +0.3%. The remaining deficit of the ceiling is not explained (it shrinks only
+    // slowly with epsilon: -2.2% camera-seen at epsilon 1e-5).
     const Scene scene = cornellBox();
     HierarchicalSolver solver(scene, {});
     solver.solve();
     EXPECT_TRUE(solver.converged());
-    const Mesh mesh = solver.leafMesh();
-    const std::vector<Rgb> means = surfaceMeans(mesh, solver.leafRadiosity());
+    // The tracer's area mean counts the floor under the blocks as black: each leaf's B stands for
+    // its open part only (HierarchicalNode::exposed)
+    const std::vector<int> leaves = solver.leafNodes();
+    std::vector<Rgb> means(scene.surfaces.size(), Rgb(0.0));
+    std::vector<double> areas(scene.surfaces.size(), 0.0);
+    for (int i : leaves) {
+        const HierarchicalNode& n = solver.nodes()[size_t(i)];
+        means[size_t(n.surface)] += n.B * n.exposed * n.poly.area;
+        areas[size_t(n.surface)] += n.poly.area;
+    }
+    for (size_t s = 0; s < means.size(); ++s) means[s] /= areas[s];
     const radtest::PathTracer tracer(scene);
     std::printf("cornell: %zu leaves, %zu links, %d sweeps, %.3f s links + %.3f s sweeps\n",
                 solver.stats().leaves, solver.stats().links, solver.stats().iterations,
@@ -116,7 +126,7 @@ TEST(Hierarchical, CornellBoxMatchesThePathTracer) {
         tracer.surfaceMean(int(s), 40000, 1234 + s, mean, err);
         for (int c = 0; c < 3; ++c) {
             if (mean[c] <= 0) continue;
-            EXPECT_NEAR(means[s][c], mean[c], 4 * err[c] + 0.06 * mean[c])
+            EXPECT_NEAR(means[s][c], mean[c], 2 * err[c] + 0.025 * mean[c])
                 << scene.surfaces[s].name << " band " << c;
             std::printf("%-12s band %d: hierarchical %9.4f  path traced %9.4f +- %.4f (%+.2f%%)\n",
                         scene.surfaces[s].name.c_str(), c, means[s][c], mean[c], err[c],

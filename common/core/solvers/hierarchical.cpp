@@ -317,6 +317,18 @@ void HierarchicalSolver::estimate(const Candidate& c, HierarchicalLink& out) con
             return front && back;
         };
         out.straddles = crosses(s.poly, r.poly) || crosses(r.poly, s.poly);
+        if (crosses(r.poly, s.poly)) {
+            // The 4 points may all lie behind the source's plane while part of the receiver is
+            // in front of it (F = 0 there, yet not everywhere): points near the corners widen
+            // the spread, so that the oracle splits the link instead of losing it
+            for (const point3& v : r.poly.vertices) {
+                const double f = pointToPolygon(v + 0.05 * (r.poly.centroid - v), r.poly.normal,
+                                                s.poly.vertices);
+                lo = std::min(lo, f);
+                hi = std::max(hi, f);
+            }
+            out.spread = float(hi - lo);
+        }
     } else {
         const vec3 d = s.poly.centroid - r.poly.centroid;
         const double d2 = glm::dot(d, d);
@@ -404,12 +416,15 @@ void HierarchicalSolver::refineCandidates(std::vector<Candidate> candidates) {
             const HierarchicalLink& l = made[i];
             const int r = l.receiver, s = l.source;
             const bool clusterEnd = nodes_[size_t(r)].cluster() || nodes_[size_t(s)].cluster();
-            if (!(l.F > 0) && !(clusterEnd && r == s)) continue; // exchanges nothing
+            // Exchanges nothing (a zero factor with a spread is a receiver across the source's
+            // plane: it may exchange at a finer level)
+            if (!(l.F > 0) && !(l.spread > 0) && !(clusterEnd && r == s)) continue;
             // A node wholly inside a solid neither sends nor receives
             if (!(nodes_[size_t(r)].exposed > 0) || !(nodes_[size_t(s)].exposed > 0)) continue;
             const int which = decide(r, s, l);
             if (which < 0 || !split(which)) {
-                if (!(l.F > 0) || r == s) continue;
+                // kept while B may yet make it worth splitting
+                if ((!(l.F > 0) && !(l.spread > 0)) || r == s) continue;
                 linksOf_[size_t(r)].push_back(int(links_.size()));
                 links_.push_back(l);
                 continue;
