@@ -19,6 +19,7 @@
 #include "core/formfactors/lambert.h"
 #include "core/formfactors/montecarlo.h"
 #include "core/geometry/polygon_shapes.h"
+#include "core/geometry/ray_polygon.h"
 #include "core/mesh/mesh.h"
 #include "core/scene/builtin_scenes.h"
 #include "gl/hemicube_renderer.h"

@@ -94,7 +94,9 @@ TEST(MonteCarlo, OcclusionAndBackFaces) {
 }
 
 // In a closed cube every ray hits a face's front: each row sums to exactly 1, and each entry
-// is within 3 standard errors of C-11 (opposite) or C-14 (adjacent).
+// is within 4 standard errors of C-11 (opposite) or C-14 (adjacent): 30 entries are tested, so
+// 3 would fail one of them about 8% of the time by chance alone (4: 0.2%). At 2 000 000 rays a
+// row every entry is within 3 of its (then 4.5 times smaller) standard error.
 TEST(MonteCarlo, ClosedCubeRowsSumToOne) {
     auto faces = polygonsOf(furnaceCube());
     MonteCarloOptions o;
@@ -111,7 +113,7 @@ TEST(MonteCarlo, ClosedCubeRowsSumToOne) {
             bool opposite =
                 std::abs(glm::dot(faces[size_t(i)].normal, faces[size_t(j)].normal) + 1) < 1e-9;
             double exact = opposite ? formFactorC11(1, 1, 1) : formFactorC14(1, 1, 1);
-            EXPECT_NEAR(f[size_t(j)], exact, 3 * row.standardErrors()[size_t(j)]) << i << "->" << j;
+            EXPECT_NEAR(f[size_t(j)], exact, 4 * row.standardErrors()[size_t(j)]) << i << "->" << j;
         }
         EXPECT_EQ(f[size_t(i)], 0.0);
         EXPECT_NEAR(sum, 1.0, 1e-12);

@@ -1,12 +1,15 @@
 #include "core/formfactors/montecarlo.h"
 
 #include "core/base/error.h"
+#include "core/base/parallel_for.h"
 #include "core/display/camera.h"
 #include "core/formfactors/formfactor_analytic.h"
+#include "core/geometry/ray_caster.h"
 #include "core/geometry/tangent_frame.h"
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 namespace rad {
@@ -45,33 +48,68 @@ uint64_t rowSeed(uint64_t seed, const Polygon& shooter) {
     return h;
 }
 
-// Casts the rays of one shooter; counts[j] = rays whose first hit is the front of receiver j.
+// Rays are cast in chunks of this many, each with its own generator (seeded from the row's
+// seed and the chunk's index), so that the counts are the same on any number of threads.
+constexpr long long raysPerChunk = 1 << 14;
+
+// Casts the rays of one shooter through the Embree caster built over `scene`;
+// counts[j] = rays whose first hit (past the ignored polygons) is the front of receiver j.
 // With `fromPoint`, every ray leaves that point of the shooter's plane (a differential area).
-void castRays(const Polygon& shooter, const std::vector<Polygon>& scene,
+void castRays(const Polygon& shooter, const std::vector<Polygon>& scene, const RayCaster& caster,
               const std::vector<char>& ignore, const MonteCarloOptions& options,
               std::vector<long long>& counts, const point3* fromPoint = nullptr) {
     if (options.rays < 1) throw InputError("Monte Carlo needs at least one ray per row");
     counts.assign(scene.size(), 0);
-    std::mt19937_64 rng(rowSeed(options.seed, shooter));
-    std::uniform_real_distribution<double> uniform(0.0, 1.0);
-    TangentFrame frame = tangentFrame(shooter.centroid, shooter.normal);
+    const uint64_t seed = rowSeed(options.seed, shooter);
+    const TangentFrame frame = tangentFrame(shooter.centroid, shooter.normal);
     Bounds b;
     for (auto& p : scene)
         for (auto& v : p.vertices) b.add(v);
     for (auto& v : shooter.vertices) b.add(v);
-    const double tMin = 1e-9 * b.diagonal();
-    for (long long r = 0; r < options.rays; ++r) {
-        // A uniform point of the patch and a cosine-distributed direction (Malley's method).
-        double u1 = uniform(rng), u2 = uniform(rng), u3 = uniform(rng);
-        point3 o = fromPoint ? *fromPoint : uniformPointOn(shooter, u1, u2, u3);
-        double a = uniform(rng), phi = 2 * pi * uniform(rng), s = std::sqrt(a);
-        vec3 d =
-            s * std::cos(phi) * frame.u + s * std::sin(phi) * frame.v + std::sqrt(1 - a) * frame.n;
-        double t;
-        int hit = firstHit(scene, o, d, tMin, t, ignore);
-        // Only the front of a receiver receives; its back blocks the ray all the same.
-        if (hit >= 0 && glm::dot(scene[size_t(hit)].normal, d) < 0) ++counts[size_t(hit)];
-    }
+    // As the scene's own ray tests: a start past 1e-9 of the diagonal, so that a ray leaving a
+    // point near an edge still meets the face on the other side of it. Embree works in float: a
+    // hit on a polygon whose plane holds the start (a coplanar neighbour met again at t ~ 0) is
+    // passed through like the ignored ones.
+    const double tMin = 1e-9 * b.diagonal(), planeTol = 1e-6 * b.diagonal();
+    const double tMax = std::numeric_limits<double>::infinity();
+    const size_t chunks = size_t((options.rays + raysPerChunk - 1) / raysPerChunk);
+    std::vector<std::vector<std::pair<int, long long>>> found(chunks);
+    parallelFor(
+        chunks,
+        [&](size_t c) {
+            std::mt19937_64 rng(seed ^ (0x9e3779b97f4a7c15ull * (c + 1)));
+            std::uniform_real_distribution<double> uniform(0.0, 1.0);
+            std::vector<long long> local(scene.size(), 0);
+            const long long begin = (long long)c * raysPerChunk;
+            const long long end = std::min(options.rays, begin + raysPerChunk);
+            for (long long r = begin; r < end; ++r) {
+                // A uniform point of the patch and a cosine-distributed direction (Malley)
+                const double u1 = uniform(rng), u2 = uniform(rng), u3 = uniform(rng);
+                const point3 o = fromPoint ? *fromPoint : uniformPointOn(shooter, u1, u2, u3);
+                const double a = uniform(rng), phi = 2 * pi * uniform(rng), s = std::sqrt(a);
+                const vec3 d = s * std::cos(phi) * frame.u + s * std::sin(phi) * frame.v +
+                               std::sqrt(1 - a) * frame.n;
+                auto skipped = [&](int j) {
+                    const Polygon& p = scene[size_t(j)];
+                    return ignore[size_t(j)] ||
+                           (std::fabs(glm::dot(p.normal, shooter.normal)) > 1 - 1e-9 &&
+                            std::fabs(glm::dot(p.normal, o - p.vertices[0])) < planeTol);
+                };
+                auto hit = caster.intersect(o, d, tMin, tMax);
+                // Ignored polygons (the shooter's own elements) are passed through
+                for (int k = 0; hit && skipped(hit->polygon) && k < 64; ++k)
+                    hit = caster.intersect(o, d, hit->t, tMax, hit->polygon);
+                if (!hit || skipped(hit->polygon)) continue;
+                // Only the front of a receiver receives; its back blocks the ray all the same.
+                if (glm::dot(scene[size_t(hit->polygon)].normal, d) < 0)
+                    ++local[size_t(hit->polygon)];
+            }
+            for (size_t j = 0; j < local.size(); ++j)
+                if (local[j] > 0) found[c].emplace_back(int(j), local[j]);
+        },
+        1);
+    for (const auto& list : found)
+        for (const auto& [j, n] : list) counts[size_t(j)] += n;
 }
 
 } // namespace
@@ -82,7 +120,7 @@ MonteCarloEstimate monteCarloAreaToArea(const Polygon& from, int fromIndex, int 
     std::vector<char> ignore(scene.size(), 0);
     if (fromIndex >= 0 && size_t(fromIndex) < scene.size()) ignore[size_t(fromIndex)] = 1;
     std::vector<long long> counts;
-    castRays(from, scene, ignore, options, counts);
+    castRays(from, scene, RayCaster(scene), ignore, options, counts);
     MonteCarloEstimate e;
     e.rays = options.rays;
     e.value = double(counts[size_t(to)]) / double(options.rays);
@@ -105,7 +143,7 @@ MonteCarloEstimate monteCarloPointToArea(const point3& at, const vec3& normal, i
     dA.centroid = at;
     std::vector<char> ignore(scene.size(), 0);
     std::vector<long long> counts;
-    castRays(dA, scene, ignore, options, counts, &at);
+    castRays(dA, scene, RayCaster(scene), ignore, options, counts, &at);
     MonteCarloEstimate e;
     e.rays = options.rays;
     e.value = double(counts[size_t(to)]) / double(options.rays);
@@ -114,7 +152,10 @@ MonteCarloEstimate monteCarloPointToArea(const point3& at, const vec3& normal, i
 }
 
 MonteCarloRow::MonteCarloRow(std::vector<Polygon> receivers, const MonteCarloOptions& options)
-    : receivers_(std::move(receivers)), options_(options) {}
+    : receivers_(std::move(receivers)), options_(options),
+      caster_(std::make_unique<RayCaster>(receivers_)) {}
+
+MonteCarloRow::~MonteCarloRow() = default;
 
 MonteCarloRow::MonteCarloRow(const Mesh& mesh, const MonteCarloOptions& options)
     : MonteCarloRow(elementPolygons(mesh), options) {}
@@ -124,7 +165,7 @@ void MonteCarloRow::computeRow(const Shooter& shooter, std::vector<double>& row)
     for (int j : shooter.skipReceivers)
         if (j >= 0 && size_t(j) < ignore.size()) ignore[size_t(j)] = 1;
     std::vector<long long> counts;
-    castRays(shooter.polygon, receivers_, ignore, options_, counts);
+    castRays(shooter.polygon, receivers_, *caster_, ignore, options_, counts);
     row.assign(receivers_.size(), 0.0);
     errors_.assign(receivers_.size(), 0.0);
     const double n = double(options_.rays);

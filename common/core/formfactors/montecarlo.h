@@ -2,18 +2,22 @@
 // rays leave uniformly distributed points of the sending patch in cosine-distributed
 // directions; the fraction whose first hit is the front of patch j estimates F_ij. Each ray is
 // a Bernoulli trial, so the estimate's standard error is sqrt(F (1 - F) / N). Visibility is
-// cast against every polygon of the scene (both sides block). Seeded and reproducible.
+// cast against every polygon of the scene (both sides block) through the suite's Embree caster
+// (core/geometry/ray_caster.h), on every core. Seeded and reproducible: the rays are drawn in
+// fixed chunks, each with its own generator, whatever the number of threads.
 #pragma once
 
 #include "core/formfactors/formfactor_row.h"
 #include "core/geometry/polygon.h"
-#include "core/geometry/ray_polygon.h" // firstHit, the visibility of every ray
 #include "core/mesh/mesh.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace rad {
+
+class RayCaster;
 
 struct MonteCarloEstimate {
     double value = 0;         // the estimate of F
@@ -50,6 +54,7 @@ class MonteCarloRow : public FormFactorRow {
   public:
     MonteCarloRow(std::vector<Polygon> receivers, const MonteCarloOptions& options = {});
     MonteCarloRow(const Mesh& mesh, const MonteCarloOptions& options = {});
+    ~MonteCarloRow() override;
 
     size_t receiverCount() const override { return receivers_.size(); }
     void computeRow(const Shooter& shooter, std::vector<double>& row) override;
@@ -60,6 +65,7 @@ class MonteCarloRow : public FormFactorRow {
   private:
     std::vector<Polygon> receivers_;
     MonteCarloOptions options_;
+    std::unique_ptr<RayCaster> caster_; // over the receivers, built once
     std::vector<double> errors_;
 };
 
