@@ -6,7 +6,9 @@
 //   progressive: the baseline in the same run (about 4k elements, patches of 4 x 4 elements,
 //     hemicube R = 128, to 1% unshot), its max_err likewise;
 //   rays: occluded() queries per second, random segments between points of the box's
-//     polygons, one thread and all threads (parallelFor).
+//     polygons, one thread and all threads (parallelFor);
+//   large: a large scene with clustering at three epsilons (the leaves grow about 4 times a
+//     step): links, leaves, links_per_leaf (about constant if the links grow linearly).
 #include "core/base/parallel_for.h"
 #include "core/geometry/ray_caster.h"
 #include "core/mesh/surface_means.h"
@@ -57,6 +59,20 @@ double maxError(const std::vector<Rgb>& means) {
     return worst;
 }
 
+// Each surface's area mean with the floor under the blocks black, as the tracer sees it: a
+// leaf's B is the radiosity of its open part (HierarchicalNode::exposed)
+std::vector<Rgb> openMeans(const HierarchicalSolver& solver, size_t surfaces) {
+    std::vector<Rgb> means(surfaces, Rgb(0.0));
+    std::vector<double> areas(surfaces, 0.0);
+    for (int i : solver.leafNodes()) {
+        const HierarchicalNode& n = solver.nodes()[size_t(i)];
+        means[size_t(n.surface)] += n.B * n.exposed * n.poly.area;
+        areas[size_t(n.surface)] += n.poly.area;
+    }
+    for (size_t s = 0; s < surfaces; ++s) means[s] /= std::max(areas[s], 1e-300);
+    return means;
+}
+
 double baselineSeconds = 0;
 
 void progressive(benchmark::State& state) {
@@ -94,8 +110,7 @@ void hierarchical(benchmark::State& state) {
         state.counters["links_per_leaf"] = double(st.links) / double(st.leaves);
         state.counters["sweeps"] = st.iterations;
         state.counters["solve_s"] = seconds;
-        state.counters["max_err"] =
-            maxError(surfaceMeans(solver.leafMesh(), solver.leafRadiosity()));
+        state.counters["max_err"] = maxError(openMeans(solver, scene.surfaces.size()));
         if (baselineSeconds > 0) state.counters["vs_progressive"] = seconds / baselineSeconds;
     }
 }
@@ -136,6 +151,27 @@ void rays(benchmark::State& state) {
     state.SetLabel(RayCaster::kernelName());
 }
 
+// Arguments: epsilon in millionths; cathedral:6 with clustering, the default minimum area
+// divided by 16 so that epsilon alone sets the leaves
+void large(benchmark::State& state) {
+    const Scene scene = loadSceneArgument("cathedral:6");
+    HierarchicalOptions o;
+    o.epsilon = double(state.range(0)) * 1e-6;
+    o.minArea = 2e-5 / 16;
+    o.clustering = true;
+    o.tolerance = 1e-3;
+    for (auto _ : state) {
+        const double t0 = now();
+        HierarchicalSolver solver(scene, o);
+        solver.solve();
+        const auto& st = solver.stats();
+        state.counters["solve_s"] = now() - t0;
+        state.counters["links"] = double(st.links);
+        state.counters["leaves"] = double(st.leaves);
+        state.counters["links_per_leaf"] = double(st.links) / double(st.leaves);
+    }
+}
+
 } // namespace
 
 BENCHMARK(progressive)->Iterations(1)->Unit(benchmark::kSecond);
@@ -148,4 +184,5 @@ BENCHMARK(hierarchical)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 BENCHMARK(rays)->Arg(1)->Arg(0)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(large)->Arg(40)->Arg(10)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_MAIN();

@@ -256,3 +256,30 @@ TEST(Hierarchical, PerpendicularSquaresLinksCarryTheClosedForm) {
     EXPECT_NEAR(f01, exact, 0.01 * exact);
     EXPECT_NEAR(f10, exact, 0.01 * exact);
 }
+
+TEST(Hierarchical, LinksGrowFarSlowerThanTheSquareOfTheLeaves) {
+    // A full matrix of n leaves needs n² factors; the hierarchy's links grow as a power of the
+    // leaves well below 2 (Hanrahan et al. argue O(n) for a fixed scene as epsilon falls; near
+    // edges, where every level is refined, more). The closed cube at three epsilons, each 4
+    // times finer (the smallest area with it): measured 840 -> 4 788 leaves and 7.9 -> 17.5 links
+    // a leaf, links ~ leaves^1.46. Asserted: an exponent below 1.6 (2 would be the matrix).
+    const Scene scene = emittingFloorCube();
+    std::vector<double> leaves, links;
+    for (double eps : {8e-4, 2e-4, 5e-5}) {
+        HierarchicalOptions o;
+        o.epsilon = eps;
+        o.minArea = eps / 10;
+        o.tolerance = 1e-4;
+        HierarchicalSolver solver(scene, o);
+        solver.solve();
+        leaves.push_back(double(solver.stats().leaves));
+        links.push_back(double(solver.stats().links));
+        std::printf("cube, epsilon %.0e: %zu leaves, %zu links, %.1f links a leaf\n", eps,
+                    solver.stats().leaves, solver.stats().links, links.back() / leaves.back());
+    }
+    EXPECT_GT(leaves[2], 4 * leaves[0]); // the leaves did grow
+    const double exponent = std::log(links[2] / links[0]) / std::log(leaves[2] / leaves[0]);
+    std::printf("links ~ leaves^%.2f\n", exponent);
+    EXPECT_LT(exponent, 1.6);
+    EXPECT_LT(links[2], 0.01 * leaves[2] * leaves[2]); // against the matrix's n²
+}
