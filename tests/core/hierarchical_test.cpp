@@ -2,6 +2,7 @@
 // furnace (B = E / (1 - rho) on every leaf, whatever the links), the closed cube's face means
 // (docs/ANALYTIC.md §5, row 3), the energy balance of a closed scene, the Cornell box against the
 // independent path tracer (tests/support/path_tracer.h), and the links far below n².
+#include "core/formfactors/lambert.h"
 #include "core/mesh/display_mesh.h"
 #include "core/mesh/surface_means.h"
 #include "core/mesh/vertex_radiosity.h"
@@ -282,4 +283,46 @@ TEST(Hierarchical, LinksGrowFarSlowerThanTheSquareOfTheLeaves) {
     std::printf("links ~ leaves^%.2f\n", exponent);
     EXPECT_LT(exponent, 1.6);
     EXPECT_LT(links[2], 0.01 * leaves[2] * leaves[2]); // against the matrix's n²
+}
+
+TEST(Hierarchical, VisibilityMatchesTheExactShadowOfAnOccluder) {
+    // A unit emitter at z = 1 facing down, the unit floor at z = 0, and a black square
+    // [0.35, 0.65]² at z = 0.5 between them. From a floor point p the occluder hides exactly its
+    // projection from p onto the emitter's plane, the square [2a - p, 2b - p]² (clipped to the
+    // emitter), so the occluded point factor is Lambert's value for the emitter less Lambert's
+    // for that square: integrated over the floor (200 x 200 midpoints, whose error is far below
+    // the rays') it is the floor's exact factor to the emitter through the occluder. The links
+    // carry F x their visibility fraction (4 rays each): measured -0.47%, 1.5% is allowed (the
+    // rays are few per link but many links share the penumbra); without the occluder
+    // the factor would be C11(1,1,1) = 0.1998, the shadow takes about a fifth of it.
+    Scene scene;
+    const int white = scene.addMaterial({"white", {0.5, 0.5, 0.5}, {0, 0, 0}});
+    const int lit = scene.addMaterial({"lit", {0, 0, 0}, {1, 1, 1}});
+    const int black = scene.addMaterial({"black", {0, 0, 0}, {0, 0, 0}});
+    scene.addSurface("floor", white, {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}});
+    scene.addSurface("emitter", lit, {{{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}}});
+    const double a = 0.35, b = 0.65;
+    scene.addSurface("occluder", black, {{{a, a, 0.5}, {b, a, 0.5}, {b, b, 0.5}, {a, b, 0.5}}});
+
+    const int n = 200;
+    double exact = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const point3 p((i + 0.5) / n, (j + 0.5) / n, 0);
+            const vec3 up(0, 0, 1);
+            double f = pointToPolygon(p, up, {{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}});
+            const double x0 = std::max(0.0, 2 * a - p.x), x1 = std::min(1.0, 2 * b - p.x);
+            const double y0 = std::max(0.0, 2 * a - p.y), y1 = std::min(1.0, 2 * b - p.y);
+            if (x0 < x1 && y0 < y1)
+                f -= pointToPolygon(p, up, {{x0, y0, 1}, {x0, y1, 1}, {x1, y1, 1}, {x1, y0, 1}});
+            exact += f / (n * n);
+        }
+    HierarchicalSolver solver(scene, {});
+    solver.solve();
+    const double linked = linkedFactor(solver, 0, 1, true);
+    std::printf("shadow: exact %.5f, links %.5f (%+.2f%%), unoccluded %.5f, %zu links\n", exact,
+                linked, 100 * (linked - exact) / exact, linkedFactor(solver, 0, 1, false),
+                solver.links().size());
+    EXPECT_NEAR(linked, exact, 0.015 * exact);
+    EXPECT_NEAR(linkedFactor(solver, 0, 1, false), 0.1998248957, 0.005 * 0.1998248957);
 }

@@ -218,15 +218,19 @@ bool HierarchicalSolver::split(int node) {
     return true;
 }
 
-// The fraction of a polygon open to the room, at 16 stratified points: a ray along the normal
-// (tilted a little, so that it does not run along an edge of the scene) that first meets the
-// back of a polygon starts inside a solid (a point of the floor under a block meets the block's
-// top from below); one that meets a front, or nothing, starts in the open.
+// The fraction of a polygon open to the room, at 16 stratified points. A point is inside a solid
+// when every ray of three from it first meets the back of a polygon (a point of the floor under
+// a block meets the block's faces from inside whichever way it looks); one ray that meets a
+// front, or nothing, puts it in the open (a point under a table top, one-sided and seen from
+// below, is not hidden: a slanted ray passes beside it). The rays: the normal and two at 60
+// degrees from it, tilted a little so that none runs along an edge of the scene.
 double HierarchicalSolver::exposedFraction(const Polygon& poly, int polygon) const {
     const auto& v = poly.vertices;
     const vec3 n = poly.normal;
     const vec3 t = glm::normalize(v[1] - v[0]), b = glm::cross(n, t);
-    const vec3 dir = rayLength_ * glm::normalize(n + 0.0123 * t + 0.0071 * b);
+    const std::array<vec3, 3> dirs = {rayLength_ * glm::normalize(n + 0.0123 * t + 0.0071 * b),
+                                      rayLength_ * glm::normalize(0.5 * n + 0.866 * t + 0.0093 * b),
+                                      rayLength_ * glm::normalize(0.5 * n - 0.433 * t + 0.75 * b)};
     constexpr int side = 4;
     int open = 0;
     for (int i = 0; i < side; ++i)
@@ -238,8 +242,13 @@ double HierarchicalSolver::exposedFraction(const Polygon& poly, int polygon) con
                 p = (1 - r) * v[0] + r * (1 - w) * v[1] + r * w * v[2];
             } else
                 p = (1 - u) * ((1 - w) * v[0] + w * v[1]) + u * ((1 - w) * v[3] + w * v[2]);
-            const auto hit = caster_->intersect(p, dir, 1e-7, 1, polygon);
-            if (!hit || glm::dot(normalOf_[size_t(hit->polygon)], dir) < 0) ++open;
+            for (const vec3& dir : dirs) {
+                const auto hit = caster_->intersect(p, dir, 1e-7, 1, polygon);
+                if (!hit || glm::dot(normalOf_[size_t(hit->polygon)], dir) < 0) {
+                    ++open;
+                    break;
+                }
+            }
         }
     return double(open) / (side * side);
 }
