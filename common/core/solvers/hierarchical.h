@@ -16,6 +16,13 @@
 // as B changes. The leaves are the elements: leafMesh() returns them as a Mesh (T-vertices in
 // Mesh::hanging), so the suite's display, images and exports work on the result.
 //
+// Hidden parts: each node knows the fraction of its area open to the room (HierarchicalNode::
+// exposed; a floor under a block is not). A node gathers per open m² (its rays from the hidden
+// part were blocked), its B is the mean over its open part, and a leaf wholly hidden is dark
+// and linked to nothing. A receiver across the source's plane also widens its link's spread
+// with points near its corners, so that a link whose 4 points all lie behind the source is
+// split rather than dropped.
+//
 // Clustering (Smits, Arvo and Greenberg 1994): with options.clustering the trees of the polygons
 // hang under a hierarchy of clusters (a bounding-volume hierarchy of their bounds). The first
 // link is one, from the root cluster to itself; a link with a cluster at an end is estimated as
