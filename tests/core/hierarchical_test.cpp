@@ -2,6 +2,7 @@
 // furnace (B = E / (1 - rho) on every leaf, whatever the links), the closed cube's face means
 // (docs/ANALYTIC.md §5, row 3), the energy balance of a closed scene, the Cornell box against the
 // independent path tracer (tests/support/path_tracer.h), and the links far below n².
+#include "core/formfactors/lambert.h"
 #include "core/mesh/display_mesh.h"
 #include "core/mesh/surface_means.h"
 #include "core/mesh/vertex_radiosity.h"
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 using namespace rad;
@@ -96,16 +98,26 @@ TEST(Hierarchical, ClosedCubeFaceMeansMatchTheTrueMeans) {
 
 TEST(Hierarchical, CornellBoxMatchesThePathTracer) {
     // Each surface's area mean against the path tracer, which shares nothing with the solver but
-    // the scene. Tolerance: 4 standard errors of the tracer plus 6%. Measured at the default
-    // options: -4.6% (short block) to +0.3%, every surface but the light low by 1-4.6%, which
-    // finer epsilon and minimum area reduce only slowly: the solver is not yet at the 2% goal
-    // (the remaining deficit sits on the faces of the blocks that see the floor next to them).
+    // the scene. Tolerance: 2 standard errors of the tracer plus 2.5%. Measured at the default
+    // options: -2.7% (ceiling, red) to +0.9%; before the solver counted the open part of the
+    // floor nodes under the blocks and kept links whose receiver crosses the source's plane,
+    // -4.6% to +0.3%. The remaining deficit of the ceiling is not explained (it shrinks only
+    // slowly with epsilon: -2.2% camera-seen at epsilon 1e-5).
     const Scene scene = cornellBox();
     HierarchicalSolver solver(scene, {});
     solver.solve();
     EXPECT_TRUE(solver.converged());
-    const Mesh mesh = solver.leafMesh();
-    const std::vector<Rgb> means = surfaceMeans(mesh, solver.leafRadiosity());
+    // The tracer's area mean counts the floor under the blocks as black: each leaf's B stands for
+    // its open part only (HierarchicalNode::exposed)
+    const std::vector<int> leaves = solver.leafNodes();
+    std::vector<Rgb> means(scene.surfaces.size(), Rgb(0.0));
+    std::vector<double> areas(scene.surfaces.size(), 0.0);
+    for (int i : leaves) {
+        const HierarchicalNode& n = solver.nodes()[size_t(i)];
+        means[size_t(n.surface)] += n.B * n.exposed * n.poly.area;
+        areas[size_t(n.surface)] += n.poly.area;
+    }
+    for (size_t s = 0; s < means.size(); ++s) means[s] /= areas[s];
     const radtest::PathTracer tracer(scene);
     std::printf("cornell: %zu leaves, %zu links, %d sweeps, %.3f s links + %.3f s sweeps\n",
                 solver.stats().leaves, solver.stats().links, solver.stats().iterations,
@@ -115,7 +127,7 @@ TEST(Hierarchical, CornellBoxMatchesThePathTracer) {
         tracer.surfaceMean(int(s), 40000, 1234 + s, mean, err);
         for (int c = 0; c < 3; ++c) {
             if (mean[c] <= 0) continue;
-            EXPECT_NEAR(means[s][c], mean[c], 4 * err[c] + 0.06 * mean[c])
+            EXPECT_NEAR(means[s][c], mean[c], 2 * err[c] + 0.025 * mean[c])
                 << scene.surfaces[s].name << " band " << c;
             std::printf("%-12s band %d: hierarchical %9.4f  path traced %9.4f +- %.4f (%+.2f%%)\n",
                         scene.surfaces[s].name.c_str(), c, means[s][c], mean[c], err[c],
@@ -181,4 +193,136 @@ TEST(Hierarchical, ClusteringStartsFromOneLinkAndKeepsFewer) {
                 flat.stats().links, clustered.stats().links, clustered.stats().clusterLinks,
                 diff / area);
     EXPECT_LT(diff / area, 0.15);
+}
+
+namespace {
+// The form factor from the whole of surface `from` to the whole of surface `to` that the links
+// carry: the links partition the pairs of points (receiver, source) of the two trees, so the
+// area-weighted sum of their factors over the receiver's area is the factor of the two roots.
+double linkedFactor(const HierarchicalSolver& solver, int from, int to, bool withVisibility) {
+    const auto& nodes = solver.nodes();
+    double sum = 0, area = 0;
+    for (const HierarchicalNode& n : nodes)
+        if (n.surface == from && n.parent < 0) area += n.poly.area;
+    for (const HierarchicalLink& l : solver.links()) {
+        const HierarchicalNode& r = nodes[size_t(l.receiver)];
+        const HierarchicalNode& s = nodes[size_t(l.source)];
+        if (r.surface != from || s.surface != to) continue;
+        sum += r.poly.area * double(l.F) * (withVisibility ? double(l.visibility) : 1.0);
+    }
+    return sum / area;
+}
+} // namespace
+
+TEST(Hierarchical, TwoSquaresLinksCarryTheClosedForm) {
+    // docs/ANALYTIC.md §1(c): parallel unit squares one apart, C11(1,1,1) = 0.1998248957, both
+    // ways (equal areas). Nothing occludes, so every link's visibility is 1. Each link's factor
+    // is Lambert's exact point value averaged at 4 points of its receiver (the midpoint rule of
+    // a smooth integrand), and the solve refines where B x F is large: 0.5% is asserted once
+    // solved (measured +0.06%).
+    const Scene scene = twoSquares();
+    HierarchicalOptions coarse;
+    coarse.epsilon = 0.5; // nothing is refined: one link each way
+    HierarchicalSolver one(scene, coarse);
+    HierarchicalSolver refined(scene, {});
+    refined.solve(); // refinement follows B: the emitter's links from the top wait for its light
+    const double exact = 0.1998248957;
+    const double f1 = linkedFactor(one, 1, 0, true), f2 = linkedFactor(refined, 1, 0, true);
+    std::printf("two squares: one link %.6f, %zu links %.6f, exact %.6f\n", f1,
+                refined.links().size(), f2, exact);
+    EXPECT_EQ(one.links().size(), 2u);
+    // 4 points over the whole square, where the point factor falls from 0.38 at the centre to
+    // 0.14 at the corners: measured +4.0%, 5% allowed; the refined links must do 8 times better
+    EXPECT_NEAR(f1, exact, 0.05 * exact);
+    EXPECT_LT(std::fabs(f2 - exact), std::fabs(f1 - exact) / 8);
+    EXPECT_NEAR(f2, exact, 0.005 * exact);
+    EXPECT_NEAR(linkedFactor(refined, 0, 1, true), exact, 0.005 * exact);
+    for (const HierarchicalLink& l : refined.links()) EXPECT_EQ(l.visibility, 1.0f);
+}
+
+TEST(Hierarchical, PerpendicularSquaresLinksCarryTheClosedForm) {
+    // docs/ANALYTIC.md §1(c): unit squares at 90 degrees sharing an edge, C14(1,1,1) =
+    // 0.2000437761. The point factor rises to 1/2 at the common edge (a kink the 4-point rule
+    // misses), so the oracle's spread term refines the links there; what is left is bounded by
+    // the smallest nodes along the edge: 1% asserted once solved at the default options
+    // (measured +0.25% and +0.15%).
+    const Scene scene = perpendicularSquares();
+    HierarchicalSolver solver(scene, {});
+    solver.solve();
+    const double exact = 0.2000437761;
+    const double f01 = linkedFactor(solver, 0, 1, true), f10 = linkedFactor(solver, 1, 0, true);
+    std::printf(
+        "perpendicular squares: %zu links, floor->wall %.6f, wall->floor %.6f, exact %.6f\n",
+        solver.links().size(), f01, f10, exact);
+    EXPECT_NEAR(f01, exact, 0.01 * exact);
+    EXPECT_NEAR(f10, exact, 0.01 * exact);
+}
+
+TEST(Hierarchical, LinksGrowFarSlowerThanTheSquareOfTheLeaves) {
+    // A full matrix of n leaves needs n² factors; the hierarchy's links grow as a power of the
+    // leaves well below 2 (Hanrahan et al. argue O(n) for a fixed scene as epsilon falls; near
+    // edges, where every level is refined, more). The closed cube at three epsilons, each 4
+    // times finer (the smallest area with it): measured 840 -> 4 788 leaves and 7.9 -> 17.5 links
+    // a leaf, links ~ leaves^1.46. Asserted: an exponent below 1.6 (2 would be the matrix).
+    const Scene scene = emittingFloorCube();
+    std::vector<double> leaves, links;
+    for (double eps : {8e-4, 2e-4, 5e-5}) {
+        HierarchicalOptions o;
+        o.epsilon = eps;
+        o.minArea = eps / 10;
+        o.tolerance = 1e-4;
+        HierarchicalSolver solver(scene, o);
+        solver.solve();
+        leaves.push_back(double(solver.stats().leaves));
+        links.push_back(double(solver.stats().links));
+        std::printf("cube, epsilon %.0e: %zu leaves, %zu links, %.1f links a leaf\n", eps,
+                    solver.stats().leaves, solver.stats().links, links.back() / leaves.back());
+    }
+    EXPECT_GT(leaves[2], 4 * leaves[0]); // the leaves did grow
+    const double exponent = std::log(links[2] / links[0]) / std::log(leaves[2] / leaves[0]);
+    std::printf("links ~ leaves^%.2f\n", exponent);
+    EXPECT_LT(exponent, 1.6);
+    EXPECT_LT(links[2], 0.01 * leaves[2] * leaves[2]); // against the matrix's n²
+}
+
+TEST(Hierarchical, VisibilityMatchesTheExactShadowOfAnOccluder) {
+    // A unit emitter at z = 1 facing down, the unit floor at z = 0, and a black square
+    // [0.35, 0.65]² at z = 0.5 between them. From a floor point p the occluder hides exactly its
+    // projection from p onto the emitter's plane, the square [2a - p, 2b - p]² (clipped to the
+    // emitter), so the occluded point factor is Lambert's value for the emitter less Lambert's
+    // for that square: integrated over the floor (200 x 200 midpoints, whose error is far below
+    // the rays') it is the floor's exact factor to the emitter through the occluder. The links
+    // carry F x their visibility fraction (4 rays each): measured -0.47%, 1.5% is allowed (the
+    // rays are few per link but many links share the penumbra); without the occluder
+    // the factor would be C11(1,1,1) = 0.1998, the shadow takes about a fifth of it.
+    Scene scene;
+    const int white = scene.addMaterial({"white", {0.5, 0.5, 0.5}, {0, 0, 0}});
+    const int lit = scene.addMaterial({"lit", {0, 0, 0}, {1, 1, 1}});
+    const int black = scene.addMaterial({"black", {0, 0, 0}, {0, 0, 0}});
+    scene.addSurface("floor", white, {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}});
+    scene.addSurface("emitter", lit, {{{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}}});
+    const double a = 0.35, b = 0.65;
+    scene.addSurface("occluder", black, {{{a, a, 0.5}, {b, a, 0.5}, {b, b, 0.5}, {a, b, 0.5}}});
+
+    const int n = 200;
+    double exact = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const point3 p((i + 0.5) / n, (j + 0.5) / n, 0);
+            const vec3 up(0, 0, 1);
+            double f = pointToPolygon(p, up, {{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}});
+            const double x0 = std::max(0.0, 2 * a - p.x), x1 = std::min(1.0, 2 * b - p.x);
+            const double y0 = std::max(0.0, 2 * a - p.y), y1 = std::min(1.0, 2 * b - p.y);
+            if (x0 < x1 && y0 < y1)
+                f -= pointToPolygon(p, up, {{x0, y0, 1}, {x0, y1, 1}, {x1, y1, 1}, {x1, y0, 1}});
+            exact += f / (n * n);
+        }
+    HierarchicalSolver solver(scene, {});
+    solver.solve();
+    const double linked = linkedFactor(solver, 0, 1, true);
+    std::printf("shadow: exact %.5f, links %.5f (%+.2f%%), unoccluded %.5f, %zu links\n", exact,
+                linked, 100 * (linked - exact) / exact, linkedFactor(solver, 0, 1, false),
+                solver.links().size());
+    EXPECT_NEAR(linked, exact, 0.015 * exact);
+    EXPECT_NEAR(linkedFactor(solver, 0, 1, false), 0.1998248957, 0.005 * 0.1998248957);
 }

@@ -16,6 +16,13 @@
 // as B changes. The leaves are the elements: leafMesh() returns them as a Mesh (T-vertices in
 // Mesh::hanging), so the suite's display, images and exports work on the result.
 //
+// Hidden parts: each node knows the fraction of its area open to the room (HierarchicalNode::
+// exposed; a floor under a block is not). A node gathers per open m² (its rays from the hidden
+// part were blocked), its B is the mean over its open part, and a leaf wholly hidden is dark
+// and linked to nothing. A receiver across the source's plane also widens its link's spread
+// with points near its corners, so that a link whose 4 points all lie behind the source is
+// split rather than dropped.
+//
 // Clustering (Smits, Arvo and Greenberg 1994): with options.clustering the trees of the polygons
 // hang under a hierarchy of clusters (a bounding-volume hierarchy of their bounds). The first
 // link is one, from the root cluster to itself; a link with a cluster at an end is estimated as
@@ -67,6 +74,10 @@ struct HierarchicalNode {
     Rgb irradiance{0, 0, 0};    // leaves: everything gathered at it and above it (W/m²)
     point3 centre{0, 0, 0};     // of its bounding sphere
     double radius = 0;
+    // The fraction of its area that is open to the room: a floor under a block, a wall behind
+    // a cupboard touching it, sends and receives nothing there (polygons: the mean over its
+    // leaves of a ray test at 16 points; clusters: 1)
+    double exposed = 1;
     bool cluster() const { return surface < 0; }
 };
 
@@ -133,6 +144,8 @@ class HierarchicalSolver {
     Radiosity pushPull(int node, const Rgb& down, double& change, double& total);
     void pullClusters();
     point3 randomPoint(int node, std::uint64_t& state) const;
+    double exposedFraction(const Polygon& poly, int polygon) const;
+    void settleExposure(); // the fractions of new nodes, and their ancestors' area means
     Rgb rhoOf(int node) const;
     Rgb emissionOf(int node) const;
 
@@ -150,6 +163,9 @@ class HierarchicalSolver {
     double maxRho_ = 0;             // the largest reflectance of any band (a cluster's bound)
     std::vector<int> planeOf_;      // per scene polygon, its flat piece (vertex sharing)
     std::vector<int> localPolygon_; // per scene polygon, its index in its surface
+    std::vector<vec3> normalOf_;    // per scene polygon, its normal (a hit on its back: inside)
+    double rayLength_ = 1;          // longer than the scene's diagonal
+    std::vector<int> splitNodes_;   // split since the last settleExposure()
     bool refinedOnce_ = false;
     HierarchicalStats stats_;
 };
