@@ -17,6 +17,11 @@ namespace {
 
 constexpr float bakeSize = 64; // pixel height the atlas is baked at; drawn sizes scale from it
 constexpr int atlasWidth = 2048, atlasHeight = 2048;
+constexpr int atlasPadding = 4; // atlas pixels left empty between glyphs (mipmaps)
+// Atlas pixels a glyph's quad is grown by on each side, inside that padding: 3 in all, 0.94 screen
+// pixels at 20 px, so a glyph 3 atlas pixels high gets a quad 1.9 pixels high, which always covers
+// a pixel centre.
+constexpr float grow = 1.5f;
 
 // The code points the overlay may use.
 std::vector<int> wantedCodePoints() {
@@ -131,8 +136,7 @@ std::unique_ptr<TextRenderer::Face> loadFace(const char* path) {
     std::vector<stbtt_packedchar> packed(cps.size());
     std::vector<unsigned char> pixels(size_t(atlasWidth) * atlasHeight, 0);
     stbtt_pack_context pc;
-    stbtt_PackBegin(&pc, pixels.data(), atlasWidth, atlasHeight, 0, 4,
-                    nullptr); // 4 px apart: mipmaps
+    stbtt_PackBegin(&pc, pixels.data(), atlasWidth, atlasHeight, 0, atlasPadding, nullptr);
     stbtt_pack_range range{};
     range.font_size = bakeSize;
     range.array_of_unicode_codepoints = cps.data();
@@ -217,10 +221,16 @@ double TextRenderer::add(const std::string& utf8, double x, double y, double siz
     for (char32_t c : decodeUtf8(utf8)) {
         const stbtt_packedchar* g = glyph(f, c);
         if (!g) continue;
-        float qx0 = float(x) + g->xoff * s, qy0 = float(y) + g->yoff * s;
-        float qx1 = float(x) + g->xoff2 * s, qy1 = float(y) + g->yoff2 * s;
-        float u0 = g->x0 / float(atlasWidth), v0 = g->y0 / float(atlasHeight);
-        float u1 = g->x1 / float(atlasWidth), v1 = g->y1 / float(atlasHeight);
+        // The glyph's box grown into the empty padding around it (never past the atlas's edge):
+        // a thin glyph (the superscript minus is 3 atlas pixels high, under one screen pixel at
+        // 20 px) would otherwise cover no pixel centre and not be drawn at all.
+        const float l = std::min<float>(grow, g->x0), t = std::min<float>(grow, g->y0);
+        const float r = std::min<float>(grow, float(atlasWidth - g->x1));
+        const float b = std::min<float>(grow, float(atlasHeight - g->y1));
+        float qx0 = float(x) + (g->xoff - l) * s, qy0 = float(y) + (g->yoff - t) * s;
+        float qx1 = float(x) + (g->xoff2 + r) * s, qy1 = float(y) + (g->yoff2 + b) * s;
+        float u0 = (g->x0 - l) / float(atlasWidth), v0 = (g->y0 - t) / float(atlasHeight);
+        float u1 = (g->x1 + r) / float(atlasWidth), v1 = (g->y1 + b) / float(atlasHeight);
         const float corners[6][4] = {{qx0, qy0, u0, v0}, {qx1, qy0, u1, v0}, {qx1, qy1, u1, v1},
                                      {qx0, qy0, u0, v0}, {qx1, qy1, u1, v1}, {qx0, qy1, u0, v1}};
         for (const auto& v : corners)

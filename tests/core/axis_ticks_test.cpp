@@ -21,17 +21,22 @@ TEST(PlotTicks, LinearAxisHasItsEndsAndMiddle) {
 }
 
 TEST(PlotTicks, LogAxisTicksThePowersOfTenInside) {
-    // Demo 4's hemicube resolutions, 2 to 256: 10 and 100 between the ends, not 22.6.
-    expectTicks(axisTicks(std::log10(2.0), std::log10(256.0), true), {2, 10, 100, 256});
+    // 1 to 1000: 10 and 100 between the ends (each a third of the axis from its neighbours).
+    expectTicks(axisTicks(0, 3, true), {1, 10, 100, 1000});
     expectTicks(axisTicks(-2, 0, true), {0.01, 0.1, 1});
 }
 
 TEST(PlotTicks, LogAxisWithoutAPowerOfTenGetsARoundMiddle) {
     // 3 to 8: the geometric middle 4.9 is shown as 5.
     expectTicks(axisTicks(std::log10(3.0), std::log10(8.0), true), {3, 5, 8});
-    // A power of ten too close to an end is left out (the labels would overlap): 9 to 200.
+    // A power of ten too close to an end is left out (the labels would overlap): 9 to 200, 10 is
+    // 3 % of the axis from 9 and dropped, 100 is 22 % from 200 and kept.
     const auto t = axisTicks(std::log10(9.0), std::log10(200.0), true);
     expectTicks(t, {9, 100, 200});
+    // Demo 4's hemicube resolutions, 2 to 256: 10 is 33 % of the axis from 2 and kept, not 22.6;
+    // 100 is log(2.56) / log(128) = 19.4 % from 256, under a fifth, and left out (at 1024x768
+    // its label touched 256's).
+    expectTicks(axisTicks(std::log10(2.0), std::log10(256.0), true), {2, 10, 256});
 }
 
 TEST(ScaleTicks, ALogScaleIsLabelledAtItsDecades) {
@@ -67,6 +72,6 @@ TEST(PlotTicks, ACountingAxisTicksWholeNumbersOnly) {
 TEST(PlotTicks, ACountingLogAxisRoundsItsEnds) {
     // Demo 4's resolutions 2..256 on a log axis: log10 then pow leaves 255.99999..., shown 256.
     const auto t = integerTicks(std::log10(2.0), std::log10(256.0), true);
-    expectTicks(t, {2, 10, 100, 256});
+    expectTicks(t, {2, 10, 256});
     for (double v : t) EXPECT_EQ(v, std::round(v)) << v;
 }

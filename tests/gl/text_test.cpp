@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace rad;
 
 TEST(Text, FontHasTheCourseCharacters) {
@@ -44,4 +46,28 @@ TEST(Text, LettersAreAsTallAsTheirSizeAndWidthsScale) {
     EXPECT_GE(bottom - top + 1, int(0.6 * 48));
     EXPECT_LE(bottom - top + 1, 48);
     EXPECT_NEAR(bottom, 89, 2);
+}
+
+TEST(Text, ThinGlyphsAreDrawnAtTheSmallestSize) {
+    // The superscript minus of 10⁻⁴ is 3 atlas pixels high (DejaVu at the 64 px bake size), 0.94
+    // screen pixels at 20 px, the smallest size at 1024x768: a quad that thin can fall between two
+    // rows of pixel centres and draw nothing. At every baseline offset in tenths of a pixel, and
+    // for the other thin marks the overlays use (the period, the middle dot, the hyphen), some
+    // pixel must receive ink: more than 1/8 of full intensity, well above zero, well under what
+    // a 20 px stroke reaches.
+    const int w = 64, h = 48;
+    const auto ctx = makeHeadlessContext(w, h);
+    TextRenderer t;
+    for (const char* mark : {"⁻", ".", "·", "-"})
+        for (int tenth = 0; tenth < 10; ++tenth) {
+            glClearColor(0, 0, 0, 1);
+            glClear(GL_COLOR_BUFFER_BIT);
+            t.add(mark, 20.3, 30 + 0.1 * tenth, 20, Rgba(1, 1, 1));
+            t.flush(w, h);
+            Image8 img = ctx->readPixels();
+            int brightest = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) brightest = std::max(brightest, int(img.at(x, y)[0]));
+            EXPECT_GT(brightest, 32) << mark << " at baseline 30." << tenth;
+        }
 }

@@ -7,7 +7,10 @@ namespace rad {
 std::vector<double> axisTicks(double lo, double hi, bool log) {
     if (!log) return {lo, 0.5 * (lo + hi), hi};
     std::vector<double> v{std::pow(10.0, lo)};
-    const double margin = 0.15 * (hi - lo); // inner labels clear of the ends
+    // Inner labels clear of the ends: an end's label is pulled inside the frame (it ends at the
+    // frame's edge), so an inner label centred less than a fifth of the axis from it touches it
+    // on a plot of eight label widths (demo 4 at 1024x768: 100 against 256).
+    const double margin = 0.2 * (hi - lo);
     for (double k = std::ceil(lo); k < hi; k += 1)
         if (k > lo + margin && k < hi - margin) v.push_back(std::pow(10.0, k));
     if (v.size() == 1) { // no power of ten inside: the middle, rounded to 1, 2 or 5 x 10^k

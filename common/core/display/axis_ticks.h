@@ -10,7 +10,8 @@ namespace rad {
 
 // The tick values of an axis whose range is [lo, hi] in axis units (log10 of the values on a
 // logarithmic axis): both ends, and between them the middle (linear) or the powers of ten
-// (logarithmic; the middle rounded to 1, 2 or 5 x 10^k when the range holds none). In data units.
+// (logarithmic, each at least a fifth of the range from both ends; the middle rounded to 1, 2 or
+// 5 x 10^k when the range holds none). In data units.
 std::vector<double> axisTicks(double lo, double hi, bool log);
 
 // The same for an axis that counts things (sweeps, shots, a resolution): whole numbers only, each

@@ -34,4 +34,11 @@ int IterativeSolver::solve(const ProgressCallback& progress) {
     return done;
 }
 
+std::vector<vec2> residualCurve(const IterativeSolver* solver, double start) {
+    if (!solver) return {};
+    std::vector<vec2> points{{0, start}};
+    for (const IterationRecord& r : solver->history()) points.push_back({r.iteration, r.residual});
+    return points;
+}
+
 } // namespace rad

@@ -46,4 +46,8 @@ class IterativeSolver {
     BoundedHistory<IterationRecord> history_; // at most BoundedHistory::maxRecords lines
 };
 
+// A solver's residual against its sweeps, for a plot: (0, `start`), the residual of B = E, then
+// (sweep, residual) for each recorded sweep. None (an empty curve) for a null solver.
+std::vector<vec2> residualCurve(const IterativeSolver* solver, double start);
+
 } // namespace rad
