@@ -219,6 +219,8 @@ double TextRenderer::add(const std::string& utf8, double x, double y, double siz
     float s = float(sizePx / bakeSize);
     double x0 = x;
     for (char32_t c : decodeUtf8(utf8)) {
+        if (!f.glyphs.count(c) && missingDrawn_.find(c) == std::u32string::npos)
+            missingDrawn_.push_back(c);
         const stbtt_packedchar* g = glyph(f, c);
         if (!g) continue;
         // The glyph's box grown into the empty padding around it (never past the atlas's edge):

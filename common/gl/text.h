@@ -47,7 +47,10 @@ class TextRenderer {
     double minimumSize() const { return minimum_; }
     // The smallest size add() drew since the last resetSmallestDrawn() (0: nothing drawn).
     double smallestDrawn() const { return smallest_; }
-    void resetSmallestDrawn() { smallest_ = 0; }
+    // The code points add() was given since then that the font has no glyph for (drawn as the
+    // replacement character, or nothing), each once.
+    const std::u32string& missingDrawn() const { return missingDrawn_; }
+    void resetSmallestDrawn() { smallest_ = 0, missingDrawn_.clear(); }
 
     struct Face; // one font, baked (defined in text.cpp)
 
@@ -56,6 +59,7 @@ class TextRenderer {
     GLuint program_ = 0, vao_ = 0, vbo_ = 0;
     std::vector<float> quads_[2]; // per weight: x, y, u, v, r, g, b, a per vertex
     double minimum_ = 0, smallest_ = 0;
+    std::u32string missingDrawn_;
 };
 
 } // namespace rad

@@ -8,7 +8,9 @@
 //  - every overlay lies on the screen (to 0.01 px, the printed precision);
 //  - the framing keeps the subject at least half its size (else an empty corner would pass);
 //  - every text is at least 24 px high at 1080 pixels high and 20 px at 768 (the font's pixel
-//    height, ascent - descent, as the text layer is asked to draw it).
+//    height, ascent - descent, as the text layer is asked to draw it);
+//  - the overlay font has a glyph for every character drawn and every character the step
+//    declares in either language (title, keys, hint, overlay lines): none shows as a box or a gap.
 #include "support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -79,6 +81,8 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
     Rect subject;
     std::vector<Rect> overlays;
     double framing = 0, textMin = -1;
+    bool glyphReport = false;
+    std::string glyphsMissing;
     int width = 0, height = 0;
     for (std::string line; std::getline(report, line);) {
         std::istringstream in(line);
@@ -87,6 +91,7 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
         if (kind == "size") in >> width >> height;
         if (kind == "framing") in >> framing;
         if (kind == "text-min") in >> textMin;
+        if (kind == "glyphs-missing") glyphReport = true, std::getline(in, glyphsMissing);
         if (kind == "subject") {
             std::string first;
             in >> first;
@@ -122,6 +127,8 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
     if (hasSubject) {
         EXPECT_GE(framing, 0.5) << "the subject was shrunk to " << framing;
     }
+    EXPECT_TRUE(glyphReport) << "no glyphs-missing line in " << base << ".txt";
+    EXPECT_EQ(glyphsMissing, "") << "the overlay font lacks these characters";
     const double wanted = c.height >= 1080 ? 24 : 20;
     EXPECT_GE(textMin, wanted) << "smallest text " << textMin << " px at " << c.width << "x"
                                << c.height;

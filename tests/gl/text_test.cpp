@@ -71,3 +71,15 @@ TEST(Text, ThinGlyphsAreDrawnAtTheSmallestSize) {
             EXPECT_GT(brightest, 32) << mark << " at baseline 30." << tenth;
         }
 }
+
+TEST(Text, CharactersWithoutAGlyphAreRecordedWhenDrawn) {
+    // The layout test reads this record for every demo state: a CJK ideograph is not in the
+    // DejaVu atlas, é is; each missing one is listed once, and the record restarts on reset.
+    const auto ctx = makeHeadlessContext(16, 16);
+    TextRenderer t;
+    t.add("é中", 0, 10, 20, Rgba(1, 1, 1));
+    t.add("中", 0, 10, 20, Rgba(1, 1, 1));
+    EXPECT_EQ(t.missingDrawn(), U"中");
+    t.resetSmallestDrawn();
+    EXPECT_EQ(t.missingDrawn(), U"");
+}

@@ -373,6 +373,31 @@ std::string Shell::layoutReport() const {
     return out + buf;
 }
 
+std::string Shell::glyphReport() {
+    std::u32string missing = text_->missingDrawn();
+    const auto check = [&](const std::string& text, Weight weight) {
+        for (char32_t c : text_->missingGlyphs(text, weight))
+            if (missing.find(c) == std::u32string::npos) missing.push_back(c);
+    };
+    std::vector<KeyHelp> keys = demo_->keys(), shared = sharedKeys();
+    keys.insert(keys.end(), shared.begin(), shared.end());
+    for (const KeyHelp& k : keys) check(k.keys + k.fr + k.en, Weight::regular);
+    const Language shown = language_;
+    for (Language l : {Language::fr, Language::en}) {
+        language_ = l;
+        Overlay o;
+        demo_->overlay(*this, o);
+        for (const Overlay::Line& line : o.lines) check(line.text, Weight::regular);
+        check(hintText(), Weight::regular);
+        if (step_) check(tr(step_->titleFr, step_->titleEn), Weight::bold);
+    }
+    language_ = shown;
+    std::string out = "glyphs-missing";
+    char buf[16];
+    for (char32_t c : missing) std::snprintf(buf, sizeof buf, " U+%04X", unsigned(c)), out += buf;
+    return out + "\n";
+}
+
 std::vector<KeyHelp> Shell::sharedKeys() const {
     return {
         {"espace", "étape suivante de la démonstration", "next stage of the demo"},

@@ -37,6 +37,10 @@ class Shell : public App {
     // The last frame's layout as text: "size W H", "subject X Y W H" (or "subject none"), one
     // "overlay NAME X Y W H" per overlay, "text-min PX".
     std::string layoutReport() const;
+    // "glyphs-missing" and then, as U+XXXX, each code point the overlay font has no glyph for,
+    // in the last frame's text and in the step's declarations in both languages (its title, its
+    // keys and the shared ones, the hint line, the demo's overlay lines); for the layout test.
+    std::string glyphReport();
 
     ShellAction key(int key);
     void mouseDown(int button, int x, int y); // 0 left, 1 middle, 2 right

@@ -55,7 +55,7 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         checkGlError("offscreen frame");
         out.stage(png, pngBytes(context->readPixels()));
         if (!options.layout.empty()) {
-            out.stage(layout, shell.layoutReport());
+            out.stage(layout, shell.layoutReport() + shell.glyphReport());
         }
         out.commit();
         return 0;

@@ -72,14 +72,14 @@ void act(ShellAction a) {
         return;
     case ShellAction::fullScreen:
         if (fullscreen) {
-            glutLeaveFullScreen();
+            setFullScreen(false);
             // freeglut returns to the size the window had when it went full screen, which is
             // the screen's when it opened full screen: ask for the windowed size, centred
             glutReshapeWindow(windowedWidth, windowedHeight);
             glutPositionWindow((screenWidth() - windowedWidth) / 2,
                                (screenHeight() - windowedHeight) / 2);
         } else {
-            glutFullScreen();
+            setFullScreen(true);
         }
         fullscreen = !fullscreen;
         break;

@@ -9,6 +9,8 @@
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdarg>
 #include <cstdio>
@@ -71,12 +73,56 @@ void setWindowNames(const std::string& utf8Title, const std::string& program, bo
     hint.res_name = name.data();
     hint.res_class = className.data();
     XSetClassHint(display, window, &hint);
-    if (fullscreen) { // the state as early as can be (freeglut maps the window as it makes it)
+    (void)fullscreen; // asked for before the window was mapped (XMapWindow below)
+    XFlush(display);
+}
+
+// Whether the window manager switches full screen through _NET_WM_STATE (EWMH): without one
+// (or with an older one) freeglut's own glutFullScreen, a window the screen's size, is used.
+bool ewmhFullScreen(Display* display) {
+    const Atom supported = XInternAtom(display, "_NET_SUPPORTED", True);
+    const Atom wanted = XInternAtom(display, "_NET_WM_STATE_FULLSCREEN", True);
+    if (supported == None || wanted == None) return false;
+    Atom type = None;
+    int format = 0;
+    unsigned long count = 0, after = 0;
+    unsigned char* data = nullptr;
+    const Window root = DefaultRootWindow(display);
+    if (XGetWindowProperty(display, root, supported, 0, 4096, False, XA_ATOM, &type, &format,
+                           &count, &after, &data) != Success ||
+        !data)
+        return false;
+    const Atom* atoms = reinterpret_cast<const Atom*>(data);
+    const bool found = std::find(atoms, atoms + count, wanted) != atoms + count;
+    XFree(data);
+    return found;
+}
+
+// The window as it is mapped. freeglut maps the window inside glutCreateWindow and waits there
+// until it is on screen, and its window has no background (whatever the screen held, black
+// under Xvfb): so the window manager first showed a decorated, black window of the screen's
+// size and only then, on glutFullScreen, went full screen (about 0.4 s). Before that one map,
+// the window is given the shell's background colour (the colour of its first frame, with
+// "computing…") and, when it opens full screen, the state _NET_WM_STATE_FULLSCREEN, which the
+// window manager reads as it maps it: the first thing seen is then the full-screen window.
+bool beforeMap = false; // openWindow is between glutCreateWindow's start and its end
+void prepareMap(Display* display, Window window) {
+    XWindowAttributes a;
+    if (XGetWindowAttributes(display, window, &a) && a.visual && a.visual->red_mask) {
+        const auto channel = [](double v, unsigned long mask) {
+            const int shift = __builtin_ctzl(mask);
+            return static_cast<unsigned long>(v * double(mask >> shift) + 0.5) << shift;
+        };
+        XSetWindowBackground(display, window,
+                             channel(0.085, a.visual->red_mask) |
+                                 channel(0.095, a.visual->green_mask) |
+                                 channel(0.115, a.visual->blue_mask));
+    }
+    if (current.fullscreen) {
         Atom state = XInternAtom(display, "_NET_WM_STATE_FULLSCREEN", False);
         XChangeProperty(display, window, XInternAtom(display, "_NET_WM_STATE", False), XA_ATOM, 32,
                         PropModeReplace, reinterpret_cast<const unsigned char*>(&state), 1);
     }
-    XFlush(display);
 }
 
 // freeglut reports fatal errors through here, then exits: make that exit say what is wrong.
@@ -107,9 +153,12 @@ int openWindow(int& argc, char** argv, const WindowOptions& options) {
                            std::min(options.height, screenHeight()));
     }
     glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
+    beforeMap = true;
     int id = glutCreateWindow(latin1Title(options.title).c_str());
+    beforeMap = false;
     setWindowNames(options.title, options.program, options.fullscreen);
-    if (options.fullscreen) glutFullScreen();
+    // Already full screen where the window manager read the state at the map; else freeglut's.
+    if (options.fullscreen && !ewmhFullScreen(glXGetCurrentDisplay())) glutFullScreen();
     try {
         GlInfo info = verifyContext(options.program + " (freeglut window)");
         (void)info;
@@ -119,6 +168,29 @@ int openWindow(int& argc, char** argv, const WindowOptions& options) {
         std::exit(3);
     }
     return id;
+}
+
+void setFullScreen(bool on) {
+    Display* display = glXGetCurrentDisplay();
+    const GLXDrawable window = glXGetCurrentDrawable();
+    if (!display || !window || !ewmhFullScreen(display)) {
+        on ? glutFullScreen() : glutLeaveFullScreen();
+        return;
+    }
+    // The window manager's own switch (EWMH): 1 adds the state, 0 removes it. freeglut's
+    // glutFullScreen would toggle it instead, and freeglut does not know the window opened full
+    // screen.
+    XEvent e{};
+    e.xclient.type = ClientMessage;
+    e.xclient.window = window;
+    e.xclient.message_type = XInternAtom(display, "_NET_WM_STATE", False);
+    e.xclient.format = 32;
+    e.xclient.data.l[0] = on ? 1 : 0;
+    e.xclient.data.l[1] = long(XInternAtom(display, "_NET_WM_STATE_FULLSCREEN", False));
+    e.xclient.data.l[3] = 1; // from an application
+    XSendEvent(display, DefaultRootWindow(display), False,
+               SubstructureRedirectMask | SubstructureNotifyMask, &e);
+    XFlush(display);
 }
 
 int screenWidth() {
@@ -141,3 +213,12 @@ Image8 readWindowPixels(int width, int height) {
 }
 
 } // namespace rad
+
+// Interposes Xlib's XMapWindow for freeglut, which calls it once in glutCreateWindow (see
+// prepareMap): the program's definition is found before libX11's; the real one is then called.
+extern "C" int XMapWindow(Display* display, Window window) {
+    using Map = int (*)(Display*, Window);
+    static const Map real = reinterpret_cast<Map>(dlsym(RTLD_NEXT, "XMapWindow"));
+    if (rad::beforeMap) rad::prepareMap(display, window);
+    return real ? real(display, window) : 0;
+}

@@ -21,6 +21,10 @@ struct WindowOptions {
 // context that does not draw prints why and exits with status 3. Returns the window id.
 int openWindow(int& argc, char** argv, const WindowOptions& options);
 
+// Full screen on or off: through the window manager (_NET_WM_STATE) where it offers that, as the
+// window opened; else freeglut's glutFullScreen / glutLeaveFullScreen.
+void setFullScreen(bool on);
+
 // The screen's size in pixels (after openWindow).
 int screenWidth();
 int screenHeight();
