@@ -45,7 +45,7 @@ struct SolveArgs {
     std::string scene;
     std::string method = "progressive";
     std::string order = "largest";
-    std::string hemicube; // empty: 128
+    std::string hemicube; // empty: 64 with the final gather, 128 without
     std::string quality = "normal";
     std::string finalGather = "2";
     std::string contactCuts = "on";
@@ -149,7 +149,7 @@ void checkMethod(const SolveArgs& a, PipelineOptions& p) {
 }
 
 // Mesh sizes: by default elements of 1/40 of the scene's diagonal (1/60 at --quality high) and
-// patches of 1/10 (four times the element size when only that is given). The final gather
+// patches of 1/8 (five times the element size when only that is given). The final gather
 // recomputes the direct light and the first bounce at the vertices, so the elements set how
 // finely the light is drawn and the patches only how finely the later bounces are solved: small
 // elements, large patches (docs/BENCHMARKS.md, "Accuracy at the defaults").
@@ -159,9 +159,9 @@ void checkMeshSizes(const SolveArgs& a, double diagonal, PipelineOptions& p) {
     if (a.elementSize.empty())
         p.mesh.elementSize = a.patchSize.empty()
                                  ? diagonal / (a.quality == "high" ? highElementDivisor : 40)
-                                 : p.mesh.patchSize / 4;
+                                 : p.mesh.patchSize / 5;
     if (a.patchSize.empty())
-        p.mesh.patchSize = a.elementSize.empty() ? diagonal / 10 : 4 * p.mesh.elementSize;
+        p.mesh.patchSize = a.elementSize.empty() ? diagonal / 8 : 5 * p.mesh.elementSize;
     p.mesh.sizeHint = "raise --element-size (or --patch-size)";
     if (p.mesh.patchSize > 0 && p.mesh.elementSize > p.mesh.patchSize)
         throw InputError("--element-size (" + shortNumber(p.mesh.elementSize) +
@@ -247,13 +247,6 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
     p.solve = checkSolve(a, scene);
     if (a.quality != "normal" && a.quality != "high")
         throw InputError("--quality: expected normal or high, got '" + a.quality + "'");
-    const std::string hemicube = !a.hemicube.empty() ? a.hemicube : "128";
-    const long r = parseInteger(hemicube, "--hemicube", 2, HemicubeSettings::maxResolution);
-    if (r % 2 != 0)
-        throw InputError(
-            "--hemicube: expected an even resolution (the side faces are R x R/2 cells), got '" +
-            a.hemicube + "'");
-    p.hemicube.resolution = int(r);
     // The final gather at the display vertices: on by default, more rays at --quality high
     const long passes = parseInteger(a.finalGather, "--final-gather", 0, 16);
     if (passes > 0) {
@@ -262,6 +255,16 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
         if (a.quality == "high") g.lightSamples = 256, g.indirectRays = 1024;
         p.gather = g;
     }
+    // The hemicube: R = 64 when the gather recomputes the direct light and the first bounce
+    // (the rows then only carry the later bounces, where the hemicube's aliasing averages out),
+    // 128 when the elements' own solution is displayed
+    const std::string hemicube = !a.hemicube.empty() ? a.hemicube : (passes > 0 ? "64" : "128");
+    const long r = parseInteger(hemicube, "--hemicube", 2, HemicubeSettings::maxResolution);
+    if (r % 2 != 0)
+        throw InputError(
+            "--hemicube: expected an even resolution (the side faces are R x R/2 cells), got '" +
+            a.hemicube + "'");
+    p.hemicube.resolution = int(r);
     checkView(a, scene, p);
     return p;
 }
@@ -678,7 +681,8 @@ void addSolveCommand(CLI::App& app) {
                     "hierarchical: on or off (default): clusters of polygons above their trees");
     cmd->add_option("--order", a->order,
                     "progressive shooting order: largest (unshot power, default) or sequential");
-    cmd->add_option("--hemicube", a->hemicube, "hemicube resolution R, even (default 128)");
+    cmd->add_option("--hemicube", a->hemicube,
+                    "hemicube resolution R, even (default 64 with the final gather, 128 without)");
     cmd->add_option("--quality", a->quality,
                     "normal (default) or high: elements of diagonal/60 (not /40), 4x the final "
                     "gather's rays");
@@ -692,7 +696,7 @@ void addSolveCommand(CLI::App& app) {
                     "k: hemicubes at k x k points of each shooter (default 1)");
     cmd->add_option(
         "--patch-size", a->patchSize,
-        "largest patch edge, scene units (default diagonal/10, or 4 x --element-size; 0: "
+        "largest patch edge, scene units (default diagonal/8, or 5 x --element-size; 0: "
         "one per polygon)");
     cmd->add_option("--element-size", a->elementSize,
                     "largest element edge, scene units (default diagonal/40; 0: one per patch)");

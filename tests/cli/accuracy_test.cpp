@@ -8,15 +8,15 @@
 //
 // The reference: 128 x 128 pixels, 256 stratified paths per pixel, two seeds. Its per-pixel
 // noise is about 7.5% of the mean (compare prints it); each pixel has its own random stream
-// (core/base/random.h, streamSeed), so a surface's mean over its >= 700 interior pixels has a standard
-// error of about 7.5% / sqrt(700) = 0.3%, and the noise-corrected RMSE an uncertainty of a few
-// tenths of a percent. Everything here is seeded: the same build gives the same numbers.
+// (core/base/random.h, streamSeed), so a surface's mean over its >= 700 interior pixels has a
+// standard error of about 7.5% / sqrt(700) = 0.3%, and the noise-corrected RMSE an uncertainty of a
+// few tenths of a percent. Everything here is seeded: the same build gives the same numbers.
 //
 // Tolerances: the goals of the defaults, 2% per surface and 5% RMSE (measured: worst surface
-// 1.4% on the built-in box and 1.1% on the OBJ copy, RMSE 2.5% and 2.6%), and of
-// --quality high, 1% and 3.5% (measured on the built-in box: 0.4%, RMSE 0.8%). Before the
-// contact cuts, the decorrelated streams and the new mesh sizes, the defaults gave 3.1% and
-// 6.4% at 256 x 256 (docs/BENCHMARKS.md, "Accuracy at the defaults").
+// 1.1% on the built-in box and 1.7% on the OBJ copy, RMSE 2.4% and 2.7%), and of
+// --quality high, 1% and 3.5% (measured on the built-in box: 0.3%, RMSE 0.7%). The previous
+// defaults (no contact cuts, elements of diagonal/20) fail them: 4.5% and 5.2%
+// (docs/BENCHMARKS.md, "Accuracy at the defaults").
 #include "support/run_command.h"
 
 #include <gtest/gtest.h>
