@@ -13,8 +13,8 @@
 // few tenths of a percent. Everything here is seeded: the same build gives the same numbers.
 //
 // Tolerances: the goals of the defaults, 2% per surface and 5% RMSE (measured: worst surface
-// 1.1% on the built-in box and 1.7% on the OBJ copy, RMSE 2.4% and 2.7%), and of
-// --quality high, 1% and 3.5% (measured on the built-in box: 0.3%, RMSE 0.7%). The previous
+// 1.1% on the built-in box and 1.8% on the OBJ copy, RMSE 2.0% and 2.2%), and of
+// --quality high, 1% and 3.5% (measured on the built-in box: 0.6%, RMSE 0.4%). The previous
 // defaults (no contact cuts, elements of diagonal/20) fail them: 4.5% and 5.2%
 // (docs/BENCHMARKS.md, "Accuracy at the defaults").
 #include "support/run_command.h"

@@ -125,10 +125,15 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
             if (owner[v] < 0) return;
             const Element& el = mesh.elements[size_t(owner[v])];
             const vec3 n = el.normal;
-            const double len = glm::length(inward[v]);
+            // Nudged into its elements (a vertex on an outline or a corner), in their plane: at an
+            // inner vertex the elements' pulls cancel, and what is left of their sum is rounding,
+            // pointing anywhere (off the plane, behind it, where every ray meets the surface's
+            // own back and the vertex would be taken as buried)
+            const double scale = std::sqrt(el.area);
+            const vec3 pull = inward[v] - glm::dot(inward[v], n) * n;
+            const double len = glm::length(pull);
             const point3 x = mesh.vertices[v] +
-                             (len > 0 ? 1e-3 * inward[v] / len * std::sqrt(el.area) : vec3(0)) +
-                             lift * n;
+                             (len > 1e-6 * scale ? 1e-3 * scale / len * pull : vec3(0)) + lift * n;
             std::uint64_t s = streamSeed(options.seed + std::uint64_t(pass) * 7919, v);
             double rays = 0;
             // Direct light (the same in every pass: computed in the first)
