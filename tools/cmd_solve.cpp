@@ -619,6 +619,11 @@ void runHierarchical(const SolveArgs& args) {
     Scene scene = loadSceneArgument(args.scene);
     scene.validate();
     const HierarchicalOptions ho = checkHierarchical(args);
+    std::optional<FinalGatherOptions> gather;
+    if (const long passes = parseInteger(args.finalGather, "--final-gather", 0, 16); passes > 0) {
+        gather = FinalGatherOptions{};
+        gather->passes = int(passes);
+    }
     SolvePlan plan;
     checkView(args, scene, plan);
     Outputs out;
@@ -638,14 +643,19 @@ void runHierarchical(const SolveArgs& args) {
     const std::vector<Radiosity> B = solver.leafRadiosity();
     const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
     const double t0 = clock.seconds();
+    // The final gather at the leaves' vertices, as after the other methods (default 2 passes)
+    FinalGatherStats gathered;
+    const std::vector<Radiosity> vertexB =
+        gather ? gatherAtVertices(scene, mesh, B, *gather, &gathered) : vertexRadiosity(mesh, B);
     const std::optional<CameraSurfaces> seen =
-        stageDisplay(out, plan, scene, mesh, B, vertexRadiosity(mesh, B), exposure);
+        stageDisplay(out, plan, scene, mesh, B, vertexB, exposure);
     if (out.stats) {
-        const nlohmann::json seconds = {{"links", st.refineSeconds},
-                                        {"solve", st.refineSeconds + st.solveSeconds},
-                                        {"sweeps", st.solveSeconds},
-                                        {"output", clock.seconds() - t0},
-                                        {"total", clock.seconds()}};
+        nlohmann::json seconds = {{"links", st.refineSeconds},
+                                  {"solve", st.refineSeconds + st.solveSeconds},
+                                  {"sweeps", st.solveSeconds},
+                                  {"output", clock.seconds() - t0},
+                                  {"total", clock.seconds()}};
+        if (gather) seconds["final_gather"] = gathered.seconds;
         out.set.stage(
             *out.stats,
             hierarchicalStats(solver, ho, scene, mesh, B, seconds, exposure, seen).dump(2) + "\n");
