@@ -131,19 +131,10 @@ bool buried(const RayCaster& caster, const std::vector<Polygon>& polys, const po
 
 using Key = std::tuple<int, int, long long, long long, long long>;
 
-} // namespace
-
-ContactCutStats cutAlongContacts(const Scene& scene, Mesh& mesh) {
-    ContactCutStats stats;
-    stats.elementsBefore = mesh.elements.size();
-    const ScenePolygons sp = scenePolygons(scene);
-    const std::vector<Polygon>& polys = sp.polygons;
-    const double diagonal = scene.bounds().diagonal();
-    const double tol = 1e-6 * diagonal;
-
-    // Contact segments per polygon: an edge of another polygon lying in its plane, that other
-    // polygon standing on its front side. Edges sorted by the x of their lower end, so each
-    // polygon looks only at the edges within its bounds.
+// Contact segments per polygon (by index into polys): an edge of another polygon lying in its
+// plane, that other polygon standing on its front side, clipped to it. Edges sorted by the x of
+// their lower end, so each polygon looks only at the edges within its bounds.
+std::map<int, std::vector<Segment>> findContacts(const std::vector<Polygon>& polys, double tol) {
     struct Edge {
         point3 a, b;
         int polygon;
@@ -157,7 +148,7 @@ ContactCutStats cutAlongContacts(const Scene& scene, Mesh& mesh) {
     auto lowX = [](const Edge& e) { return std::min(e.a.x, e.b.x); };
     std::sort(edges.begin(), edges.end(),
               [&](const Edge& l, const Edge& r) { return lowX(l) < lowX(r); });
-    std::map<int, std::vector<Segment>> contacts; // by index into polys
+    std::map<int, std::vector<Segment>> contacts;
     for (size_t p = 0; p < polys.size(); ++p) {
         const Polygon& P = polys[p];
         Bounds box;
@@ -178,106 +169,86 @@ ContactCutStats cutAlongContacts(const Scene& scene, Mesh& mesh) {
             }
             if (above <= tol || below < -tol) continue; // not standing on P's front
             Segment s{e.a, e.b};
-            if (!clipSegment(P.vertices, P.normal, s, tol)) continue;
-            contacts[int(p)].push_back(s);
-            ++stats.segments;
+            if (clipSegment(P.vertices, P.normal, s, tol)) contacts[int(p)].push_back(s);
         }
     }
-    if (contacts.empty()) {
-        stats.elementsAfter = mesh.elements.size();
-        return stats;
+    return contacts;
+}
+
+// Element e's outline cut along every segment that crosses it (convex pieces); `cut` says
+// whether any did.
+std::vector<Outline> cutElement(const Mesh& mesh, const Element& e,
+                                const std::vector<Segment>& segments, double tol, bool& cut) {
+    std::vector<Outline> pieces(1);
+    for (int k = 0; k < e.cornerCount; ++k)
+        pieces[0].push_back(mesh.vertices[size_t(e.corners[size_t(k)])]);
+    const double minArea = 1e-6 * e.area; // no sliver, and the area kept exact
+    cut = false;
+    for (const Segment& s : segments) {
+        std::vector<Outline> next;
+        for (const Outline& piece : pieces) {
+            Segment inside = s;
+            Outline l, r;
+            if (clipSegment(piece, e.normal, inside, tol) &&
+                splitOutline(piece, e.normal, s, minArea, l, r)) {
+                next.push_back(cleanOutline(l, e.normal, tol));
+                next.push_back(cleanOutline(r, e.normal, tol));
+                cut = true;
+            } else {
+                next.push_back(piece);
+            }
+        }
+        pieces.swap(next);
     }
+    return pieces;
+}
 
-    // The scene polygon each element was cut from
-    std::map<std::pair<int, int>, int> polyIndex;
-    for (size_t i = 0; i < polys.size(); ++i)
-        polyIndex[{sp.surface[i], sp.localPolygon[i]}] = int(i);
-    const RayCaster caster(polys);
-    const double lift = 1e-5 * diagonal;
-
-    // Vertices by position per flat piece, so that the cuts of neighbouring elements share them
-    const double quantum = std::max(1e-12, 1e-7 * diagonal);
+// Vertices by position per flat piece, so that the cuts of neighbouring elements share them.
+struct VertexIndex {
+    Mesh& mesh;
+    double quantum;
     std::map<Key, int> byPosition;
-    auto key = [&](const Element& e, const point3& x) {
+    Key key(const Element& e, const point3& x) const {
         return Key{e.surface, e.plane, std::llround(x.x / quantum), std::llround(x.y / quantum),
                    std::llround(x.z / quantum)};
-    };
-    for (const Element& e : mesh.elements)
-        for (int k = 0; k < e.cornerCount; ++k) {
-            const int v = e.corners[size_t(k)];
-            byPosition.try_emplace(key(e, mesh.vertices[size_t(v)]), v);
-        }
-    const size_t firstNew = mesh.vertices.size();
-    auto vertexAt = [&](const Element& e, const point3& x) {
+    }
+    VertexIndex(Mesh& m, double q) : mesh(m), quantum(q) {
+        for (const Element& e : mesh.elements)
+            for (int k = 0; k < e.cornerCount; ++k) {
+                const int v = e.corners[size_t(k)];
+                byPosition.try_emplace(key(e, mesh.vertices[size_t(v)]), v);
+            }
+    }
+    int at(const Element& e, const point3& x) {
         auto [it, added] = byPosition.try_emplace(key(e, x), int(mesh.vertices.size()));
         if (added) mesh.vertices.push_back(x);
         return it->second;
-    };
-
-    std::vector<Element> out;
-    out.reserve(mesh.elements.size());
-    std::map<std::pair<int, int>, std::vector<int>> cutPolygons; // elements out, per polygon
-    for (const Element& e : mesh.elements) {
-        const auto found = polyIndex.find({e.surface, e.polygon});
-        const auto c = found == polyIndex.end() ? contacts.end() : contacts.find(found->second);
-        if (c == contacts.end()) {
-            out.push_back(e);
-            continue;
-        }
-        std::vector<Outline> pieces(1);
-        for (int k = 0; k < e.cornerCount; ++k)
-            pieces[0].push_back(mesh.vertices[size_t(e.corners[size_t(k)])]);
-        const double minArea = 1e-6 * e.area; // no sliver, and the area kept exact
-        bool cut = false;
-        for (const Segment& s : c->second) {
-            std::vector<Outline> next;
-            for (const Outline& piece : pieces) {
-                Segment inside = s;
-                Outline l, r;
-                if (clipSegment(piece, e.normal, inside, tol) &&
-                    splitOutline(piece, e.normal, s, minArea, l, r)) {
-                    next.push_back(cleanOutline(l, e.normal, tol));
-                    next.push_back(cleanOutline(r, e.normal, tol));
-                    cut = true;
-                } else {
-                    next.push_back(piece);
-                }
-            }
-            pieces.swap(next);
-        }
-        stats.cutElements += cut;
-        for (const Outline& piece : pieces) {
-            const point3 centre = outlineCentroid(piece, e.normal);
-            if (buried(caster, polys, centre + lift * e.normal, e.normal)) {
-                ++stats.buriedElements;
-                continue;
-            }
-            if (!cut) {
-                cutPolygons[{e.surface, e.polygon}].push_back(int(out.size()));
-                out.push_back(e);
-                continue;
-            }
-            // The piece as elements: itself (3 or 4 corners) or a fan of quads and a triangle
-            const size_t n = piece.size();
-            for (size_t i = 1; i + 1 < n;) {
-                const size_t corners = i + 2 < n ? 4 : 3;
-                Element piecewise = e;
-                Outline part{piece[0]};
-                for (size_t k = 0; k + 1 < corners; ++k) part.push_back(piece[i + k]);
-                piecewise.cornerCount = int(corners);
-                piecewise.corners = {-1, -1, -1, -1};
-                for (size_t k = 0; k < corners; ++k) piecewise.corners[k] = vertexAt(e, part[k]);
-                piecewise.area = outlineArea(part, e.normal);
-                piecewise.centre = outlineCentroid(part, e.normal);
-                cutPolygons[{e.surface, e.polygon}].push_back(int(out.size()));
-                out.push_back(piecewise);
-                i += corners - 2;
-            }
-        }
     }
-    mesh.elements.swap(out);
+};
 
-    // Patches: their elements again, the empty ones removed
+// A convex piece of element e as elements: itself (3 or 4 corners) or a fan of quads and a
+// triangle, appended to out.
+void addPiece(const Element& e, const Outline& piece, VertexIndex& index, std::vector<Element>& out,
+              std::vector<int>& made) {
+    const size_t n = piece.size();
+    for (size_t i = 1; i + 1 < n;) {
+        const size_t corners = i + 2 < n ? 4 : 3;
+        Element piecewise = e;
+        Outline part{piece[0]};
+        for (size_t k = 0; k + 1 < corners; ++k) part.push_back(piece[i + k]);
+        piecewise.cornerCount = int(corners);
+        piecewise.corners = {-1, -1, -1, -1};
+        for (size_t k = 0; k < corners; ++k) piecewise.corners[k] = index.at(e, part[k]);
+        piecewise.area = outlineArea(part, e.normal);
+        piecewise.centre = outlineCentroid(part, e.normal);
+        made.push_back(int(out.size()));
+        out.push_back(piecewise);
+        i += corners - 2;
+    }
+}
+
+// Patches: their elements again, the empty ones removed.
+void rebuildPatches(Mesh& mesh) {
     std::vector<int> newPatch(mesh.patches.size(), -1);
     std::vector<Patch> patches;
     for (Patch& p : mesh.patches) p.elements.clear();
@@ -290,36 +261,91 @@ ContactCutStats cutAlongContacts(const Scene& scene, Mesh& mesh) {
         }
     mesh.patches.swap(patches);
     for (Element& e : mesh.elements) e.patch = newPatch[size_t(e.patch)];
+}
 
-    // T-vertices: a vertex the cuts made that lies inside another element's edge
-    std::map<int, HangingVertex> hanging;
-    for (const auto& [poly, list] : cutPolygons) {
-        std::vector<int> made;
-        for (int i : list)
-            for (int k = 0; k < mesh.elements[size_t(i)].cornerCount; ++k) {
-                const int v = mesh.elements[size_t(i)].corners[size_t(k)];
-                if (size_t(v) >= firstNew) made.push_back(v);
-            }
-        std::sort(made.begin(), made.end());
-        made.erase(std::unique(made.begin(), made.end()), made.end());
-        for (int i : list) {
-            const Element& e = mesh.elements[size_t(i)];
-            for (int k = 0; k < e.cornerCount; ++k) {
-                const int a = e.corners[size_t(k)], b = e.corners[size_t((k + 1) % e.cornerCount)];
-                const point3 pa = mesh.vertices[size_t(a)], pb = mesh.vertices[size_t(b)];
-                const double len2 = glm::dot(pb - pa, pb - pa);
-                if (!(len2 > 0)) continue;
-                for (int v : made) {
-                    if (v == a || v == b) continue;
-                    const point3 x = mesh.vertices[size_t(v)];
-                    const double t = glm::dot(x - pa, pb - pa) / len2;
-                    if (t <= 1e-6 || t >= 1 - 1e-6) continue;
-                    if (glm::length(pa + t * (pb - pa) - x) > tol) continue;
-                    hanging.try_emplace(v, HangingVertex{v, i, a, b, t});
-                }
+// T-vertices: a vertex the cuts made (index >= firstNew) that lies inside the edge of another
+// element of the same polygon. `list`: the elements of one cut polygon.
+void recordHanging(Mesh& mesh, const std::vector<int>& list, size_t firstNew, double tol,
+                   std::map<int, HangingVertex>& hanging) {
+    std::vector<int> made;
+    for (int i : list)
+        for (int k = 0; k < mesh.elements[size_t(i)].cornerCount; ++k) {
+            const int v = mesh.elements[size_t(i)].corners[size_t(k)];
+            if (size_t(v) >= firstNew) made.push_back(v);
+        }
+    std::sort(made.begin(), made.end());
+    made.erase(std::unique(made.begin(), made.end()), made.end());
+    for (int i : list) {
+        const Element& e = mesh.elements[size_t(i)];
+        for (int k = 0; k < e.cornerCount; ++k) {
+            const int a = e.corners[size_t(k)], b = e.corners[size_t((k + 1) % e.cornerCount)];
+            const point3 pa = mesh.vertices[size_t(a)], pb = mesh.vertices[size_t(b)];
+            const double len2 = glm::dot(pb - pa, pb - pa);
+            if (!(len2 > 0)) continue;
+            for (int v : made) {
+                if (v == a || v == b) continue;
+                const point3 x = mesh.vertices[size_t(v)];
+                const double t = glm::dot(x - pa, pb - pa) / len2;
+                if (t <= 1e-6 || t >= 1 - 1e-6) continue;
+                if (glm::length(pa + t * (pb - pa) - x) > tol) continue;
+                hanging.try_emplace(v, HangingVertex{v, i, a, b, t});
             }
         }
     }
+}
+
+} // namespace
+
+ContactCutStats cutAlongContacts(const Scene& scene, Mesh& mesh) {
+    ContactCutStats stats;
+    stats.elementsBefore = stats.elementsAfter = mesh.elements.size();
+    const ScenePolygons sp = scenePolygons(scene);
+    const std::vector<Polygon>& polys = sp.polygons;
+    const double diagonal = scene.bounds().diagonal();
+    const double tol = 1e-6 * diagonal;
+    const std::map<int, std::vector<Segment>> contacts = findContacts(polys, tol);
+    for (const auto& [p, list] : contacts) stats.segments += list.size();
+    if (contacts.empty()) return stats;
+
+    // The scene polygon each element was cut from
+    std::map<std::pair<int, int>, int> polyIndex;
+    for (size_t i = 0; i < polys.size(); ++i)
+        polyIndex[{sp.surface[i], sp.localPolygon[i]}] = int(i);
+    const RayCaster caster(polys);
+    const double lift = 1e-5 * diagonal;
+    VertexIndex index(mesh, std::max(1e-12, 1e-7 * diagonal));
+    const size_t firstNew = mesh.vertices.size();
+
+    std::vector<Element> out;
+    out.reserve(mesh.elements.size());
+    std::map<std::pair<int, int>, std::vector<int>> cutPolygons; // elements out, per polygon
+    for (const Element& e : mesh.elements) {
+        const auto found = polyIndex.find({e.surface, e.polygon});
+        const auto c = found == polyIndex.end() ? contacts.end() : contacts.find(found->second);
+        if (c == contacts.end()) {
+            out.push_back(e);
+            continue;
+        }
+        bool cut = false;
+        const std::vector<Outline> pieces = cutElement(mesh, e, c->second, tol, cut);
+        stats.cutElements += cut;
+        std::vector<int>& made = cutPolygons[{e.surface, e.polygon}];
+        for (const Outline& piece : pieces) {
+            const point3 centre = outlineCentroid(piece, e.normal);
+            if (buried(caster, polys, centre + lift * e.normal, e.normal)) {
+                ++stats.buriedElements;
+            } else if (!cut) {
+                made.push_back(int(out.size()));
+                out.push_back(e);
+            } else {
+                addPiece(e, piece, index, out, made);
+            }
+        }
+    }
+    mesh.elements.swap(out);
+    rebuildPatches(mesh);
+    std::map<int, HangingVertex> hanging;
+    for (const auto& [poly, list] : cutPolygons) recordHanging(mesh, list, firstNew, tol, hanging);
     for (auto& [v, h] : hanging) mesh.hanging.push_back(h);
     stats.elementsAfter = mesh.elements.size();
     return stats;
