@@ -562,6 +562,9 @@ void runSolve(const SolveArgs& args) {
 // --method hierarchical: its own options, checked.
 HierarchicalOptions checkHierarchical(const SolveArgs& args) {
     HierarchicalOptions ho;
+    // Finer than the library's 2e-4: with the contact cuts and the final gather, every surface of
+    // the Cornell box within 1% of the path tracer in about 0.35 s (docs/BENCHMARKS.md)
+    ho.epsilon = 1e-4;
     if (!args.epsilon.empty())
         ho.epsilon =
             fractionOption(args.epsilon, "--epsilon", "a fraction of the emitted power in (0, 1)");
@@ -577,6 +580,9 @@ HierarchicalOptions checkHierarchical(const SolveArgs& args) {
                                       "a fraction in (0, 1) (relative change of a sweep)");
     if (!args.maxIterations.empty())
         ho.maxIterations = int(parseInteger(args.maxIterations, "--max-iterations", 1, 100000000));
+    if (args.contactCuts != "on" && args.contactCuts != "off")
+        throw InputError("--contact-cuts: expected on or off, got '" + args.contactCuts + "'");
+    ho.contactCuts = args.contactCuts == "on";
     return ho;
 }
 
@@ -592,6 +598,7 @@ nlohmann::json hierarchicalStats(const HierarchicalSolver& solver, const Hierarc
     j["epsilon"] = ho.epsilon;
     j["min_area"] = ho.minArea;
     j["clustering"] = ho.clustering;
+    j["contact_cuts"] = ho.contactCuts;
     j["elements"] = mesh.elements.size();
     j["leaves"] = st.leaves;
     j["nodes"] = st.nodes;
@@ -683,7 +690,7 @@ void addSolveCommand(CLI::App& app) {
                     "progressive (default), gauss-seidel, jacobi or hierarchical");
     cmd->add_option("--epsilon", a->epsilon,
                     "hierarchical: refine links carrying more than this fraction of the emitted "
-                    "power (default 2e-4)");
+                    "power (default 1e-4)");
     cmd->add_option(
         "--min-area", a->minArea,
         "hierarchical: smallest element, a fraction of the scene's area (default 2e-5)");

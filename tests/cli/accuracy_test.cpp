@@ -17,6 +17,11 @@
 // --quality high, 1% and 3.5% (measured on the built-in box: 0.6%, RMSE 0.4%). The previous
 // defaults (no contact cuts, elements of diagonal/20) fail them: 4.5% and 5.2%
 // (docs/BENCHMARKS.md, "Accuracy at the defaults").
+//
+// `--method hierarchical` at its defaults (epsilon 1e-4, contact cuts, final gather), against the
+// same goals of 2% per surface and 5% RMSE (measured: worst surface 0.93%, RMSE 2.75%). Without
+// the contact cuts, its floor leaves straddle the blocks' outlines and the short block is 2.2%
+// bright at 2e-4 (docs/BENCHMARKS.md, "Hierarchical radiosity").
 #include "support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -83,4 +88,8 @@ TEST(CliAccuracy, DefaultsMatchThePathTracerOnTheBoxReadFromObj) {
 
 TEST(CliAccuracy, QualityHighMatchesThePathTracerWithinOnePercent) {
     expectWithin(compare("cornell", " --quality high", "high"), 0.01, 0.035);
+}
+
+TEST(CliAccuracy, HierarchicalDefaultsMatchThePathTracer) {
+    expectWithin(compare("cornell", " --method hierarchical", "hierarchical"), 0.02, 0.05);
 }

@@ -326,3 +326,54 @@ TEST(Hierarchical, VisibilityMatchesTheExactShadowOfAnOccluder) {
     EXPECT_NEAR(linked, exact, 0.015 * exact);
     EXPECT_NEAR(linkedFactor(solver, 0, 1, false), 0.1998248957, 0.005 * 0.1998248957);
 }
+
+TEST(Hierarchical, ContactCutsLeaveNoLeafUnderTheBlocks) {
+    // With contact cuts the floor's trees start from its cells cut along the blocks' outlines,
+    // the buried pieces dropped: the floor's leaves cover the floor less the two footprints
+    // exactly (each block is a vertical prism, so its footprint has the area of its top), and
+    // none of them is partly hidden. Without cuts the leaves cover the whole floor and some
+    // straddle the outlines. The display mesh keeps no crack at the T-vertices the cuts make.
+    const Scene scene = cornellBox();
+    const vec3 up{0, 1, 0};
+    double floor = 0, footprints = 0;
+    for (const Surface& s : scene.surfaces)
+        for (const Polygon& p : s.polygons) {
+            if (s.name == "floor") floor += p.area;
+            if (s.name.find("block") != std::string::npos && glm::dot(p.normal, up) > 0.999)
+                footprints += p.area;
+        }
+    ASSERT_GT(footprints, 0.0);
+    for (bool cuts : {false, true}) {
+        HierarchicalOptions o;
+        o.contactCuts = cuts;
+        HierarchicalSolver solver(scene, o);
+        double area = 0;
+        int straddling = 0;
+        for (int i : solver.leafNodes()) {
+            const HierarchicalNode& n = solver.nodes()[size_t(i)];
+            if (scene.surfaces[size_t(n.surface)].name != "floor") continue;
+            area += n.poly.area;
+            straddling += n.exposed > 0 && n.exposed < 1;
+        }
+        std::printf("contact cuts %s: floor leaves %.6g of %.6g (footprints %.6g), %d straddling\n",
+                    cuts ? "on" : "off", area, floor, footprints, straddling);
+        if (cuts) {
+            EXPECT_NEAR(area, floor - footprints, 1e-9 * floor);
+            EXPECT_EQ(straddling, 0);
+        } else {
+            EXPECT_NEAR(area, floor, 1e-9 * floor);
+            EXPECT_GT(straddling, 0);
+        }
+    }
+    HierarchicalOptions o;
+    o.contactCuts = true;
+    HierarchicalSolver solver(scene, o);
+    solver.solve();
+    const Mesh mesh = solver.leafMesh();
+    EXPECT_FALSE(mesh.hanging.empty());
+    for (const HangingVertex& h : mesh.hanging) {
+        const point3 on =
+            (1 - h.t) * mesh.vertices[size_t(h.from)] + h.t * mesh.vertices[size_t(h.to)];
+        EXPECT_LT(glm::length(on - mesh.vertices[size_t(h.vertex)]), 1e-6);
+    }
+}

@@ -296,6 +296,14 @@ void recordHanging(Mesh& mesh, const std::vector<int>& list, size_t firstNew, do
 
 } // namespace
 
+std::vector<int> polygonsInContact(const Scene& scene) {
+    const ScenePolygons sp = scenePolygons(scene);
+    std::vector<int> out;
+    for (const auto& [p, list] : findContacts(sp.polygons, 1e-6 * scene.bounds().diagonal()))
+        if (!list.empty()) out.push_back(p);
+    return out;
+}
+
 ContactCutStats cutAlongContacts(const Scene& scene, Mesh& mesh) {
     ContactCutStats stats;
     stats.elementsBefore = stats.elementsAfter = mesh.elements.size();

@@ -18,6 +18,7 @@
 #include "core/scene/scene.h"
 
 #include <cstddef>
+#include <vector>
 
 namespace rad {
 
@@ -31,5 +32,9 @@ struct ContactCutStats {
 // Cuts the mesh of `scene` (as meshScene made it, before any solve) along its contact lines and
 // drops the buried pieces. Patches keep their outline; a patch left without elements is removed.
 ContactCutStats cutAlongContacts(const Scene& scene, Mesh& mesh);
+
+// The polygons (indices in scenePolygons(scene) order) that another polygon stands on: those
+// cutAlongContacts would cut.
+std::vector<int> polygonsInContact(const Scene& scene);
 
 } // namespace rad

@@ -6,6 +6,7 @@
 #include "core/formfactors/lambert.h"
 #include "core/geometry/ray_caster.h"
 #include "core/mesh/adaptive.h"
+#include "core/mesh/contact_cuts.h"
 
 #include <algorithm>
 #include <cmath>
@@ -96,26 +97,39 @@ HierarchicalSolver::HierarchicalSolver(const Scene& scene, const HierarchicalOpt
         }
         planeOf_.push_back(found);
         localPolygon_.push_back(flat.localPolygon[i]);
-        // Roots: triangles and quads as they are, larger polygons as their fan of triangles
-        auto addRoot = [&](std::vector<point3> v) {
+    }
+    const std::vector<std::vector<RootOutline>> outlines = rootOutlines(flat);
+    std::vector<int> cutPieces;
+    for (size_t i = 0; i < flat.polygons.size(); ++i)
+        for (const RootOutline& o : outlines[i]) {
             HierarchicalNode n;
-            n.poly = makePolygon(std::move(v));
+            n.poly = makePolygon(o.vertices);
             n.surface = flat.surface[i];
             n.polygon = int(i);
             setSphere(n);
+            if (o.cutPiece) cutPieces.push_back(int(nodes_.size()));
             roots_.push_back(int(nodes_.size()));
             nodes_.push_back(std::move(n));
-        };
-        if (p.vertices.size() <= 4)
-            addRoot(p.vertices);
-        else
-            for (size_t f = 1; f + 1 < p.vertices.size(); ++f)
-                addRoot({p.vertices[0], p.vertices[f], p.vertices[f + 1]});
-    }
+        }
     parallelFor(roots_.size(), [&](size_t i) {
         HierarchicalNode& n = nodes_[size_t(roots_[i])];
         n.exposed = exposedFraction(n.poly, n.polygon);
     });
+    // The pieces along a contact line are split down to a quarter of a cell before any link
+    // is made, so that the display resolves the contact shadow there (the oracle sees the
+    // links, not the shading between the leaves' vertices)
+    const double finest = 0.25 * options_.cutCell * scene.bounds().diagonal();
+    std::function<void(int)> splitDown = [&](int node) {
+        double longest = 0;
+        const auto& v = nodes_[size_t(node)].poly.vertices;
+        for (size_t k = 0; k < v.size(); ++k)
+            longest = std::max(longest, glm::length(v[(k + 1) % v.size()] - v[k]));
+        if (longest <= finest || !split(node)) return;
+        for (int c = 0; c < nodes_[size_t(node)].childCount; ++c)
+            splitDown(nodes_[size_t(node)].child[size_t(c)]);
+    };
+    for (int r : cutPieces) splitDown(r);
+    settleExposure();
     if (options.clustering) buildClusters();
     // B = E everywhere before the first links are made (the oracle reads B)
     double change = 0, total = 0;
@@ -127,6 +141,50 @@ HierarchicalSolver::HierarchicalSolver(const Scene& scene, const HierarchicalOpt
 }
 
 HierarchicalSolver::~HierarchicalSolver() = default;
+
+// The outlines of each polygon's roots: triangles and quads as they are, larger polygons as
+// their fan of triangles. With options.contactCuts, a polygon that another stands on (the floor
+// under a block) is meshed into cells of options.cutCell x the scene's diagonal, cut along the
+// contact lines, and its buried pieces dropped (core/mesh/contact_cuts.h): its trees then have
+// edges on the block's outline, so no leaf mixes the buried floor with the lit floor beside it.
+std::vector<std::vector<HierarchicalSolver::RootOutline>>
+HierarchicalSolver::rootOutlines(const ScenePolygons& flat) const {
+    std::vector<std::vector<RootOutline>> out(flat.polygons.size());
+    std::vector<bool> cut(flat.polygons.size(), false);
+    if (options_.contactCuts) {
+        const std::vector<int> touched = polygonsInContact(scene_);
+        if (!touched.empty()) {
+            for (int p : touched) cut[size_t(p)] = true;
+            MeshOptions mo;
+            mo.patchSize = mo.elementSize = options_.cutCell * scene_.bounds().diagonal();
+            Mesh mesh = meshScene(scene_, mo);
+            const size_t before = mesh.vertices.size(); // the cuts add the vertices after these
+            cutAlongContacts(scene_, mesh);
+            std::map<std::pair<int, int>, int> index; // (surface, polygon in it) -> flat index
+            for (size_t i = 0; i < flat.polygons.size(); ++i)
+                index[{flat.surface[i], flat.localPolygon[i]}] = int(i);
+            for (size_t e = 0; e < mesh.elements.size(); ++e) {
+                const Element& el = mesh.elements[e];
+                const auto it = index.find({el.surface, el.polygon});
+                if (it == index.end() || !cut[size_t(it->second)]) continue;
+                bool piece = false;
+                for (int k = 0; k < el.cornerCount; ++k)
+                    piece = piece || size_t(el.corners[size_t(k)]) >= before;
+                out[size_t(it->second)].push_back({mesh.elementPolygon(int(e)).vertices, piece});
+            }
+        }
+    }
+    for (size_t i = 0; i < flat.polygons.size(); ++i) {
+        if (cut[i]) continue;
+        const std::vector<point3>& v = flat.polygons[i].vertices;
+        if (v.size() <= 4)
+            out[i].push_back({v, false});
+        else
+            for (size_t f = 1; f + 1 < v.size(); ++f)
+                out[i].push_back({{v[0], v[f], v[f + 1]}, false});
+    }
+    return out;
+}
 
 // A bounding-volume hierarchy over the roots: split at the median of the centroids along the
 // longest axis of their bounds, down to single polygons. Children are made before parents.

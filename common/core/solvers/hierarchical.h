@@ -23,6 +23,10 @@
 // with points near its corners, so that a link whose 4 points all lie behind the source is
 // split rather than dropped.
 //
+// Contact cuts (options.contactCuts): a polygon that another stands on is meshed into cells and
+// cut along the contact lines before its trees are made (core/mesh/contact_cuts.h), so that no
+// leaf mixes the buried floor under a block with the contact shadow beside it.
+//
 // Clustering (Smits, Arvo and Greenberg 1994): with options.clustering the trees of the polygons
 // hang under a hierarchy of clusters (a bounding-volume hierarchy of their bounds). The first
 // link is one, from the root cluster to itself; a link with a cluster at an end is estimated as
@@ -47,16 +51,19 @@
 namespace rad {
 
 class RayCaster;
+struct ScenePolygons;
 
 struct HierarchicalOptions {
-    double epsilon = 2e-4;   // refine a link whose power rho·B·F·A exceeds this x emitted power
-    double minArea = 2e-5;   // nodes are not split below this fraction of the scene's total area
-    int visibilityRays = 4;  // rays per link for its visibility fraction (jittered)
-    double tolerance = 1e-4; // relative change of the leaves' radiosity to stop sweeping at
-    int maxIterations = 200; // most sweeps, over every refinement pass
-    int refinePasses = 4;    // re-refinements of the links after the first solve
-    bool clustering = false; // a cluster hierarchy above the polygons (else links start n²)
-    std::uint64_t seed = 1;  // of the visibility rays' jitter
+    double epsilon = 2e-4;    // refine a link whose power rho·B·F·A exceeds this x emitted power
+    double minArea = 2e-5;    // nodes are not split below this fraction of the scene's total area
+    int visibilityRays = 4;   // rays per link for its visibility fraction (jittered)
+    double tolerance = 1e-4;  // relative change of the leaves' radiosity to stop sweeping at
+    int maxIterations = 200;  // most sweeps, over every refinement pass
+    int refinePasses = 4;     // re-refinements of the links after the first solve
+    bool clustering = false;  // a cluster hierarchy above the polygons (else links start n²)
+    bool contactCuts = false; // roots cut along the lines where polygons touch (rootOutlines)
+    double cutCell = 0.125;   // the cells of a polygon so cut, a fraction of the scene's diagonal
+    std::uint64_t seed = 1;   // of the visibility rays' jitter
 };
 
 // A node of a polygon's tree, or (clustering) of the cluster hierarchy above them.
@@ -134,7 +141,11 @@ class HierarchicalSolver {
     struct Candidate {
         int receiver, source;
     };
-    void buildRoots();
+    struct RootOutline {
+        std::vector<point3> vertices;
+        bool cutPiece = false; // a piece the contact cuts made (it has a corner on a contact line)
+    };
+    std::vector<std::vector<RootOutline>> rootOutlines(const ScenePolygons& flat) const;
     void buildClusters();
     bool split(int node); // makes the children (once); false when it cannot be split
     int decide(int receiver, int source, const HierarchicalLink& link) const; // node to split
