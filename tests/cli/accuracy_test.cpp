@@ -22,6 +22,11 @@
 // same goals of 2% per surface and 5% RMSE (measured: worst surface 0.93%, RMSE 2.75%). Without
 // the contact cuts, its floor leaves straddle the blocks' outlines and the short block is 2.2%
 // bright at 2e-4 (docs/BENCHMARKS.md, "Hierarchical radiosity").
+//
+// The hierarchy against the progressive solver, two methods that share no form factor (links of
+// Lambert's formula and rays against hemicubes) but the scene, the contact cuts and the final
+// gather: at epsilon 5e-5 and --quality high, every surface's camera-seen mean within 1% of the
+// other's (measured: 0.67%, left wall).
 #include "support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -92,4 +97,23 @@ TEST(CliAccuracy, QualityHighMatchesThePathTracerWithinOnePercent) {
 
 TEST(CliAccuracy, HierarchicalDefaultsMatchThePathTracer) {
     expectWithin(compare("cornell", " --method hierarchical", "hierarchical"), 0.02, 0.05);
+}
+
+TEST(CliAccuracy, HierarchicalAgreesWithTheProgressiveSolverWithinOnePercent) {
+    for (const char* solve : {" --quality high", " --method hierarchical --epsilon 5e-5"}) {
+        const std::string name = solve[3] == 'q' ? "agree_progressive" : "agree_hierarchical";
+        auto s = runCommand(exe + " solve cornell" + size + solve + " --quiet --hdr " + out + name +
+                            ".pfm");
+        ASSERT_EQ(s.status, 0) << s.err;
+    }
+    auto c = runCommand(exe + " compare cornell " + out + "agree_hierarchical.pfm " + out +
+                        "agree_progressive.pfm --json");
+    ASSERT_EQ(c.status, 0) << c.err;
+    const auto j = nlohmann::json::parse(c.out);
+    ASSERT_GE(j["surfaces"].size(), 8u);
+    for (auto& surface : j["surfaces"])
+        for (auto& e : surface["error"])
+            if (!e.is_null()) {
+                EXPECT_LE(std::fabs(e.get<double>()), 0.01) << surface["name"] << ": " << e;
+            }
 }
