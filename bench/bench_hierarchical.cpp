@@ -7,6 +7,7 @@
 //     hemicube R = 128, to 1% unshot), its max_err likewise;
 //   rays: occluded() queries per second, random segments between points of the box's
 //     polygons, one thread and all threads (parallelFor);
+//   formFactorOracle: links and leaves at a fixed form-factor epsilon, four smallest areas;
 //   large: a large scene with clustering at three epsilons (the leaves grow about 4 times a
 //     step): links, leaves, links_per_leaf (about constant if the links grow linearly).
 #include "core/base/parallel_for.h"
@@ -172,6 +173,29 @@ void large(benchmark::State& state) {
     }
 }
 
+// Hanrahan et al.'s experiment: the form-factor oracle at a fixed epsilon (0.05) on the Cornell
+// box, the smallest area (argument, in millionths of the scene's area) falling 4 times a step;
+// the leaves follow the smallest area and links_per_leaf stays about constant (linear growth).
+// The power oracle's links per leaf, by contrast, grow as its epsilon falls (the `hierarchical`
+// rows above).
+void formFactorOracle(benchmark::State& state) {
+    const Scene scene = cornellBox();
+    HierarchicalOptions o;
+    o.oracle = HierarchicalOracle::formFactor;
+    o.epsilon = 0.05;
+    o.minArea = double(state.range(0)) * 1e-6;
+    for (auto _ : state) {
+        const double t0 = now();
+        HierarchicalSolver solver(scene, o);
+        solver.solve();
+        const auto& st = solver.stats();
+        state.counters["solve_s"] = now() - t0;
+        state.counters["links"] = double(st.links);
+        state.counters["leaves"] = double(st.leaves);
+        state.counters["links_per_leaf"] = double(st.links) / double(st.leaves);
+    }
+}
+
 } // namespace
 
 BENCHMARK(progressive)->Iterations(1)->Unit(benchmark::kSecond);
@@ -184,5 +208,12 @@ BENCHMARK(hierarchical)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 BENCHMARK(rays)->Arg(1)->Arg(0)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(formFactorOracle)
+    ->Arg(1600)
+    ->Arg(400)
+    ->Arg(100)
+    ->Arg(25)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 BENCHMARK(large)->Arg(40)->Arg(10)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_MAIN();

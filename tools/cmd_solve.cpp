@@ -62,6 +62,7 @@ struct SolveArgs {
     std::string shading = "gouraud";
     std::string exposure;
     std::string epsilon, minArea, clustering = "off"; // --method hierarchical
+    std::string oracle = "power";                     // --method hierarchical
     bool quiet = false;
 };
 
@@ -562,12 +563,18 @@ void runSolve(const SolveArgs& args) {
 // --method hierarchical: its own options, checked.
 HierarchicalOptions checkHierarchical(const SolveArgs& args) {
     HierarchicalOptions ho;
-    // Finer than the library's 2e-4: with the contact cuts and the final gather, every surface of
-    // the Cornell box within 1% of the path tracer in about 0.35 s (docs/BENCHMARKS.md)
-    ho.epsilon = 1e-4;
+    if (args.oracle == "form-factor")
+        ho.oracle = HierarchicalOracle::formFactor;
+    else if (args.oracle != "power")
+        throw InputError("--oracle: expected power or form-factor, got '" + args.oracle + "'");
+    // Power: finer than the library's 2e-4; with the contact cuts and the final gather, every
+    // surface of the Cornell box within 1% of the path tracer in about 0.3 s (docs/BENCHMARKS.md)
+    ho.epsilon = ho.oracle == HierarchicalOracle::formFactor ? 0.05 : 1e-4;
     if (!args.epsilon.empty())
-        ho.epsilon =
-            fractionOption(args.epsilon, "--epsilon", "a fraction of the emitted power in (0, 1)");
+        ho.epsilon = fractionOption(args.epsilon, "--epsilon",
+                                    ho.oracle == HierarchicalOracle::formFactor
+                                        ? "a form factor in (0, 1)"
+                                        : "a fraction of the emitted power in (0, 1)");
     if (!args.minArea.empty())
         ho.minArea =
             fractionOption(args.minArea, "--min-area", "a fraction of the scene's area in (0, 1)");
@@ -596,6 +603,7 @@ nlohmann::json hierarchicalStats(const HierarchicalSolver& solver, const Hierarc
     j["scene"] = scene.name;
     j["method"] = "hierarchical";
     j["epsilon"] = ho.epsilon;
+    j["oracle"] = ho.oracle == HierarchicalOracle::formFactor ? "form-factor" : "power";
     j["min_area"] = ho.minArea;
     j["clustering"] = ho.clustering;
     j["contact_cuts"] = ho.contactCuts;
@@ -691,6 +699,10 @@ void addSolveCommand(CLI::App& app) {
     cmd->add_option("--epsilon", a->epsilon,
                     "hierarchical: refine links carrying more than this fraction of the emitted "
                     "power (default 1e-4)");
+    cmd->add_option(
+        "--oracle", a->oracle,
+        "hierarchical: power (default: refine on the power a link carries) or "
+        "form-factor (on its form factor; --epsilon is then a form factor, default 0.05)");
     cmd->add_option(
         "--min-area", a->minArea,
         "hierarchical: smallest element, a fraction of the scene's area (default 2e-5)");

@@ -61,9 +61,14 @@ TEST(CliHierarchical, BadOptionsGetOneClearMessage) {
         const char* names;
     };
     const Case cases[] = {
-        {"--epsilon 0", "--epsilon"},           {"--epsilon 2", "--epsilon"},
-        {"--epsilon x", "--epsilon"},           {"--min-area -1", "--min-area"},
-        {"--clustering maybe", "--clustering"}, {"--tolerance 0", "--tolerance"},
+        {"--epsilon 0", "--epsilon"},
+        {"--epsilon 2", "--epsilon"},
+        {"--epsilon x", "--epsilon"},
+        {"--min-area -1", "--min-area"},
+        {"--clustering maybe", "--clustering"},
+        {"--tolerance 0", "--tolerance"},
+        {"--oracle bf", "--oracle"},
+        {"--contact-cuts maybe", "--contact-cuts"},
     };
     for (auto& c : cases) {
         auto r = runCommand(exe + " solve cornell --quiet --method hierarchical " + c.args);
@@ -71,4 +76,17 @@ TEST(CliHierarchical, BadOptionsGetOneClearMessage) {
         EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << ": " << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
     }
+}
+
+TEST(CliHierarchical, FormFactorOracleIsNamedInTheStats) {
+    // --oracle form-factor: epsilon is then a form factor (default 0.05), and the stats say so
+    auto r = runCommand(exe +
+                        " solve cornell --quiet --method hierarchical --oracle form-factor "
+                        "--final-gather 0 --size 32x32 --stats " +
+                        out + "ff.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(slurp(out + "ff.json"));
+    EXPECT_EQ(j["oracle"], "form-factor");
+    EXPECT_DOUBLE_EQ(j["epsilon"].get<double>(), 0.05);
+    EXPECT_TRUE(j["converged"].get<bool>());
 }

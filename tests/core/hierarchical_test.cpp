@@ -377,3 +377,34 @@ TEST(Hierarchical, ContactCutsLeaveNoLeafUnderTheBlocks) {
         EXPECT_LT(glm::length(on - mesh.vertices[size_t(h.vertex)]), 1e-6);
     }
 }
+
+TEST(Hierarchical, FormFactorOracleLinksGrowLinearlyWithTheLeaves) {
+    // Hanrahan et al.'s claim, in the regime where they made it: the form-factor oracle at a
+    // fixed epsilon, the smallest area falling 4 times a step. Pairs of nodes that touch (the
+    // cube's edges) are split down to the smallest area, far pairs stay coarse, and each new
+    // leaf adds a bounded number of links: links ~ leaves^p with p about 1. Measured on the
+    // closed cube at epsilon 0.05: 1 248 -> 7 584 leaves, 15.4 -> 11.0 links a leaf, p = 0.81.
+    // Asserted: p within [0.7, 1.1], where the power oracle's p is 1.46 (the test above).
+    const Scene scene = emittingFloorCube();
+    std::vector<double> leaves, links;
+    for (double minArea : {1.6e-3, 4e-4, 1e-4}) {
+        HierarchicalOptions o;
+        o.oracle = HierarchicalOracle::formFactor;
+        o.epsilon = 0.05;
+        o.minArea = minArea;
+        o.tolerance = 1e-4;
+        HierarchicalSolver solver(scene, o);
+        solver.solve();
+        EXPECT_TRUE(solver.converged());
+        leaves.push_back(double(solver.stats().leaves));
+        links.push_back(double(solver.stats().links));
+        std::printf("cube, form factor 0.05, min area %.1e: %zu leaves, %zu links (%.1f a leaf)\n",
+                    minArea, solver.stats().leaves, solver.stats().links,
+                    links.back() / leaves.back());
+    }
+    EXPECT_GT(leaves[2], 4 * leaves[0]);
+    const double p = std::log(links[2] / links[0]) / std::log(leaves[2] / leaves[0]);
+    std::printf("links ~ leaves^%.2f\n", p);
+    EXPECT_GT(p, 0.7);
+    EXPECT_LT(p, 1.1);
+}

@@ -466,10 +466,19 @@ int HierarchicalSolver::decide(int receiver, int source, const HierarchicalLink&
         const double d = glm::length(r.centre - s.centre);
         if (receiver == source || d <= r.radius + s.radius) return bigger(r.cluster(), s.cluster());
     }
-    const double power = linkPower(receiver, source, link);
-    if (power <= threshold_) return -1;
     const bool rOk = r.cluster() || r.childCount > 0 || r.poly.area > minArea_;
     const bool sOk = s.cluster() || s.childCount > 0 || s.poly.area > minArea_;
+    if (options_.oracle == HierarchicalOracle::formFactor) {
+        // The largest F over the receiver's points, and the reverse factor by reciprocity: the
+        // end the other sees too large is split (the source when F_rs is the larger)
+        const double Frs = double(link.F) + double(link.spread);
+        const double Fsr = Frs * r.poly.area / std::max(s.poly.area, 1e-300);
+        if (std::max(Frs, Fsr) <= options_.epsilon) return -1;
+        if (Frs >= Fsr) return sOk ? source : rOk ? receiver : -1;
+        return rOk ? receiver : sOk ? source : -1;
+    }
+    const double power = linkPower(receiver, source, link);
+    if (power <= threshold_) return -1;
     return bigger(rOk, sOk);
 }
 

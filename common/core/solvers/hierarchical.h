@@ -53,8 +53,21 @@ namespace rad {
 class RayCaster;
 struct ScenePolygons;
 
+// What decides that a link is too coarse.
+//  - power (BF refinement, the default): its power rho·B·F·A, with the error terms of linkPower,
+//    above epsilon x the emitted power. The leaves go where the light varies; the links grow
+//    faster than the leaves as epsilon falls (each far pair of nodes shrinks on both ends).
+//  - formFactor (Hanrahan et al.'s first oracle): either form factor, F_rs or F_sr = F_rs A_r /
+//    A_s, above epsilon (a form factor). It ignores the light; with epsilon fixed the leaves are
+//    set by minArea (every pair that touches is split down to it) and the links grow linearly
+//    with them.
+enum class HierarchicalOracle { power, formFactor };
+
 struct HierarchicalOptions {
-    double epsilon = 2e-4;    // refine a link whose power rho·B·F·A exceeds this x emitted power
+    HierarchicalOracle oracle = HierarchicalOracle::power;
+    // power: refine a link whose power rho·B·F·A exceeds this x the emitted power;
+    // formFactor: a link whose form factor (either way) exceeds this
+    double epsilon = 2e-4;
     double minArea = 2e-5;    // nodes are not split below this fraction of the scene's total area
     int visibilityRays = 4;   // rays per link for its visibility fraction (jittered)
     double tolerance = 1e-4;  // relative change of the leaves' radiosity to stop sweeping at
