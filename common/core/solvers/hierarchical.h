@@ -159,11 +159,14 @@ class HierarchicalSolver {
         bool cutPiece = false; // a piece the contact cuts made (it has a corner on a contact line)
     };
     std::vector<std::vector<RootOutline>> rootOutlines(const ScenePolygons& flat) const;
+    void findPlanes(const ScenePolygons& flat);
+    void makeRoots(const ScenePolygons& flat);
     void buildClusters();
     bool split(int node); // makes the children (once); false when it cannot be split
     int decide(int receiver, int source, const HierarchicalLink& link) const; // node to split
     void refineCandidates(std::vector<Candidate> candidates);
     void estimate(const Candidate& c, HierarchicalLink& out) const;
+    float visibility(const Candidate& c) const;
     double linkPower(int receiver, int source, const HierarchicalLink& link) const;
     Radiosity pushPull(int node, const Rgb& down, double& change, double& total);
     void pullClusters();
