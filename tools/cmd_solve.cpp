@@ -4,6 +4,7 @@
 // B/pi, a PLY mesh, a JSON summary.
 #include "command_support.h"
 #include "commands.h"
+#include "solve_shared.h"
 
 #include "core/base/error.h"
 #include "core/base/stopwatch.h"
@@ -33,81 +34,12 @@
 #include <memory>
 #include <optional>
 
-namespace rad {
+namespace rad::solve {
 
 namespace {
 
 // --quality high: elements of 1/60 of the scene's diagonal
 constexpr double highElementDivisor = 60;
-
-// The options as typed; checked and converted by check().
-struct SolveArgs {
-    std::string scene;
-    std::string method = "progressive";
-    std::string order = "largest";
-    std::string hemicube; // empty: 64 with the final gather, 128 without
-    std::string quality = "normal";
-    std::string finalGather = "2";
-    std::string contactCuts = "on";
-    std::string patchSize, elementSize; // empty: chosen from the scene's size
-    std::string adaptive;               // empty: no adaptive subdivision
-    std::string adaptivePasses = "2";
-    std::string minElementSize;
-    std::string tolerance, maxIterations;
-    std::string matrixMemory = "1024";
-    std::string samples = "1";
-    std::string image, hdr, stats, exportPly;
-    std::string size = "512x512";
-    ViewArgs view;
-    std::string shading = "gouraud";
-    std::string exposure;
-    std::string epsilon, minArea, clustering = "off"; // --method hierarchical
-    std::string oracle = "power";                     // --method hierarchical
-    bool quiet = false;
-};
-
-// The progress line on stderr: phase, done/total, residual or unshot fraction, elapsed time.
-class ProgressLine {
-  public:
-    ProgressLine(bool quiet, const Stopwatch& clock) : quiet_(quiet), clock_(clock) {}
-    void operator()(const SolverProgress& p) {
-        if (quiet_) return;
-        const double now = clock_.seconds();
-        const bool last = p.total > 0 && p.done >= p.total;
-        if (!last && now - lastPrint_ < 0.2 && phase_ == p.phase) return;
-        lastPrint_ = now;
-        if (phase_ != p.phase && !phase_.empty()) std::fputc('\n', stderr);
-        phase_ = p.phase;
-        const std::string phase = p.phase;
-        const char* what = phase == "progressive" || phase == "regather" ? "unshot" : "residual";
-        if (phase == "matrix")
-            std::fprintf(stderr, "\r%-12s %zu/%zu rows  %.1f s   ", p.phase, p.done, p.total, now);
-        else
-            std::fprintf(stderr, "\r%-12s %zu/%zu  %s %.3g  %.1f s   ", p.phase, p.done, p.total,
-                         what, p.measure, now);
-        std::fflush(stderr);
-    }
-    void note(const std::string& text) {
-        if (quiet_) return;
-        end();
-        std::fprintf(stderr, "%s\n", text.c_str());
-    }
-    // A problem: printed even when quiet (quiet silences progress, not problems).
-    void warn(const std::string& text) {
-        end();
-        std::fprintf(stderr, "radiosity: warning: %s\n", text.c_str());
-    }
-    void end() {
-        if (!quiet_ && !phase_.empty()) std::fputc('\n', stderr);
-        phase_.clear();
-    }
-
-  private:
-    bool quiet_;
-    const Stopwatch& clock_;
-    std::string phase_;
-    double lastPrint_ = -1;
-};
 
 double nonNegative(const std::string& text, const std::string& option) {
     double x = parseNumber(text, option);
@@ -117,17 +49,6 @@ double nonNegative(const std::string& text, const std::string& option) {
 }
 
 constexpr double maxMatrixMiB = 1099511627776.0; // 2^40 MiB: 2^60 bytes fit in 64 bits
-
-// What the run will do, checked.
-struct SolvePlan {
-    PipelineOptions solve;
-    HemicubeSettings hemicube;
-    ImageSize size{512, 512};
-    Camera camera;
-    Shading shading = Shading::gouraud;
-    std::optional<double> exposure;
-    std::optional<FinalGatherOptions> gather; // radiosity gathered at the display vertices
-};
 
 // The method and the progressive shooting order.
 void checkMethod(const SolveArgs& a, PipelineOptions& p) {
@@ -230,6 +151,8 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
     return p;
 }
 
+} // namespace
+
 // The image: its size, the camera, the shading and the exposure.
 void checkView(const SolveArgs& a, const Scene& scene, SolvePlan& p) {
     p.size = parseImageSize(a.size, "--size", maxHeadlessSize());
@@ -242,6 +165,8 @@ void checkView(const SolveArgs& a, const Scene& scene, SolvePlan& p) {
         throw InputError("--shading: expected flat or gouraud, got '" + a.shading + "'");
     p.exposure = exposureOption(a.exposure);
 }
+
+namespace {
 
 SolvePlan check(const SolveArgs& a, const Scene& scene) {
     SolvePlan p;
@@ -270,11 +195,7 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
     return p;
 }
 
-// Every output checked before the work, as one set: all written, or none
-struct Outputs {
-    OutputSet set;
-    std::optional<size_t> image, hdr, stats, ply;
-};
+} // namespace
 
 void checkOutputs(const SolveArgs& args, Outputs& out) {
     auto add = [&](const char* option, const std::string& path, std::optional<size_t>& slot) {
@@ -285,6 +206,8 @@ void checkOutputs(const SolveArgs& args, Outputs& out) {
     add("--stats", args.stats, out.stats);
     add("--export", args.exportPly, out.ply);
 }
+
+namespace {
 
 nlohmann::json rgbJson(const Rgb& c) {
     return {c.r, c.g, c.b};
@@ -325,12 +248,6 @@ nlohmann::json solutionSummary(const Solver& solver, const SolvePlan& plan, cons
         progressive ? plan.solve.progressive.stopFraction : plan.solve.iterative.tolerance;
     return out;
 }
-
-// What the camera sees of each surface: its pixels and their mean radiance (for a path tracer).
-struct CameraSurfaces {
-    std::vector<long> pixels;
-    std::vector<Rgb> meanRadiance;
-};
 
 // An id image: each element drawn flat in (its surface + 1), read back as floats; the radiance
 // image's pixels summed per id.
@@ -376,6 +293,8 @@ CameraSurfaces writeImages(Outputs& out, const SolvePlan& plan, const Scene& sce
     return cameraSurfaces(renderer, display, plan, radiance, scene.surfaces.size());
 }
 
+} // namespace
+
 // The end of both JSON summaries: the exposure, the units, the energy balance and each
 // surface's means (and what the camera saw of it, when an image was drawn).
 void addSolutionTail(nlohmann::json& j, const Scene& scene, const Mesh& mesh,
@@ -395,6 +314,8 @@ void addSolutionTail(nlohmann::json& j, const Scene& scene, const Mesh& mesh,
             j["surfaces"][k]["camera_mean_radiance"] = rgbJson(seen->meanRadiance[k]);
         }
 }
+
+namespace {
 
 // The JSON summary: the run's settings, the solution, the energy balance, per surface means.
 void writeStats(Outputs& out, const SolveArgs& args, const SolvePlan& plan, const Scene& scene,
@@ -462,6 +383,8 @@ void announce(ProgressLine& progress, const SolvePlan& plan, const Scene& scene,
         progress.warn("the scene emits no light: every radiosity is 0");
 }
 
+} // namespace
+
 // The display of a solution: the images and the PLY asked for, staged; returns what the camera
 // saw of each surface when an image was drawn.
 std::optional<CameraSurfaces> stageDisplay(Outputs& out, const SolvePlan& plan, const Scene& scene,
@@ -477,6 +400,8 @@ std::optional<CameraSurfaces> stageDisplay(Outputs& out, const SolvePlan& plan, 
                       plyText(display.mesh, display.vertexValues(vertexB, mesh), exposure));
     return seen;
 }
+
+namespace {
 
 // The display of the solution and every file asked for, staged, then written together.
 void writeOutputs(Outputs& out, const SolveArgs& args, const SolvePlan& plan, const Scene& scene,
@@ -501,6 +426,8 @@ void writeOutputs(Outputs& out, const SolveArgs& args, const SolvePlan& plan, co
     out.set.commit();
 }
 
+} // namespace
+
 // The context the hemicube and the display draw in, made before the rows and given back after
 // the images; the image's size checked against what it allocates, before the solve.
 std::unique_ptr<HeadlessContext> drawingContext(const SolvePlan& plan) {
@@ -511,7 +438,7 @@ std::unique_ptr<HeadlessContext> drawingContext(const SolvePlan& plan) {
     return context;
 }
 
-void runHierarchical(const SolveArgs& args);
+namespace {
 
 void runSolve(const SolveArgs& args) {
     if (args.method == "hierarchical") return runHierarchical(args);
@@ -560,134 +487,13 @@ void runSolve(const SolveArgs& args) {
     }
 }
 
-// --method hierarchical: its own options, checked.
-HierarchicalOptions checkHierarchical(const SolveArgs& args) {
-    HierarchicalOptions ho;
-    if (args.oracle == "form-factor")
-        ho.oracle = HierarchicalOracle::formFactor;
-    else if (args.oracle != "power")
-        throw InputError("--oracle: expected power or form-factor, got '" + args.oracle + "'");
-    // Power: finer than the library's 2e-4; with the contact cuts and the final gather, every
-    // surface of the Cornell box within 1% of the path tracer in about 0.3 s (docs/BENCHMARKS.md)
-    ho.epsilon = ho.oracle == HierarchicalOracle::formFactor ? 0.05 : 1e-4;
-    if (!args.epsilon.empty())
-        ho.epsilon = fractionOption(args.epsilon, "--epsilon",
-                                    ho.oracle == HierarchicalOracle::formFactor
-                                        ? "a form factor in (0, 1)"
-                                        : "a fraction of the emitted power in (0, 1)");
-    if (!args.minArea.empty())
-        ho.minArea =
-            fractionOption(args.minArea, "--min-area", "a fraction of the scene's area in (0, 1)");
-    if (args.clustering == "on")
-        ho.clustering = true;
-    else if (args.clustering != "off")
-        throw InputError("--clustering: expected on or off, got '" + args.clustering + "'");
-    if (!args.tolerance.empty())
-        ho.tolerance = fractionOption(args.tolerance, "--tolerance",
-                                      "a fraction in (0, 1) (relative change of a sweep)");
-    if (!args.maxIterations.empty())
-        ho.maxIterations = int(parseInteger(args.maxIterations, "--max-iterations", 1, 100000000));
-    if (args.contactCuts != "on" && args.contactCuts != "off")
-        throw InputError("--contact-cuts: expected on or off, got '" + args.contactCuts + "'");
-    ho.contactCuts = args.contactCuts == "on";
-    return ho;
-}
-
-// The JSON summary of a hierarchical solve: its settings, its links and sweeps, the solution.
-nlohmann::json hierarchicalStats(const HierarchicalSolver& solver, const HierarchicalOptions& ho,
-                                 const Scene& scene, const Mesh& mesh,
-                                 const std::vector<Radiosity>& B, const nlohmann::json& seconds,
-                                 double exposure, const std::optional<CameraSurfaces>& seen) {
-    const HierarchicalStats& st = solver.stats();
-    nlohmann::json j;
-    j["scene"] = scene.name;
-    j["method"] = "hierarchical";
-    j["epsilon"] = ho.epsilon;
-    j["oracle"] = ho.oracle == HierarchicalOracle::formFactor ? "form-factor" : "power";
-    j["min_area"] = ho.minArea;
-    j["clustering"] = ho.clustering;
-    j["contact_cuts"] = ho.contactCuts;
-    j["elements"] = mesh.elements.size();
-    j["leaves"] = st.leaves;
-    j["nodes"] = st.nodes;
-    j["links"] = st.links;
-    j["initial_links"] = st.initialLinks;
-    j["cluster_links"] = st.clusterLinks;
-    j["t_vertices"] = mesh.hanging.size();
-    j["iterations"] = st.iterations;
-    j["refinements"] = st.refinements;
-    j["residual"] = st.residual;
-    j["converged"] = solver.converged();
-    j["tolerance"] = ho.tolerance;
-    j["history"] = st.history;
-    j["ray_kernel"] = RayCaster::kernelName();
-    j["seconds"] = seconds;
-    addSolutionTail(j, scene, mesh, B, solver.energy(), exposure, seen);
-    return j;
-}
-
-// --method hierarchical (core/solvers/hierarchical.h): no mesh up front and no hemicube; the
-// leaves of the trees are the elements written out, through the same display and files.
-void runHierarchical(const SolveArgs& args) {
-    Stopwatch clock;
-    ProgressLine progress(args.quiet, clock);
-    Scene scene = loadSceneArgument(args.scene);
-    scene.validate();
-    const HierarchicalOptions ho = checkHierarchical(args);
-    std::optional<FinalGatherOptions> gather;
-    if (const long passes = parseInteger(args.finalGather, "--final-gather", 0, 16); passes > 0) {
-        gather = FinalGatherOptions{};
-        gather->passes = int(passes);
-    }
-    SolvePlan plan;
-    checkView(args, scene, plan);
-    Outputs out;
-    checkOutputs(args, out);
-    const auto context = drawingContext(plan);
-
-    progress.note("radiosity solve: " + scene.name + ", " + std::to_string(scene.polygonCount()) +
-                  " polygons, hierarchical, epsilon " + shortNumber(ho.epsilon) + ", clustering " +
-                  args.clustering);
-    if (luminance(scene.emittedPower()) <= 0)
-        progress.warn("the scene emits no light: every radiosity is 0");
-    HierarchicalSolver solver(scene, ho);
-    solver.solve([&](const SolverProgress& p) { progress(p); });
-    progress.end();
-    const HierarchicalStats& st = solver.stats();
-    const Mesh mesh = solver.leafMesh();
-    const std::vector<Radiosity> B = solver.leafRadiosity();
-    const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
-    const double t0 = clock.seconds();
-    // The final gather at the leaves' vertices, as after the other methods (default 2 passes)
-    FinalGatherStats gathered;
-    const std::vector<Radiosity> vertexB =
-        gather ? gatherAtVertices(scene, mesh, B, *gather, &gathered) : vertexRadiosity(mesh, B);
-    const std::optional<CameraSurfaces> seen =
-        stageDisplay(out, plan, scene, mesh, B, vertexB, exposure);
-    if (out.stats) {
-        nlohmann::json seconds = {{"links", st.refineSeconds},
-                                  {"solve", st.refineSeconds + st.solveSeconds},
-                                  {"sweeps", st.solveSeconds},
-                                  {"output", clock.seconds() - t0},
-                                  {"total", clock.seconds()}};
-        if (gather) seconds["final_gather"] = gathered.seconds;
-        out.set.stage(
-            *out.stats,
-            hierarchicalStats(solver, ho, scene, mesh, B, seconds, exposure, seen).dump(2) + "\n");
-    }
-    out.set.commit();
-    if (!solver.converged())
-        progress.warn("not converged: stopped after --max-iterations " +
-                      std::to_string(st.iterations) + " before reaching --tolerance");
-    if (!args.quiet)
-        std::fprintf(stderr,
-                     "done in %.3f s: %zu links, %zu leaves, %d iterations (links %.3f s, sweeps "
-                     "%.3f s)\n",
-                     clock.seconds(), st.links, st.leaves, st.iterations, st.refineSeconds,
-                     st.solveSeconds);
-}
-
 } // namespace
+
+} // namespace rad::solve
+
+namespace rad {
+
+using namespace solve;
 
 void addSolveCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand(
