@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 using namespace rad;
 
@@ -171,9 +172,10 @@ TEST(Hierarchical, ClusteringStartsFromOneLinkAndKeepsFewer) {
     // The factory: hundreds of polygons. Without clusters the first candidates are every pair
     // of polygons (n²); with them, one link from the root cluster to itself, opened only where
     // the isotropic bound of its power exceeds epsilon. Cluster links replace whole blocks of
-    // polygon pairs, so the final count is lower. The isotropic estimate (cosines taken as 1/2)
-    // is not exact: the surfaces' area means agree with the unclustered solve within 15%
-    // (measured on factory:4: 5% area-weighted, 8% at most).
+    // polygon pairs, so the final count is lower. The estimate from the clusters' centres and
+    // projected areas is not exact: the surfaces' area means agree with the unclustered solve
+    // within 5%, area-weighted (measured: 1.8%; 5% with isotropic clusters, whose cosine was
+    // taken as 1/2, and before a cluster cut by a polygon's plane was opened).
     const Scene scene = loadSceneArgument("factory:1");
     HierarchicalOptions o;
     HierarchicalSolver flat(scene, o);
@@ -192,7 +194,7 @@ TEST(Hierarchical, ClusteringStartsFromOneLinkAndKeepsFewer) {
     std::printf("factory:1: links %zu flat, %zu clustered (%zu cluster links); mean diff %.3f\n",
                 flat.stats().links, clustered.stats().links, clustered.stats().clusterLinks,
                 diff / area);
-    EXPECT_LT(diff / area, 0.15);
+    EXPECT_LT(diff / area, 0.05);
 }
 
 namespace {
@@ -407,4 +409,36 @@ TEST(Hierarchical, FormFactorOracleLinksGrowLinearlyWithTheLeaves) {
     std::printf("links ~ leaves^%.2f\n", p);
     EXPECT_GT(p, 0.7);
     EXPECT_LT(p, 1.1);
+}
+
+TEST(Hierarchical, ClusteredCornellBoxKeepsTheFaceThatLooksAway) {
+    // With clusters, the short block's front face (it looks out of the open box) gathers from
+    // the floor in front of it. A cluster of floor pieces whose centre lies behind that face's
+    // plane gave a zero factor from the centres, and the link was dropped: the face lost two
+    // thirds of its light (B 0.0067 against 0.0204 unclustered, green band). A cluster whose
+    // sphere a polygon's plane crosses is now opened. Asserted: every face of the blocks within
+    // 5% of the unclustered solve (measured: 1.5% at most).
+    const Scene scene = cornellBox();
+    std::vector<std::map<int, double>> means(2);
+    for (int clustered : {0, 1}) {
+        HierarchicalOptions o;
+        o.epsilon = 1e-4;
+        o.contactCuts = true;
+        o.clustering = clustered == 1;
+        HierarchicalSolver solver(scene, o);
+        solver.solve();
+        std::map<int, double> area;
+        for (int i : solver.leafNodes()) {
+            const HierarchicalNode& n = solver.nodes()[size_t(i)];
+            if (scene.surfaces[size_t(n.surface)].name.find("block") == std::string::npos) continue;
+            means[size_t(clustered)][n.polygon] += n.poly.area * n.B.g;
+            area[n.polygon] += n.poly.area;
+        }
+        for (auto& [p, m] : means[size_t(clustered)]) m /= area[p];
+    }
+    ASSERT_EQ(means[0].size(), 10u); // the five faces of each block
+    for (auto& [p, flat] : means[0]) {
+        std::printf("block face %d: %.4f unclustered, %.4f clustered\n", p, flat, means[1][p]);
+        EXPECT_NEAR(means[1][p], flat, 0.05 * flat) << "polygon " << p;
+    }
 }

@@ -30,6 +30,13 @@ Polygon makePolygon(std::vector<point3> vertices) {
     return p;
 }
 
+// The area of node n turned toward side k (+x, -x, +y, -y, +z, -z): HierarchicalNode::facing.
+double facingArea(const HierarchicalNode& n, size_t k) {
+    if (n.cluster()) return n.facing[k];
+    const double c = n.poly.normal[int(k / 2)];
+    return (k % 2 == 0 ? std::max(0.0, c) : std::max(0.0, -c)) * n.poly.area;
+}
+
 void setSphere(HierarchicalNode& n) {
     Bounds b;
     for (auto& v : n.poly.vertices) b.add(v);
@@ -201,6 +208,7 @@ void HierarchicalSolver::buildClusters() {
                           std::max(n.poly.area, 1e-300);
         n.exposed =
             (l.poly.area * l.exposed + r.poly.area * r.exposed) / std::max(n.poly.area, 1e-300);
+        for (size_t k = 0; k < 6; ++k) n.facing[k] = facingArea(l, k) + facingArea(r, k);
         // The sphere around both children's spheres
         const double d = glm::length(r.centre - l.centre);
         if (d + r.radius <= l.radius) {

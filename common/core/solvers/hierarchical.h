@@ -30,10 +30,13 @@
 // Clustering (Smits, Arvo and Greenberg 1994): with options.clustering the trees of the polygons
 // hang under a hierarchy of clusters (a bounding-volume hierarchy of their bounds). The first
 // link is one, from the root cluster to itself; a link with a cluster at an end is estimated as
-// an isotropic exchange, A_source cos_r cos_s / (pi d²) with a cluster's cosine taken as 1/2,
-// times the visibility of a few rays, and is refined (the cluster opened) while the two are too
-// close (their bounding spheres overlap) or its power exceeds epsilon. What a cluster gathers is
-// pushed to every polygon under it, each reflecting it with its own rho.
+// an oriented exchange, A_source cos_r cos_s / (pi d²) with a cluster's cosine the mean of its
+// polygons' cosines toward the other end (its projected area over its area, from the areas its
+// polygons turn to each side of the three axes), times the visibility of a few rays between
+// points of its polygons (each ray weighted by those polygons' own cosines), and is refined (the
+// cluster opened) while the two are too close (their bounding spheres overlap) or its power
+// exceeds epsilon. What a cluster gathers is pushed to every polygon under it alike (per m²),
+// each reflecting it with its own rho.
 #pragma once
 
 #include "core/geometry/math.h"
@@ -98,6 +101,10 @@ struct HierarchicalNode {
     // a cupboard touching it, sends and receives nothing there (polygons: the mean over its
     // leaves of a ray test at 16 points; clusters: 1)
     double exposed = 1;
+    // Clusters: the area of their polygons turned toward +x, -x, +y, -y, +z, -z (a polygon counts
+    // |n_i| of its area on the side of the sign of n_i), for the projected area toward any
+    // direction (projectedArea)
+    std::array<double, 6> facing{0, 0, 0, 0, 0, 0};
     bool cluster() const { return surface < 0; }
 };
 
@@ -170,7 +177,7 @@ class HierarchicalSolver {
     double linkPower(int receiver, int source, const HierarchicalLink& link) const;
     Radiosity pushPull(int node, const Rgb& down, double& change, double& total);
     void pullClusters();
-    point3 randomPoint(int node, std::uint64_t& state) const;
+    point3 randomPoint(int node, std::uint64_t& state, vec3& normal) const;
     double exposedFraction(const Polygon& poly, int polygon) const;
     void settleExposure(); // the fractions of new nodes, and their ancestors' area means
     Rgb rhoOf(int node) const;

@@ -86,15 +86,27 @@ double polygonFactor(const Polygon& r, const Polygon& s, HierarchicalLink& out) 
     return F;
 }
 
-// With a cluster at either end: the isotropic estimate A_source cos_r cos_s / (pi d²), a
-// cluster's cosine taken as its mean over directions, 1/2.
+// The area of a node projected toward the unit direction u (its polygons' A max(0, n.u) summed;
+// for a cluster from its six facing areas: exact when its polygons' normals lie along the
+// axes, an upper bound otherwise).
+double projectedArea(const HierarchicalNode& n, const vec3& u) {
+    if (!n.cluster()) return n.poly.area * std::max(0.0, glm::dot(n.poly.normal, u));
+    double a = 0;
+    for (int i = 0; i < 3; ++i)
+        a += u[i] > 0 ? u[i] * n.facing[size_t(2 * i)] : -u[i] * n.facing[size_t(2 * i + 1)];
+    return a;
+}
+
+// With a cluster at either end: A_source cos_r cos_s / (pi d²) between the centres, a cluster's
+// cosine being the mean over its area of its polygons' cosines toward the other end (its
+// projected area over its area): an oriented cluster, not an isotropic one.
 double clusterFactor(const HierarchicalNode& r, const HierarchicalNode& s) {
     const vec3 d = s.poly.centroid - r.poly.centroid;
     const double d2 = glm::dot(d, d);
     if (!(d2 > 0)) return 0;
     const vec3 u = d / std::sqrt(d2);
-    const double cr = r.cluster() ? 0.5 : std::max(0.0, glm::dot(r.poly.normal, u));
-    const double cs = s.cluster() ? 0.5 : std::max(0.0, -glm::dot(s.poly.normal, u));
+    const double cr = projectedArea(r, u) / std::max(r.poly.area, 1e-300);
+    const double cs = projectedArea(s, -u) / std::max(s.poly.area, 1e-300);
     return std::min(1.0, s.poly.area * cr * cs / (pi * d2));
 }
 
@@ -163,13 +175,14 @@ void HierarchicalSolver::settleExposure() {
     splitNodes_.clear();
 }
 
-point3 HierarchicalSolver::randomPoint(int node, std::uint64_t& state) const {
+point3 HierarchicalSolver::randomPoint(int node, std::uint64_t& state, vec3& normal) const {
     // Down a cluster by area, then a point on the polygon
     while (nodes_[size_t(node)].cluster()) {
         const auto& n = nodes_[size_t(node)];
         const double a0 = nodes_[size_t(n.child[0])].poly.area;
         node = uniform01(state) * n.poly.area < a0 ? n.child[0] : n.child[1];
     }
+    normal = nodes_[size_t(node)].poly.normal;
     return pointOnPolygon(nodes_[size_t(node)].poly, state);
 }
 
@@ -179,8 +192,19 @@ void HierarchicalSolver::estimate(const Candidate& c, HierarchicalLink& out) con
     const HierarchicalNode& s = nodes_[size_t(c.source)];
     out.receiver = c.receiver;
     out.source = c.source;
-    const double F =
-        !r.cluster() && !s.cluster() ? polygonFactor(r.poly, s.poly, out) : clusterFactor(r, s);
+    const bool polygons = !r.cluster() && !s.cluster();
+    const double F = polygons ? polygonFactor(r.poly, s.poly, out) : clusterFactor(r, s);
+    if (!polygons) {
+        // A polygon whose plane passes through the cluster's sphere sees part of it and not the
+        // rest, whatever the centres say (a block's face and a cluster of the floor around the
+        // block): the cluster must be opened, and the link is kept until it is (a spread)
+        auto cuts = [](const HierarchicalNode& a, const HierarchicalNode& b) {
+            return !a.cluster() &&
+                   std::fabs(glm::dot(a.poly.normal, b.centre - a.poly.centroid)) < b.radius;
+        };
+        out.straddles = cuts(r, s) || cuts(s, r);
+        if (out.straddles) out.spread = float(std::max(F, 1e-12));
+    }
     out.F = float(F);
     out.visibility = F > 0 ? visibility(c) : 0.0f;
 }
@@ -195,18 +219,19 @@ float HierarchicalSolver::visibility(const Candidate& c) const {
     // Only pairs of points that face each other count: a point of the source behind the
     // receiver's plane (or the reverse) sends nothing whatever lies between, and the ray through
     // a solid block from there would count as a shadow the form factor never had.
-    // Each ray weighs what its pair of points exchanges (cos cos / r², clusters' cosines 1/2):
+    // Each ray weighs what its pair of points exchanges (cos cos / r², a cluster's point with the
+    // cosine of the polygon it lies on):
     // the rays that a block stops are mostly the long, grazing ones, and an unweighted count
     // would take the shadow for larger than it is.
     double open = 0, weight = 0;
     int valid = 0;
     const int ix = r.cluster() ? -1 : r.polygon, iy = s.cluster() ? -1 : s.polygon;
     for (int k = 0; k < 4 * options_.visibilityRays && valid < options_.visibilityRays; ++k) {
-        const point3 x = randomPoint(c.receiver, state), y = randomPoint(c.source, state);
+        vec3 nx, ny; // the normals of the polygons the points lie on (in a cluster: one of its)
+        const point3 x = randomPoint(c.receiver, state, nx), y = randomPoint(c.source, state, ny);
         const vec3 d = y - x;
         const double d2 = glm::dot(d, d);
-        const double cx = r.cluster() ? 0.5 * std::sqrt(d2) : glm::dot(r.poly.normal, d);
-        const double cy = s.cluster() ? 0.5 * std::sqrt(d2) : -glm::dot(s.poly.normal, d);
+        const double cx = glm::dot(nx, d), cy = -glm::dot(ny, d);
         if (cx <= 0 || cy <= 0 || d2 <= 0) continue;
         ++valid;
         const double w = cx * cy / (d2 * d2);
@@ -231,8 +256,9 @@ double HierarchicalSolver::linkPower(int receiver, int source, const Hierarchica
     return rho * error * r.poly.area * areaScale_;
 }
 
-// Which end of the link to split (-1: keep it). Clusters whose spheres overlap are always
-// opened (their isotropic estimate means nothing there); else the oracle: linkPower, taken
+// Which end of the link to split (-1: keep it). Clusters whose spheres overlap, or whose sphere
+// the plane of the polygon at the other end crosses, are always opened (their estimate from the
+// centres means nothing there); else the oracle: linkPower, taken
 // unoccluded (a link seen as shadowed by a few rays may be lit at a finer level), against
 // epsilon x the emitted power. The larger end that can still be split is split.
 int HierarchicalSolver::decide(int receiver, int source, const HierarchicalLink& link) const {
@@ -244,7 +270,8 @@ int HierarchicalSolver::decide(int receiver, int source, const HierarchicalLink&
     };
     if (r.cluster() || s.cluster()) {
         const double d = glm::length(r.centre - s.centre);
-        if (receiver == source || d <= r.radius + s.radius) return bigger(r.cluster(), s.cluster());
+        if (receiver == source || d <= r.radius + s.radius || link.straddles)
+            return bigger(r.cluster(), s.cluster());
     }
     const bool rOk = r.cluster() || r.childCount > 0 || r.poly.area > minArea_;
     const bool sOk = s.cluster() || s.childCount > 0 || s.poly.area > minArea_;
