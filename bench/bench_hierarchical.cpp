@@ -152,15 +152,8 @@ void rays(benchmark::State& state) {
     state.SetLabel(RayCaster::kernelName());
 }
 
-// Arguments: epsilon in millionths; cathedral:6 with clustering, the default minimum area
-// divided by 16 so that epsilon alone sets the leaves
-void large(benchmark::State& state) {
-    const Scene scene = loadSceneArgument("cathedral:6");
-    HierarchicalOptions o;
-    o.epsilon = double(state.range(0)) * 1e-6;
-    o.minArea = 2e-5 / 16;
-    o.clustering = true;
-    o.tolerance = 1e-3;
+// One solve per iteration: its time, links, leaves and links per leaf as counters.
+void solveAndCount(benchmark::State& state, const Scene& scene, const HierarchicalOptions& o) {
     for (auto _ : state) {
         const double t0 = now();
         HierarchicalSolver solver(scene, o);
@@ -171,6 +164,18 @@ void large(benchmark::State& state) {
         state.counters["leaves"] = double(st.leaves);
         state.counters["links_per_leaf"] = double(st.links) / double(st.leaves);
     }
+}
+
+// Arguments: epsilon in millionths; cathedral:6 with clustering, the default minimum area
+// divided by 16 so that epsilon alone sets the leaves
+void large(benchmark::State& state) {
+    const Scene scene = loadSceneArgument("cathedral:6");
+    HierarchicalOptions o;
+    o.epsilon = double(state.range(0)) * 1e-6;
+    o.minArea = 2e-5 / 16;
+    o.clustering = true;
+    o.tolerance = 1e-3;
+    solveAndCount(state, scene, o);
 }
 
 // Hanrahan et al.'s experiment: the form-factor oracle at a fixed epsilon (0.05) on the Cornell
@@ -184,16 +189,7 @@ void formFactorOracle(benchmark::State& state) {
     o.oracle = HierarchicalOracle::formFactor;
     o.epsilon = 0.05;
     o.minArea = double(state.range(0)) * 1e-6;
-    for (auto _ : state) {
-        const double t0 = now();
-        HierarchicalSolver solver(scene, o);
-        solver.solve();
-        const auto& st = solver.stats();
-        state.counters["solve_s"] = now() - t0;
-        state.counters["links"] = double(st.links);
-        state.counters["leaves"] = double(st.leaves);
-        state.counters["links_per_leaf"] = double(st.links) / double(st.leaves);
-    }
+    solveAndCount(state, scene, o);
 }
 
 } // namespace

@@ -135,9 +135,7 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
     p.system.memoryLimit = std::uint64_t(mib * 1024 * 1024);
     p.system.raiseHint = "raise it with --matrix-memory MiB";
 
-    if (a.contactCuts != "on" && a.contactCuts != "off")
-        throw InputError("--contact-cuts: expected on or off, got '" + a.contactCuts + "'");
-    p.contactCuts = a.contactCuts == "on";
+    p.contactCuts = onOffOption(a.contactCuts, "--contact-cuts");
     if (!a.adaptive.empty()) {
         AdaptiveOptions ao;
         ao.threshold =

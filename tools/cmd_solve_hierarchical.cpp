@@ -38,18 +38,13 @@ HierarchicalOptions checkHierarchical(const SolveArgs& args) {
     if (!args.minArea.empty())
         ho.minArea =
             fractionOption(args.minArea, "--min-area", "a fraction of the scene's area in (0, 1)");
-    if (args.clustering == "on")
-        ho.clustering = true;
-    else if (args.clustering != "off")
-        throw InputError("--clustering: expected on or off, got '" + args.clustering + "'");
+    ho.clustering = onOffOption(args.clustering, "--clustering");
     if (!args.tolerance.empty())
         ho.tolerance = fractionOption(args.tolerance, "--tolerance",
                                       "a fraction in (0, 1) (relative change of a sweep)");
     if (!args.maxIterations.empty())
         ho.maxIterations = int(parseInteger(args.maxIterations, "--max-iterations", 1, 100000000));
-    if (args.contactCuts != "on" && args.contactCuts != "off")
-        throw InputError("--contact-cuts: expected on or off, got '" + args.contactCuts + "'");
-    ho.contactCuts = args.contactCuts == "on";
+    ho.contactCuts = onOffOption(args.contactCuts, "--contact-cuts");
     return ho;
 }
 

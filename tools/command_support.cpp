@@ -66,6 +66,12 @@ std::optional<double> exposureOption(const std::string& text) {
     return positiveOption(text, "--exposure", "an exposure");
 }
 
+bool onOffOption(const std::string& text, const std::string& option) {
+    if (text != "on" && text != "off")
+        throw InputError(option + ": expected on or off, got '" + text + "'");
+    return text == "on";
+}
+
 void addViewOptions(CLI::App& cmd, ViewArgs& a) {
     cmd.add_option("--eye", a.eye, "camera position x,y,z (default: the scene's camera)");
     cmd.add_option("--target", a.target, "point looked at x,y,z");

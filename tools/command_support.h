@@ -29,6 +29,8 @@ double fractionOption(const std::string& text, const std::string& option,
                       const std::string& expected);
 // --exposure: none when empty, else a number > 0.
 std::optional<double> exposureOption(const std::string& text);
+// "on" or "off" as a bool; else InputError "OPTION: expected on or off, got 'TEXT'".
+bool onOffOption(const std::string& text, const std::string& option);
 
 // The camera options as typed (empty: the scene's own).
 struct ViewArgs {
