@@ -124,7 +124,7 @@ class TwoPassDemo : public Demo {
         paint.flush({false, false});
         for (const RaySegment& s : tree_) // the first place the solution was read
             if (s.diffuse) {
-                app.label(s.to, app.tr("B/π lu ici", "B/π read here"), Rgba(1, 0.6f, 0.3f), 26);
+                app.label(s.to, app.tr("B/π lu ici", "B/π read here"), Rgba(1, 0.6f, 0.3f), 26, 14);
                 break;
             }
     }

@@ -101,8 +101,11 @@ class App {
     Painter& painter() { return *painter_; }
     TextRenderer& text() { return *text_; }
     // Text at a world point (seen through the painter's last begin3D), centred on it; size in
-    // 1080p pixels (scaled). Drawn when the shell flushes the text, after Demo::draw.
-    void label(const point3& at, const std::string& text, const Rgba& colour, double size = 30);
+    // 1080p pixels (scaled). With rise > 0 the text stands that many 1080p pixels above the
+    // point instead (its baseline there), clear of a marker drawn on it. Drawn when the shell
+    // flushes the text, after Demo::draw.
+    void label(const point3& at, const std::string& text, const Rgba& colour, double size = 30,
+               double rise = 0);
     // A line shown at the bottom for a few seconds (also printed on stdout), as valid UTF-8.
     void message(const std::string& text);
     // Keep drawing frames (an animation) instead of waiting for input.

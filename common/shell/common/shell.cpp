@@ -121,12 +121,18 @@ glm::dmat4 App::clipFromWorld(const Bounds& scene) const {
     return frame * raw;
 }
 
-void App::label(const point3& at, const std::string& utf8, const Rgba& colour, double size) {
+void App::label(const point3& at, const std::string& utf8, const Rgba& colour, double size,
+                double rise) {
     const std::string t = sanitizeUtf8(utf8);
     vec2 px;
     if (!painter_->toPixels(at, px)) return;
     double s = size * uiScale();
-    text_->add(t, px.x - text_->width(t, s) / 2, px.y + text_->ascent(s) / 2, s, colour);
+    const double baseline = rise > 0 ? px.y - rise * uiScale() : px.y + text_->ascent(s) / 2;
+    const double x = px.x - text_->width(t, s) / 2;
+    // A dark copy behind it, a little down and right: the label reads over a light wall too
+    const double d = std::max(1.0, std::round(0.06 * s));
+    text_->add(t, x + d, baseline + d, s, Rgba(0, 0, 0, 0.75f * colour.a));
+    text_->add(t, x, baseline, s, colour);
 }
 
 Shell::Shell(std::unique_ptr<Demo> demo, std::string program, Language language, bool offscreen)
