@@ -8,6 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -18,17 +20,38 @@ namespace {
 // Every receiver in its own id; a back face writes depth (it occludes) but id 0 (it receives
 // nothing). Integer output: exact, never blended, dithered or sRGB-encoded. Vertices are shared
 // between receivers, so the id is the triangle's: the list of ids of this row's triangles, in
-// drawing order, is read at firstTriangle + gl_PrimitiveID.
-const char* vertexSource = R"(#version 330 core
+// drawing order, is read at firstTriangle + gl_PrimitiveID. OpenGL ES 3.0 (the web build) has
+// neither gl_PrimitiveID nor texture buffers: there each triangle's three corners are written
+// out with its id, passed on as a flat varying (GL_ES is defined by GLSL ES).
+const char* vertexSource = R"(
 layout(location = 0) in vec3 position;
+#ifdef GL_ES
+layout(location = 1) in uint triangleId;
+flat out uint id;
+#endif
 uniform mat4 clipFromWorld;
-void main() { gl_Position = clipFromWorld * vec4(position, 1.0); })";
+void main() {
+#ifdef GL_ES
+    id = triangleId;
+#endif
+    gl_Position = clipFromWorld * vec4(position, 1.0);
+})";
 
-const char* fragmentSource = R"(#version 330 core
+const char* fragmentSource = R"(
+#ifdef GL_ES
+flat in uint id;
+#else
 uniform usamplerBuffer triangleIds;
 uniform int firstTriangle;
+#endif
 layout(location = 0) out uint item;
-void main() { item = gl_FrontFacing ? texelFetch(triangleIds, firstTriangle + gl_PrimitiveID).r : 0u; })";
+void main() {
+#ifdef GL_ES
+    item = gl_FrontFacing ? id : 0u;
+#else
+    item = gl_FrontFacing ? texelFetch(triangleIds, firstTriangle + gl_PrimitiveID).r : 0u;
+#endif
+})";
 
 } // namespace
 
@@ -113,9 +136,11 @@ void HemicubeRenderer::makeProgram() {
     program_ = compileProgram(vertexSource, fragmentSource, "hemicube item buffer");
     clipFromWorldLoc_ = glGetUniformLocation(program_, "clipFromWorld");
     firstTriangleLoc_ = glGetUniformLocation(program_, "firstTriangle");
+#if !RAD_GLES
     glUseProgram(program_);
     glUniform1i(glGetUniformLocation(program_, "triangleIds"), 0);
     glUseProgram(0);
+#endif
 }
 
 void HemicubeRenderer::upload(const Bounds& bounds) {
@@ -131,6 +156,20 @@ void HemicubeRenderer::upload(const Bounds& bounds) {
 
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
+#if RAD_GLES
+    // The corners of this row's triangles with their ids, rewritten per row (drawFaces)
+    localPositions_ = std::move(vertices);
+    const IdCorner none{};
+    idBuffer_.upload(GL_ARRAY_BUFFER, &none, sizeof none);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(IdCorner), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribIPointer(1, 1, GL_UNSIGNED_INT, sizeof(IdCorner),
+                           reinterpret_cast<void*>(offsetof(IdCorner, id)));
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    maxTriangles_ = std::numeric_limits<GLint>::max();
+#else
     glGenBuffers(1, &vbo_);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(),
@@ -147,6 +186,7 @@ void HemicubeRenderer::upload(const Bounds& bounds) {
     glBindTexture(GL_TEXTURE_BUFFER, 0);
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTriangles_);
+#endif
 }
 
 HemicubeRenderer::~HemicubeRenderer() {
@@ -199,11 +239,20 @@ void HemicubeRenderer::drawFaces(bool readBack) {
     const GLfloat farthest = 1.0f;
     glClearBufferfv(GL_DEPTH, 0, &farthest);
 
-    // The whole list in one index buffer, the ids in a texture buffer read by the fragments.
     glUseProgram(program_);
     glBindVertexArray(vao_);
     const std::vector<uint32_t>& indices = list_.indices();
     const std::vector<uint32_t>& ids = list_.ids();
+#if RAD_GLES
+    // Every corner written out with its triangle's id, in the list's order
+    corners_.resize(indices.size());
+    for (size_t k = 0; k < indices.size(); ++k) {
+        const float* p = &localPositions_[size_t(indices[k]) * 3];
+        corners_[k] = {p[0], p[1], p[2], ids[k / 3]};
+    }
+    idBuffer_.upload(GL_ARRAY_BUFFER, corners_.data(), corners_.size() * sizeof(IdCorner));
+#else
+    // The whole list in one index buffer, the ids in a texture buffer read by the fragments.
     indexBuffer_.upload(GL_ELEMENT_ARRAY_BUFFER, indices.data(), indices.size() * sizeof(uint32_t));
     idBuffer_.upload(GL_TEXTURE_BUFFER, ids.data(), ids.size() * sizeof(uint32_t));
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
@@ -212,6 +261,7 @@ void HemicubeRenderer::drawFaces(bool readBack) {
     glActiveTexture(GL_TEXTURE0);
     glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &previousTexture);
     glBindTexture(GL_TEXTURE_BUFFER, idTexture_);
+#endif
     // Each face through its own camera into its part of the cross. The vertices are relative to
     // origin_: world = origin_ + local.
     glm::dmat4 worldFromLocal = glm::translate(glm::dmat4(1.0), origin_);
@@ -223,21 +273,34 @@ void HemicubeRenderer::drawFaces(bool readBack) {
         glViewport(F.x0, F.y0, F.width, F.height);
         glm::mat4 clip(clipFromEye(F, near_, far_) * eyeFromHemicube(F) * hemicubeFromLocal);
         glUniformMatrix4fv(clipFromWorldLoc_, 1, GL_FALSE, &clip[0][0]);
+#if RAD_GLES
+        glDrawArrays(GL_TRIANGLES, GLint(begin), GLsizei(count));
+#else
         glUniform1i(firstTriangleLoc_, GLint(begin / 3));
         glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
                        reinterpret_cast<void*>(begin * sizeof(uint32_t)));
+#endif
     }
 
     if (readBack) {
         // Read the five faces back at once: the cross image of ids.
         glPixelStorei(GL_PACK_ALIGNMENT, 4);
+#if RAD_GLES
+        // ES reads an integer target only as RGBA_INTEGER: four words a cell, the id first
+        readRgba_.resize(items_.size() * 4);
+        glReadPixels(0, 0, n, n, GL_RGBA_INTEGER, GL_UNSIGNED_INT, readRgba_.data());
+        for (size_t k = 0; k < items_.size(); ++k) items_[k] = readRgba_[4 * k];
+#else
         glReadPixels(0, 0, n, n, GL_RED_INTEGER, GL_UNSIGNED_INT, items_.data());
+#endif
     } else {
         glFinish();
     }
     glBindVertexArray(0);
+#if !RAD_GLES
     glBindTexture(GL_TEXTURE_BUFFER, GLuint(previousTexture));
     glActiveTexture(GLenum(previousUnit));
+#endif
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     if (!depthWasOn) glDisable(GL_DEPTH_TEST);

@@ -96,6 +96,15 @@ class HemicubeRenderer {
     GLuint program_ = 0, vao_ = 0, vbo_ = 0, fbo_ = 0, colour_ = 0, depth_ = 0;
     StreamBuffer indexBuffer_, idBuffer_; // this row's triangles and their ids, rewritten per row
     GLuint idTexture_ = 0;
+#if RAD_GLES
+    struct IdCorner { // a triangle's corner as the ES path draws it, with the triangle's id
+        float x, y, z;
+        uint32_t id;
+    };
+    std::vector<float> localPositions_; // the shared vertices, for the corners written per row
+    std::vector<IdCorner> corners_;
+    std::vector<uint32_t> readRgba_;
+#endif
     GLint clipFromWorldLoc_ = -1, firstTriangleLoc_ = -1, maxTriangles_ = 0;
 };
 

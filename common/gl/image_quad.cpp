@@ -8,7 +8,7 @@ namespace {
 
 // The rectangle comes as a uniform (clip-space left, top, right, bottom); the four corners are
 // made from gl_VertexID, so no vertex buffer is needed.
-const char* vs = R"(#version 330 core
+const char* vs = R"(
 uniform vec4 rect;
 out vec2 uv;
 void main() {
@@ -17,7 +17,7 @@ void main() {
     gl_Position = vec4(mix(rect.x, rect.z, corner.x), mix(rect.y, rect.w, corner.y), 0, 1);
 })";
 
-const char* fs = R"(#version 330 core
+const char* fs = R"(
 uniform sampler2D picture;
 in vec2 uv;
 out vec4 fragColour;

@@ -8,7 +8,7 @@ namespace rad {
 
 namespace {
 
-const char* vs = R"(#version 330 core
+const char* vs = R"(
 layout(location = 0) in vec4 clipPosition;
 layout(location = 1) in vec4 vertexColour;
 out vec4 colour;
@@ -17,7 +17,7 @@ void main() {
     gl_Position = clipPosition;
 })";
 
-const char* fs = R"(#version 330 core
+const char* fs = R"(
 in vec4 colour;
 out vec4 fragColour;
 void main() { fragColour = colour; })";

@@ -24,7 +24,7 @@ namespace {
 const char* sceneShade = R"(
 uniform float valueToRadiance, exposure, scaleLo, scaleHi;
 uniform int scaleLog;
-uniform sampler1D scaleTable;
+uniform sampler2D scaleTable; // 256 x 1
 float srgb(float x) {
     x = clamp(x, 0.0, 1.0);
     return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
@@ -34,7 +34,7 @@ vec4 shade(vec3 value) {
     float l = dot(value, vec3(0.2126, 0.7152, 0.0722));
     float t = scaleLog != 0 ? (l > 0.0 ? (log2(l) - log2(scaleLo)) / (log2(scaleHi) - log2(scaleLo)) : 0.0)
                             : (l - scaleLo) / (scaleHi - scaleLo);
-    return vec4(textureLod(scaleTable, (clamp(t, 0.0, 1.0) * 255.0 + 0.5) / 256.0, 0.0).rgb, 1.0);
+    return vec4(textureLod(scaleTable, vec2((clamp(t, 0.0, 1.0) * 255.0 + 0.5) / 256.0, 0.5), 0.0).rgb, 1.0);
 #elif OUTPUT == 1
     vec3 d = value * valueToRadiance * exposure;
     return vec4(srgb(d.r), srgb(d.g), srgb(d.b), 1.0);
@@ -77,12 +77,12 @@ void main() {
 #endif
 })";
 
-const char* lineVs = R"(#version 330 core
+const char* lineVs = R"(
 layout(location = 0) in vec3 position;
 uniform mat4 clipFromWorld;
 void main() { gl_Position = clipFromWorld * vec4(position, 1.0); })";
 
-const char* lineFs = R"(#version 330 core
+const char* lineFs = R"(
 uniform vec3 lineColour;
 out vec4 colour;
 void main() { colour = vec4(lineColour, 1.0); })";
@@ -161,17 +161,21 @@ void SceneRenderer::uploadWireframe(const SceneIndices& indices) {
 }
 
 void SceneRenderer::uploadScaleTable() {
-    // The false-colour table, the same one the legend draws (core/colour_scale).
+    // The false-colour table, the same one the legend draws (core/colour_scale): a 256 x 1
+    // texture (OpenGL ES has no 1D textures) in half floats, which ES filters linearly without
+    // an extension (its 32-bit floats need OES_texture_float_linear); 11 bits of mantissa are
+    // far below one 8-bit step of the colours.
     std::vector<float> table;
     for (const Rgb& c : scaleTable(256))
-        table.insert(table.end(), {float(c.r), float(c.g), float(c.b)});
+        table.insert(table.end(), {float(c.r), float(c.g), float(c.b), 1.f});
     glGenTextures(1, &scaleTexture_);
-    glBindTexture(GL_TEXTURE_1D, scaleTexture_);
-    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB32F, 256, 0, GL_RGB, GL_FLOAT, table.data());
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_1D, 0);
+    glBindTexture(GL_TEXTURE_2D, scaleTexture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, 256, 1, 0, GL_RGBA, GL_FLOAT, table.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void SceneRenderer::attachVertices(bool flat) const {
@@ -195,8 +199,8 @@ SceneRenderer::~SceneRenderer() {
 GLuint SceneRenderer::program(bool flat, Output output) const {
     GLuint& p = programs_[flat ? 1 : 0][int(output)];
     if (!p) {
-        std::string head = "#version 330 core\n#define FLAT " + std::to_string(flat ? 1 : 0) +
-                           "\n#define OUTPUT " + std::to_string(int(output)) + "\n";
+        std::string head = "#define FLAT " + std::to_string(flat ? 1 : 0) + "\n#define OUTPUT " +
+                           std::to_string(int(output)) + "\n";
         p = compileProgram((head + sceneShade + sceneVs).c_str(),
                            (head + sceneShade + sceneFs).c_str(), "scene renderer");
         glUseProgram(p);
@@ -250,7 +254,7 @@ void SceneRenderer::beginFill(const glm::dmat4& clipFromWorld, const SceneStyle&
     glUniform1f(glGetUniformLocation(p, "scaleHi"), float(style.scale.hi));
     glUniform1i(glGetUniformLocation(p, "scaleLog"), style.scale.log ? 1 : 0);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_1D, scaleTexture_);
+    glBindTexture(GL_TEXTURE_2D, scaleTexture_);
     if (style.wireframe) {
         glEnable(GL_POLYGON_OFFSET_FILL); // push the fill back so the outlines win the depth test
         glPolygonOffset(1.f, 1.f);
@@ -338,7 +342,7 @@ void FloatTarget::bind() const {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glViewport(0, 0, width_, height_);
     glClearColor(0, 0, 0, 1);
-    glClearDepth(1);
+    glClearDepthf(1.f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 

@@ -6,10 +6,25 @@
 
 namespace rad {
 
+const char* glslHeader() {
+#if RAD_GLES
+    // GLSL ES 3.00 (WebGL2) has no default precision for floats in fragment shaders nor for
+    // integer samplers: every shader gets the highest, as desktop GL gives.
+    return "#version 300 es\n"
+           "precision highp float;\n"
+           "precision highp int;\n"
+           "precision highp sampler2D;\n"
+           "precision highp usampler2D;\n";
+#else
+    return "#version 330 core\n";
+#endif
+}
+
 namespace {
 GLuint compileStage(GLenum stage, const char* source, const char* name) {
     GLuint s = glCreateShader(stage);
-    glShaderSource(s, 1, &source, nullptr);
+    const char* parts[2] = {glslHeader(), source};
+    glShaderSource(s, 2, parts, nullptr);
     glCompileShader(s);
     GLint ok = 0;
     glGetShaderiv(s, GL_COMPILE_STATUS, &ok);

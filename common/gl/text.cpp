@@ -85,7 +85,7 @@ std::unique_ptr<TextRenderer::Face> loadFace(const char* path);
 TextRenderer::TextRenderer() {
     faces_[0] = loadFace(RAD_FONT_FILE);
     faces_[1] = loadFace(RAD_FONT_FILE_BOLD);
-    program_ = compileProgram(R"(#version 330 core
+    program_ = compileProgram(R"(
 layout(location = 0) in vec2 pixel;
 layout(location = 1) in vec2 uv;
 layout(location = 2) in vec4 colourIn;
@@ -97,7 +97,7 @@ void main() {
     colour = colourIn;
     gl_Position = vec4(pixel.x / viewport.x * 2.0 - 1.0, 1.0 - pixel.y / viewport.y * 2.0, 0.0, 1.0);
 })",
-                              R"(#version 330 core
+                              R"(
 in vec2 texCoord;
 in vec4 colour;
 uniform sampler2D atlas;

@@ -7,6 +7,9 @@ namespace rad {
 
 unsigned workerThreads() {
     static const unsigned count = [] {
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+        return 1u; // a web page without WebAssembly threads: every loop runs in place
+#endif
         if (const char* env = std::getenv("RAD_THREADS")) {
             char* end = nullptr;
             const long v = std::strtol(env, &end, 10);
