@@ -38,6 +38,12 @@ if(RAD_SANITIZE)
   target_link_options(rad_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The web build (preset `web`, emscripten): the library and every step as pages, nothing else.
+if(EMSCRIPTEN)
+  include(web/web.cmake)
+  return()
+endif()
+
 # Dependencies: Debian packages only.
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)

@@ -22,6 +22,14 @@ target_compile_definitions(rad_gl PUBLIC GL_GLEXT_PROTOTYPES
                                           RAD_FONT_FILE_BOLD="${RAD_FONT_FILE_BOLD}")
 
 file(GLOB RAD_SHELL_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/common/*.cpp)
+# The web shell (web/web.cmake): the browser page's loop, keys, mouse and touch over WebGL2.
+if(EMSCRIPTEN)
+  file(GLOB RAD_SHELL_WEB CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/web/*.cpp)
+  add_library(rad_shell_web STATIC ${RAD_SHELL_COMMON} ${RAD_SHELL_WEB})
+  target_link_libraries(rad_shell_web PUBLIC rad_gl PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(rad_shell_web PUBLIC RAD_SHELL_WEB=1)
+  return()
+endif()
 file(GLOB RAD_SHELL_WINDOW CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/window/*.cpp)
 file(GLOB RAD_SHELL_OFFSCREEN CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/offscreen/*.cpp)
 file(GLOB RAD_SHELL_EGL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell/egl/*.cpp)

@@ -97,6 +97,12 @@ class HemicubeCellsDemo : public Demo {
         paint.flush({false, false});
     }
 
+    void values(const App&, std::vector<std::pair<std::string, double>>& v) const override {
+        v.push_back({"resolution", resolution_});
+        v.push_back({"sum_centre", centre_.totalSum()});
+        v.push_back({"sum_exact", exact_.totalSum()});
+    }
+
     void overlay(App& app, Overlay& o) override {
         const Hemicube& cube = exactTable_ ? exact_ : centre_;
         o.formula(

@@ -143,6 +143,12 @@ class HemicubeRowDemo : public Demo {
                        at.rect.y + 30 * s, 26 * s, Rgba(0.9f, 0.9f, 0.9f));
     }
 
+    void values(const App&, std::vector<std::pair<std::string, double>>& v) const override {
+        v.push_back({"sum", sum_});
+        v.push_back({"largest", largest_});
+        for (size_t j = 0; j < row_.size(); ++j) v.push_back({"F" + std::to_string(j), row_[j]});
+    }
+
     void overlay(App& app, Overlay& o) override {
         auto fixed4 = [&](double v) { // four decimals, so that 1 − Σ, F and its error line up
             std::string t = std::to_string(std::round(v * 1e4) / 1e4).substr(0, v < 0 ? 7 : 6);

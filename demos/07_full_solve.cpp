@@ -138,6 +138,16 @@ class FullSolveDemo : public Demo {
             app.height());
     }
 
+    void values(const App&, std::vector<std::pair<std::string, double>>& v) const override {
+        v.push_back({"rows", double(rows_.size())});
+        if (!system_) return;
+        v.push_back({"mean_row_sum", checks_.meanRowSum});
+        const IterativeSolver& shown =
+            useJacobi_ ? static_cast<const IterativeSolver&>(*jacobi_) : *gaussSeidel_;
+        v.push_back({"sweeps", double(shown.iterations())});
+        v.push_back({"residual", shown.residual()});
+    }
+
     void overlay(App& app, Overlay& o) override {
         const size_t n = mesh_.elements.size();
         o.formula("Bᵢ − ρᵢ Σⱼ Fᵢⱼ Bⱼ = Eᵢ");

@@ -122,6 +122,15 @@ class HierarchicalDemo : public Demo {
         paint.flush({false, false});
     }
 
+    void values(const App&, std::vector<std::pair<std::string, double>>& v) const override {
+        const HierarchicalStats& st = solver_->stats();
+        v.push_back({"leaves", double(st.leaves)});
+        v.push_back({"links", double(st.links)});
+        v.push_back({"cluster_links", double(st.clusterLinks)});
+        v.push_back({"sweeps", double(st.iterations)});
+        v.push_back({"residual", st.residual});
+    }
+
     void overlay(App& app, Overlay& o) override {
         o.formula(
             app.tr("raffiner le lien si ρ B F A > ε × puissance émise ;  Bᵢ = Eᵢ + ρᵢ Σⱼ F V Bⱼ",

@@ -24,6 +24,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace rad {
@@ -153,6 +154,14 @@ class Demo {
     // Esc while long work runs in slices between frames: stop it (keeping what is done) and
     // return true; Esc quits only when this returns false.
     virtual bool cancel(App&) { return false; }
+    // The step's key numbers at full precision, each named ("sum", "residual"): what the overlay
+    // shows rounded, for the tests that hold two builds to the same answer (the offscreen twin's
+    // --values FILE, the web page's state).
+    virtual void values(const App&, std::vector<std::pair<std::string, double>>&) const {}
+    // A scene file the user gives the running step (the web page's drop zone and file picker):
+    // true when this step takes scenes and has opened it; throws InputError for a bad file, the
+    // step unchanged.
+    virtual bool open(App&, const std::string&) { return false; }
 };
 
 // A bounded setting changed by a key (+ / - doubling a resolution, a step of a height): `value`
@@ -167,14 +176,27 @@ template <class T> bool setBounded(T& value, const T& wanted, const T& lo, const
 
 using DemoFactory = std::unique_ptr<Demo> (*)();
 
-// The program's main: in a window (freeglut) or offscreen (OSMesa), by the shell linked.
+// The program's main: in a window (freeglut) or offscreen (OSMesa), by the shell linked. (The
+// web build has one main for every step, shell/web/run_web.cpp.)
 int runDemo(int argc, char** argv, DemoFactory make);
 
 } // namespace rad
 
+#if defined(RAD_SHELL_WEB)
+namespace rad {
+// The web build links every step into one module (shell/web/): each demo file registers its
+// factory under its program name, the file's name without folder and extension, and the page
+// says which step starts; n / p then switch steps inside the page, in one WebGL context.
+bool registerDemo(const char* sourceFile, DemoFactory make);
+} // namespace rad
+#define RAD_DEMO_MAIN(DemoClass)                                                                   \
+    static const bool radDemoRegistered = rad::registerDemo(                                       \
+        __FILE__, []() -> std::unique_ptr<rad::Demo> { return std::make_unique<DemoClass>(); });
+#else
 #define RAD_DEMO_MAIN(DemoClass)                                                                   \
     int main(int argc, char** argv) {                                                              \
         return rad::runDemo(argc, argv, []() -> std::unique_ptr<rad::Demo> {                       \
             return std::make_unique<DemoClass>();                                                  \
         });                                                                                        \
     }
+#endif

@@ -31,6 +31,8 @@ ShellOptions parseOptions(int argc, char** argv, bool offscreen) {
                                  "PNG; give a name ending in .png, not " + quotableUtf8(ext));
         } else if (a == "--layout" && offscreen) {
             o.layout = value();
+        } else if (a == "--values" && offscreen) {
+            o.values = value();
         } else if (a == "--size") {
             ImageSize s = parseImageSize(value(), "--size", 16384);
             o.width = s.width, o.height = s.height;
@@ -68,7 +70,7 @@ std::string shellUsage(const std::string& program, bool offscreen) {
     if (offscreen)
         return "usage: " + program +
                "-offscreen --out FILE.png [--size WxH] [--keys \"KEYS\"] [--lang fr|en] "
-               "[--layout FILE]\n"
+               "[--layout FILE] [--values FILE]\n"
                "  s (screenshot) and f (full screen) do nothing offscreen: the image is --out";
     return "usage: " + program + " [--size WxH] [--fullscreen] [--keys \"KEYS\"] [--lang fr|en]";
 }

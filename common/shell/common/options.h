@@ -8,6 +8,8 @@
 //   --quit-after-frames N  quit after drawing N frames (window; for tests)
 //   --layout FILE       also write the frame's layout: the subject's and every overlay's
 //                       rectangle and the smallest text size (offscreen; for the layout test)
+//   --values FILE       also write the step's numbers at full precision, "name value" a line
+//                       (offscreen; Demo::values, compared with the web build's)
 #pragma once
 
 #include "shell/common/demo.h"
@@ -19,6 +21,7 @@ namespace rad {
 struct ShellOptions {
     std::string out;
     std::string layout; // offscreen: the layout report's file (Shell::layoutReport)
+    std::string values; // offscreen: the numbers' file (Demo::values)
     int width = 1280, height = 720;
     std::string keys;
     Language language = Language::fr;

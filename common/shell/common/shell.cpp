@@ -202,7 +202,7 @@ void Shell::render(bool capture) {
     layOutFrame(capture);
     glViewport(0, 0, width_, height_);
     glClearColor(float(background.r), float(background.g), float(background.b), 1);
-    glClearDepth(1);
+    glClearDepthf(1.f);
     glClearStencil(0);
     glDepthMask(GL_TRUE);
     glStencilMask(0xff);
@@ -581,6 +581,16 @@ std::vector<ShellAction> Shell::replay(const std::string& keys) {
         if (a != ShellAction::none) actions.push_back(a);
     }
     return actions;
+}
+
+std::vector<std::pair<std::string, double>> Shell::values() const {
+    std::vector<std::pair<std::string, double>> v;
+    demo_->values(*this, v);
+    return v;
+}
+
+bool Shell::open(const std::string& path) {
+    return demo_->open(*this, path);
 }
 
 std::string Shell::nextScreenshotName() const {

@@ -55,6 +55,10 @@ class Shell : public App {
     // offscreen runner ignores most).
     std::vector<ShellAction> replay(const std::string& keys);
 
+    // The demo's numbers (Demo::values) and a scene file given to it (Demo::open).
+    std::vector<std::pair<std::string, double>> values() const;
+    bool open(const std::string& path);
+
     const std::string& program() const { return program_; }
     const CourseStep* courseStep() const { return step_; }
     bool animating() const { return animate_ || messageUntil_ > now() || !progress_.empty(); }

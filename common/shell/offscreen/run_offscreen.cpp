@@ -1,7 +1,7 @@
 // The offscreen runner: NN_name-offscreen --out FILE.png [--size WxH] [--keys "KEYS"]
-// [--lang fr|en] [--layout FILE] replays the keys through the shell's handler, draws one frame,
-// writes it. Exit status: 0 written, 1 a file could not be written, 2 bad options or keys, 3 no GL
-// context.
+// [--lang fr|en] [--layout FILE] [--values FILE] replays the keys through the shell's handler,
+// draws one frame, writes it. Exit status: 0 written, 1 a file could not be written, 2 bad options
+// or keys, 3 no GL context.
 #include "core/base/error.h"
 #include "core/io/image.h"
 #include "core/io/output_set.h"
@@ -32,6 +32,7 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         OutputSet out;
         const size_t png = out.add("--out", options.out);
         const size_t layout = options.layout.empty() ? 0 : out.add("--layout", options.layout);
+        const size_t values = options.values.empty() ? 0 : out.add("--values", options.values);
         const auto context = makeHeadlessContext(options.width, options.height);
         Shell shell(make(), program, options.language, true);
         shell.start(options.width, options.height);
@@ -56,6 +57,15 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         out.stage(png, pngBytes(context->readPixels()));
         if (!options.layout.empty()) {
             out.stage(layout, shell.layoutReport() + shell.glyphReport());
+        }
+        if (!options.values.empty()) {
+            std::string text;
+            for (const auto& [name, value] : shell.values()) {
+                char number[32];
+                std::snprintf(number, sizeof number, "%.17g", value);
+                text += name + " " + number + "\n";
+            }
+            out.stage(values, text);
         }
         out.commit();
         return 0;
