@@ -23,6 +23,7 @@
 // c cathedral / factory, a ambient term, w mesh overlay, d level of detail, ↑ ↓ ← → PgUp PgDn
 // walk; and the shell's keys (h lists them).
 #include "core/scene/large_scenes.h"
+#include "core/scene/obj_loader.h"
 #include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/large_scene_renderer.h"
@@ -30,6 +31,7 @@
 #include "shell/common/demo.h"
 #include "shell/common/walk_keys.h"
 
+#include <filesystem>
 #include <memory>
 
 namespace {
@@ -66,7 +68,7 @@ class ScenesDemo : public Demo {
             // A hundred shots, fewer when the solve converges first: at convergence, nothing
             if (!shootUntilConverged(100)) return true;
         } else if (k == 'c')
-            load(app, 1 - example_);
+            load(app, example_ == 0 ? 1 : 0);
         else if (k == 'a')
             ambient_ = !ambient_;
         else if (k == 'w')
@@ -108,11 +110,13 @@ class ScenesDemo : public Demo {
     }
 
     void overlay(App& app, Overlay& o) override {
-        const Example& ex = examples[example_];
         const Mesh& mesh = pipeline_->mesh();
         const Solver& solver = pipeline_->solver();
-        o.value(app.tr(ex.fr, ex.en) + " (" + app.surfaceName(ex.scene) + ")" +
-                app.tr(" : ", ": ") + app.count(long(mesh.patches.size())) +
+        const std::string name = example_ < 0
+                                     ? userScene_
+                                     : app.tr(examples[example_].fr, examples[example_].en) + " (" +
+                                           app.surfaceName(examples[example_].scene) + ")";
+        o.value(name + app.tr(" : ", ": ") + app.count(long(mesh.patches.size())) +
                 app.tr(" patchs, ", " patches, ") + app.count(long(mesh.elements.size())) +
                 app.tr(" éléments", " elements"));
         std::string state =
@@ -172,6 +176,19 @@ class ScenesDemo : public Demo {
         return k;
     }
 
+    // A scene of the user's (the web page's drop zone or file picker), read by the suite's OBJ
+    // loader, meshed as `radiosity solve` meshes it by default (patches 1/8 of its diagonal,
+    // elements 1/40). A bad file throws the loader's message and leaves the step as it was.
+    bool open(App& app, const std::string& path) override {
+        const Scene scene = loadObj(path);
+        const double diagonal = scene.bounds().diagonal();
+        start(app, scene, diagonal / 8, diagonal / 40);
+        example_ = -1;
+        userScene_ = std::filesystem::path(path).filename().string();
+        running_ = true;
+        return true;
+    }
+
   private:
     // Up to `shots` shots, stopping at convergence; false when none was left to do.
     bool shootUntilConverged(int shots) {
@@ -183,11 +200,14 @@ class ScenesDemo : public Demo {
     void load(App& app, int example) {
         example_ = example;
         const Example& ex = examples[example];
-        Scene scene = *largeSceneArgument(ex.scene);
+        start(app, *largeSceneArgument(ex.scene), ex.patch, ex.element);
+    }
+
+    void start(App& app, const Scene& scene, double patch, double element) {
         pipeline_.reset(), renderer_.reset();
         // Progressive radiosity, started but not solved: it shoots between frames
         PipelineOptions options;
-        options.mesh = {ex.patch, ex.element};
+        options.mesh = {patch, element};
         options.progressive.stopFraction = 0.001;
         pipeline_ = std::make_unique<SolvePipeline>(
             scene, options, [](const Mesh& m) { return std::make_unique<HemicubeRow>(m); });
@@ -200,7 +220,8 @@ class ScenesDemo : public Demo {
         shown_ = false;
     }
 
-    int example_ = 0;
+    int example_ = 0;       // examples[example_], or -1: the user's scene, userScene_
+    std::string userScene_; // its file's name
     std::unique_ptr<SolvePipeline> pipeline_;
     std::unique_ptr<LargeSceneRenderer> renderer_;
     LargeSceneStyle style_;

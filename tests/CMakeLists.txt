@@ -71,3 +71,8 @@ add_test(NAME window.demo_without_display_names_its_twin
 # cli_tests so that CTest discovers its test.
 set_source_files_properties(cli/demo_reference_test.cpp cli/demo_layout_test.cpp PROPERTIES
   OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/states.txt)
+
+# The native half of the browser tests: run by scripts/web --check after tests/web/check.mjs has
+# driven the pages of the web build, not by CTest (it needs that build and chromium).
+add_executable(web_compare web/web_compare.cpp)
+target_link_libraries(web_compare PRIVATE rad_core rad_test_support nlohmann_json::nlohmann_json)

@@ -105,7 +105,7 @@ def main():
     title = lines[0].lstrip("# ").strip() if lines else "Course"
     page = ("<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-            f"<title>{html.escape(title)}</title>\n<link rel=\"stylesheet\" href=\"page.css\">\n"
+            f"<title>{html.escape(title)}</title>\n<link rel=\"stylesheet\" href=\"page.css\">\n<link rel=\"icon\" href=\"data:,\">\n"
             "</head>\n<body class=\"text\">\n<p><a href=\"index.html\">← la table du cours · "
             "the course's table</a></p>\n" + convert(lines) + "\n</body>\n</html>\n")
     with open(target, "w", encoding="utf-8") as f:

@@ -51,17 +51,17 @@ add_subdirectory(common)
 
 set(RAD_SITE ${CMAKE_BINARY_DIR}/site)
 file(GLOB RAD_DEMO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/demos/[0-9][0-9]_*.cpp)
-add_executable(course ${RAD_DEMO_SOURCES})
-target_link_libraries(course PRIVATE rad_shell_web)
+add_executable(course ${RAD_DEMO_SOURCES} ${PROJECT_SOURCE_DIR}/web/stb_implementation.c)
+target_link_libraries(course PRIVATE rad_shell_web PkgConfig::STB)
 set_target_properties(course PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RAD_SITE} SUFFIX ".js")
 target_link_options(course PRIVATE
   -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=67108864
   -sENVIRONMENT=web -sFORCE_FILESYSTEM=1
-  "-sEXPORTED_FUNCTIONS=['_main','_rad_web_state','_rad_web_open']"
+  "-sEXPORTED_FUNCTIONS=['_main','_rad_web_state','_rad_web_open','_rad_web_capture']"
   "-sEXPORTED_RUNTIME_METHODS=['ccall','FS','UTF8ToString']"
-  "--preload-file" "${RAD_FONT_FILE}@${RAD_FONT_FILE}"
-  "--preload-file" "${RAD_FONT_FILE_BOLD}@${RAD_FONT_FILE_BOLD}")
+  "SHELL:--preload-file ${RAD_FONT_FILE}@${RAD_FONT_FILE}"
+  "SHELL:--preload-file ${RAD_FONT_FILE_BOLD}@${RAD_FONT_FILE_BOLD}")
 
 # The pages: one per step from one template, the index, the shared script and style.
 foreach(src ${RAD_DEMO_SOURCES})

@@ -21,10 +21,19 @@ GlInfo verifyContext(const std::string& shell) {
                              ": the OpenGL context answers no GL_VERSION/GL_RENDERER: it would "
                              "draw nothing (is another GL provider linked into this program?)");
     int major = 0, minor = 0;
+#if RAD_GLES
+    // "OpenGL ES 3.0 (WebGL 2.0 ...)": ES 3.0 is what WebGL2 gives, the desktop's 3.3 core less
+    // what gl/gl.h lists
+    std::sscanf(info.version.c_str(), "OpenGL ES %d.%d", &major, &minor);
+    const int needed = 30;
+#else
     std::sscanf(info.version.c_str(), "%d.%d", &major, &minor);
-    if (major * 10 + minor < 33)
-        throw GlContextError(shell + ": OpenGL " + info.version +
-                             " is older than the 3.3 this suite needs");
+    const int needed = 33;
+#endif
+    if (major * 10 + minor < needed)
+        throw GlContextError(shell + ": OpenGL " + info.version + " is older than the " +
+                             std::to_string(needed / 10) + "." + std::to_string(needed % 10) +
+                             " this suite needs");
     // A clear colour must read back: the cheapest proof that this context reaches its pixels.
     glClearColor(0.25f, 0.5f, 0.75f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);

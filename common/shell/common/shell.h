@@ -60,6 +60,7 @@ class Shell : public App {
     bool open(const std::string& path);
 
     const std::string& program() const { return program_; }
+    bool helpShown() const { return help_; }
     const CourseStep* courseStep() const { return step_; }
     bool animating() const { return animate_ || messageUntil_ > now() || !progress_.empty(); }
     // The screenshot's file name for the next `s` (program-NNN.png, not yet on disk).

@@ -54,11 +54,7 @@ struct WebRunner {
 void showError(const std::string& text) {
     web.error = text;
     std::fprintf(stderr, "%s\n", text.c_str());
-    EM_ASM(
-        {
-            if (typeof radShowError == = "function") radShowError(UTF8ToString($0));
-        },
-        text.c_str());
+    EM_ASM({ radShowError(UTF8ToString($0)); }, text.c_str());
 }
 
 // The canvas' drawing-buffer size follows its size on the page times the device's pixel ratio.
@@ -92,12 +88,7 @@ void startStep(const std::string& program, Language language) {
     const std::string title =
         step ? std::to_string(step->number) + ". " + web.shell->tr(step->titleFr, step->titleEn)
              : program;
-    EM_ASM(
-        {
-            if (typeof radStepShown == = "function")
-                radStepShown(UTF8ToString($0), UTF8ToString($1));
-        },
-        program.c_str(), title.c_str());
+    EM_ASM({ radStepShown(UTF8ToString($0), UTF8ToString($1)); }, program.c_str(), title.c_str());
 }
 
 void switchStep(int delta) {
@@ -117,15 +108,22 @@ void switchStep(int delta) {
         delta > 0 ? "This is the last step built." : "This is the first step."));
 }
 
-void screenshot() {
-    const std::string name =
-        web.shell->program() + "-" + std::to_string(++web.screenshots) + ".png";
-    web.shell->render(true); // read back in the same callback: the drawing buffer is still there
+// A frame drawn and read back at once (the drawing buffer lasts only until the browser shows
+// it), as PNG bytes. `capture`: without the transient message, as a screenshot.
+std::string framePng(bool capture) {
+    web.shell->render(capture);
     Image8 img(web.width, web.height);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, web.width, web.height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
     img.flipRows();
-    const std::string png = pngBytes(img);
+    for (size_t k = 3; k < img.rgba.size(); k += 4) img.rgba[k] = 255; // opaque, as the desktop's
+    return pngBytes(img);
+}
+
+void screenshot() {
+    const std::string name =
+        web.shell->program() + "-" + std::to_string(++web.screenshots) + ".png";
+    const std::string png = framePng(true);
     EM_ASM({ radDownload(UTF8ToString($0), HEAPU8.subarray($1, $1 + $2)); }, name.c_str(),
            png.data(), png.size());
     web.shell->message(web.shell->tr("Capture téléchargée : ", "Screenshot downloaded: ") + name);
@@ -367,8 +365,9 @@ EMSCRIPTEN_KEEPALIVE const char* rad_web_state() {
         j["program"] = web.shell->program();
         j["step"] = step ? step->number : 0;
         j["language"] = web.shell->language() == rad::Language::fr ? "fr" : "en";
-        j["busy"] = !web.started || !web.shell->progressLine().empty() || web.dirty;
+        j["busy"] = !web.started || web.shell->animating() || web.dirty;
         j["progress"] = web.shell->progressLine();
+        j["help"] = web.shell->helpShown();
         j["layout"] = web.started ? web.shell->layoutReport() : "";
         nlohmann::json values = nlohmann::json::object();
         if (web.started)
@@ -377,6 +376,21 @@ EMSCRIPTEN_KEEPALIVE const char* rad_web_state() {
     }
     text = j.dump();
     return text.c_str();
+}
+
+// The current frame drawn again and read back, as a PNG file in the module's file system (for
+// the browser tests, which compare it with the native twin's image of the same state): its
+// path, or "" before the step's first frame.
+EMSCRIPTEN_KEEPALIVE const char* rad_web_capture() {
+    using rad::web;
+    static const std::string path = "/capture.png";
+    if (!web.shell || !web.started) return "";
+    const std::string png = rad::framePng(false);
+    FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) return "";
+    std::fwrite(png.data(), 1, png.size(), f);
+    std::fclose(f);
+    return path.c_str();
 }
 
 // A scene file the page wrote into the module's file system: given to the step (step 11 opens
