@@ -6,10 +6,16 @@
 # Files are collected by folder so that a new noun is a new file, not a CMake edit.
 
 file(GLOB_RECURSE RAD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+# RayCaster's backend (RAD_RAY_BACKEND): ray_caster.cpp (Embree) or ray_caster_bvh.cpp, not both.
+if(RAD_RAY_BACKEND STREQUAL "bvh")
+  list(REMOVE_ITEM RAD_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core/geometry/ray_caster.cpp)
+else()
+  list(REMOVE_ITEM RAD_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core/geometry/ray_caster_bvh.cpp)
+endif()
 add_library(rad_core STATIC ${RAD_CORE_SOURCES})
 target_include_directories(rad_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rad_core PUBLIC rad_options glm::glm Threads::Threads
-                               PRIVATE PkgConfig::STB embree)
+                               PRIVATE PkgConfig::STB $<$<STREQUAL:${RAD_RAY_BACKEND},embree>:embree>)
 target_compile_definitions(rad_core PUBLIC GLM_FORCE_CXX17)
 
 file(GLOB RAD_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)

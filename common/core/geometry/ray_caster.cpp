@@ -1,6 +1,6 @@
+// RayCaster through Embree: the default backend (RAD_RAY_BACKEND=embree). ray_caster_bvh.cpp is
+// the other; common/CMakeLists.txt compiles exactly one of the two.
 #include "core/geometry/ray_caster.h"
-
-#include "core/scene/scene.h"
 
 #include <embree3/rtcore.h>
 
@@ -152,17 +152,6 @@ size_t RayCaster::triangleCount() const {
 
 std::string RayCaster::kernelName() {
     return "Embree " RTC_VERSION_STRING;
-}
-
-ScenePolygons scenePolygons(const Scene& scene) {
-    ScenePolygons out;
-    for (size_t s = 0; s < scene.surfaces.size(); ++s)
-        for (size_t p = 0; p < scene.surfaces[s].polygons.size(); ++p) {
-            out.polygons.push_back(scene.surfaces[s].polygons[p]);
-            out.surface.push_back(int(s));
-            out.localPolygon.push_back(int(p));
-        }
-    return out;
 }
 
 } // namespace rad

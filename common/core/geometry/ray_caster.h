@@ -3,11 +3,15 @@
 // the polygons, built once, traversed with SIMD). One caster serves every ray-based pass of the
 // suite: the final gather, the visibility of hierarchical links, the Monte-Carlo form factors and
 // the ray tracer of the two-pass method. Queries are const and safe from many threads at once.
+// The kernel is chosen when the suite is configured (RAD_RAY_BACKEND): Embree, or the suite's
+// own scalar BVH (core/geometry/bvh.h, ray_caster_bvh.cpp), the only one for WebAssembly; both
+// keep the rules below (docs/DESIGN.md, "Ray casting backends").
 //
 // Rules (the same as core/geometry/ray_polygon.h, with one addition for single precision):
 //  - the interval of t is open, (tMin, tMax), for the ray o + t d (d need not be unit);
-//  - Embree works in float: a ray leaving a polygon should pass that polygon as `ignore` rather
-//    than rely on tMin alone (a grazing ray can meet its own plane again at a t far from 0);
+//  - the triangles are in float (in both kernels; Embree rounds the ray too): a ray leaving a
+//    polygon should pass that polygon as `ignore` rather than rely on tMin alone (a grazing ray
+//    can meet its own plane again at a t far from 0);
 //  - both sides of a polygon are hit; the caller decides what a back face means.
 #pragma once
 
@@ -47,7 +51,7 @@ class RayCaster {
 
     size_t polygonCount() const;
     size_t triangleCount() const;
-    // "Embree 3.13.5", for the statistics and the benchmarks.
+    // "Embree 3.13.5" or "BVH (suite's own, ...)", for the statistics and the benchmarks.
     static std::string kernelName();
 
   private:
