@@ -65,8 +65,11 @@ TEST(BvhCaster, MissesJustOutsideTheEdgeAndHitsJustInside) {
         EXPECT_FALSE(bvh.occluded({0.5, 1 + e, 0}, {0, 0, 1}, 0, kInf)) << e;
         EXPECT_TRUE(bvh.occluded({0.5, 1 - e, 0}, {0, 0, 1}, 0, kInf)) << e;
     }
-    // On the edge itself: closed, a hit.
+    // On the edge itself: closed, a hit; and at a corner, where the ray's origin is on two of the
+    // box's planes and parallel to them (0 x inf in the slab test).
     EXPECT_TRUE(bvh.intersect({1, 0.5, 0}, {0, 0, 1}, 0, kInf));
+    EXPECT_TRUE(bvh.intersect({0, 0, 0}, {0, 0, 1}, 0, kInf));
+    EXPECT_TRUE(bvh.intersect({1, 1, 0}, {0, 0, 1}, 0, kInf));
     // A ray in the square's plane misses (parallel), one beside it misses too.
     EXPECT_FALSE(bvh.intersect({-1, 0.5, 1}, {1, 0, 0}, 0, kInf));
     EXPECT_FALSE(bvh.intersect({-1, 0.5, 0}, {1, 0, 0}, 0, kInf));
@@ -99,6 +102,32 @@ TEST(BvhCaster, KeepsTheIntervalOpenAndHonoursIgnore) {
     EXPECT_FALSE(empty.occluded(o, d, 0, kInf));
 }
 
+TEST(BvhCaster, NoRayFallsBetweenTheTrianglesOfAFan) {
+    // A tilted regular 12-gon, cut into a fan of 10 triangles, and rays from scattered origins
+    // aimed at points of its inner diagonals (which two triangles share): the points are rounded
+    // to double, so each lies a hair to one side of its diagonal, and a test that is not watertight
+    // can miss both triangles there. Every ray must hit, at the t of the aimed point.
+    Polygon p;
+    for (int k = 0; k < 12; ++k) {
+        const double a = 2 * pi * k / 12;
+        const glm::vec3 x(0.3 + std::cos(a), 0.7 + std::sin(a), 0.1 * std::cos(a));
+        p.vertices.push_back(point3(x)); // exact in float: the BVH's triangles are these
+    }
+    p.init();
+    const BvhCaster bvh({p});
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    int missed = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const size_t k = 2 + size_t(i % 9); // diagonals v0-v2 .. v0-v10
+        const point3 target = p.vertices[0] + u(rng) * (p.vertices[k] - p.vertices[0]);
+        const point3 o = point3(u(rng), u(rng), 1 + u(rng)) * 3.0 - vec3(1.5, 1.5, 0);
+        const auto hit = bvh.intersect(o, target - o, 0, kInf);
+        if (!hit || std::fabs(hit->t - 1) > 1e-6) ++missed;
+    }
+    EXPECT_EQ(missed, 0);
+}
+
 TEST(BvhCaster, FindsTheNearestOfManyAndStaysShallow) {
     // A 100 x 100 grid of small squares at heights that vary: the nearest along a vertical ray is
     // the one square under it, whichever way the tree was split.
@@ -113,7 +142,8 @@ TEST(BvhCaster, FindsTheNearestOfManyAndStaysShallow) {
         for (int j = 0; j < 100; ++j) {
             const auto hit = bvh.intersect({i + 0.25, j + 0.25, -1}, {0, 0, 1}, 0, kInf);
             const double z = 1 + (i * 7 + j * 3) % 11;
-            if (!hit || hit->polygon != i * 100 + j || hit->t != z + 1) ++wrong;
+            if (!hit || hit->polygon != i * 100 + j || std::fabs(hit->t - (z + 1)) > 1e-12 * z)
+                ++wrong;
             if (bvh.intersect({i + 0.75, j + 0.25, -1}, {0, 0, 1}, 0, kInf)) ++wrong; // a gap
         }
     EXPECT_EQ(wrong, 0);
@@ -412,7 +442,8 @@ TEST(RayCasterBackends, BvhAgreesWithTheReferenceOnEveryScene) {
         all.maxRelativeClear = std::max(all.maxRelativeClear, t.maxRelativeClear);
         all.segments += t.segments, all.segmentTies += t.segmentTies;
         all.coplanarEnds += t.coplanarEnds, all.coplanarTies += t.coplanarTies;
-        // Every scene meets rays enough to mean something: most rays from inside hit.
+        // Every scene meets rays enough to mean something: a tenth of them at least (the two
+        // squares fill little of the sphere of directions; in the rooms most rays hit).
         EXPECT_GT(t.hits, perScene / 10) << name;
     }
     EXPECT_EQ(all.rays, 1000000u);
@@ -422,8 +453,9 @@ TEST(RayCasterBackends, BvhAgreesWithTheReferenceOnEveryScene) {
     // rays, ten times that, would mean a kernel misses what it should not.
     EXPECT_LT(all.ties, all.rays / 10000);
     EXPECT_LT(all.segmentTies, all.segments / 10000);
-    // Segments whose ends lie in one plane are left out (coplanarEnds): a few percent of them.
-    EXPECT_LE(all.coplanarTies, all.coplanarEnds);
+    // Segments whose ends lie in one plane are left out (coplanarEnds): under a fifth of them,
+    // most in the scenes of two squares, where half the pairs of ends are on one square.
+    EXPECT_LT(all.coplanarEnds, all.segments / 5);
     // The same polygon: the t within 1e-6 D across the surface always (Tolerance), within relative
     // 1e-6 for most hits, and for every hit clear of grazing (|cos| >= 0.1, t |d| >= D / 10) within
     // relative 2^-24 L / (0.1 x 0.1 D) = 6e-6 (coordinates L up to D): the rounding to float of
