@@ -203,7 +203,10 @@ class FormFactorDemo : public Demo {
         auto u = [&] { return double(rng() >> 11) * 0x1.0p-53; };
         auto sample = [&](const Polygon& p) {
             vec3 e1 = p.vertices[1] - p.vertices[0], e2 = p.vertices[3] - p.vertices[0];
-            return p.vertices[0] + e1 * u() + e2 * u();
+            // Two draws in a fixed order (in one expression, their order would be the
+            // compiler's: GCC and clang differ, and the web build would sample other points)
+            const double along2 = u(), along1 = u();
+            return p.vertices[0] + e1 * along1 + e2 * along2;
         };
         // The pairs drawn (64 of them), each with its visibility H.
         samples_.clear();

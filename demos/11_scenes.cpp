@@ -19,6 +19,10 @@
 // overlay counts the triangles drawn, the mesh overlay (w) outlines what is drawn (elements near,
 // blocks far), and d switches to drawing every element.
 //
+// A scene of your own (OBJ + MTL, core/scene/obj_loader.h) opens the same way: in the web page,
+// dropped on it or picked with its button (Demo::open); a file the loader refuses leaves the
+// step as it was and shows the loader's message.
+//
 // Keys: space pause / resume the shooting, + a hundred shots now (none once converged),
 // c cathedral / factory, a ambient term, w mesh overlay, d level of detail, ↑ ↓ ← → PgUp PgDn
 // walk; and the shell's keys (h lists them).
@@ -107,6 +111,12 @@ class ScenesDemo : public Demo {
                           ambient_ ? solver.displayRadiosity() : solver.radiosity());
         shown_ = true;
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
+    }
+
+    void values(const App&, std::vector<std::pair<std::string, double>>& v) const override {
+        v.push_back({"user_scene", example_ < 0 ? 1 : 0});
+        v.push_back({"patches", double(pipeline_->mesh().patches.size())});
+        v.push_back({"elements", double(pipeline_->mesh().elements.size())});
     }
 
     void overlay(App& app, Overlay& o) override {

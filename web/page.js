@@ -12,6 +12,9 @@ function radArguments() {
   if (lang) args.push("--lang", lang);
   const keys = query.get("keys");
   if (keys) args.push("--keys", keys);
+  // ?still: as the desktop's offscreen twin (the keys' work done before the frame, no
+  // animation), for the tests that compare the page with it
+  if (query.has("still")) args.push("--still");
   return args;
 }
 
@@ -41,6 +44,7 @@ function radStepShown(program, title) {
   document.title = title;
   const query = new URLSearchParams(location.search);
   query.delete("keys"); // keys are for the step the page opened, once
+  query.delete("still");
   const search = query.toString();
   history.replaceState(null, "", program + ".html" + (search ? "?" + search : ""));
   radProgram = program;

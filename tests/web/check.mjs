@@ -105,19 +105,25 @@ for (const row of table) {
   for (const [w, h] of [[1024, 768], [1920, 1080]]) {
     const name = `${row.program}-${w}x${h}`;
     try {
-      const page = await open(row.program + ".html", w, h);
-      const first = await until(page, (s) => s.started && s.frames > 0, 60, name + " first frame");
-      timings.firstFrame[name] = (Date.now() - page.openedAt) / 1000;
+      // As a student opens it: the first frame drawn, the step's own work then going on
+      const live = await open(row.program + ".html", w, h);
+      await until(live, (s) => s.started && s.frames > 0, 60, name + " first frame");
+      timings.firstFrame[name] = (Date.now() - live.openedAt) / 1000;
+      await new Promise((r) => setTimeout(r, 1000)); // a second of its animation, if any
+      if (live.errors.length) fail(`${name}: console errors: ${live.errors.join(" | ")}`);
+      const liveTitle = await live.title();
+      await live.close();
+      // As the offscreen twin draws it, for the comparison
+      const page = await open(row.program + ".html?still", w, h);
       await settled(page);
       const s = await capture(page, name);
       recorded.push({ name, program: row.program, keys: "", width: w, height: h });
       if (s.step !== row.number) fail(`${name}: the page runs step ${s.step}`);
-      const title = await page.title();
-      if (title !== `${row.number}. ${row.fr}`)
-        fail(`${name}: the page's title is "${title}", the index says "${row.number}. ${row.fr}"`);
+      if (liveTitle !== `${row.number}. ${row.fr}`)
+        fail(`${name}: the page's title is "${liveTitle}", the index says ` +
+             `"${row.number}. ${row.fr}"`);
       if (page.errors.length) fail(`${name}: console errors: ${page.errors.join(" | ")}`);
       await page.close();
-      void first;
     } catch (e) {
       fail(`${name}: ${e.message}`);
     }
@@ -135,11 +141,11 @@ for (const line of (await readFile(statesFile, "utf8")).split("\n")) {
   counts[program] = (counts[program] || 0) + 1;
   const name = `${program}-${counts[program]}`;
   try {
-    const page = await open(`${program}.html?keys=${encodeURIComponent(keys)}`, 960, 540);
+    const page = await open(`${program}.html?still&keys=${encodeURIComponent(keys)}`, 960, 540);
     const t0 = Date.now();
-    await settled(page);
-    if (["07_full_solve", "09_progressive", "12_hierarchical"].includes(program) && keys === "")
-      timings.solve[program] = (Date.now() - t0) / 1000;
+    const done = await settled(page);
+    if (["07_full_solve", "09_progressive", "12_hierarchical"].includes(program))
+      timings.solve[name] = { keys, wall_s: (Date.now() - t0) / 1000, setup_s: done.setup_s };
     await capture(page, name);
     recorded.push({ name, program, keys, width: 960, height: 540, reference: name + ".png" });
     if (page.errors.length) fail(`${name}: console errors: ${page.errors.join(" | ")}`);
@@ -194,8 +200,10 @@ try {
                         "o floor\nusemtl grey\nv 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nf 5 8 7 6\n" +
                         "mtllib square.mtl\n");
   await writeFile(join(out, "square.mtl"), "newmtl light\nKd 0 0 0\nKe 10 10 10\nnewmtl grey\nKd 0.5 0.5 0.5\n");
+  // The live page, as a student has it: it keeps shooting between frames, so it never settles;
+  // "still working" is frames still coming
   const page = await open("11_scenes.html", 1024, 768, /malformed\.obj/);
-  await settled(page);
+  await until(page, (s) => s.started && s.frames > 0, 60, "step 11 first frame");
   const input = await page.$("#open input");
   await input.uploadFile(bad);
   await until(page, (s) => s.error !== "", 20, "bad OBJ refused");
@@ -205,12 +213,11 @@ try {
   if (!shown) fail("bad OBJ: no message on the page");
   const before = (await state(page)).frames;
   await page.keyboard.press("w");
-  const after = await settled(page);
-  if (!(after.frames > before)) fail("bad OBJ: the page stopped drawing");
+  await until(page, (s) => s.frames > before + 2, 30, "frames after the bad OBJ");
   await input.uploadFile(good, join(out, "square.mtl"));
-  const s = await settled(page);
-  if (s.error) fail(`good OBJ refused: ${s.error}`);
-  await capture(page, "11_scenes-user-square");
+  const now = await until(page, (t) => t.values.user_scene === 1 || t.error !== "", 30,
+                          "good OBJ taken");
+  if (now.error) fail(`good OBJ refused: ${now.error}`);
   if (page.errors.length) fail(`step 11: console errors: ${page.errors.join(" | ")}`);
   await page.close();
 } catch (e) {

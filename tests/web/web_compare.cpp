@@ -9,7 +9,8 @@
 //    l, n, p): the canvas against the native offscreen twin's image of the same size and keys.
 //  - The numbers (Demo::values: step 3's sums of delta form factors, step 6's row and its sum,
 //    step 7's residual after its sweeps, step 12's leaves and links): equal to the native
-//    program's to 1e-6 relative, counts exactly.
+//    program's to 1e-6 relative, counts exactly; those drawn through a hemicube's item buffer
+//    within what a rasteriser's tie rule can move (fromTheItemBuffer).
 //  - The frames shown right after n and p: not blank.
 //  - A malformed OBJ given to step 11's page: the message shown there is the native loader's
 //    (the paths aside: the page reads the file from its own file system).
@@ -75,14 +76,36 @@ Native renderNative(const std::string& program, const std::string& keys, int w, 
     return n;
 }
 
+// The numbers that come out of a hemicube's item buffer: step 6's row (F0, F1, ..., its sum and
+// largest entry) and what step 7 solves from such rows. Rasterisers agree on a triangle's inside
+// but not always on a pixel whose centre lies exactly on an edge shared by two triangles, and the
+// hemicube of a regular mesh seen from a patch's centre puts many element edges exactly through
+// cell centres: SwiftShader gives some of those cells to the neighbour llvmpipe gives them to
+// (measured on step 6: pairs of adjacent elements swap a share, the row's sum 0.9513 against
+// 0.9546). So these are held to what the tie rule can move, not to 1e-6: each number within
+// 2 % and the row as a whole (the sum of |F web - F native|) within 5 % of its sum.
+bool fromTheItemBuffer(const std::string& state, const std::string& name) {
+    if (state.rfind("06_hemicube_row", 0) == 0) return true;
+    if (state.rfind("07_full_solve", 0) == 0) return name != "rows" && name != "sweeps";
+    return false;
+}
+
 void expectSameValues(const std::map<std::string, double>& web,
                       const std::map<std::string, double>& native, const std::string& state) {
     EXPECT_EQ(web.size(), native.size()) << state << ": not the same numbers";
+    double rowDistance = 0, rowSum = 0;
     for (const auto& [name, expected] : native) {
         const auto found = web.find(name);
         ASSERT_NE(found, web.end()) << state << ": the page has no " << name;
         const double got = found->second;
-        if (expected == std::round(expected) && std::abs(expected) < 1e15) {
+        if (fromTheItemBuffer(state, name)) {
+            if (name.size() > 1 && name[0] == 'F' && std::isdigit(name[1])) {
+                rowDistance += std::abs(got - expected);
+                rowSum += expected;
+            } else {
+                EXPECT_NEAR(got, expected, 0.02 * std::abs(expected)) << state << ": " << name;
+            }
+        } else if (expected == std::round(expected) && std::abs(expected) < 1e15) {
             EXPECT_EQ(got, expected) << state << ": count " << name;
         } else {
             // 1e-6 relative: the two builds run the same code in the same order (one thread in
@@ -92,6 +115,9 @@ void expectSameValues(const std::map<std::string, double>& web,
                 << state << ": " << name;
         }
     }
+    if (rowSum > 0)
+        EXPECT_LE(rowDistance, 0.05 * rowSum)
+            << state << ": the row moved by " << rowDistance << " of its sum " << rowSum;
 }
 
 void expectSamePicture(const fs::path& web, const fs::path& expected, const std::string& state) {

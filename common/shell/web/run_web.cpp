@@ -1,10 +1,11 @@
 // The web runner: the course in a browser page (emscripten, WebGL2 = OpenGL ES 3.0). One module
 // holds every step (each demo file registers itself, shell/common/demo.h); the page names the
 // step to start in the module's arguments (its program name, then --lang, --keys as on the
-// desktop). The browser owns the loop: each animation frame draws when something changed or
-// the demo animates, so long work sliced between frames (App::progress) runs exactly as in the
-// window. n / p switch steps inside the page: the next step's "computing…" frame replaces the
-// last frame of this one in the same callback, so the canvas never shows a blank between them.
+// desktop, and --still for the tests: the offscreen twin's behaviour, see WebRunner::still). The
+// browser owns the loop: each animation frame draws when something changed or the demo animates, so
+// long work sliced between frames (App::progress) runs exactly as in the window. n / p switch steps
+// inside the page: the next step's "computing…" frame replaces the last frame of this one in the
+// same callback, so the canvas never shows a blank between them.
 //
 // What the page's script may call (web/course.js): rad_web_state() (a JSON snapshot for the
 // browser tests), rad_web_open(path) (a scene file written into the module's file system, for
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
 // EM_ASM's JavaScript names its arguments $0, $1...
 #pragma clang diagnostic ignored "-Wdollar-in-identifier-extension"
@@ -43,7 +45,11 @@ struct WebRunner {
     ShellOptions options;
     std::string error; // the last refusal shown on the page (bad keys, a bad scene file)
     bool started = false, waitingShown = false, dirty = true;
+    // ?still (--still): the page behaves as the offscreen twin, for the browser tests that
+    // compare the two: the demo's work done before its frame instead of sliced, no animation
+    bool still = false;
     long frames = 0;
+    double setupSeconds = 0; // the step's setup and the page's keys, for the timing table
     int width = 1, height = 1;
     int screenshots = 0;
     // Two fingers on the canvas: the distance between them at the last zoom step
@@ -78,7 +84,7 @@ void startStep(const std::string& program, Language language) {
         return;
     }
     web.shell.reset(); // the last step's GL objects go first
-    web.shell = std::make_unique<Shell>(found->second(), program, language, false);
+    web.shell = std::make_unique<Shell>(found->second(), program, language, web.still);
     web.started = false;
     web.shell->prepare(web.width, web.height);
     // Drawn now, in this callback: the canvas goes from the last frame straight to this one
@@ -236,6 +242,7 @@ EM_BOOL onResize(int, const EmscriptenUiEvent*, void*) {
 // The first frames of a step: "computing…" is on the canvas; the next frame does the setup
 // (which may take seconds), replays the page's keys, then draws the step.
 void startDemo() {
+    const double t0 = web.shell->now();
     try {
         web.shell->start(web.width, web.height);
         web.started = true;
@@ -243,6 +250,7 @@ void startDemo() {
         web.options.keys.clear(); // the page's keys are for the step it opened, once
         for (ShellAction a : web.shell->replay(keys))
             if (a != ShellAction::quit) act(a);
+        web.setupSeconds = web.shell->now() - t0;
     } catch (const InputError& e) {
         web.started = true;
         showError(web.shell->program() + ": " + e.what());
@@ -309,7 +317,14 @@ bool registerDemo(const char* sourceFile, DemoFactory make) {
 int runWeb(int argc, char** argv) {
     const std::string program = programName(argc > 0 ? argv[0] : nullptr);
     try {
-        web.options = parseShellOptions(argc, argv, false);
+        // --still is the page's alone; the rest are the window's options
+        std::vector<char*> args;
+        for (int i = 0; i < argc; ++i)
+            if (std::string(argv[i]) == "--still")
+                web.still = true;
+            else
+                args.push_back(argv[i]);
+        web.options = parseShellOptions(int(args.size()), args.data(), false);
     } catch (const InputError& e) {
         showError(program + ": " + e.what());
         return 2;
@@ -359,6 +374,7 @@ EMSCRIPTEN_KEEPALIVE const char* rad_web_state() {
     nlohmann::json j;
     j["error"] = web.error;
     j["frames"] = web.frames;
+    j["setup_s"] = web.setupSeconds;
     j["started"] = web.started;
     if (web.shell) {
         const rad::CourseStep* step = web.shell->courseStep();
