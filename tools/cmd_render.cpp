@@ -30,7 +30,7 @@ namespace {
 
 struct RenderArgs {
     std::string scene;
-    std::string elementSize, patchSize, tolerance = "0.01", hemicube = "128";
+    std::string elementSize, patchSize, tolerance, hemicube = firstPass::hemicube;
     std::string size = "640x480", spp = "4", depth = "8", seed = "1";
     ViewArgs view;
     std::string exposure;
@@ -40,13 +40,6 @@ struct RenderArgs {
 
 // The largest image side: 16384 (a 1 GiB float image at most).
 constexpr int maxSide = 16384;
-
-double sizeOption(const std::string& text, const std::string& option) {
-    const double x = parseNumber(text, option);
-    if (!(x > 0))
-        throw InputError(option + ": expected a size > 0 (scene units), got '" + text + "'");
-    return x;
-}
 
 // The progress bar on stderr: [#####.....] 42%  1.3 s
 void progressBar(const char* what, double fraction, double seconds) {
@@ -67,26 +60,20 @@ struct RenderPlan {
     std::optional<double> exposure;
 };
 
-// The first pass: the mesh sizes, the stopping rule, the hemicube.
+// The first pass, with solve's defaults (command_support.h, firstPass): the mesh sizes, the
+// stopping rule, the hemicube.
 void checkFirstPass(const RenderArgs& a, const Scene& scene, RenderPlan& p) {
     PipelineOptions& po = p.solve;
-    const double diagonal = scene.bounds().diagonal();
-    po.mesh.elementSize =
-        a.elementSize.empty() ? diagonal / 20 : sizeOption(a.elementSize, "--element-size");
-    po.mesh.patchSize =
-        a.patchSize.empty() ? 2 * po.mesh.elementSize : sizeOption(a.patchSize, "--patch-size");
-    po.mesh.sizeHint = "raise --element-size (or --patch-size)";
-    if (po.mesh.elementSize > po.mesh.patchSize)
-        throw InputError("--element-size (" + shortNumber(po.mesh.elementSize) +
-                         ") is larger than --patch-size (" + shortNumber(po.mesh.patchSize) +
-                         "): elements subdivide patches");
-    po.progressive.stopFraction = fractionOption(
-        a.tolerance, "--tolerance", "a fraction in (0, 1) of the emitted power left unshot");
-    po.progressive.maxShots = 100000;
-    const long r = parseInteger(a.hemicube, "--hemicube", 2, HemicubeSettings::maxResolution);
-    if (r % 2 != 0)
-        throw InputError("--hemicube: expected an even resolution, got '" + a.hemicube + "'");
-    p.hemicube.resolution = int(r);
+    checkMeshSizes(a.elementSize, a.patchSize, scene.bounds().diagonal(), firstPass::elementDivisor,
+                   po.mesh);
+    po.progressive.stopFraction =
+        a.tolerance.empty()
+            ? firstPass::unshotFraction
+            : fractionOption(a.tolerance, "--tolerance",
+                             "a fraction in (0, 1) of the emitted power left unshot");
+    po.progressive.maxShots = firstPass::maxShots;
+    po.contactCuts = firstPass::contactCuts;
+    p.hemicube.resolution = hemicubeOption(a.hemicube);
 }
 
 // Every option checked, in the order of the command's help, before any work.
@@ -120,10 +107,10 @@ void checkOutputs(const RenderArgs& a, RenderOutputs& out) {
         out.radiosity = out.set.add("--radiosity-image", a.radiosityImage);
 }
 
-// The first pass in a headless context of its own: the diffuse light.
+// The first pass: the diffuse light. The headless context the hemicube draws in must be current,
+// and must outlive the pipeline returned (it owns the hemicube's GL objects).
 std::unique_ptr<SolvePipeline> solveDiffuse(const RenderArgs& a, const RenderPlan& plan,
                                             const Scene& scene, const Stopwatch& clock) {
-    const auto context = makeHeadlessContext(64, 64);
     auto pipeline = hemicubePipeline(scene, plan.solve, plan.hemicube, a.scene);
     const TwoPassOptions& to = plan.trace;
     if (!a.quiet)
@@ -151,6 +138,9 @@ void runRender(const RenderArgs& a) {
     RenderOutputs out;
     checkOutputs(a, out);
 
+    // Declared before the pipeline, so destroyed after it: the hemicube's GL objects are deleted
+    // while their context is still current (issue 28).
+    const std::unique_ptr<HeadlessContext> context = makeHeadlessContext(64, 64);
     const std::unique_ptr<SolvePipeline> pipeline = solveDiffuse(a, plan, scene, clock);
     const Mesh& mesh = pipeline->mesh();
     const std::vector<Radiosity>& B = pipeline->solver().radiosity();
@@ -186,8 +176,11 @@ void addRenderCommand(CLI::App& app) {
     auto a = std::make_shared<RenderArgs>();
     cmd->add_option("SCENE", a->scene, "an .obj file, or the name of a built-in scene")->required();
     cmd->add_option("--element-size", a->elementSize,
-                    "largest element edge, scene units (default diagonal/20)");
-    cmd->add_option("--patch-size", a->patchSize, "largest patch edge (default 2 x element size)");
+                    "largest element edge, scene units (default diagonal/40, as solve; 0: one "
+                    "per patch)");
+    cmd->add_option("--patch-size", a->patchSize,
+                    "largest patch edge (default diagonal/8, or 5 x --element-size; 0: one per "
+                    "polygon)");
     cmd->add_option("--tolerance", a->tolerance,
                     "unshot fraction to stop the radiosity pass at (default 0.01)");
     cmd->add_option("--hemicube", a->hemicube, "hemicube resolution R, even (default 128)");

@@ -38,16 +38,6 @@ namespace rad::solve {
 
 namespace {
 
-// --quality high: elements of 1/60 of the scene's diagonal
-constexpr double highElementDivisor = 60;
-
-double nonNegative(const std::string& text, const std::string& option) {
-    double x = parseNumber(text, option);
-    if (x < 0)
-        throw InputError(option + ": expected a size >= 0 (scene units), got '" + text + "'");
-    return x;
-}
-
 constexpr double maxMatrixMiB = 1099511627776.0; // 2^40 MiB: 2^60 bytes fit in 64 bits
 
 // The method and the progressive shooting order.
@@ -70,27 +60,6 @@ void checkMethod(const SolveArgs& a, PipelineOptions& p) {
         throw InputError("--order: expected largest or sequential, got '" + a.order + "'");
 }
 
-// Mesh sizes: by default elements of 1/40 of the scene's diagonal (1/60 at --quality high) and
-// patches of 1/8 (five times the element size when only that is given). The final gather
-// recomputes the direct light and the first bounce at the vertices, so the elements set how
-// finely the light is drawn and the patches only how finely the later bounces are solved: small
-// elements, large patches (docs/BENCHMARKS.md, "Accuracy at the defaults").
-void checkMeshSizes(const SolveArgs& a, double diagonal, PipelineOptions& p) {
-    if (!a.elementSize.empty()) p.mesh.elementSize = nonNegative(a.elementSize, "--element-size");
-    if (!a.patchSize.empty()) p.mesh.patchSize = nonNegative(a.patchSize, "--patch-size");
-    if (a.elementSize.empty())
-        p.mesh.elementSize = a.patchSize.empty()
-                                 ? diagonal / (a.quality == "high" ? highElementDivisor : 40)
-                                 : p.mesh.patchSize / 5;
-    if (a.patchSize.empty())
-        p.mesh.patchSize = a.elementSize.empty() ? diagonal / 8 : 5 * p.mesh.elementSize;
-    p.mesh.sizeHint = "raise --element-size (or --patch-size)";
-    if (p.mesh.patchSize > 0 && p.mesh.elementSize > p.mesh.patchSize)
-        throw InputError("--element-size (" + shortNumber(p.mesh.elementSize) +
-                         ") is larger than --patch-size (" + shortNumber(p.mesh.patchSize) +
-                         "): elements subdivide patches");
-}
-
 // The hemicubes per shooter, and when the solve stops.
 void checkStopping(const SolveArgs& a, PipelineOptions& p) {
     p.progressive.samples = p.system.samples = int(parseInteger(a.samples, "--samples", 1, 16));
@@ -107,7 +76,7 @@ void checkStopping(const SolveArgs& a, PipelineOptions& p) {
     } else {
         // 1% of the emitted power left unshot: the final gather computes the first bounce
         // itself, the solution only feeds the later ones
-        p.progressive.stopFraction = 0.01;
+        p.progressive.stopFraction = firstPass::unshotFraction;
         p.iterative.tolerance = 1e-4; // relative residual
     }
     if (!a.maxIterations.empty()) {
@@ -115,7 +84,7 @@ void checkStopping(const SolveArgs& a, PipelineOptions& p) {
         p.progressive.maxShots = int(n);
         p.iterative.maxIterations = int(n);
     } else {
-        p.progressive.maxShots = 100000;
+        p.progressive.maxShots = firstPass::maxShots;
         p.iterative.maxIterations = 1000;
     }
 }
@@ -125,7 +94,9 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
     PipelineOptions p;
     checkMethod(a, p);
     const double diagonal = scene.bounds().diagonal();
-    checkMeshSizes(a, diagonal, p);
+    checkMeshSizes(a.elementSize, a.patchSize, diagonal,
+                   a.quality == "high" ? firstPass::highElementDivisor : firstPass::elementDivisor,
+                   p.mesh);
     checkStopping(a, p);
     // At most 2^40 MiB (an exabyte): the bytes stay within 64 bits
     const double mib = positiveOption(a.matrixMemory, "--matrix-memory", "a size in MiB");
@@ -182,13 +153,9 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
     // The hemicube: R = 64 when the gather recomputes the direct light and the first bounce
     // (the rows then only carry the later bounces, where the hemicube's aliasing averages out),
     // 128 when the elements' own solution is displayed
-    const std::string hemicube = !a.hemicube.empty() ? a.hemicube : (passes > 0 ? "64" : "128");
-    const long r = parseInteger(hemicube, "--hemicube", 2, HemicubeSettings::maxResolution);
-    if (r % 2 != 0)
-        throw InputError(
-            "--hemicube: expected an even resolution (the side faces are R x R/2 cells), got '" +
-            a.hemicube + "'");
-    p.hemicube.resolution = int(r);
+    p.hemicube.resolution = hemicubeOption(!a.hemicube.empty() ? a.hemicube
+                                           : passes > 0        ? firstPass::gatheredHemicube
+                                                               : firstPass::hemicube);
     checkView(a, scene, p);
     return p;
 }

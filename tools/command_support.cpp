@@ -72,6 +72,48 @@ bool onOffOption(const std::string& text, const std::string& option) {
     return text == "on";
 }
 
+namespace {
+
+double nonNegative(const std::string& text, const std::string& option) {
+    const double x = parseNumber(text, option);
+    if (x < 0)
+        throw InputError(option + ": expected a size >= 0 (scene units), got '" + text + "'");
+    return x;
+}
+
+} // namespace
+
+// The final gather recomputes the direct light and the first bounce at the vertices, so the
+// elements set how finely the light is drawn and the patches only how finely the later bounces
+// are solved: small elements, large patches. The two-pass renderer reads B at its hits as the
+// Gouraud display does, so the same sizes serve it.
+void checkMeshSizes(const std::string& elementSize, const std::string& patchSize, double diagonal,
+                    double elementDivisor, MeshOptions& mesh) {
+    using namespace firstPass;
+    if (!elementSize.empty()) mesh.elementSize = nonNegative(elementSize, "--element-size");
+    if (!patchSize.empty()) mesh.patchSize = nonNegative(patchSize, "--patch-size");
+    if (elementSize.empty())
+        mesh.elementSize =
+            patchSize.empty() ? diagonal / elementDivisor : mesh.patchSize / patchPerElement;
+    if (patchSize.empty())
+        mesh.patchSize =
+            elementSize.empty() ? diagonal / patchDivisor : patchPerElement * mesh.elementSize;
+    mesh.sizeHint = "raise --element-size (or --patch-size)";
+    if (mesh.patchSize > 0 && mesh.elementSize > mesh.patchSize)
+        throw InputError("--element-size (" + shortNumber(mesh.elementSize) +
+                         ") is larger than --patch-size (" + shortNumber(mesh.patchSize) +
+                         "): elements subdivide patches");
+}
+
+int hemicubeOption(const std::string& text) {
+    const long r = parseInteger(text, "--hemicube", 2, HemicubeSettings::maxResolution);
+    if (r % 2 != 0)
+        throw InputError(
+            "--hemicube: expected an even resolution (the side faces are R x R/2 cells), got '" +
+            text + "'");
+    return int(r);
+}
+
 void addViewOptions(CLI::App& cmd, ViewArgs& a) {
     cmd.add_option("--eye", a.eye, "camera position x,y,z (default: the scene's camera)");
     cmd.add_option("--target", a.target, "point looked at x,y,z");

@@ -32,6 +32,32 @@ std::optional<double> exposureOption(const std::string& text);
 // "on" or "off" as a bool; else InputError "OPTION: expected on or off, got 'TEXT'".
 bool onOffOption(const std::string& text, const std::string& option);
 
+// The first pass's defaults, one place for `solve` and `render` (docs/BENCHMARKS.md, "Accuracy at
+// the defaults"): elements of diagonal/40 (/60 at solve --quality high), patches of diagonal/8,
+// five times the element size when only that is given (a fifth of the patch size when only that
+// is), cut where surfaces touch; progressive shooting until 1% of the emitted power is left unshot,
+// 100000 shots at most; hemicubes of 128 (64 when solve's final gather recomputes the first
+// bounce).
+namespace firstPass {
+constexpr double elementDivisor = 40;
+constexpr double highElementDivisor = 60;
+constexpr double patchDivisor = 8;
+constexpr double patchPerElement = 5;
+constexpr double unshotFraction = 0.01;
+constexpr int maxShots = 100000;
+constexpr bool contactCuts = true; // element edges where surfaces touch
+constexpr const char* hemicube = "128";
+constexpr const char* gatheredHemicube = "64";
+} // namespace firstPass
+
+// --element-size and --patch-size as typed (empty: the defaults above, elements of
+// diagonal/elementDivisor), each >= 0 (0: one element per patch, one patch per polygon), the
+// element no larger than the patch; else InputError naming the option.
+void checkMeshSizes(const std::string& elementSize, const std::string& patchSize, double diagonal,
+                    double elementDivisor, MeshOptions& mesh);
+// --hemicube: an even resolution in [2, HemicubeSettings::maxResolution].
+int hemicubeOption(const std::string& text);
+
 // The camera options as typed (empty: the scene's own).
 struct ViewArgs {
     std::string eye, target, up, fov;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "camera_args.h"
+#include "command_support.h"
 
 #include "core/base/stopwatch.h"
 #include "core/display/camera.h"
@@ -35,7 +36,7 @@ struct SolveArgs {
     std::string hemicube; // empty: 64 with the final gather, 128 without
     std::string quality = "normal";
     std::string finalGather = "2";
-    std::string contactCuts = "on";
+    std::string contactCuts = firstPass::contactCuts ? "on" : "off";
     std::string patchSize, elementSize; // empty: chosen from the scene's size
     std::string adaptive;               // empty: no adaptive subdivision
     std::string adaptivePasses = "2";

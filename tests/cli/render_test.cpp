@@ -45,6 +45,17 @@ TEST(CliRender, CornellSpecularWritesTwoPassHdrAndRadiosityView) {
     EXPECT_GT(filled, 300);
 }
 
+// Issue 28: the headless context outlives the pipeline that owns the hemicube's GL objects. Mesa
+// with MESA_DEBUG=1 reports every GL call made with no current context ("function is no-op"):
+// when the context died first, the pipeline's destructor made 9 of them.
+TEST(CliRender, HemicubeIsReleasedWhileItsContextLives) {
+    auto r = runCommand("MESA_DEBUG=1 " + exe +
+                        " render cornell-specular --element-size 120 --size 16x12 --spp 1 " +
+                        "--quiet --image " + out + "context.png");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err.find("no-op"), std::string::npos) << r.err;
+}
+
 TEST(CliRender, BadOptionsAreOneClearMessage) {
     const std::string base = exe + " render cornell-specular --image " + out + "bad.png ";
     struct Case {
