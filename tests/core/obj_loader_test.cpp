@@ -119,3 +119,72 @@ TEST(ObjLoader, FilesOnDiskMissingDirectoryAndRelativeMtl) {
         EXPECT_NE(std::string(e.what()).find("cornell"), std::string::npos); // lists the built-ins
     }
 }
+
+// Face-vertex normals (vn): kept per vertex, normalised, in the order of the polygon's vertices,
+// through v//vn and v/vt/vn, negative indices and a concave face split into triangles.
+TEST(ObjLoader, VertexNormalsAreKeptPerFaceVertex) {
+    const std::string obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\n"
+                            "vn 0 0 2\nvn 0.6 0 0.8\nvn 0 -0.6 0.8\n"
+                            "o a\nf 1//1 2//2 3//3\n"
+                            "o b\nf 1/1/-1 3/1/-2 4/1/-3\n"
+                            "o c\nf 2 3 4\n";
+    const Scene s = loadObjText(obj, "scene.obj");
+    ASSERT_EQ(s.surfaces.size(), 3u);
+    const Surface& a = s.surfaces[0];
+    ASSERT_EQ(a.polygons.size(), 1u);
+    const std::vector<vec3>& n = a.normalsOf(0);
+    ASSERT_EQ(n.size(), 3u);
+    // Each normal goes with its vertex, wherever the loader started the loop.
+    for (size_t k = 0; k < 3; ++k) {
+        const point3 v = a.polygons[0].vertices[k];
+        const vec3 expected = v == point3(0, 0, 0)   ? vec3(0, 0, 1)
+                              : v == point3(1, 0, 0) ? vec3(0.6, 0, 0.8)
+                                                     : vec3(0, -0.6, 0.8);
+        EXPECT_NEAR(glm::length(n[k] - expected), 0, 1e-12) << k;
+    }
+    const Surface& b = s.surfaces[1];
+    ASSERT_EQ(b.normalsOf(0).size(), 3u);
+    for (size_t k = 0; k < 3; ++k) {
+        const point3 v = b.polygons[0].vertices[k];
+        const vec3 expected = v == point3(0, 0, 0)   ? vec3(0, -0.6, 0.8)
+                              : v == point3(1, 1, 0) ? vec3(0.6, 0, 0.8)
+                                                     : vec3(0, 0, 1);
+        EXPECT_NEAR(glm::length(b.normalsOf(0)[k] - expected), 0, 1e-12) << k;
+    }
+    EXPECT_TRUE(s.surfaces[2].normalsOf(0).empty()); // no vn: a facet
+    EXPECT_TRUE(s.surfaces[2].normals.empty());
+    // A concave face with normals: each triangle keeps its vertices' normals.
+    const Scene l = loadObjText("v 0 0 0\nv 2 0 0\nv 2 2 0\nv 1 1 0\nv 0 2 0\n"
+                                "vn 0 0 1\nvn 1 0 1\nvn 1 1 1\nvn 0 1 1\nvn -1 0 1\n"
+                                "f 1//1 2//2 3//3 4//4 5//5\n",
+                                "concave.obj");
+    const Surface& c = l.surfaces[0];
+    ASSERT_GT(c.polygons.size(), 1u);
+    for (size_t p = 0; p < c.polygons.size(); ++p) {
+        ASSERT_EQ(c.normalsOf(p).size(), 3u);
+        for (size_t k = 0; k < 3; ++k) {
+            const point3 v = c.polygons[p].vertices[k];
+            const vec3 given = v == point3(0, 0, 0)   ? vec3(0, 0, 1)
+                               : v == point3(2, 0, 0) ? vec3(1, 0, 1)
+                               : v == point3(2, 2, 0) ? vec3(1, 1, 1)
+                               : v == point3(1, 1, 0) ? vec3(0, 1, 1)
+                                                      : vec3(-1, 0, 1);
+            EXPECT_NEAR(glm::length(c.normalsOf(p)[k] - glm::normalize(given)), 0, 1e-12);
+        }
+    }
+}
+
+TEST(ObjLoader, BadVertexNormalsNameFileAndLine) {
+    const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    expectError(tri + "vn 0 0 1\nf 1//1 2//2 3//2\n", "",
+                {"scene.obj:5", "normal index 2", "out of range", "1 normals"});
+    expectError(tri + "vn 0 0 1\nf 1//1 2//1 3//-2\n", "", {"scene.obj:5", "out of range"});
+    expectError(tri + "vn 0 0 0\nf 1//1 2//1 3//1\n", "", {"scene.obj:4", "zero length"});
+    expectError(tri + "vn nan 0 1\n", "", {"scene.obj:4", "not finite"});
+    expectError(tri + "vn inf 0 1\n", "", {"scene.obj:4", "not finite"});
+    expectError(tri + "vn 1e999 0 1\n", "", {"scene.obj:4", "not finite"});
+    expectError(tri + "vn 0 0\n", "", {"scene.obj:4", "three coordinates"});
+    expectError(tri + "vn 0 0 x\n", "", {"scene.obj:4", "'x' is not a number"});
+    expectError(tri + "vn 0 0 1\nf 1//1 2 3//1\n", "", {"scene.obj:5", "for 2 of its 3"});
+    expectError(tri + "vn 0 0 1\nf 1//0 2//1 3//1\n", "", {"scene.obj:5", "normal index 0"});
+}

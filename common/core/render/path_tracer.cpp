@@ -3,7 +3,9 @@
 #include "core/base/parallel_for.h"
 #include "core/base/random.h"
 #include "core/base/stopwatch.h"
+#include "core/geometry/shading_normal.h"
 #include "core/render/render_rows.h"
+#include "core/render/specular_bounce.h"
 
 #include <algorithm>
 #include <atomic>
@@ -60,6 +62,8 @@ PathTracer::PathTracer(const Scene& scene)
         rho_.push_back(m.rho);
         emission_.push_back(m.emission);
         specular_.push_back(m.specular);
+        const Surface& surface = scene.surfaces[size_t(polys_.surface[i])];
+        normals_.push_back(surface.normalsOf(size_t(polys_.localPolygon[i])));
         if (m.emission.r > 0 || m.emission.g > 0 || m.emission.b > 0) {
             emitters_.push_back(int(i));
             cumulative += polys_.polygons[i].area;
@@ -73,22 +77,22 @@ bool PathTracer::throughSpecular(int& here, point3& x, vec3& d, Rgb& throughput,
                                  std::uint64_t& s, double& rays) const {
     for (int bounce = 0; bounce < maxSpecularBounces; ++bounce) {
         const Specular& sp = specular_[size_t(here)];
-        const vec3 n = polys_.polygons[size_t(here)].normal;
+        const Polygon& poly = polys_.polygons[size_t(here)];
+        const vec3 n = poly.normal;
+        // Reflection and refraction turn about the shading normal (specular_bounce.h).
+        const vec3 ns = interpolatedNormal(poly.vertices, normals_[size_t(here)], n, x);
         const double dn = glm::dot(n, d);
         if (sp.kind == SpecularKind::mirror) {
             if (dn >= 0) return false; // the back of a mirror is black
-            d = glm::normalize(d - 2 * dn * n);
+            d = mirrorDirection(d, n, ns);
             throughput *= sp.ks;
         } else {
-            const bool entering = dn < 0;
-            const vec3 nn = entering ? n : -n; // facing the incoming ray
-            const double cosIn = std::abs(dn);
-            const double eta = entering ? 1 / sp.ior : sp.ior;
-            if (uniform01(s) < fresnelDielectric(cosIn, eta)) {
-                d = glm::normalize(d + 2 * cosIn * nn);
+            const GlassSplit split = glassSplit(d, n, ns, sp.ior);
+            if (uniform01(s) < split.reflectance) {
+                d = split.reflected;
             } else {
-                d = refractDirection(d, nn, eta, cosIn);
-                if (entering) throughput *= sp.tf;
+                d = split.refracted;
+                if (split.entering) throughput *= sp.tf;
             }
         }
         ++rays;

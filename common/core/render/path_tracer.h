@@ -15,7 +15,9 @@
 // included; Tf filters what enters). Direct-light rays are blocked by them, so light that reaches
 // a diffuse point or the eye through a chain of specular bounces is counted when the chain meets
 // an emitter: paths through glass onto the floor (caustics) are estimated, slowly but without
-// bias. A scene without specular materials is traced exactly as before.
+// bias. A scene without specular materials is traced exactly as before. Curved mirrors and glass
+// turn rays about their interpolated shading normals (core/render/specular_bounce.h), as the
+// two-pass renderer does. Glossy materials are traced by their diffuse part only.
 #pragma once
 
 #include "core/display/camera.h"
@@ -85,10 +87,11 @@ class PathTracer {
     const Scene& scene_;
     ScenePolygons polys_;
     RayCaster caster_;
-    std::vector<Rgb> rho_, emission_; // per polygon
-    std::vector<Specular> specular_;  // per polygon
-    std::vector<int> emitters_;       // polygons that emit
-    std::vector<double> emitterCdf_;  // cumulative area of emitters_
+    std::vector<Rgb> rho_, emission_;        // per polygon
+    std::vector<Specular> specular_;         // per polygon
+    std::vector<std::vector<vec3>> normals_; // per polygon: its vertex normals (empty: a facet)
+    std::vector<int> emitters_;              // polygons that emit
+    std::vector<double> emitterCdf_;         // cumulative area of emitters_
     double scale_ = 1;
 };
 

@@ -1,10 +1,13 @@
 #include "core/render/two_pass.h"
 
 #include "core/base/parallel_for.h"
+#include "core/base/random.h"
 #include "core/base/stopwatch.h"
+#include "core/geometry/shading_normal.h"
 #include "core/mesh/vertex_radiosity.h"
 #include "core/render/path_tracer.h"
 #include "core/render/render_rows.h"
+#include "core/render/specular_bounce.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,16 +27,6 @@ double maxBand(const Rgb& c) {
     return std::max({c.r, c.g, c.b});
 }
 
-// Barycentric weights of x in triangle (a, b, c) about normal n (x is on the plane).
-glm::dvec3 barycentric(const point3& x, const point3& a, const point3& b, const point3& c,
-                       const vec3& n) {
-    const double area = glm::dot(glm::cross(b - a, c - a), n);
-    if (area == 0) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
-    const double u = glm::dot(glm::cross(c - b, x - b), n) / area;
-    const double v = glm::dot(glm::cross(a - c, x - c), n) / area;
-    return {u, v, 1 - u - v};
-}
-
 } // namespace
 
 TwoPassRenderer::TwoPassRenderer(const Scene& scene, const Mesh& mesh,
@@ -43,6 +36,26 @@ TwoPassRenderer::TwoPassRenderer(const Scene& scene, const Mesh& mesh,
     specular_.reserve(mesh.elements.size());
     for (const Element& e : mesh.elements)
         specular_.push_back(scene.materialOf(scene.surfaces[size_t(e.surface)]).specular);
+    // The polygon whose vertex normals shade each element: the one it was cut from, or (two
+    // triangles joined into one quad take the first's index) the polygon of its surface that
+    // holds its centre.
+    normalSource_.assign(mesh.elements.size(), -1);
+    for (size_t i = 0; i < mesh.elements.size(); ++i) {
+        const Element& e = mesh.elements[i];
+        const Surface& s = scene.surfaces[size_t(e.surface)];
+        if (s.normals.empty() || specular_[i].kind == SpecularKind::none) continue;
+        int best = e.polygon;
+        auto inside = [&](int p) {
+            const Polygon& poly = s.polygons[size_t(p)];
+            return fanInsideness(poly.vertices, poly.normal, e.centre);
+        };
+        if (best < 0 || inside(best) < -1e-9)
+            for (size_t p = 0; p < s.polygons.size(); ++p)
+                if (glm::dot(s.polygons[p].normal, e.normal) > 1 - 1e-9 &&
+                    (best < 0 || inside(int(p)) > inside(best)))
+                    best = int(p);
+        if (best >= 0 && !s.normalsOf(size_t(best)).empty()) normalSource_[i] = best;
+    }
     far_ = 2 * scene.bounds().diagonal();
     lift_ = 1e-5 * scene.bounds().diagonal();
 }
@@ -63,8 +76,16 @@ Rgb TwoPassRenderer::gouraudRadiance(int element, const point3& x) const {
     return (w.x * b(0) + w.y * b(second) + w.z * b(third)) / pi;
 }
 
+vec3 TwoPassRenderer::shadingNormal(int element, const point3& x) const {
+    const Element& el = mesh_.elements[size_t(element)];
+    const int p = normalSource_[size_t(element)];
+    if (p < 0) return el.normal;
+    const Surface& s = scene_.surfaces[size_t(el.surface)];
+    return interpolatedNormal(s.polygons[size_t(p)].vertices, s.normalsOf(size_t(p)), el.normal, x);
+}
+
 Rgb TwoPassRenderer::trace(const point3& o, const vec3& d, int ignore, int depth, double weight,
-                           const TwoPassOptions& options, double& rays,
+                           const TwoPassOptions& options, double& rays, std::uint64_t& state,
                            std::vector<RaySegment>* tree, RaySegment::Kind kind) const {
     ++rays;
     const auto hit = caster_.intersect(o, d, 0, 1e30, ignore);
@@ -85,10 +106,14 @@ Rgb TwoPassRenderer::trace(const point3& o, const vec3& d, int ignore, int depth
     const double dn = glm::dot(el.normal, d);
     const Specular& sp = specular_[size_t(e)];
     const bool mirror = sp.kind == SpecularKind::mirror, glass = sp.kind == SpecularKind::glass;
+    const bool glossy = sp.kind == SpecularKind::glossy;
     if (!mirror && !glass) {
         if (dn >= 0) return {0, 0, 0}; // the back of a diffuse surface is black
         if (tree) (*tree)[segment].diffuse = true;
-        return gouraudRadiance(e, x);
+        Rgb out = gouraudRadiance(e, x);
+        if (glossy && depth < options.maxDepth)
+            out += glossyLight(x, d, e, depth, weight, options, rays, state, tree);
+        return out;
     }
     if (depth >= options.maxDepth) return {0, 0, 0};
     // A new ray leaves from just off the surface, on its side: Embree works in float, and a
@@ -96,49 +121,76 @@ Rgb TwoPassRenderer::trace(const point3& o, const vec3& d, int ignore, int depth
     auto from = [&](const vec3& dir) {
         return x + (glm::dot(dir, el.normal) > 0 ? lift_ : -lift_) * el.normal;
     };
+    // Reflection and refraction turn about the shading normal (specular_bounce.h).
+    const vec3 ns = shadingNormal(e, x);
     Rgb out{0, 0, 0};
     if (mirror) {
         if (dn >= 0) return {0, 0, 0};
         out = gouraudRadiance(e, x); // a mirror's own diffuse part (0 for a pure mirror)
         const double w = weight * maxBand(sp.ks);
         if (w >= options.minWeight) {
-            const vec3 r = glm::normalize(d - 2 * dn * el.normal);
-            out += sp.ks *
-                   trace(from(r), r, e, depth + 1, w, options, rays, tree, RaySegment::reflected);
+            const vec3 r = mirrorDirection(d, el.normal, ns);
+            out += sp.ks * trace(from(r), r, e, depth + 1, w, options, rays, state, tree,
+                                 RaySegment::reflected);
         }
         return out;
     }
-    const bool entering = dn < 0;
-    const vec3 nn = entering ? el.normal : -el.normal;
-    const double cosIn = std::abs(dn), eta = entering ? 1 / sp.ior : sp.ior;
-    const double f = fresnelDielectric(cosIn, eta);
-    if (weight * f >= options.minWeight) {
-        const vec3 r = glm::normalize(d + 2 * cosIn * nn);
-        out += f * trace(from(r), r, e, depth + 1, weight * f, options, rays, tree,
-                         RaySegment::reflected);
-    }
+    const GlassSplit split = glassSplit(d, el.normal, ns, sp.ior);
+    const double f = split.reflectance;
+    if (weight * f >= options.minWeight)
+        out += f * trace(from(split.reflected), split.reflected, e, depth + 1, weight * f, options,
+                         rays, state, tree, RaySegment::reflected);
     if (f < 1) {
-        const Rgb filter = entering ? sp.tf : Rgb(1, 1, 1);
+        const Rgb filter = split.entering ? sp.tf : Rgb(1, 1, 1);
         const double w = weight * (1 - f) * maxBand(filter);
-        if (w >= options.minWeight) {
-            const vec3 t = refractDirection(d, nn, eta, cosIn);
+        if (w >= options.minWeight)
             out += (1 - f) * filter *
-                   trace(from(t), t, e, depth + 1, w, options, rays, tree, RaySegment::refracted);
-        }
+                   trace(from(split.refracted), split.refracted, e, depth + 1, w, options, rays,
+                         state, tree, RaySegment::refracted);
     }
     return out;
 }
 
+Rgb TwoPassRenderer::glossyLight(const point3& x, const vec3& d, int e, int depth, double weight,
+                                 const TwoPassOptions& options, double& rays, std::uint64_t& state,
+                                 std::vector<RaySegment>* tree) const {
+    const Element& el = mesh_.elements[size_t(e)];
+    const Specular& sp = specular_[size_t(e)];
+    const double w = weight * maxBand(sp.ks);
+    if (w < options.minWeight) return {0, 0, 0};
+    const vec3 ngf = el.normal; // the front: the back of a glossy surface was black
+    const vec3 nsf = facingShadingNormal(d, el.normal, shadingNormal(e, x));
+    const vec3 r = mirrorDirection(d, el.normal, nsf);
+    const int n = depth == 0 ? std::max(1, options.glossySamples) : 1;
+    Rgb sum{0, 0, 0};
+    for (int k = 0; k < n; ++k) {
+        // Stratified in the first coordinate (cos alpha) over the n samples.
+        const vec3 dir = phongLobeDirection(r, sp.ns, (k + uniform01(state)) / n, uniform01(state));
+        const double lobe = phongLobeWeight(dir, ngf, nsf, sp.ns);
+        if (!(lobe > 0)) continue;
+        sum += lobe * trace(x + lift_ * ngf, dir, e, depth + 1, w * lobe, options, rays, state,
+                            tree, RaySegment::reflected);
+    }
+    return sp.ks * sum / double(n);
+}
+
 Rgb TwoPassRenderer::radiance(const point3& o, const vec3& d, const TwoPassOptions& options,
                               double& rays) const {
-    return trace(o, d, -1, 0, 1, options, rays, nullptr, RaySegment::eye);
+    std::uint64_t state = options.seed;
+    return radiance(o, d, options, rays, state);
+}
+
+Rgb TwoPassRenderer::radiance(const point3& o, const vec3& d, const TwoPassOptions& options,
+                              double& rays, std::uint64_t& state) const {
+    return trace(o, d, -1, 0, 1, options, rays, state, nullptr, RaySegment::eye);
 }
 
 std::vector<RaySegment> TwoPassRenderer::rayTree(const point3& o, const vec3& d,
                                                  const TwoPassOptions& options) const {
     std::vector<RaySegment> tree;
     double rays = 0;
-    trace(o, d, -1, 0, 1, options, rays, &tree, RaySegment::eye);
+    std::uint64_t state = options.seed;
+    trace(o, d, -1, 0, 1, options, rays, state, &tree, RaySegment::eye);
     return tree;
 }
 
@@ -153,8 +205,8 @@ double TwoPassRenderer::renderRows(const Camera& camera, const TwoPassOptions& o
     if (image.width != w || image.height != h) image = ImageF(w, h);
     rowBegin = std::clamp(rowBegin, 0, h), rowEnd = std::clamp(rowEnd, rowBegin, h);
     const EyeRays eye(camera, w, h);
-    auto sample = [&](double px, double py, std::uint64_t&, double& rays) {
-        return radiance(camera.eye, eye.direction(px, py), options, rays);
+    auto sample = [&](double px, double py, std::uint64_t& state, double& rays) {
+        return radiance(camera.eye, eye.direction(px, py), options, rays, state);
     };
     return renderPixelRows(image, rowBegin, rowEnd, options.samplesPerPixel, options.seed, sample,
                            [](int) {});

@@ -7,10 +7,16 @@
 // limit, so the area lights are seen in mirrors and through glass. Anti-aliasing by stratified
 // samples per pixel; rows are shared by the threads (core/base/parallel_for.h).
 //
+// Curved mirrors and glass reflect and refract about the shading normal interpolated from their
+// polygons' vertex normals (Surface::normals; core/render/specular_bounce.h), with the flat
+// polygon's normal for the side met and the offsets of new rays. Glossy materials (Ks with Ns)
+// add to their diffuse part (read from the solution) a normalized Phong lobe sampled by
+// importance: glossySamples directions where the eye meets it, one deeper in the tree.
+//
 // What it still misses: light that reaches a diffuse surface after a specular bounce (the
 // caustic of the glass sphere on the floor, the light a mirror throws on the walls): the
-// radiosity pass treats mirrors and glass as black occluders (docs/DESIGN.md §4).
-// Glossy materials (Ks with Ns) are shown by their diffuse part only.
+// radiosity pass treats mirrors and glass as black occluders, and glossy surfaces as their
+// diffuse part (docs/DESIGN.md §4).
 //
 // The rays are cast by one RayCaster (Embree) built over the mesh's elements, so a hit names its
 // element directly: no second lookup from the scene polygon to the element.
@@ -34,6 +40,7 @@ struct TwoPassOptions {
     int maxDepth = 8;        // specular bounces along one branch of the ray tree
     std::uint64_t seed = 1;
     double minWeight = 1e-3; // a branch whose weight falls below this is not traced
+    int glossySamples = 4;   // lobe directions at a glossy surface met by an eye ray (1 deeper)
 };
 
 struct TwoPassImage {
@@ -72,8 +79,11 @@ class TwoPassRenderer {
     // show their diffuse part, black for pure ones), as step 8's display.
     ImageF radiosityView(const Camera& camera, int width, int height) const;
 
-    // Radiance along o + t d (t > 0): the ray tree, to options' depth.
+    // Radiance along o + t d (t > 0): the ray tree, to options' depth; `state` drives the glossy
+    // lobes' samples (the first form seeds it from options.seed).
     Rgb radiance(const point3& o, const vec3& d, const TwoPassOptions& options, double& rays) const;
+    Rgb radiance(const point3& o, const vec3& d, const TwoPassOptions& options, double& rays,
+                 std::uint64_t& state) const;
     // The same tree as segments, for drawing.
     std::vector<RaySegment> rayTree(const point3& o, const vec3& d,
                                     const TwoPassOptions& options) const;
@@ -82,20 +92,28 @@ class TwoPassRenderer {
 
     // B/pi of the solution at point x of element e (Gouraud: barycentric in the element).
     Rgb gouraudRadiance(int element, const point3& x) const;
+    // The shading normal at point x of element e: interpolated from the vertex normals of the
+    // scene polygon it was cut from, or the element's own normal on a facet.
+    vec3 shadingNormal(int element, const point3& x) const;
     const RayCaster& caster() const { return caster_; }
 
   private:
     Rgb trace(const point3& o, const vec3& d, int ignore, int depth, double weight,
-              const TwoPassOptions& options, double& rays, std::vector<RaySegment>* tree,
-              RaySegment::Kind kind) const;
+              const TwoPassOptions& options, double& rays, std::uint64_t& state,
+              std::vector<RaySegment>* tree, RaySegment::Kind kind) const;
+    // The glossy lobe's light at x (a glossy front face met along d): its samples, traced.
+    Rgb glossyLight(const point3& x, const vec3& d, int element, int depth, double weight,
+                    const TwoPassOptions& options, double& rays, std::uint64_t& state,
+                    std::vector<RaySegment>* tree) const;
 
     const Scene& scene_;
     const Mesh& mesh_;
     std::vector<Radiosity> vertexB_;
     std::vector<Specular> specular_; // per element, from its surface's material
-    RayCaster caster_;               // over the elements
-    double far_ = 1;                 // a length beyond the scene, for escaped segments
-    double lift_ = 0;                // how far off a surface a bounced ray starts
+    std::vector<int> normalSource_; // per element: its surface's polygon with vertex normals, or -1
+    RayCaster caster_;              // over the elements
+    double far_ = 1;                // a length beyond the scene, for escaped segments
+    double lift_ = 0;               // how far off a surface a bounced ray starts
 };
 
 } // namespace rad

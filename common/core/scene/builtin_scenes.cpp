@@ -101,6 +101,17 @@ std::vector<Loop> sphereLoops(const point3& centre, double radius, int segments)
     return loops;
 }
 
+// The exact normals of a sphere's loops at their vertices (shading normals: a mirror sphere of
+// flat faces then reflects as the round one does).
+std::vector<std::vector<vec3>> sphereNormals(const std::vector<Loop>& loops, const point3& centre) {
+    std::vector<std::vector<vec3>> out;
+    for (const Loop& l : loops) {
+        out.emplace_back();
+        for (const point3& p : l) out.back().push_back(glm::normalize(p - centre));
+    }
+    return out;
+}
+
 } // namespace
 
 // The Cornell box with its blocks replaced by a mirror sphere (back left, where the tall block
@@ -123,8 +134,11 @@ Scene cornellSpecular() {
     glass.specular.ior = 1.5;
     glass.specular.illum = 7;
     const int m = s.addMaterial(mirror), g = s.addMaterial(glass);
-    s.addSurface("mirror_sphere", m, sphereLoops({390, 100, 370}, 100, 64));
-    s.addSurface("glass_sphere", g, sphereLoops({170, 100, 170}, 100, 64));
+    const point3 mirrorCentre(390, 100, 370), glassCentre(170, 100, 170);
+    const std::vector<Loop> mirrorLoops = sphereLoops(mirrorCentre, 100, 64),
+                            glassLoops = sphereLoops(glassCentre, 100, 64);
+    s.addSurface("mirror_sphere", m, mirrorLoops, sphereNormals(mirrorLoops, mirrorCentre));
+    s.addSurface("glass_sphere", g, glassLoops, sphereNormals(glassLoops, glassCentre));
     return s;
 }
 

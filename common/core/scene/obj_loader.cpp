@@ -216,6 +216,7 @@ struct ObjFace {
     int shape = 0;              // index into ObjText::shapes
     std::string material;       // the 'usemtl' in force; empty: none
     std::vector<long> vertices; // 0-based
+    std::vector<long> normals;  // 0-based, one per vertex (v//vn, v/vt/vn); empty: none given
 };
 
 struct ObjShape {
@@ -227,6 +228,7 @@ struct ObjShape {
 // The OBJ as read: vertices, faces with their name and material, the material libraries.
 struct ObjText {
     std::vector<point3> vertices;
+    std::vector<vec3> normals; // 'vn', normalised
     std::vector<ObjFace> faces;
     std::vector<ObjShape> shapes{1};
     std::vector<std::pair<int, std::string>> usedMaterials; // (line, name)
@@ -243,7 +245,8 @@ bool parseIndex(const std::string& text, long& out) {
 
 // Reads the OBJ statements the suite uses and refuses what it cannot read right: malformed
 // numbers, zero or out-of-range indices, faces of fewer than 3 vertices, non-finite or huge
-// coordinates, unknown statements.
+// coordinates, normals that are not finite or have no direction, faces that give normals for
+// some of their vertices only, unknown statements.
 ObjText readObj(const std::string& text, const std::string& file) {
     ObjText out;
     std::string material;
@@ -270,6 +273,25 @@ ObjText readObj(const std::string& text, const std::string& file) {
                 if (c <= 3) xyz[c - 1] = x;
             }
             out.vertices.push_back({xyz[0], xyz[1], xyz[2]});
+        } else if (key == "vn") {
+            if (w.size() != 4) throw where("a normal needs three coordinates (vn x y z)");
+            vec3 n;
+            for (int c = 0; c < 3; ++c) {
+                double x;
+                if (!parseNumber(w[size_t(c) + 1], x))
+                    throw where("'" + w[size_t(c) + 1] + "' is not a number");
+                if (!std::isfinite(x))
+                    throw where("normal coordinate '" + w[size_t(c) + 1] + "' is not finite");
+                n[c] = x;
+            }
+            // Scaled by its largest component first: any finite non-zero vector has a direction.
+            const double largest = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
+            if (largest > 0) n /= largest;
+            const double length = glm::length(n);
+            if (!(length > 0))
+                throw where("the normal (" + w[1] + ", " + w[2] + ", " + w[3] +
+                            ") has no direction (zero length)");
+            out.normals.push_back(n / length);
         } else if (key == "f") {
             if (w.size() < 4)
                 throw where("a face needs at least 3 vertices, this one has " +
@@ -277,8 +299,10 @@ ObjText readObj(const std::string& text, const std::string& file) {
             if (w.size() - 1 > largestFace)
                 throw where("a face of " + std::to_string(w.size() - 1) +
                             " vertices is more than the limit of " + std::to_string(largestFace));
-            ObjFace face{line, int(out.shapes.size()) - 1, material, {}};
+            ObjFace face{line, int(out.shapes.size()) - 1, material, {}, {}};
             long count = long(out.vertices.size());
+            const long normalCount = long(out.normals.size());
+            size_t withNormal = 0;
             for (size_t k = 1; k < w.size(); ++k) {
                 std::string parts[3];
                 size_t n = 0;
@@ -305,7 +329,22 @@ ObjText readObj(const std::string& text, const std::string& file) {
                     throw where("face vertex index " + parts[0] + " is out of range (" +
                                 std::to_string(count) + " vertices defined so far)");
                 face.vertices.push_back(resolved - 1);
+                if (!parts[2].empty()) {
+                    const long given = std::strtol(parts[2].c_str(), nullptr, 10);
+                    const long n = given > 0 ? given : normalCount + 1 + given;
+                    if (n < 1 || n > normalCount)
+                        throw where("face vertex '" + w[k] + "': normal index " + parts[2] +
+                                    " is out of range (" + std::to_string(normalCount) +
+                                    " normals defined so far)");
+                    face.normals.push_back(n - 1);
+                    ++withNormal;
+                }
             }
+            if (withNormal != 0 && withNormal != face.vertices.size())
+                throw where("the face gives normals (v//vn or v/vt/vn) for " +
+                            std::to_string(withNormal) + " of its " +
+                            std::to_string(face.vertices.size()) +
+                            " vertices: give one for each, or none");
             out.shapes.back().hasFaces = true;
             out.faces.push_back(std::move(face));
         } else if (key == "l" || key == "p") {
@@ -417,12 +456,15 @@ Scene buildScene(const std::string& objText, const std::string& file,
 
     // One surface per (name, material); faces with the same name and material are merged.
     std::map<std::pair<std::string, int>, std::vector<std::vector<point3>>> groups;
+    std::map<std::pair<std::string, int>, std::vector<std::vector<vec3>>> groupNormals;
     std::vector<std::pair<std::string, int>> order;
     std::set<std::vector<double>> seen; // to drop exact duplicate polygons
     int duplicates = 0;
     for (auto& face : obj.faces) {
         std::vector<point3> loop;
         for (long vi : face.vertices) loop.push_back(obj.vertices[size_t(vi)]);
+        std::vector<vec3> normals;
+        for (long ni : face.normals) normals.push_back(obj.normals[size_t(ni)]);
         checkSimple(loop, file, face.line);
         int mat = face.material.empty() ? -1 : materialIndex.at(face.material);
         if (mat < 0) {
@@ -438,6 +480,8 @@ Scene buildScene(const std::string& objText, const std::string& file,
         auto start = std::min_element(loop.begin(), loop.end(), [](auto& a, auto& b) {
             return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
         });
+        if (!normals.empty())
+            std::rotate(normals.begin(), normals.begin() + (start - loop.begin()), normals.end());
         std::rotate(loop.begin(), start, loop.end());
         for (auto& p : loop) key.insert(key.end(), {p.x, p.y, p.z});
         if (!seen.insert(key).second) {
@@ -447,6 +491,7 @@ Scene buildScene(const std::string& objText, const std::string& file,
         auto g = std::make_pair(shapeNames[size_t(face.shape)], mat);
         if (!groups.count(g)) order.push_back(g);
         groups[g].push_back(loop);
+        groupNormals[g].push_back(std::move(normals));
     }
     std::map<std::string, int> nameUses;
     for (auto& g : order) nameUses[g.first]++;
@@ -454,7 +499,7 @@ Scene buildScene(const std::string& objText, const std::string& file,
     for (auto& g : order) {
         std::string name = g.first;
         if (nameUses[name] > 1) name += ":" + scene.materials[size_t(g.second)].name;
-        degenerate += scene.addSurface(name, g.second, groups[g]);
+        degenerate += scene.addSurface(name, g.second, groups[g], groupNormals[g]);
     }
     if (degenerate > 0)
         scene.warnings.push_back(std::to_string(degenerate) + " degenerate (zero-area) face" +

@@ -1,5 +1,7 @@
 // Loading a scene from an OBJ file and its MTL materials (read by the suite itself).
 // Kd is the reflectance rho, Ke the emitted radiosity E in W/m²; `o`/`g` name the surfaces.
+// Face-vertex normals (`vn`, used as v//vn or v/vt/vn) become the surfaces' shading normals
+// (Surface::normals, normalised); faces without them are facets.
 #pragma once
 
 #include "core/scene/scene.h"

@@ -2,6 +2,7 @@
 
 #include "core/base/error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -52,11 +53,24 @@ int Scene::addMaterial(const Material& m) {
     return int(materials.size()) - 1;
 }
 
+const std::vector<vec3>& Surface::normalsOf(size_t p) const {
+    static const std::vector<vec3> none;
+    return p < normals.size() ? normals[p] : none;
+}
+
 int Scene::addSurface(const std::string& surfaceName, int material,
                       const std::vector<std::vector<point3>>& loops) {
-    Surface s{surfaceName, material, {}};
+    return addSurface(surfaceName, material, loops, {});
+}
+
+int Scene::addSurface(const std::string& surfaceName, int material,
+                      const std::vector<std::vector<point3>>& loops,
+                      const std::vector<std::vector<vec3>>& loopNormals) {
+    Surface s{surfaceName, material, {}, {}};
     int dropped = 0;
-    for (auto& loop : loops) {
+    bool anyNormals = false;
+    for (size_t li = 0; li < loops.size(); ++li) {
+        const auto& loop = loops[li];
         if (loop.size() < 3) {
             ++dropped;
             continue;
@@ -71,8 +85,22 @@ int Scene::addSurface(const std::string& surfaceName, int material,
             ++dropped;
             continue;
         }
-        for (auto& piece : convexPieces(loop, 1e-6 * size)) s.polygons.push_back(piece);
+        const std::vector<vec3>* given =
+            li < loopNormals.size() && loopNormals[li].size() == loop.size() ? &loopNormals[li]
+                                                                             : nullptr;
+        for (auto& piece : convexPieces(loop, 1e-6 * size)) {
+            // A piece's vertices are the loop's own: each takes the normal given at it.
+            std::vector<vec3> normals;
+            if (given)
+                for (const point3& v : piece.vertices)
+                    normals.push_back(
+                        (*given)[size_t(std::find(loop.begin(), loop.end(), v) - loop.begin())]);
+            anyNormals = anyNormals || given;
+            s.polygons.push_back(piece);
+            s.normals.push_back(std::move(normals));
+        }
     }
+    if (!anyNormals) s.normals.clear();
     if (!s.polygons.empty()) surfaces.push_back(std::move(s));
     return dropped;
 }
@@ -101,6 +129,19 @@ void Scene::validate() const {
             }
         }
     }
+    for (const Surface& s : surfaces)
+        for (size_t p = 0; p < s.normals.size() && p < s.polygons.size(); ++p) {
+            const std::vector<vec3>& n = s.normals[p];
+            if (n.empty()) continue;
+            if (n.size() != s.polygons[p].vertices.size())
+                throw InputError("surface '" + s.name + "': polygon " + std::to_string(p) +
+                                 " has " + std::to_string(n.size()) + " shading normals for " +
+                                 std::to_string(s.polygons[p].vertices.size()) + " vertices");
+            for (const vec3& v : n)
+                if (!isFinite(v) || std::abs(glm::length(v) - 1) > 1e-6)
+                    throw InputError("surface '" + s.name + "': a shading normal of polygon " +
+                                     std::to_string(p) + " is not a finite unit vector");
+        }
     if (surfaces.empty())
         throw InputError("scene '" + name + "' has no surface with a non-zero area");
 }

@@ -43,8 +43,14 @@ struct Surface {
     std::string name;              // from the OBJ object/group, or the built-in scene's table
     int material = 0;              // index into Scene::materials
     std::vector<Polygon> polygons; // convex and planar, each with its derived normal and area
+    // Shading normals (core/geometry/shading_normal.h): per polygon, a unit normal per vertex, or
+    // none (the polygon is a facet: its own normal). Shorter than `polygons` or empty: the rest
+    // are facets. Only the ray tracers' mirrors, glass and glossy highlights read them.
+    std::vector<std::vector<vec3>> normals;
 
     double area() const;
+    // Polygon p's vertex normals; empty for a facet.
+    const std::vector<vec3>& normalsOf(size_t p) const;
 };
 
 struct Scene {
@@ -67,10 +73,16 @@ struct Scene {
     // Returns the number of loops dropped as degenerate.
     int addSurface(const std::string& surfaceName, int material,
                    const std::vector<std::vector<point3>>& loops);
+    // The same with a unit shading normal at each loop vertex (loopNormals[i] the size of
+    // loops[i], or empty: a facet); the pieces of a split loop keep their vertices' normals.
+    int addSurface(const std::string& surfaceName, int material,
+                   const std::vector<std::vector<point3>>& loops,
+                   const std::vector<std::vector<vec3>>& loopNormals);
     int addMaterial(const Material& m);
 
     // Throws InputError when a material breaks the units' rules (rho outside [0,1), E < 0,
-    // non-finite), or the scene has no surface.
+    // non-finite), a shading normal is not a finite unit vector (one per vertex), or the scene
+    // has no surface.
     void validate() const;
 };
 
