@@ -131,8 +131,12 @@ TEST(ObjReading, FaceVertexSyntaxGetsOneLocatedLine) {
         EXPECT_NE(e.find("is not an index"), std::string::npos) << e;
         EXPECT_EQ(e.find("zero"), std::string::npos) << e;
     }
-    Scene s = loadObjText("vt 0 0\nvn 0 0 1\n" + triangle + "f 1/1/1 2//1 3/1\n", "scene.obj");
+    Scene s = loadObjText("vt 0 0\nvn 0 0 1\n" + triangle + "f 1/1/1 2//1 3/1/1\n", "scene.obj");
     EXPECT_DOUBLE_EQ(s.totalArea(), 0.5);
+    // Normals are kept (shading normals): a face gives one for every vertex, or none.
+    const std::string e = errorOf("vt 0 0\nvn 0 0 1\n" + triangle + "f 1/1/1 2//1 3/1\n");
+    EXPECT_NE(e.find("scene.obj:6:"), std::string::npos) << e;
+    EXPECT_NE(e.find("for 2 of its 3 vertices"), std::string::npos) << e;
 }
 
 // Names must be UTF-8 (every JSON output holds them); a file name is shown with U+FFFD.
