@@ -3,6 +3,8 @@
 // pass: ray trace the view over the solved mesh (core/render/two_pass.h): B/pi interpolated at
 // diffuse hits, mirrors and glass followed to --depth, --spp stratified samples per pixel.
 // Writes a tone-mapped PNG, the HDR radiance (PFM), and on request the radiosity-only view.
+// --specular-paths on: the first pass's rows are extended form factors (the light that reaches a
+// surface through mirrors and glass is shot too: caustics, core/render/specular_paths.h).
 #include "command_support.h"
 #include "commands.h"
 
@@ -32,6 +34,7 @@ struct RenderArgs {
     std::string scene;
     std::string elementSize, patchSize, tolerance, hemicube = firstPass::hemicube;
     std::string size = "640x480", spp = "4", depth = "8", seed = "1";
+    std::string specularPaths = "off", specularRays = "16384";
     ViewArgs view;
     std::string exposure;
     std::string image, hdr, radiosityImage;
@@ -58,6 +61,7 @@ struct RenderPlan {
     TwoPassOptions trace;
     Camera camera;
     std::optional<double> exposure;
+    std::optional<SpecularPathOptions> specularPaths; // extended form factors, or none
 };
 
 // The first pass, with solve's defaults (command_support.h, firstPass): the mesh sizes, the
@@ -74,6 +78,11 @@ void checkFirstPass(const RenderArgs& a, const Scene& scene, RenderPlan& p) {
     po.progressive.maxShots = firstPass::maxShots;
     po.contactCuts = firstPass::contactCuts;
     p.hemicube.resolution = hemicubeOption(a.hemicube);
+    if (onOffOption(a.specularPaths, "--specular-paths")) {
+        SpecularPathOptions sp;
+        sp.rays = int(parseInteger(a.specularRays, "--specular-rays", 1, 16777216));
+        p.specularPaths = sp;
+    }
 }
 
 // Every option checked, in the order of the command's help, before any work.
@@ -111,7 +120,7 @@ void checkOutputs(const RenderArgs& a, RenderOutputs& out) {
 // and must outlive the pipeline returned (it owns the hemicube's GL objects).
 std::unique_ptr<SolvePipeline> solveDiffuse(const RenderArgs& a, const RenderPlan& plan,
                                             const Scene& scene, const Stopwatch& clock) {
-    auto pipeline = hemicubePipeline(scene, plan.solve, plan.hemicube, a.scene);
+    auto pipeline = hemicubePipeline(scene, plan.solve, plan.hemicube, a.scene, plan.specularPaths);
     const TwoPassOptions& to = plan.trace;
     if (!a.quiet)
         std::fprintf(stderr, "radiosity render: %s, %zu elements, %dx%d, %d spp, depth %d\n",
@@ -184,6 +193,11 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--tolerance", a->tolerance,
                     "unshot fraction to stop the radiosity pass at (default 0.01)");
     cmd->add_option("--hemicube", a->hemicube, "hemicube resolution R, even (default 128)");
+    cmd->add_option("--specular-paths", a->specularPaths,
+                    "on or off (default): the radiosity pass also counts the light that reaches "
+                    "a surface through mirrors and glass (extended form factors: caustics)");
+    cmd->add_option("--specular-rays", a->specularRays,
+                    "with --specular-paths on: rays per shooting patch (default 16384)");
     cmd->add_option("--size", a->size, "image size WxH (default 640x480)");
     cmd->add_option("--spp", a->spp, "stratified samples per pixel, 1-1024 (default 4)");
     cmd->add_option("--depth", a->depth, "mirror and glass bounces, 0-64 (default 8)");

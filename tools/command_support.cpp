@@ -144,12 +144,17 @@ Camera checkViewCamera(const ViewArgs& a, const Scene& scene) {
     return c;
 }
 
-std::unique_ptr<SolvePipeline> hemicubePipeline(const Scene& scene, const PipelineOptions& options,
-                                                const HemicubeSettings& hemicube,
-                                                const std::string& sceneArgument) {
-    auto pipeline = std::make_unique<SolvePipeline>(scene, options, [hemicube](const Mesh& m) {
-        return std::make_unique<HemicubeRow>(m, hemicube);
-    });
+std::unique_ptr<SolvePipeline>
+hemicubePipeline(const Scene& scene, const PipelineOptions& options,
+                 const HemicubeSettings& hemicube, const std::string& sceneArgument,
+                 const std::optional<SpecularPathOptions>& specularPaths) {
+    auto pipeline = std::make_unique<SolvePipeline>(
+        scene, options,
+        [&scene, hemicube, specularPaths](const Mesh& m) -> std::unique_ptr<FormFactorRow> {
+            auto direct = std::make_unique<HemicubeRow>(m, hemicube);
+            if (!specularPaths) return direct;
+            return std::make_unique<SpecularPathRow>(scene, m, std::move(direct), *specularPaths);
+        });
     if (pipeline->mesh().elements.empty())
         throw InputError(sceneArgument + ": the mesh has no elements");
     return pipeline;

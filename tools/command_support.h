@@ -5,6 +5,7 @@
 
 #include "core/display/camera.h"
 #include "core/mesh/mesh.h"
+#include "core/render/specular_paths.h"
 #include "core/scene/scene.h"
 #include "core/solvers/pipeline.h"
 #include "gl/hemicube_renderer.h"
@@ -72,9 +73,12 @@ Camera checkViewCamera(const ViewArgs& a, const Scene& scene);
 // The first pass: the pipeline of `options` with item-buffer hemicube rows, meshed (a headless
 // GL context must be current while it runs); InputError "SCENE: the mesh has no elements" when
 // the mesh is empty (sceneArgument: the scene as named on the command line).
-std::unique_ptr<SolvePipeline> hemicubePipeline(const Scene& scene, const PipelineOptions& options,
-                                                const HemicubeSettings& hemicube,
-                                                const std::string& sceneArgument);
+// specularPaths: the hemicube rows extended with the paths through mirrors and glass
+// (core/render/specular_paths.h), for render --specular-paths on.
+std::unique_ptr<SolvePipeline>
+hemicubePipeline(const Scene& scene, const PipelineOptions& options,
+                 const HemicubeSettings& hemicube, const std::string& sceneArgument,
+                 const std::optional<SpecularPathOptions>& specularPaths = std::nullopt);
 
 // An exposure that shows the lit surfaces well: the 95th percentile of the non-emitting
 // elements' radiance (B/pi) maps to 0.9 of the display range.

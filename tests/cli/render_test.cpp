@@ -56,20 +56,40 @@ TEST(CliRender, HemicubeIsReleasedWhileItsContextLives) {
     EXPECT_EQ(r.err.find("no-op"), std::string::npos) << r.err;
 }
 
+// The third view: --specular-paths on lets the radiosity pass count the light that reaches the
+// room through the mirror and the glass, so the same view is brighter (measured on the full
+// reference: 10-36% on every diffuse surface), and the floor under the glass sphere most.
+TEST(CliRender, SpecularPathsBrightenTheRoom) {
+    const std::string base = exe + " render cornell-specular --element-size 60 --size 64x48 " +
+                             "--spp 1 --quiet --exposure 1 --hdr " + out;
+    auto off = runCommand(base + "off.pfm");
+    auto on = runCommand(base + "on.pfm --specular-paths on --specular-rays 4096");
+    ASSERT_EQ(off.status, 0) << off.err;
+    ASSERT_EQ(on.status, 0) << on.err;
+    const rad::ImageF a = rad::readPfm(out + "off.pfm"), b = rad::readPfm(out + "on.pfm");
+    double sumA = 0, sumB = 0;
+    for (size_t i = 0; i < a.rgb.size(); ++i) sumA += a.rgb[i], sumB += b.rgb[i];
+    // The light's own pixels are the same in both; the room around it gains.
+    EXPECT_GT(sumB, 1.03 * sumA);
+}
+
 TEST(CliRender, BadOptionsAreOneClearMessage) {
     const std::string base = exe + " render cornell-specular --image " + out + "bad.png ";
     struct Case {
         std::string args, fragment;
     };
-    for (const Case& c : std::vector<Case>{{"--spp 0", "--spp"},
-                                           {"--spp x", "--spp"},
-                                           {"--depth 65", "--depth"},
-                                           {"--size 0x4", "--size"},
-                                           {"--fov 200", "--fov"},
-                                           {"--up 0,0,1", "--up"},
-                                           {"--exposure -1", "--exposure"},
-                                           {"--element-size -2", "--element-size"},
-                                           {"--tolerance 2", "--tolerance"}}) {
+    for (const Case& c :
+         std::vector<Case>{{"--spp 0", "--spp"},
+                           {"--spp x", "--spp"},
+                           {"--depth 65", "--depth"},
+                           {"--size 0x4", "--size"},
+                           {"--fov 200", "--fov"},
+                           {"--up 0,0,1", "--up"},
+                           {"--exposure -1", "--exposure"},
+                           {"--element-size -2", "--element-size"},
+                           {"--tolerance 2", "--tolerance"},
+                           {"--specular-paths yes", "--specular-paths"},
+                           {"--specular-paths on --specular-rays 0", "--specular-rays"}}) {
         auto r = runCommand(base + c.args);
         EXPECT_NE(r.status, 0) << c.args;
         EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;

@@ -16,7 +16,8 @@
 // What it still misses: light that reaches a diffuse surface after a specular bounce (the
 // caustic of the glass sphere on the floor, the light a mirror throws on the walls): the
 // radiosity pass treats mirrors and glass as black occluders, and glossy surfaces as their
-// diffuse part (docs/DESIGN.md §4).
+// diffuse part (docs/DESIGN.md §4), unless it is solved with extended form factors
+// (core/render/specular_paths.h): the renderer reads whatever B it is given.
 //
 // The rays are cast by one RayCaster (Embree) built over the mesh's elements, so a hit names its
 // element directly: no second lookup from the scene polygon to the element.
