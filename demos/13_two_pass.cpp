@@ -7,12 +7,16 @@
 // reflected, at the glass it splits into reflected and refracted rays (Fresnel), to a depth
 // limit. The picture fills in row by row over the radiosity-only view. A click draws a pixel's
 // ray tree: eye ray (white), reflections (yellow), refractions (cyan), a dot where B/π was read.
-// Still missing: diffuse light after a specular bounce (the glass's caustic on the floor).
+// Still missing from the course's method: diffuse light after a specular bounce (the glass's
+// caustic on the floor). The fourth view solves the first pass again with extended form factors
+// (core/render/specular_paths.h: rays that continue at mirrors and glass), which bring it in.
 //
-// Keys: t two-pass / split / radiosity only, click a pixel's ray tree; and the shell's keys.
+// Keys: t two-pass / split / radiosity only / two-pass with specular paths, click a pixel's ray
+// tree; and the shell's keys.
 #include "core/base/stopwatch.h"
 #include "core/display/equilibrium_exposure.h"
 #include "core/display/tonemap.h"
+#include "core/render/specular_paths.h"
 #include "core/render/two_pass.h"
 #include "core/scene/builtin_scenes.h"
 #include "core/solvers/progressive.h"
@@ -32,14 +36,15 @@ constexpr double patchSize = 110;  // mm: the patches that shoot
 constexpr double elementSize = 28; // mm: the elements that receive and are displayed
 
 struct LiveSolve { // progressive radiosity to 1 % unshot, a slice per frame (as step 8)
-    explicit LiveSolve(const Mesh& m) : rows(m), solver(m, rows) {}
+    LiveSolve(const Mesh& m, std::unique_ptr<FormFactorRow> r)
+        : rows(std::move(r)), solver(m, *rows) {}
     bool run(double seconds) {
         const Stopwatch clock;
         while (!solver.converged() && clock.seconds() < seconds)
             if (solver.shoot() < 0) return true;
         return solver.converged();
     }
-    HemicubeRow rows;
+    std::unique_ptr<FormFactorRow> rows;
     ProgressiveSolver solver;
 };
 
@@ -50,7 +55,7 @@ class TwoPassDemo : public Demo {
     void setup(App& app) override {
         mesh_ = meshScene(scene_, {patchSize, elementSize});
         renderer_ = std::make_unique<SceneRenderer>(mesh_);
-        live_ = std::make_unique<LiveSolve>(mesh_);
+        live_ = std::make_unique<LiveSolve>(mesh_, std::make_unique<HemicubeRow>(mesh_));
         quad_ = std::make_unique<ImageQuad>();
         if (app.offscreen()) solve(app, 1e300);
     }
@@ -69,9 +74,17 @@ class TwoPassDemo : public Demo {
         return true;
     }
 
-    bool key(App&, int k) override {
-        if (k == 't') mode_ = Mode((mode_ + 1) % 3);
-        return k == 't';
+    bool key(App& app, int k) override {
+        if (k != 't') return false;
+        mode_ = Mode((mode_ + 1) % 4);
+        if (mode_ == specularPaths && !extended_ && !live_) { // its first pass, once
+            live_ = std::make_unique<LiveSolve>(
+                mesh_, std::make_unique<SpecularPathRow>(scene_, mesh_,
+                                                         std::make_unique<HemicubeRow>(mesh_)));
+            if (app.offscreen()) solve(app, 1e300);
+        }
+        showRadiosity(*renderer_, mesh_, shownRadiosity());
+        return true;
     }
 
     bool click(App& app, int x, int y) override {
@@ -87,7 +100,7 @@ class TwoPassDemo : public Demo {
         if (live_) solve(app, 0.05);
         const glm::dmat4 clip = app.clipFromWorld(renderer_->bounds());
         renderer_->draw(clip, style_);
-        if (!tracer_) return;
+        if (!current()) return;
         const Camera& c = app.camera();
         // The camera's image lands on the screen where the layout framed it: its corners
         Painter& paint = app.painter();
@@ -133,10 +146,11 @@ class TwoPassDemo : public Demo {
         update(app); // before the text, so that it shows this frame's rows
         o.formula(app.tr("L = B/π (1re passe) + Kₛ L(réfléchi) + (1−F) L(réfracté) (2e passe)",
                          "L = B/π (pass 1) + Kₛ L(reflected) + (1−F) L(refracted) (pass 2)"));
-        const char* shown[3][2] = {
+        const char* shown[4][2] = {
             {"deux passes", "two-pass"},
             {"gauche radiosité, droite deux passes", "left radiosity, right two-pass"},
-            {"radiosité seule", "radiosity only"}};
+            {"radiosité seule", "radiosity only"},
+            {"deux passes + chemins spéculaires", "two-pass + specular paths"}};
         std::string line = app.tr("vue : ", "view: ") + app.tr(shown[mode_][0], shown[mode_][1]);
         if (live_)
             line += app.tr(" — 1re passe : ", " — pass 1: ") +
@@ -150,20 +164,36 @@ class TwoPassDemo : public Demo {
             line += app.tr(" — 2e passe : ", " — pass 2: ") + app.number(rays_, 3) +
                     app.tr(" rayons", " rays");
         o.value(line);
-        o.note(app.tr("manque encore : la caustique du verre sur le sol, la lumière du miroir "
-                      "au plafond (lumière diffuse après un rebond spéculaire)",
-                      "still missing: the glass's caustic on the floor, the mirror's light on the "
-                      "ceiling (diffuse light after a specular bounce)"));
+        if (mode_ == specularPaths)
+            o.note(app.tr("1re passe : facteurs de forme étendus (rayons qui continuent aux "
+                          "miroirs et au verre) : la caustique, la lumière du miroir au plafond",
+                          "pass 1: extended form factors (rays that continue at mirrors and "
+                          "glass): the caustic, the mirror's light on the ceiling"));
+        else
+            o.note(app.tr("manque encore : la caustique du verre sur le sol, la lumière du miroir "
+                          "au plafond (lumière diffuse après un rebond spéculaire)",
+                          "still missing: the glass's caustic on the floor, the mirror's light on "
+                          "the ceiling (diffuse light after a specular bounce)"));
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {
-            {"t", "deux passes / partagé / radiosité seule", "two-pass / split / radiosity only"},
-            {"clic", "l’arbre de rayons d’un pixel", "a pixel's ray tree"}};
+        return {{"t", "deux passes / partagé / radiosité seule / + chemins spéculaires",
+                 "two-pass / split / radiosity only / + specular paths"},
+                {"clic", "l’arbre de rayons d’un pixel", "a pixel's ray tree"}};
     }
 
   private:
-    enum Mode { twoPass, split, radiosityOnly };
+    enum Mode { twoPass, split, radiosityOnly, specularPaths };
+
+    // The second pass of the view shown: over the course's first pass, or (the fourth view) over
+    // the one with specular paths; null while that is being solved.
+    const TwoPassRenderer* current() const {
+        return mode_ == specularPaths ? extended_.get() : tracer_.get();
+    }
+    const std::vector<Radiosity>& shownRadiosity() const {
+        if (live_) return live_->solver.radiosity();
+        return mode_ == specularPaths && extended_ ? Bextended_ : B_;
+    }
 
     void solve(App& app, double seconds) {
         showRadiosity(*renderer_, mesh_, live_->solver.radiosity()); // as far as it went
@@ -172,17 +202,23 @@ class TwoPassDemo : public Demo {
     }
 
     void finish(App& app) {
-        B_ = live_->solver.radiosity();
+        const bool first = !tracer_;
+        (first ? B_ : Bextended_) = live_->solver.radiosity();
         live_.reset();
-        showRadiosity(*renderer_, mesh_, B_);
-        style_.tonemap.exposure = equilibriumExposure(mesh_, 0.45); // both views
-        tracer_ = std::make_unique<TwoPassRenderer>(scene_, mesh_, B_);
+        if (first) {
+            style_.tonemap.exposure = equilibriumExposure(mesh_, 0.45); // every view
+            tracer_ = std::make_unique<TwoPassRenderer>(scene_, mesh_, B_);
+        } else {
+            extended_ = std::make_unique<TwoPassRenderer>(scene_, mesh_, Bextended_);
+        }
+        showRadiosity(*renderer_, mesh_, shownRadiosity());
         if (!tree_.empty()) pick(tree_[0].from, tree_[0].to - tree_[0].from);
         restart(app);
     }
 
     void restart(App& app) {
         shot_ = app.camera();
+        tracedBy_ = current();
         options_.width = app.width(), options_.height = app.height();
         image_ = ImageF(options_.width, options_.height);
         shown_ = Image8(options_.width, options_.height);
@@ -191,11 +227,11 @@ class TwoPassDemo : public Demo {
 
     // A new picture when the camera or the window changed; then this frame's rows
     void update(App& app) {
-        if (!tracer_) return;
+        if (!current()) return;
         const Camera& c = app.camera();
         if (c.eye != shot_.eye || c.target != shot_.target || c.up != shot_.up ||
             c.fovYDegrees != shot_.fovYDegrees || app.width() != options_.width ||
-            app.height() != options_.height)
+            app.height() != options_.height || current() != tracedBy_)
             restart(app);
         trace(app);
     }
@@ -206,7 +242,7 @@ class TwoPassDemo : public Demo {
         const int begin = rows_;
         while (rows_ < options_.height && (app.offscreen() || clock.seconds() < 0.06)) {
             const int end = std::min(rows_ + 16, options_.height);
-            rays_ += tracer_->renderRows(shot_, options_, image_, rows_, end);
+            rays_ += tracedBy_->renderRows(shot_, options_, image_, rows_, end);
             rows_ = end;
         }
         const Tonemap tm{style_.tonemap.exposure};
@@ -222,17 +258,18 @@ class TwoPassDemo : public Demo {
 
     bool pick(const point3& eye, const vec3& d) {
         tree_ = {{RaySegment::eye, eye, eye + d}}; // kept until the solution can trace it
-        if (!tracer_) return true;
-        tree_ = tracer_->rayTree(eye, glm::normalize(d), options_);
+        if (!current()) return true;
+        tree_ = current()->rayTree(eye, glm::normalize(d), options_);
         return true;
     }
 
     Scene scene_ = cornellSpecular();
     Mesh mesh_;
-    std::vector<Radiosity> B_;
-    std::unique_ptr<LiveSolve> live_; // the first pass under way, if any
+    std::vector<Radiosity> B_, Bextended_; // the course's first pass; with specular paths
+    std::unique_ptr<LiveSolve> live_;      // the first pass under way, if any
     std::unique_ptr<SceneRenderer> renderer_;
-    std::unique_ptr<TwoPassRenderer> tracer_;
+    std::unique_ptr<TwoPassRenderer> tracer_, extended_; // over B_, over Bextended_
+    const TwoPassRenderer* tracedBy_ = nullptr;          // the one image_ is being traced by
     std::unique_ptr<ImageQuad> quad_;
     SceneStyle style_;
     TwoPassOptions options_;
