@@ -44,6 +44,9 @@ double lowestHeight(double tilt) {
 class FormFactorDemo : public Demo {
   public:
     int courseStep() const override { return 1; }
+    std::string code() const override {
+        return "common/core/formfactors/lambert.h — pointToPolygon()";
+    }
 
     void reset(App& app) override {
         app.animate(false);
@@ -166,7 +169,7 @@ class FormFactorDemo : public Demo {
                     std::to_string(100 * done_ / rays_) +
                     app.tr(" % des rayons (Échap : arrêter)", " % of the rays (Esc: stop)"));
         else if (occluder_ && done_ > 0)
-            o.value(app.tr("avec l’obstacle, Monte-Carlo (", "with the occluder, Monte-Carlo (") +
+            o.value(app.tr("avec l’obstacle, Monte-Carlo (", "with the occluder, Monte Carlo (") +
                     app.count(long(done_)) + app.tr(" rayons) : Fᵢⱼ ≈ ", " rays): Fᵢⱼ ≈ ") +
                     app.number(double(hits_) / double(done_), 3) + " ± " +
                     app.number(std::sqrt(double(hits_) * double(done_ - hits_)) / double(done_) /
@@ -180,11 +183,13 @@ class FormFactorDemo : public Demo {
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {{"← →", "déplacer j latéralement", "move j sideways"},
-                {"↑ ↓", "monter / descendre j", "move j up / down"},
-                {"a / z", "incliner j", "tilt j"},
+        return {{"<left> <right>", "déplacer j latéralement", "move j sideways"},
+                {"<up> <down>", "monter / descendre j", "move j up / down"},
+                {"a z", "incliner j", "tilt j"},
                 {"o", "obstacle entre i et j", "occluder between i and j"},
-                {"+ / -", "plus / moins de rayons", "more / fewer rays"}};
+                {"+ -", "plus / moins de rayons", "more / fewer rays"},
+                {"<space>", "une autre paire de points (r, θᵢ, θⱼ)",
+                 "another pair of sample points (r, θᵢ, θⱼ)"}};
     }
 
   private:

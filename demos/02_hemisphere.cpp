@@ -46,6 +46,9 @@ bool insideConvex(const std::vector<vec2>& loop, const vec2& q) {
 class HemisphereDemo : public Demo {
   public:
     int courseStep() const override { return 2; }
+    std::string code() const override {
+        return "common/core/formfactors/hemisphere.h — projectNusselt()";
+    }
 
     void reset(App& app) override {
         stage_ = 0;
@@ -97,7 +100,7 @@ class HemisphereDemo : public Demo {
                 for (int b = 0; b < grid_; ++b) {
                     vec2 q{-1 + (a + 0.5) * c, -1 + (b + 0.5) * c};
                     if (glm::dot(q, q) > 1) continue;
-                    bool covered = insideConvex(projection_.onDisk, q);
+                    bool covered = seen_ && insideConvex(projection_.onDisk, q);
                     double x0 = -1 + a * c, y0 = -1 + b * c, e = grid_ <= 64 ? c * 0.06 : 0;
                     // The cell, cut at the disk's edge where it reaches past it.
                     std::vector<point3> cell{{x0 + e, y0 + e, 0.002},
@@ -174,7 +177,15 @@ class HemisphereDemo : public Demo {
             o.value(app.tr("grille ", "grid ") + std::to_string(grid_) + "×" +
                     std::to_string(grid_) + app.tr(" : estimation ", ": estimate ") +
                     app.number(gridEstimate_, 4) + app.tr("    erreur ", "    error ") +
-                    app.number(100 * (gridEstimate_ - exact_) / exact_, 2) + " %");
+                    (exact_ > 0 ? app.number(100 * (gridEstimate_ - exact_) / exact_, 2) + " %"
+                                : app.tr("— (F = 0)", "— (F = 0)")));
+        if (!seen_)
+            o.value(!facing_ ? app.tr("j tourne le dos à dAᵢ (cos θⱼ < 0) : dAᵢ n’en voit que "
+                                      "l’arrière, qui n’émet rien vers lui, donc F = 0",
+                                      "j turns its back to dAᵢ (cos θⱼ < 0): dAᵢ sees only its "
+                                      "back, which sends nothing to it, so F = 0")
+                             : app.tr("j est sous le plan de dAᵢ (cos θᵢ < 0) : F = 0",
+                                      "j is below dAᵢ's plane (cos θᵢ < 0): F = 0"));
         const char* next[3][2] = {
             {"espace : projeter sur le disque", "space: drop onto the disk"},
             {"espace : compter sur une grille", "space: count on a grid"},
@@ -183,9 +194,11 @@ class HemisphereDemo : public Demo {
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {{"← → ↑ ↓", "déplacer j", "move j"},
-                {"a / z", "incliner j", "tilt j"},
-                {"+ / -", "grille plus fine / plus grossière", "finer / coarser grid"}};
+        return {{"<space>", "étape suivante : hémisphère, disque, grille",
+                 "next stage: hemisphere, disk, grid"},
+                {"<left> <right> <up> <down>", "déplacer j", "move j"},
+                {"a z", "incliner j", "tilt j"},
+                {"+ -", "grille plus fine / plus grossière", "finer / coarser grid"}};
     }
 
   private:
@@ -194,6 +207,18 @@ class HemisphereDemo : public Demo {
         frame_ = tangentFrame({0, 0, 0}, {0, 1, 0});
         double t = tilt_ * pi / 180;
         j_ = makeSquare(centre_, {1, 0, 0}, {0, std::sin(t), std::cos(t)}, 0.8);
+        // dAi sees j's front only when it lies on the side j's normal points to, and above
+        // dAi's plane; otherwise nothing of j is seen from dAi: F = 0, no projection.
+        facing_ = glm::dot(j_.normal, frame_.origin - j_.centroid) > 1e-9;
+        bool above = false;
+        for (const point3& v : j_.vertices)
+            above = above || glm::dot(v - frame_.origin, frame_.n) > 1e-9;
+        seen_ = facing_ && above;
+        if (!seen_) {
+            projection_ = {};
+            exact_ = gridEstimate_ = 0;
+            return;
+        }
         projection_ = projectNusselt(frame_, j_.vertices, 24);
         exact_ = pointToPolygon(frame_.origin, frame_.n, j_.vertices);
         gridEstimate_ = nusseltGridEstimate(frame_, j_.vertices, grid_);
@@ -202,6 +227,7 @@ class HemisphereDemo : public Demo {
     int stage_ = 0, grid_ = 16;
     point3 centre_{0, 1, 0};
     double tilt_ = 0, exact_ = 0, gridEstimate_ = 0;
+    bool facing_ = true, seen_ = true; // j turns its front to dAi; some of j is above dAi's plane
     TangentFrame frame_;
     Polygon j_;
     NusseltProjection projection_;

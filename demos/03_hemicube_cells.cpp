@@ -37,6 +37,9 @@ const char* faceNames[hemicubeFaceCount][2] = {{"dessus", "top"},
 class HemicubeCellsDemo : public Demo {
   public:
     int courseStep() const override { return 3; }
+    std::string code() const override {
+        return "common/core/formfactors/hemicube.h — Hemicube::init()";
+    }
 
     void reset(App& app) override {
         resolution_ = 8;
@@ -124,8 +127,8 @@ class HemicubeCellsDemo : public Demo {
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {{"u", "déplier / replier l’hémicube", "unfold / fold the hemicube"},
-                {"+ / -", "plus / moins de cellules", "more / fewer cells"},
+        return {{"u <space>", "déplier / replier l’hémicube", "unfold / fold the hemicube"},
+                {"+ -", "plus / moins de cellules", "more / fewer cells"},
                 {"c", "table au centre / exacte", "cell-centre / exact table"}};
     }
 

@@ -30,6 +30,9 @@ const Rgba jColour{0.98f, 0.62f, 0.22f}, white{1, 1, 1};
 class HemicubeProjectionDemo : public Demo {
   public:
     int courseStep() const override { return 4; }
+    std::string code() const override {
+        return "common/gl/hemicube_renderer.h — HemicubeRenderer::render()";
+    }
 
     void reset(App& app) override {
         centre_ = {0.45, 1.3, -0.33};
@@ -123,17 +126,24 @@ class HemicubeProjectionDemo : public Demo {
                 std::to_string(covered_));
         o.value(app.tr("hémicube : ", "hemicube: ") + app.number(estimate_, 5) +
                 app.tr("    exact (Lambert) : ", "    exact (Lambert): ") + app.number(exact_, 5));
-        o.value(app.tr("erreur : ", "error: ") +
-                app.number(100 * (estimate_ - exact_) / exact_, 3) + " %");
+        if (exact_ > 0)
+            o.value(app.tr("erreur : ", "error: ") +
+                    app.number(100 * (estimate_ - exact_) / exact_, 3) + " %");
+        else // tilted past 90°: dAi sees j's back (or nothing of it), which sends nothing to it
+            o.value(app.tr("F = 0 : dAᵢ ne voit que le dos de j (ou rien), qui ne lui envoie rien",
+                           "F = 0: dAᵢ sees only j's back (or nothing of it), which sends it "
+                           "nothing"));
         o.note(app.tr("espace : décaler j d’une fraction de cellule (crénelage)",
                       "space: shift j by a fraction of a cell (aliasing)"));
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {{"← → ↑ ↓", "déplacer j", "move j"},
-                {"a / z", "incliner j", "tilt j"},
-                {"+ / -", "résolution R", "resolution R"},
-                {"u", "déplier / replier l’hémicube", "unfold / fold the hemicube"}};
+        return {{"<left> <right> <up> <down>", "déplacer j", "move j"},
+                {"a z", "incliner j", "tilt j"},
+                {"+ -", "résolution R", "resolution R"},
+                {"u", "déplier / replier l’hémicube", "unfold / fold the hemicube"},
+                {"<space>", "décaler j d’une fraction de cellule (crénelage)",
+                 "shift j by a fraction of a cell (aliasing)"}};
     }
 
   private:
@@ -162,8 +172,9 @@ class HemicubeProjectionDemo : public Demo {
         estimate_ = estimate(resolution_, &renderer_);
         covered_ = int(std::count(renderer_->items().begin(), renderer_->items().end(), 1u));
         errors_.clear();
-        for (int R = 2; R <= 256; R *= 2)
-            errors_.push_back({double(R), std::abs(estimate(R) - exact_) / exact_});
+        if (exact_ > 0) // a relative error: none against F = 0
+            for (int R = 2; R <= 256; R *= 2)
+                errors_.push_back({double(R), std::abs(estimate(R) - exact_) / exact_});
     }
 
     point3 centre_{0, 1, 0};

@@ -30,6 +30,9 @@ const Rgba jColour{0.98f, 0.62f, 0.22f}, occluderColour{0.62f, 0.64f, 0.7f}, whi
 class OcclusionDemo : public Demo {
   public:
     int courseStep() const override { return 5; }
+    std::string code() const override {
+        return "common/gl/hemicube_renderer.h — HemicubeRenderer::render()";
+    }
 
     void reset(App& app) override {
         zBuffer_ = false;
@@ -125,9 +128,11 @@ class OcclusionDemo : public Demo {
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {{"← → ↑ ↓", "déplacer l’obstacle", "move the occluder"},
-                {"+ / -", "résolution R", "resolution R"},
-                {"u", "déplier / replier l’hémicube", "unfold / fold the hemicube"}};
+        return {{"<left> <right> <up> <down>", "déplacer l’obstacle", "move the occluder"},
+                {"+ -", "résolution R", "resolution R"},
+                {"u", "déplier / replier l’hémicube", "unfold / fold the hemicube"},
+                {"<space>", "Z-buffer : la scène entière / la projection seule",
+                 "Z-buffer: the whole scene / the projection alone"}};
     }
 
   private:

@@ -41,6 +41,9 @@ constexpr long long openingRays = 200000; // standard error about 0.0005 for F n
 class HemicubeRowDemo : public Demo {
   public:
     int courseStep() const override { return 6; }
+    std::string code() const override {
+        return "common/gl/hemicube_renderer.h — HemicubeRow::computeRow()";
+    }
 
     void setup(App&) override {
         scene_ = cornellBox();
@@ -139,7 +142,7 @@ class HemicubeRowDemo : public Demo {
         drawLegend(paint, app.text(), scale_, "Fᵢⱼ", legend,
                    [&](double v) { return app.number(v, 2); });
         paint.flush({false, false});
-        app.text().add(app.tr("tampon d’items (déplié)", "item buffer (unfolded)"), x0,
+        app.text().add(app.tr("tampon d’identifiants (déplié)", "item buffer (unfolded)"), x0,
                        at.rect.y + 30 * s, 26 * s, Rgba(0.9f, 0.9f, 0.9f));
     }
 
@@ -149,7 +152,7 @@ class HemicubeRowDemo : public Demo {
             if (app.language() == Language::fr) std::replace(t.begin(), t.end(), '.', ',');
             return t;
         };
-        o.formula(app.tr("Fᵢⱼ = Σ ΔF des cellules où le tampon d’items vaut j",
+        o.formula(app.tr("Fᵢⱼ = Σ ΔF des cellules où le tampon d’identifiants vaut j",
                          "Fᵢⱼ = Σ ΔF over the cells whose item is j"));
         o.value(
             app.tr("patch i = ", "patch i = ") + std::to_string(patch_) + " (" +
@@ -172,10 +175,9 @@ class HemicubeRowDemo : public Demo {
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {
-            {"← →", "patch précédent / suivant", "previous / next patch"},
-            {"clic / click", "choisir le patch sous la souris", "pick the patch under the mouse"},
-            {"+ / -", "résolution R", "resolution R"}};
+        return {{"<left> <right>", "patch précédent / suivant", "previous / next patch"},
+                {"<click>", "choisir le patch sous la souris", "pick the patch under the mouse"},
+                {"+ -", "résolution R", "resolution R"}};
     }
 
   private:

@@ -49,6 +49,9 @@ const char* bandNames[4][2] = {{"rouge, vert, bleu", "red, green, blue"},
 class FullSolveDemo : public Demo {
   public:
     int courseStep() const override { return 7; }
+    std::string code() const override {
+        return "common/core/solvers/gauss_seidel.h — GaussSeidel::update()";
+    }
 
     void setup(App&) override {
         mesh_ = meshScene(scene_, {0, elementSize});
@@ -141,8 +144,12 @@ class FullSolveDemo : public Demo {
     void overlay(App& app, Overlay& o) override {
         const size_t n = mesh_.elements.size();
         o.formula("Bᵢ − ρᵢ Σⱼ Fᵢⱼ Bⱼ = Eᵢ");
-        o.formula(app.tr("Gauss-Seidel : Bᵢ ← Eᵢ + ρᵢ Σⱼ Fᵢⱼ Bⱼ (valeurs les plus récentes)",
-                         "Gauss-Seidel: Bᵢ ← Eᵢ + ρᵢ Σⱼ Fᵢⱼ Bⱼ (newest values)"));
+        if (useJacobi_)
+            o.formula(app.tr("Jacobi : Bᵢ ← Eᵢ + ρᵢ Σⱼ Fᵢⱼ Bⱼ (valeurs du balayage précédent)",
+                             "Jacobi: Bᵢ ← Eᵢ + ρᵢ Σⱼ Fᵢⱼ Bⱼ (the previous sweep's values)"));
+        else
+            o.formula(app.tr("Gauss-Seidel : Bᵢ ← Eᵢ + ρᵢ Σⱼ Fᵢⱼ Bⱼ (valeurs les plus récentes)",
+                             "Gauss-Seidel: Bᵢ ← Eᵢ + ρᵢ Σⱼ Fᵢⱼ Bⱼ (newest values)"));
         const auto kB = [&](std::uint64_t b) {
             return app.count(long(b + 500) / 1000) + app.tr("\u00a0ko", "\u00a0kB");
         };
@@ -163,6 +170,10 @@ class FullSolveDemo : public Demo {
                     app.tr("    réciprocité Aᵢ Fᵢⱼ = Aⱼ Fⱼᵢ : écart médian ",
                            "    reciprocity Aᵢ Fᵢⱼ = Aⱼ Fⱼᵢ: median gap ") +
                     app.number(100 * checks_.medianReciprocity, 2) + " %");
+            o.note(app.tr("Fᵢⱼ vient de l’hémicube de i, Fⱼᵢ de celui de j : leur écart à la "
+                          "réciprocité est l’erreur des hémicubes (cellules, centre de i)",
+                          "Fᵢⱼ comes from i's hemicube, Fⱼᵢ from j's: their gap to reciprocity "
+                          "is the hemicubes' error (cells, i's centre only)"));
             const std::string k = std::to_string(solverShown().iterations());
             o.value(std::string(useJacobi_ ? "Jacobi" : "Gauss-Seidel") +
                     app.tr(" : balayage ", ": sweep ") + k + app.tr(", résidu ", ", residual ") +
@@ -185,7 +196,7 @@ class FullSolveDemo : public Demo {
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {{"espace", "un balayage du solveur", "one sweep of the solver"},
+        return {{"<space>", "un balayage du solveur", "one sweep of the solver"},
                 {"j", "Gauss-Seidel / Jacobi", "Gauss-Seidel / Jacobi"},
                 {"c", "toutes les bandes / rouge / vert / bleu", "all bands / red / green / blue"}};
     }

@@ -60,6 +60,9 @@ struct LiveSolve {
 class DisplayDemo : public Demo {
   public:
     int courseStep() const override { return 8; }
+    std::string code() const override {
+        return "common/core/mesh/vertex_radiosity.h — vertexRadiosity()";
+    }
 
     void setup(App& app) override {
         mesh_ = meshScene(scene_, {patchSize, elementSize});
@@ -131,8 +134,8 @@ class DisplayDemo : public Demo {
     void overlay(App& app, Overlay& o) override {
         bool flat = style_.shading == Shading::flat;
         o.formula(flat
-                      ? app.tr("plat : chaque élément dans sa radiosité Bₑ",
-                               "flat: each element in its own radiosity Bₑ")
+                      ? app.tr("plat : chaque élément d’une seule couleur, sa radiosité Bₑ",
+                               "flat: each element in one colour, its radiosity Bₑ")
                       : app.tr("Gouraud : B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ aux sommets v, interpolé",
                                "Gouraud: B(v) = Σₑ Aₑ Bₑ / Σₑ Aₑ at the vertices v, interpolated"));
         o.value(app.count(long(mesh_.elements.size())) + app.tr(" éléments, ", " elements, ") +
@@ -161,7 +164,7 @@ class DisplayDemo : public Demo {
     }
 
     std::vector<KeyHelp> keys() const override {
-        std::vector<KeyHelp> k{{"g", "plat / Gouraud", "flat / Gouraud"},
+        std::vector<KeyHelp> k{{"g <space>", "plat / Gouraud", "flat / Gouraud"},
                                {"w", "maillage affiché / caché", "show / hide the mesh"},
                                {"b", "murs colorés / gris", "coloured / grey walls"}};
         for (const KeyHelp& w : walkKeyHelp()) k.push_back(w);

@@ -42,6 +42,9 @@ const Rgba pink(1, 0.35f, 0.75f); // the next shooter
 class ProgressiveDemo : public Demo {
   public:
     int courseStep() const override { return 9; }
+    std::string code() const override {
+        return "common/core/solvers/progressive.h — ProgressiveSolver::shoot()";
+    }
 
     void setup(App&) override {
         mesh_ = meshScene(scene_, {patchSize, elementSize});
@@ -131,9 +134,11 @@ class ProgressiveDemo : public Demo {
         const bool largest = order_ == ShootingOrder::LargestUnshot;
         const char* names[2] = {"ΔB·A max", "séquentiel"};
         const char* namesEn[2] = {"ΔB·A max", "sequential"};
+        // Each order keeps its colour whichever is running (o swaps the orders, not the colours)
+        const Rgba colours[2] = {yellow, Rgba(0.4f, 0.8f, 1)}; // ΔB·A max, sequential
+        plot.series.push_back({other_, colours[largest], app.tr(names[largest], namesEn[largest])});
         plot.series.push_back(
-            {other_, Rgba(0.4f, 0.8f, 1), app.tr(names[largest], namesEn[largest])});
-        plot.series.push_back({curve(), yellow, app.tr(names[!largest], namesEn[!largest])});
+            {curve(), colours[!largest], app.tr(names[!largest], namesEn[!largest])});
         const PlacedPanel box = app.panel("plot");
         PlotFrame frame{box.rect.x, box.rect.y, box.rect.w, box.rect.h, 24 * box.scale};
         drawPlot(paint, app.text(), plot, frame, [&](double v) { return app.number(v, 2); });
@@ -152,8 +157,8 @@ class ProgressiveDemo : public Demo {
                 app.tr(", énergie non émise : ", ", unshot energy: ") +
                 app.number(100 * solver_->unshotFraction(), 3) + " %");
         o.note(app.tr(order_ == ShootingOrder::LargestUnshot
-                          ? "ordre : le plus de ΔB·A d’abord (o : séquentiel)"
-                          : "ordre : séquentiel (o : le plus de ΔB·A d’abord)",
+                          ? "ordre : le plus grand ΔB·A d’abord (o : séquentiel)"
+                          : "ordre : séquentiel (o : le plus grand ΔB·A d’abord)",
                       order_ == ShootingOrder::LargestUnshot
                           ? "order: largest ΔB·A first (o: sequential)"
                           : "order: sequential (o: largest ΔB·A first)"));
@@ -163,7 +168,7 @@ class ProgressiveDemo : public Demo {
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {{"espace", "un tir", "one shot"},
+        return {{"<space>", "un tir", "one shot"},
                 {"t", "dix tirs", "ten shots"},
                 {"a", "terme ambiant", "ambient term"},
                 {"o", "ordre : ΔB·A max / séquentiel", "order: largest ΔB·A / sequential"}};

@@ -41,6 +41,7 @@ constexpr double minSize = 6;     // mm: elements are never split below twice th
 class SubdivisionDemo : public Demo {
   public:
     int courseStep() const override { return 10; }
+    std::string code() const override { return "common/core/mesh/adaptive.h — subdivide()"; }
 
     void reset(App& app) override {
         app.animate(false);
@@ -175,8 +176,8 @@ class SubdivisionDemo : public Demo {
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {{"espace", "une passe de subdivision", "one subdivision pass"},
-                {"+ / -", "seuil plus grand / plus petit", "larger / smaller threshold"},
+        return {{"<space>", "une passe de subdivision", "one subdivision pass"},
+                {"+ -", "seuil plus grand / plus petit", "larger / smaller threshold"},
                 {"w", "maillage affiché / caché", "show / hide the mesh"},
                 {"c", "critère : radiosité / facteur de forme vers la lumière",
                  "criterion: radiosity / form factor to the light"},

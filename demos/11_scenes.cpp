@@ -49,6 +49,9 @@ constexpr double lodPixels = 2;      // merge blocks of elements at most this ma
 class ScenesDemo : public Demo {
   public:
     int courseStep() const override { return 11; }
+    std::string code() const override {
+        return "common/core/solvers/pipeline.h — SolvePipeline::solveFor()";
+    }
 
     void reset(App& app) override {
         load(app, 0);
@@ -161,7 +164,7 @@ class ScenesDemo : public Demo {
 
     std::vector<KeyHelp> keys() const override {
         std::vector<KeyHelp> k{
-            {"espace", "tirs en pause / en cours", "pause / resume the shooting"},
+            {"<space>", "tirs en pause / en cours", "pause / resume the shooting"},
             {"+", "cent tirs tout de suite (jusqu’à la convergence)",
              "a hundred shots now (up to convergence)"},
             {"c", "cathédrale / usine", "cathedral / factory"},

@@ -10,12 +10,13 @@
 // along the shadows and the corners, coarse elsewhere. The highlighted element shows the links
 // it gathers through, its own and its ancestors' (one colour per level of the receiving node):
 // coarse links to far surfaces, fine ones near shadow boundaries. Click another element to see
-// its links. `space` is one sweep (gather over every link, then push-pull in each tree); when
-// the sweeps have converged, the links are judged again with the new radiosities. The plot is
-// the residual of each sweep; the counts compare the links with the n² of a full matrix.
+// its links. It opens after the first sweep (the direct light only); `space` is one sweep more
+// (gather over every link, then push-pull in each tree); when the sweeps have converged, the
+// links are judged again with the new radiosities. The plot is the residual of each sweep; the
+// counts compare the links with the n² of a full matrix.
 //
-// Keys: space one sweep, s solve, + / - ε (solved again), c clustering on / off, w mesh;
-// and the shell's keys (h lists them).
+// Keys: space one sweep, Enter solve to the end, + / - ε (solved again), c clustering on / off
+// (solved again), w mesh; and the shell's keys (h lists them).
 #include "core/geometry/ray_polygon.h"
 #include "core/scene/builtin_scenes.h"
 #include "core/solvers/hierarchical.h"
@@ -32,6 +33,9 @@ using namespace rad;
 class HierarchicalDemo : public Demo {
   public:
     int courseStep() const override { return 12; }
+    std::string code() const override {
+        return "common/core/solvers/hierarchical.h — HierarchicalSolver::solve()";
+    }
 
     void reset(App& app) override {
         app.camera() = scene_.viewCamera();
@@ -40,12 +44,16 @@ class HierarchicalDemo : public Demo {
         style_.shading = Shading::gouraud;
         style_.wireframe = true;
         style_.wireColour = Rgb(0.15);
-        rebuild(true);
+        rebuild(false);
+        solver_->iterate(); // the direct light: space shows the next bounces sweep by sweep
+        upload();
     }
 
-    void step(App&) override {
-        if (solver_->converged()) {
-            if (solver_->refine() == 0) return; // nothing left to refine at this epsilon
+    void step(App& app) override {
+        if (solver_->converged() && solver_->refine() == 0) {
+            app.message(app.tr("Convergé, rien à raffiner à ce ε : - pour un ε plus petit.",
+                               "Converged, nothing to refine at this ε: - for a smaller ε."));
+            return;
         }
         solver_->iterate();
         upload();
@@ -58,7 +66,7 @@ class HierarchicalDemo : public Demo {
         } else if (k == 'c') {
             clustering_ = !clustering_;
             rebuild(true);
-        } else if (k == 's') {
+        } else if (k == key::enter) {
             solver_->solve();
             upload();
         } else if (k == 'w')
@@ -133,23 +141,35 @@ class HierarchicalDemo : public Demo {
                 app.tr(" liens (matrice pleine : ", " links (full matrix: ") +
                 app.number(n * n, 3) + ")" + app.tr(", dont ", ", of which ") +
                 std::to_string(st.clusterLinks) + app.tr(" entre grappes", " with clusters"));
+        if (clustering_) // what clustering changes, visible even when no cluster link is left
+            o.note(app.tr("avec les grappes, le premier raffinement part d’un lien (sinon n² "
+                          "paires de polygones) : ",
+                          "with clusters the first refinement starts from one link (else n² "
+                          "pairs of polygons): ") +
+                   std::to_string(st.initialLinks) + app.tr(" liens alors", " links then") +
+                   (st.clusterLinks == 0
+                        ? app.tr(" ; dans une boîte si petite, ε ouvre chaque grappe jusqu’aux "
+                                 "polygones (+ pour un ε plus grand)",
+                                 "; in a box this small, ε opens every cluster down to the "
+                                 "polygons (+ for a larger ε)")
+                        : std::string()));
         o.value("ε = " + app.number(epsilon_, 2) + app.tr("   grappes : ", "   clustering: ") +
                 (clustering_ ? app.tr("oui", "on") : app.tr("non", "off")) +
                 app.tr("   balayages : ", "   sweeps: ") + std::to_string(st.iterations) +
                 app.tr(", résidu ", ", residual ") + app.number(st.residual, 2));
         if (selected_ >= 0)
-            o.note(
-                app.tr("l’élément choisi rassemble par les liens dessinés (une couleur par niveau)",
-                       "the chosen element gathers through the links drawn (one colour a level)"));
+            o.note(app.tr(
+                "l’élément choisi rassemble par les liens dessinés (une couleur par niveau)",
+                "the chosen element gathers through the links drawn (one colour per level)"));
     }
 
     std::vector<KeyHelp> keys() const override {
-        return {{"espace", "un balayage (puis raffinement)", "one sweep (then refinement)"},
-                {"s", "résoudre", "solve"},
-                {"+ / -", "ε plus grand / plus petit", "larger / smaller ε"},
+        return {{"<space>", "un balayage (puis raffinement)", "one sweep (then refinement)"},
+                {"<enter>", "résoudre jusqu’au bout", "solve to the end"},
+                {"+ -", "ε plus grand / plus petit", "larger / smaller ε"},
                 {"c", "grappes oui / non", "clustering on / off"},
                 {"w", "maillage affiché / caché", "show / hide the mesh"},
-                {"clic", "les liens d’un élément", "an element's links"}};
+                {"<click>", "les liens d’un élément", "an element's links"}};
     }
 
   private:

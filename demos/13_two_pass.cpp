@@ -46,6 +46,9 @@ struct LiveSolve { // progressive radiosity to 1 % unshot, a slice per frame (as
 class TwoPassDemo : public Demo {
   public:
     int courseStep() const override { return 13; }
+    std::string code() const override {
+        return "common/core/render/two_pass.h — TwoPassRenderer::render()";
+    }
 
     void setup(App& app) override {
         mesh_ = meshScene(scene_, {patchSize, elementSize});
@@ -159,7 +162,7 @@ class TwoPassDemo : public Demo {
     std::vector<KeyHelp> keys() const override {
         return {
             {"t", "deux passes / partagé / radiosité seule", "two-pass / split / radiosity only"},
-            {"clic", "l’arbre de rayons d’un pixel", "a pixel's ray tree"}};
+            {"<click>", "l’arbre de rayons d’un pixel", "a pixel's ray tree"}};
     }
 
   private:

@@ -8,8 +8,10 @@
 //   class MyStep : public rad::Demo { ... };
 //   RAD_DEMO_MAIN(MyStep)
 //
-// Shared keys (reserved, a demo never sees them): h help, space step, r reset, s screenshot,
-// f full screen, n / p next / previous course step, l French / English, q / Esc quit. Mouse: left
+// Shared keys (reserved, a demo never sees them; declared once in shell.cpp, sharedKeyTable): h
+// help, r reset, s screenshot, f full screen, n / p next / previous course step, l French /
+// English, * text size, q quit, Esc stop the work under way (quit when nothing ran in the last
+// two seconds). Space is the demo's own: step(), when its keys() declare <space>. Mouse: left
 // drag orbits the camera about its target, right drag or the wheel zooms; a left click without a
 // drag goes to Demo::click.
 #pragma once
@@ -31,16 +33,22 @@ namespace rad {
 enum class Language { fr, en };
 
 // Keys as a demo receives them: a printable key is its character ('+', 'a'); the others are these.
-// In an offscreen --keys string they are written <left>, <right>, <up>, <down>, <pgup>, <pgdn>.
+// In an offscreen --keys string they are written <left>, <right>, <up>, <down>, <pgup>, <pgdn>,
+// <esc>, <enter>, <space>.
 namespace key {
-inline constexpr int escape = 27;
+inline constexpr int escape = 27, enter = 13;
 inline constexpr int left = 0x101, right = 0x102, up = 0x103, down = 0x104, pageUp = 0x105,
                      pageDown = 0x106;
 } // namespace key
 
-// One line of the help (`h`): the key as shown, and what it does in each language.
+// One line of the help (`h`): its keys, declared once in the --keys syntax, separated by spaces
+// ("+ -", "<left> <right>", "o", "<space>", "<enter>"; "<click>" for a left click), and what they
+// do in each language. The help shows the keys by their names in the language ("+ / -", "← →",
+// "espace" / "space"); the shell hands a demo only the keys it declares (space goes to step()),
+// and refuses to start a demo that declares one of the shell's own keys
+// (shell/common/key_string.h: declaredKeyCodes, declaredKeyNames).
 struct KeyHelp {
-    std::string keys; // "+ / -", "← →", "o"
+    std::string keys; // "+ -", "<left> <right>", "o", "<space>"
     std::string fr, en;
 };
 
@@ -66,8 +74,10 @@ class App {
 
     int width() const { return width_; } // viewport, pixels
     int height() const { return height_; }
-    // Overlay sizes are given for a 1080-pixel-high screen and multiplied by this.
+    // Overlay sizes are given for a 1080-pixel-high screen and multiplied by this (times the
+    // text scale the viewer chose with `*`: 1, 1.25, 1.5625, 1.95, 2).
     double uiScale() const;
+    double textScale() const { return textScale_; }
     // The smallest text size of this screen, pixels: 24 from 1080 pixels high, 20 at 768, in
     // proportion below (the text layer never draws smaller).
     double minTextSize() const;
@@ -101,9 +111,9 @@ class App {
     Painter& painter() { return *painter_; }
     TextRenderer& text() { return *text_; }
     // Text at a world point (seen through the painter's last begin3D), centred on it; size in
-    // 1080p pixels (scaled). With rise > 0 the text stands that many 1080p pixels above the
-    // point instead (its baseline there), clear of a marker drawn on it. Drawn when the shell
-    // flushes the text, after Demo::draw.
+    // 1080p pixels (scaled, and never under 1.3 times minTextSize), on a dark plate. With rise >
+    // 0 the text stands that many 1080p pixels above the point instead (its baseline there),
+    // clear of a marker drawn on it. Drawn when the shell flushes the text, after Demo::draw.
     void label(const point3& at, const std::string& text, const Rgba& colour, double size = 30,
                double rise = 0);
     // A line shown at the bottom for a few seconds (also printed on stdout), as valid UTF-8.
@@ -126,9 +136,15 @@ class App {
     std::unique_ptr<Painter> painter_;
     std::unique_ptr<TextRenderer> text_;
     std::string message_, progress_;
-    double messageUntil_ = 0; // on the clock of now()
-    Layout layout_;           // this frame's (shell/common/layout.h)
-    double panelScale_ = 1;   // 1080p sizes of panels to pixels, before the layout shrinks one
+    struct Plate {
+        double x, y, w, h;
+        Rgba colour;
+    };
+    std::vector<Plate> plates_; // under this frame's labels (App::label), drawn before the text
+    double messageUntil_ = 0;   // on the clock of now()
+    Layout layout_;             // this frame's (shell/common/layout.h)
+    double panelScale_ = 1;     // 1080p sizes of panels to pixels, before the layout shrinks one
+    double textScale_ = 1;      // the `*` key: ×1.25 a press up to ×2, then back to 1
 };
 
 class Demo {
@@ -143,6 +159,10 @@ class Demo {
     virtual void draw(App& app) = 0;                         // the picture, cleared beforehand
     virtual void overlay(App&, Overlay&) {}                  // formulas and live values
     virtual std::vector<KeyHelp> keys() const { return {}; } // its own keys, for the help
+    // Where the step lives in the library, for the help's last line and --help: the file from
+    // the repository's root and the function, "common/core/formfactors/lambert.h —
+    // pointToPolygon()" (empty: no line).
+    virtual std::string code() const { return {}; }
     // The step's subject, the world box of what it is about: the shell projects it through the
     // camera each frame, places every overlay off it and frames the view to leave it room. An
     // empty box (the default): no subject.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <stdexcept>
 #include <string_view>
 
 namespace rad {
@@ -97,12 +98,13 @@ std::vector<KeyEvent> parseKeyString(const std::string& keys) {
             static const std::pair<std::string_view, int> named[] = {
                 {"left", key::left},  {"right", key::right}, {"up", key::up},
                 {"down", key::down},  {"pgup", key::pageUp}, {"pgdn", key::pageDown},
-                {"esc", key::escape}, {"space", ' '}};
+                {"esc", key::escape}, {"space", ' '},        {"enter", key::enter}};
             for (auto [n, code] : named)
                 if (name == n) e.key = code;
             if (!e.key)
                 fail("unknown token " + e.shown +
-                     " (use <left> <right> <up> <down> <pgup> <pgdn> <esc> <space> <orbit:dx,dy> "
+                     " (use <left> <right> <up> <down> <pgup> <pgdn> <esc> <space> <enter> "
+                     "<orbit:dx,dy> "
                      "<zoom:n> <click:x,y>)");
             if (colon != std::string_view::npos)
                 fail(e.shown + " takes no value: <" + std::string(name) + ">");
@@ -110,6 +112,85 @@ std::vector<KeyEvent> parseKeyString(const std::string& keys) {
         events.push_back(e);
     }
     return events;
+}
+
+namespace {
+
+struct NamedKey {
+    std::string_view token; // in a declaration, without the brackets
+    int code;               // -1: the mouse, no key
+    const char *fr, *en;
+};
+
+constexpr NamedKey namedKeys[] = {
+    {"left", key::left, "←", "←"},
+    {"right", key::right, "→", "→"},
+    {"up", key::up, "↑", "↑"},
+    {"down", key::down, "↓", "↓"},
+    {"pgup", key::pageUp, "Pg préc", "PgUp"},
+    {"pgdn", key::pageDown, "Pg suiv", "PgDn"},
+    {"esc", key::escape, "Échap", "Esc"},
+    {"space", ' ', "espace", "space"},
+    {"enter", key::enter, "Entrée", "Enter"},
+    {"click", -1, "clic", "click"},
+    {"drag", -1, "glisser", "drag"},
+    {"wheel", -1, "molette, clic droit", "wheel, right drag"},
+};
+
+std::vector<std::string_view> tokensOf(const std::string& declaration) {
+    std::vector<std::string_view> out;
+    std::string_view rest = declaration;
+    while (!rest.empty()) {
+        const std::size_t space = rest.find(' ');
+        out.push_back(rest.substr(0, space));
+        if (space == std::string_view::npos) break;
+        rest.remove_prefix(space + 1);
+    }
+    return out;
+}
+
+// The entry of a token: a named one, or a printable ASCII character (code = the character).
+NamedKey lookUp(std::string_view token, const std::string& declaration) {
+    if (token.size() == 1 && token[0] > ' ' && token[0] < 0x7f)
+        return {token, token[0], nullptr, nullptr};
+    if (token.size() > 2 && token.front() == '<' && token.back() == '>')
+        for (const NamedKey& k : namedKeys)
+            if (k.token == token.substr(1, token.size() - 2)) return k;
+    throw std::logic_error("key declaration \"" + declaration + "\": '" + std::string(token) +
+                           "' is no key (a printable ASCII character or <left>, <space>, …)");
+}
+
+bool isArrow(int code) {
+    return code >= key::left && code <= key::down;
+}
+
+} // namespace
+
+std::vector<int> declaredKeyCodes(const std::string& declaration) {
+    std::vector<int> codes;
+    for (std::string_view t : tokensOf(declaration))
+        if (const NamedKey k = lookUp(t, declaration); k.code >= 0) codes.push_back(k.code);
+    return codes;
+}
+
+std::string keyName(int code, bool french) {
+    for (const NamedKey& k : namedKeys)
+        if (k.code == code) return french ? k.fr : k.en;
+    if (code > ' ' && code < 0x7f) return std::string(1, char(code));
+    return "?";
+}
+
+std::string declaredKeyNames(const std::string& declaration, bool french) {
+    std::string out;
+    bool arrows = true; // arrows alone read "← →"; anything else "+ / -"
+    for (std::string_view t : tokensOf(declaration))
+        arrows = arrows && isArrow(lookUp(t, declaration).code);
+    for (std::string_view t : tokensOf(declaration)) {
+        const NamedKey k = lookUp(t, declaration);
+        if (!out.empty()) out += arrows ? " " : " / ";
+        out += k.fr ? (french ? k.fr : k.en) : std::string(t);
+    }
+    return out;
 }
 
 } // namespace rad

@@ -1,5 +1,6 @@
 // The --keys string, read whole before any key runs: characters are keys (one UTF-8 character
-// each, never one byte); <left> <right> <up> <down> <pgup> <pgdn> <esc> <space> name the others;
+// each, never one byte); <left> <right> <up> <down> <pgup> <pgdn> <esc> <space> <enter> name the
+// others;
 // <orbit:dx,dy> is a left drag of dx, dy pixels, <zoom:n> n wheel clicks, <click:x,y> a left
 // click at a pixel (whole numbers, nothing after them). A token that is none of these is refused
 // with its position and a short excerpt around it (keyStringError).
@@ -27,5 +28,16 @@ std::vector<KeyEvent> parseKeyString(const std::string& keys);
 // "--keys, character N (…excerpt…): why" — N counted in characters from 1, the excerpt a few
 // characters either side of byte `at`, valid UTF-8 whatever the string holds.
 std::string keyStringError(const std::string& keys, std::size_t at, const std::string& why);
+
+// The keys of one help line as a demo or the shell declares them (KeyHelp::keys): tokens of the
+// --keys syntax separated by single spaces ("+ -", "<left> <right>", "u <space>"), and <click>
+// (a left click, no key) or <drag> / <wheel> (the mouse). The one declaration the help, the key
+// dispatch and the collision check all read. Throws std::logic_error on a token that is none
+// (a programming error, caught by every test that starts the demo).
+std::vector<int> declaredKeyCodes(const std::string& declaration);
+// The declaration as the help shows it: "← →", "+ / -", "u / espace" (French) or "u / space".
+std::string declaredKeyNames(const std::string& declaration, bool french);
+// One key's name in the help: "a", "←", "espace" / "space", "Échap" / "Esc", "Entrée" / "Enter".
+std::string keyName(int code, bool french);
 
 } // namespace rad

@@ -31,6 +31,10 @@ ShellOptions parseOptions(int argc, char** argv, bool offscreen) {
                                  "PNG; give a name ending in .png, not " + quotableUtf8(ext));
         } else if (a == "--layout" && offscreen) {
             o.layout = value();
+        } else if (a == "--live" && offscreen) {
+            o.live = true;
+        } else if (a == "--check-keys" && offscreen) {
+            o.checkKeys = true;
         } else if (a == "--size") {
             ImageSize s = parseImageSize(value(), "--size", 16384);
             o.width = s.width, o.height = s.height;
@@ -49,7 +53,8 @@ ShellOptions parseOptions(int argc, char** argv, bool offscreen) {
             throw InputError("unknown option '" + quotableUtf8(a) + "'");
         }
     }
-    if (offscreen && !o.help && o.out.empty()) throw InputError("--out FILE.png is required");
+    if (offscreen && !o.help && !o.checkKeys && o.out.empty())
+        throw InputError("--out FILE.png is required");
     return o;
 }
 
@@ -68,7 +73,7 @@ std::string shellUsage(const std::string& program, bool offscreen) {
     if (offscreen)
         return "usage: " + program +
                "-offscreen --out FILE.png [--size WxH] [--keys \"KEYS\"] [--lang fr|en] "
-               "[--layout FILE]\n"
+               "[--layout FILE] [--live] [--check-keys]\n"
                "  s (screenshot) and f (full screen) do nothing offscreen: the image is --out";
     return "usage: " + program + " [--size WxH] [--fullscreen] [--keys \"KEYS\"] [--lang fr|en]";
 }

@@ -7,7 +7,12 @@
 //   --fullscreen        open full screen (window)
 //   --quit-after-frames N  quit after drawing N frames (window; for tests)
 //   --layout FILE       also write the frame's layout: the subject's and every overlay's
-//                       rectangle and the smallest text size (offscreen; for the layout test)
+//                       rectangle and the smallest text size, and the text shown (offscreen;
+//                       for the layout test)
+//   --live              run as in a window (offscreen): work in slices between frames, frames
+//                       drawn after each key until the work ends (at most 120 s), Esc timed as
+//                       in a window (for the tests of what a window shows)
+//   --check-keys        print what pressing each declared key does (Shell::checkKeys; offscreen)
 #pragma once
 
 #include "shell/common/demo.h"
@@ -25,6 +30,7 @@ struct ShellOptions {
     bool fullscreen = false;
     int quitAfterFrames = 0; // 0: never
     bool help = false;
+    bool live = false, checkKeys = false; // offscreen
 };
 
 // Throws InputError naming the option at fault.

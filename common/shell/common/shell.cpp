@@ -11,10 +11,52 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
+#include <stdexcept>
 
 namespace rad {
 
 namespace {
+
+// The shell's keys, declared once: the dispatch (Shell::key), the help and the collision check
+// with a demo's keys (the Shell's constructor) all read this table.
+enum class SharedKey {
+    help,
+    reset,
+    screenshot,
+    fullScreen,
+    courseStep,
+    language,
+    textSize,
+    stop,
+    quit,
+    mouse
+};
+struct SharedKeyEntry {
+    const char* keys; // shell/common/key_string.h: declaredKeyCodes
+    SharedKey what;
+    const char *fr, *en;
+};
+const SharedKeyEntry sharedKeyTable[] = {
+    {"r", SharedKey::reset, "revenir au début", "reset"},
+    {"n p", SharedKey::courseStep, "étape suivante / précédente du cours",
+     "next / previous course step"},
+    {"s", SharedKey::screenshot, "capture d’écran (PNG)", "screenshot (PNG)"},
+    {"f", SharedKey::fullScreen, "plein écran", "full screen"},
+    {"l", SharedKey::language, "English", "français"},
+    {"*", SharedKey::textSize, "texte plus grand (×1,25 jusqu’à ×2, puis ×1)",
+     "larger text (×1.25 up to ×2, then ×1)"},
+    {"h", SharedKey::help, "afficher / masquer l’aide", "show / hide this help"},
+    {"<esc>", SharedKey::stop, "arrêter le calcul en cours (sans calcul : quitter)",
+     "stop the work under way (none: quit)"},
+    {"q", SharedKey::quit, "quitter", "quit"},
+    {"<drag>", SharedKey::mouse, "tourner autour de la scène", "orbit the scene"},
+    {"<wheel>", SharedKey::mouse, "rapprocher / éloigner", "zoom in / out"},
+};
+
+// Esc after the work ended stops nothing and does not quit for this long (seconds): a stop
+// pressed as the work ends is not taken for a quit.
+constexpr double stopGrace = 2;
 
 const Rgba titleColour{1, 1, 1}, formulaColour{1.0f, 0.88f, 0.55f}, valueColour{0.85f, 0.95f, 1.0f},
     noteColour{0.72f, 0.74f, 0.78f}, panelColour{0.0f, 0.0f, 0.0f, 0.62f};
@@ -30,7 +72,7 @@ std::string superscript(int n) {
 } // namespace
 
 double App::uiScale() const {
-    return std::min(height_ / 1080.0, width_ / 1920.0);
+    return std::min(height_ / 1080.0, width_ / 1920.0) * textScale_;
 }
 
 std::string App::number(double v, int digits) const {
@@ -96,9 +138,11 @@ std::string App::surfaceName(const std::string& name) const {
 }
 
 double App::minTextSize() const {
-    // 20 px at 768 pixels high (a 4:3 projector), 24 px from 1080 up, in proportion below 768
+    // 20 px at 768 pixels high (a 4:3 projector), 24 px from 1080 up, in proportion below 768;
+    // times the viewer's text scale
     const double h = height_;
-    return h <= 768 ? 20 * h / 768 : std::min(24.0, 20 + 4 * (h - 768) / (1080 - 768));
+    return textScale_ *
+           (h <= 768 ? 20 * h / 768 : std::min(24.0, 20 + 4 * (h - 768) / (1080 - 768)));
 }
 
 PlacedPanel App::panel(const std::string& name) const {
@@ -126,12 +170,15 @@ void App::label(const point3& at, const std::string& utf8, const Rgba& colour, d
     const std::string t = sanitizeUtf8(utf8);
     vec2 px;
     if (!painter_->toPixels(at, px)) return;
-    double s = size * uiScale();
+    // Read from the back row: never under 1.3 times the smallest text (26 px at 768 pixels high)
+    const double s = std::max(size * uiScale(), 1.3 * minTextSize());
     const double baseline = rise > 0 ? px.y - rise * uiScale() : px.y + text_->ascent(s) / 2;
-    const double x = px.x - text_->width(t, s) / 2;
-    // A dark copy behind it, a little down and right: the label reads over a light wall too
-    const double d = std::max(1.0, std::round(0.06 * s));
-    text_->add(t, x + d, baseline + d, s, Rgba(0, 0, 0, 0.75f * colour.a));
+    const double w = text_->width(t, s), x = px.x - w / 2;
+    // On a dark plate (drawn by the shell under the labels, after Demo::draw): the label reads
+    // over a light or a coloured wall too
+    const double pad = std::round(0.18 * s), top = baseline - text_->ascent(s);
+    plates_.push_back({x - pad, top - pad / 2, w + 2 * pad, text_->lineHeight(s) + pad,
+                       Rgba(0, 0, 0, 0.62f * colour.a)});
     text_->add(t, x, baseline, s, colour);
 }
 
@@ -140,6 +187,17 @@ Shell::Shell(std::unique_ptr<Demo> demo, std::string program, Language language,
     language_ = language;
     offscreen_ = offscreen;
     step_ = findCourseStep(demo_->courseStep());
+    // The demo's keys, and none of them the shell's
+    for (const KeyHelp& k : demo_->keys())
+        for (int code : declaredKeyCodes(k.keys)) {
+            for (const SharedKeyEntry& e : sharedKeyTable)
+                for (int taken : declaredKeyCodes(e.keys))
+                    if (taken == code)
+                        throw std::logic_error(
+                            program_ + ": the demo declares '" + keyName(code, false) + "' (" +
+                            k.en + "), a key of the shell (" + e.en + "): choose another key");
+            demoKeys_.push_back(code);
+        }
 }
 
 Shell::~Shell() = default;
@@ -197,6 +255,8 @@ void Shell::resize(int width, int height) {
 }
 
 void Shell::render(bool capture) {
+    const bool working = animate_ || !progress_.empty();
+    if (working) lastWork_ = now();
     text_->setMinimumSize(minTextSize());
     text_->resetSmallestDrawn();
     layOutFrame(capture);
@@ -211,11 +271,19 @@ void Shell::render(bool capture) {
     // (measured: 2.4 ms -> 1.0 ms a frame at 1280x720, bench_large_scene_display).
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     painter_->begin3D(clipFromWorld(Bounds{{-1, -1, -1}, {1, 1, 1}}), width_, height_);
+    plates_.clear();
     demo_->draw(*this);
     painter_->flush();
+    if (!plates_.empty()) { // the labels' plates, under their text
+        painter_->begin2D(width_, height_);
+        for (const Plate& p : plates_) painter_->rect(p.x, p.y, p.w, p.h, p.colour);
+        painter_->flush({false, false});
+    }
     text_->flush(width_, height_);
     drawOverlay(capture);
     smallestText_ = text_->smallestDrawn();
+    // Work that ended in this frame's draw() left the text laid out before it: one more frame
+    settle_ = working && !(animate_ || !progress_.empty());
 }
 
 ScreenRect Shell::subjectOnScreen() const {
@@ -376,7 +444,9 @@ std::string Shell::layoutReport() const {
         out += buf;
     }
     std::snprintf(buf, sizeof buf, "text-min %.3f\n", smallestText_);
-    return out + buf;
+    out += buf;
+    for (const std::string& line : textShown()) out += "line " + line + "\n";
+    return out;
 }
 
 std::string Shell::glyphReport() {
@@ -387,7 +457,9 @@ std::string Shell::glyphReport() {
     };
     std::vector<KeyHelp> keys = demo_->keys(), shared = sharedKeys();
     keys.insert(keys.end(), shared.begin(), shared.end());
-    for (const KeyHelp& k : keys) check(k.keys + k.fr + k.en, Weight::regular);
+    for (const KeyHelp& k : keys)
+        check(declaredKeyNames(k.keys, true) + declaredKeyNames(k.keys, false) + k.fr + k.en,
+              Weight::regular);
     const Language shown = language_;
     for (Language l : {Language::fr, Language::en}) {
         language_ = l;
@@ -396,6 +468,7 @@ std::string Shell::glyphReport() {
         for (const Overlay::Line& line : o.lines) check(line.text, Weight::regular);
         check(hintText(), Weight::regular);
         if (step_) check(tr(step_->titleFr, step_->titleEn), Weight::bold);
+        check("code : " + demo_->code(), Weight::regular);
     }
     language_ = shown;
     std::string out = "glyphs-missing";
@@ -405,18 +478,62 @@ std::string Shell::glyphReport() {
 }
 
 std::vector<KeyHelp> Shell::sharedKeys() const {
-    return {
-        {"espace", "étape suivante de la démonstration", "next stage of the demo"},
-        {"r", "revenir au début", "reset"},
-        {"n / p", "étape suivante / précédente du cours", "next / previous course step"},
-        {"s", "capture d’écran (PNG)", "screenshot (PNG)"},
-        {"f", "plein écran", "full screen"},
-        {"l", "English", "français"},
-        {"h", "afficher / masquer l’aide", "show / hide this help"},
-        {"q, Échap", "quitter", "quit"},
-        {tr("glisser", "drag"), "tourner autour de la scène", "orbit the scene"},
-        {tr("molette, clic droit", "wheel, right drag"), "rapprocher / éloigner", "zoom in / out"},
+    std::vector<KeyHelp> out;
+    for (const SharedKeyEntry& e : sharedKeyTable) out.push_back({e.keys, e.fr, e.en});
+    return out;
+}
+
+std::vector<std::string> Shell::textShown() const {
+    std::vector<std::string> out;
+    for (const TextItem& it : panelText_) out.push_back(it.text);
+    if (layout_.find("message")) out.push_back(message_);
+    if (layout_.find("progress")) out.push_back(progress_);
+    return out;
+}
+
+std::string Shell::checkKeys() {
+    std::string out;
+    int checked = 0;
+    const auto scan = [&](const std::string& what) {
+        const Language shown = language_;
+        for (Language l : {Language::fr, Language::en}) {
+            language_ = l;
+            Overlay o;
+            demo_->overlay(*this, o);
+            for (const Overlay::Line& line : o.lines)
+                for (const char* bad : {"NaN", "∞"}) // as App::number writes them
+                    if (line.text.find(bad) != std::string::npos) {
+                        out += "nan " + what + ": " + line.text + "\n";
+                        break;
+                    }
+        }
+        language_ = shown;
     };
+    for (const KeyHelp& k : demo_->keys())
+        for (int code : declaredKeyCodes(k.keys)) {
+            const std::string name =
+                declaredKeyNames(k.keys, false) + " (" + keyName(code, false) + ")";
+            demo_->reset(*this);
+            const int presses = code == ' ' ? 3 : 10;
+            for (int n = 1; n <= presses; ++n) {
+                key(code);
+                ++checked;
+                if (keyUnused_) {
+                    out += "dead " + name + " at press " + std::to_string(n) + "\n";
+                    break;
+                }
+                scan(name + " ×" + std::to_string(n));
+            }
+        }
+    demo_->reset(*this);
+    // The help as it shows in each language: one line per entry, its keys' names then its text
+    std::vector<KeyHelp> all = demo_->keys(), shared = sharedKeys();
+    all.insert(all.end(), shared.begin(), shared.end());
+    for (const KeyHelp& k : all) {
+        out += "help-fr " + declaredKeyNames(k.keys, true) + " — " + k.fr + "\n";
+        out += "help-en " + declaredKeyNames(k.keys, false) + " — " + k.en + "\n";
+    }
+    return out + "keys-checked " + std::to_string(checked) + "\n";
 }
 
 void Shell::drawOverlay(bool capture) {
@@ -461,12 +578,17 @@ void Shell::drawOverlay(bool capture) {
         keys.insert(keys.end(), shared.begin(), shared.end());
         double size = 30 * s, keyW = 0, textW = 0;
         std::string heading = tr("Touches", "Keys");
+        for (KeyHelp& k : keys) k.keys = declaredKeyNames(k.keys, language_ == Language::fr);
         for (const KeyHelp& k : keys) {
             keyW = std::max(keyW, t.width(k.keys, size, Weight::bold));
             textW = std::max(textW, t.width(tr(k.fr, k.en), size));
         }
-        double lh = t.lineHeight(size), w = keyW + 40 * s + textW + 2 * pad;
-        double h = lh * double(keys.size() + 1) + 2 * pad;
+        // The last line: where the step lives in the library, one hop from the window to the code
+        const std::string code =
+            demo_->code().empty() ? "" : tr("code : ", "code: ") + demo_->code();
+        const double codeW = code.empty() ? 0 : t.width(code, size);
+        double lh = t.lineHeight(size), w = std::max(keyW + 40 * s + textW, codeW) + 2 * pad;
+        double h = lh * double(keys.size() + 1 + (code.empty() ? 0 : 1)) + 2 * pad;
         double f = std::min({1.0, (width_ - 2 * margin) / w, (height_ - 2 * margin) / h});
         f = std::max(f, std::min(1.0, minTextSize() / size)); // never below the smallest text
         size *= f, lh *= f, w *= f, h *= f, keyW *= f;
@@ -480,6 +602,7 @@ void Shell::drawOverlay(bool capture) {
             t.add(k.keys, x + pad * f, yy, size, formulaColour, Weight::bold);
             t.add(tr(k.fr, k.en), x + pad * f + keyW + 40 * s * f, yy, size, valueColour);
         }
+        if (!code.empty()) t.add(code, x + pad * f, yy + lh, size, noteColour);
     }
     p.flush({false, false});
     t.flush(width_, height_);
@@ -487,36 +610,55 @@ void Shell::drawOverlay(bool capture) {
 
 ShellAction Shell::key(int k) {
     keyUnused_ = false;
-    switch (k) {
-    case 'h':
-        help_ = !help_;
-        return ShellAction::none;
-    case ' ':
+    for (size_t e = 0; e < std::size(sharedKeyTable); ++e)
+        for (int code : declaredKeyCodes(sharedKeyTable[e].keys))
+            if (code == k) return shared(int(e), k);
+    // The demo sees only the keys it declares; space is its step()
+    if (std::find(demoKeys_.begin(), demoKeys_.end(), k) == demoKeys_.end())
+        keyUnused_ = true;
+    else if (k == ' ')
         demo_->step(*this);
-        return ShellAction::none;
-    case 'r':
-        demo_->reset(*this);
-        return ShellAction::none;
-    case 's':
-        return ShellAction::screenshot;
-    case 'f':
-        return ShellAction::fullScreen;
-    case 'n':
-        return ShellAction::nextStep;
-    case 'p':
-        return ShellAction::previousStep;
-    case 'l':
-        language_ = language_ == Language::fr ? Language::en : Language::fr;
-        return ShellAction::none;
-    case key::escape:
-        if (demo_->cancel(*this)) return ShellAction::none; // long work stopped, not the program
-        return ShellAction::quit;
-    case 'q':
-        return ShellAction::quit;
-    default:
+    else
         keyUnused_ = !demo_->key(*this, k);
-        return ShellAction::none;
+    return ShellAction::none;
+}
+
+ShellAction Shell::shared(int index, int k) {
+    switch (sharedKeyTable[size_t(index)].what) {
+    case SharedKey::help:
+        help_ = !help_;
+        break;
+    case SharedKey::reset:
+        demo_->reset(*this);
+        break;
+    case SharedKey::screenshot:
+        return ShellAction::screenshot;
+    case SharedKey::fullScreen:
+        return ShellAction::fullScreen;
+    case SharedKey::courseStep:
+        return k == 'n' ? ShellAction::nextStep : ShellAction::previousStep;
+    case SharedKey::language:
+        language_ = language_ == Language::fr ? Language::en : Language::fr;
+        break;
+    case SharedKey::textSize:
+        textScale_ = textScale_ >= 2 ? 1 : std::min(2.0, textScale_ * 1.25);
+        break;
+    case SharedKey::stop:
+        if (demo_->cancel(*this)) break; // long work stopped, not the program
+        // Pressed as the work ended (a stop meant): say so rather than quit
+        if (now() - lastWork_ < stopGrace) {
+            message(tr("Le calcul était déjà fini : Échap n’a rien arrêté (q pour quitter).",
+                       "The work had already ended: Esc stopped nothing (q quits)."));
+            break;
+        }
+        return ShellAction::quit;
+    case SharedKey::quit:
+        return ShellAction::quit;
+    case SharedKey::mouse:
+        keyUnused_ = true;
+        break;
     }
+    return ShellAction::none;
 }
 
 void Shell::mouseDown(int button, int x, int y) {
@@ -545,7 +687,8 @@ void Shell::wheel(int clicks) {
     zoom(camera_, std::pow(0.9, clicks));
 }
 
-std::vector<ShellAction> Shell::replay(const std::string& keys) {
+std::vector<ShellAction> Shell::replay(const std::string& keys,
+                                       const std::function<void()>& between) {
     // Every token is read and checked before the first one runs
     const std::vector<KeyEvent> events = parseKeyString(keys);
     const auto fail = [&](const KeyEvent& e, const std::string& why) {
@@ -564,21 +707,23 @@ std::vector<ShellAction> Shell::replay(const std::string& keys) {
             mouseDown(0, 0, 0);
             mouseMove(e.x, e.y);
             mouseUp(0, e.x, e.y);
-            continue;
+            break;
         case KeyEvent::Kind::click:
             mouseDown(0, e.x, e.y);
             mouseUp(0, e.x, e.y);
-            continue;
+            break;
         case KeyEvent::Kind::zoom:
             wheel(e.x);
-            continue;
-        case KeyEvent::Kind::key:
+            break;
+        case KeyEvent::Kind::key: {
+            const ShellAction a = e.key < 0 ? ShellAction::none : key(e.key);
+            if (e.key < 0 || keyUnused_)
+                fail(e, "key '" + e.shown + "' does nothing in this demo (h lists its keys)");
+            if (a != ShellAction::none) actions.push_back(a);
             break;
         }
-        const ShellAction a = e.key < 0 ? ShellAction::none : key(e.key);
-        if (e.key < 0 || keyUnused_)
-            fail(e, "key '" + e.shown + "' does nothing in this demo (h lists its keys)");
-        if (a != ShellAction::none) actions.push_back(a);
+        }
+        if (between) between();
     }
     return actions;
 }

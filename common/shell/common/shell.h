@@ -6,7 +6,9 @@
 #include "shell/common/course.h"
 #include "shell/common/demo.h"
 
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace rad {
 
@@ -53,11 +55,23 @@ class Shell : public App {
     // not one, a key this demo does not use, or anything after a quit key (q, <esc>); nothing
     // runs before the whole string is read. Returns the actions the runner should honour (an
     // offscreen runner ignores most).
-    std::vector<ShellAction> replay(const std::string& keys);
+    // `between`, when given, runs after each event (the live offscreen runner draws frames there).
+    std::vector<ShellAction> replay(const std::string& keys,
+                                    const std::function<void()>& between = {});
 
     const std::string& program() const { return program_; }
     const CourseStep* courseStep() const { return step_; }
-    bool animating() const { return animate_ || messageUntil_ > now() || !progress_.empty(); }
+    // Frames should keep coming: work runs in slices, a message shows, or the work ended during
+    // the last frame (one more frame then shows its result: the text was laid out before it).
+    bool animating() const { return working() || messageUntil_ > now(); }
+    bool working() const { return animate_ || !progress_.empty() || settle_; }
+    // The lines of the last frame's text panel, the message and the progress line shown.
+    std::vector<std::string> textShown() const;
+    // Presses each key the demo declares, from its starting state (reset before each), ten times
+    // (space three), and after each press reads the overlay in both languages. One line per
+    // fault: "dead KEY" (a declared key the demo refused), "nan KEY: LINE" (a line showing NaN or
+    // an infinity); "keys-checked N" last. For the key test (offscreen --check-keys).
+    std::string checkKeys();
     // The screenshot's file name for the next `s` (program-NNN.png, not yet on disk).
     std::string nextScreenshotName() const;
 
@@ -73,6 +87,7 @@ class Shell : public App {
     void drawOverlay(bool capture);
     std::string hintText() const;
     std::vector<KeyHelp> sharedKeys() const;
+    ShellAction shared(int sharedIndex, int key);
 
     std::unique_ptr<Demo> demo_;
     std::string program_;
@@ -81,6 +96,9 @@ class Shell : public App {
     int dragButton_ = -1, pressX_ = 0, pressY_ = 0, lastX_ = 0, lastY_ = 0;
     bool dragged_ = false;
     bool keyUnused_ = false;          // the last key was neither shared nor used by the demo
+    std::vector<int> demoKeys_;       // the key codes the demo declares (Demo::keys)
+    bool settle_ = false;             // the work ended during the last frame: one more frame
+    double lastWork_ = -1e300;        // when a frame last began with work running (now())
     std::vector<TextItem> panelText_; // the text panel of this frame, wrapped to its width
     double smallestText_ = 0;
 };

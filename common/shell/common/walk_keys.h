@@ -39,9 +39,9 @@ inline bool walkKey(Camera& camera, int k, double stride) {
 
 // Their lines in the help.
 inline std::vector<KeyHelp> walkKeyHelp() {
-    return {{"↑ / ↓", "avancer / reculer", "walk forward / back"},
-            {"← / →", "tourner à gauche / à droite", "turn left / right"},
-            {"PgUp / PgDn", "monter / descendre", "rise / sink"}};
+    return {{"<up> <down>", "avancer / reculer", "walk forward / back"},
+            {"<left> <right>", "tourner à gauche / à droite", "turn left / right"},
+            {"<pgup> <pgdn>", "monter / descendre", "rise / sink"}};
 }
 
 } // namespace rad

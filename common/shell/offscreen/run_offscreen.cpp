@@ -1,7 +1,8 @@
 // The offscreen runner: NN_name-offscreen --out FILE.png [--size WxH] [--keys "KEYS"]
-// [--lang fr|en] [--layout FILE] replays the keys through the shell's handler, draws one frame,
-// writes it. Exit status: 0 written, 1 a file could not be written, 2 bad options or keys, 3 no GL
-// context.
+// [--lang fr|en] [--layout FILE] [--live] replays the keys through the shell's handler, draws one
+// frame, writes it; with --live, as a window runs: frames after each key while the work goes
+// on. --check-keys prints Shell::checkKeys. Exit status: 0 written, 1 a file could not be
+// written, 2 bad options or keys, 3 no GL context, 4 a demo that declares a shell's key.
 #include "core/base/error.h"
 #include "core/io/image.h"
 #include "core/io/output_set.h"
@@ -10,6 +11,8 @@
 #include "shell/common/shell.h"
 
 #include <cstdio>
+#include <functional>
+#include <stdexcept>
 
 namespace rad {
 
@@ -25,18 +28,37 @@ int runDemo(int argc, char** argv, DemoFactory make) {
     }
     if (options.help) {
         std::printf("%s\n", shellUsage(program, true).c_str());
+        // Where the step lives in the library
+        if (const std::string code = make()->code(); !code.empty())
+            std::printf("code: %s\n", code.c_str());
         return 0;
     }
     try {
         // The output checked before the work
+        if (options.checkKeys) {
+            const auto context = makeHeadlessContext(options.width, options.height);
+            Shell shell(make(), program, options.language, true);
+            shell.start(options.width, options.height);
+            std::printf("%s", shell.checkKeys().c_str());
+            return 0;
+        }
         OutputSet out;
         const size_t png = out.add("--out", options.out);
         const size_t layout = options.layout.empty() ? 0 : out.add("--layout", options.layout);
         const auto context = makeHeadlessContext(options.width, options.height);
-        Shell shell(make(), program, options.language, true);
+        Shell shell(make(), program, options.language, !options.live);
         shell.start(options.width, options.height);
+        // Live: frames while the work goes on, as the window's display loop draws them
+        const auto frames = [&] {
+            const double until = shell.now() + 120;
+            do shell.render();
+            while (shell.working() && shell.now() < until);
+        };
         try {
-            for (ShellAction a : shell.replay(options.keys))
+            if (options.live) frames();
+            for (ShellAction a :
+                 shell.replay(options.keys, options.live ? std::function<void()>(frames)
+                                                         : std::function<void()>()))
                 if (a == ShellAction::nextStep || a == ShellAction::previousStep)
                     std::fprintf(stderr,
                                  "%s-offscreen: n / p start another program; ignored offscreen\n",
@@ -62,6 +84,9 @@ int runDemo(int argc, char** argv, DemoFactory make) {
     } catch (const GlContextError& e) {
         std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
         return 3;
+    } catch (const std::logic_error& e) {
+        std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
+        return 4;
     } catch (const InputError& e) {
         std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
         return 1;

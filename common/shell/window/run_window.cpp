@@ -180,6 +180,9 @@ int runDemo(int argc, char** argv, DemoFactory make) {
     }
     if (options.help) {
         std::printf("%s\n", shellUsage(program, false).c_str());
+        // Where the step lives in the library
+        if (const std::string code = make()->code(); !code.empty())
+            std::printf("code: %s\n", code.c_str());
         return 0;
     }
     shell = std::make_unique<Shell>(make(), program, options.language, false);
