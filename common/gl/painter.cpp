@@ -2,6 +2,7 @@
 
 #include "gl/shader.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rad {
@@ -68,6 +69,14 @@ glm::dvec4 Painter::clip(const point3& p) const {
 }
 
 void Painter::emit(const glm::dvec4& c, const Rgba& colour) {
+    // The drawn extent, in pixels within the viewport: vertices within the depth range only (the
+    // near plane cuts the others off; a line from the eye would reach every edge)
+    if (!twoD_ && c.w > 0 && c.z >= -c.w && c.z <= c.w) {
+        const double px = std::clamp((c.x / c.w + 1) / 2 * width_, 0.0, double(width_)),
+                     py = std::clamp((1 - c.y / c.w) / 2 * height_, 0.0, double(height_));
+        drawn_ = {std::min(drawn_.x, px), std::min(drawn_.y, py), std::max(drawn_.z, px),
+                  std::max(drawn_.w, py)};
+    }
     vertices_.push_back(
         {float(c.x), float(c.y), float(c.z), float(c.w), colour.r, colour.g, colour.b, colour.a});
 }

@@ -53,6 +53,12 @@ class Painter {
     bool toPixels(const point3& p, vec2& pixel) const;
     const glm::dmat4& clipFromWorld() const { return clipFromWorld_; }
 
+    // The pixel box (x0, y0, x1, y1; top-left origin, within the viewport) of every 3D shape
+    // queued since resetDrawn(), clipped to the viewport: what the layout test checks the
+    // overlays against. Empty (x0 > x1) when none.
+    void resetDrawn() { drawn_ = {1e300, 1e300, -1e300, -1e300}; }
+    glm::dvec4 drawn() const { return drawn_; }
+
     // Draws the queued shapes into the bound framebuffer and empties the queue.
     void flush(const FlushOptions& options = {});
 
@@ -69,6 +75,7 @@ class Painter {
     glm::dmat4 clipFromWorld_{1.0};
     int width_ = 1, height_ = 1;
     bool twoD_ = false;
+    glm::dvec4 drawn_{1e300, 1e300, -1e300, -1e300};
     std::vector<Vertex> vertices_;
     GLuint program_ = 0, vao_ = 0, vbo_ = 0;
 };

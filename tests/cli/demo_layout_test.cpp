@@ -5,8 +5,11 @@
 //  - no overlay (text panel, hint, message, plot, legend, inset) intersects the subject: the
 //    rectangles' interiors are disjoint, no tolerance (the layout keeps a gap of 12 px at 1080p
 //    between them, so a rounding of the printed values by 0.01 px cannot hide an overlap);
+//  - nor the projected extent of what the demo's painter drew in 3D (the "drawn" box: a
+//    subject declared too small is caught there; 1 px for a line's antialiased edge);
 //  - every overlay lies on the screen (to 0.01 px, the printed precision);
-//  - the framing keeps the subject at least half its size (else an empty corner would pass);
+//  - the framing keeps the subject at least half its size (else an empty corner would pass), and
+//    inside the projectors' safe area, 3 % of the screen from each edge;
 //  - every text is at least 24 px high at 1080 pixels high and 20 px at 768 (the font's pixel
 //    height, ascent - descent, as the text layer is asked to draw it);
 //  - the overlay font has a glyph for every character drawn and every character the step
@@ -78,7 +81,8 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
     ASSERT_EQ(r.status, 0) << cmd << "\n" << r.err;
     std::istringstream report(radtest::slurp(base + ".txt"));
     bool hasSubject = false;
-    Rect subject;
+    Rect subject, drawn;
+    bool hasDrawn = false, whole = false;
     std::vector<Rect> overlays;
     double framing = 0, textMin = -1;
     bool glyphReport = false;
@@ -102,6 +106,8 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
                 in >> subject.y >> subject.w >> subject.h;
             }
         }
+        if (kind == "subject-is-the-view") whole = true;
+        if (kind == "drawn") hasDrawn = true, in >> drawn.x >> drawn.y >> drawn.w >> drawn.h;
         if (kind == "overlay") {
             Rect o;
             in >> o.name >> o.x >> o.y >> o.w >> o.h;
@@ -119,6 +125,15 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
                 << o.h << ") covers the subject (" << subject.x << ", " << subject.y << ", "
                 << subject.w << " x " << subject.h << ")";
         }
+        // What the painter drew in 3D, as projected (not as declared): clear of every overlay
+        // too, to a pixel (a line's antialiased edge may spill that far)
+        if (hasDrawn) {
+            const Rect inner{"drawn", drawn.x + 1, drawn.y + 1, drawn.w - 2, drawn.h - 2};
+            EXPECT_FALSE(o.intersects(inner))
+                << "overlay '" << o.name << "' (" << o.x << ", " << o.y << ", " << o.w << " x "
+                << o.h << ") covers what is drawn (" << drawn.x << ", " << drawn.y << ", "
+                << drawn.w << " x " << drawn.h << ")";
+        }
         EXPECT_GE(o.x, -0.01) << o.name;
         EXPECT_GE(o.y, -0.01) << o.name;
         EXPECT_LE(o.x + o.w, c.width + 0.01) << o.name;
@@ -126,6 +141,14 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
     }
     if (hasSubject) {
         EXPECT_GE(framing, 0.5) << "the subject was shrunk to " << framing;
+        // Inside the projectors' safe area, 3 % of the screen on each side (0.01 px: the printed
+        // precision), unless it is the whole view (seen from inside)
+        if (!whole) {
+            EXPECT_GE(subject.x, 0.03 * c.width - 0.01) << "the subject reaches the left edge";
+            EXPECT_GE(subject.y, 0.03 * c.height - 0.01) << "the subject reaches the top edge";
+            EXPECT_LE(subject.x + subject.w, 0.97 * c.width + 0.01) << "... the right edge";
+            EXPECT_LE(subject.y + subject.h, 0.97 * c.height + 0.01) << "... the bottom edge";
+        }
     }
     EXPECT_TRUE(glyphReport) << "no glyphs-missing line in " << base << ".txt";
     EXPECT_EQ(glyphsMissing, "") << "the overlay font lacks these characters";

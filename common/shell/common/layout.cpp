@@ -32,7 +32,7 @@ struct Frame {
 // The framing that keeps the subject clear of every obstacle: the subject where it is when it
 // is clear already, else scaled (at most 1) and moved as little as possible into the free
 // rectangle that lets it stay largest.
-Frame frameSubject(double width, double height, double gap, const ScreenRect& subject,
+Frame frameSubject(double width, double height, double gap, double safe, const ScreenRect& subject,
                    const std::vector<ScreenRect>& obstacles) {
     Frame best;
     if (subject.empty()) return best;
@@ -40,18 +40,21 @@ Frame frameSubject(double width, double height, double gap, const ScreenRect& su
     best.framing.fromY = best.framing.toY = subject.y;
     std::vector<ScreenRect> blocked;
     for (const ScreenRect& o : obstacles) blocked.push_back(grown(o, gap));
+    // The safe area: the screen less `safe` of its width and height on each side
+    const double x0 = safe * width, x1 = width - x0, y0 = safe * height, y1 = height - y0;
     const auto clear = [&](const ScreenRect& r) {
+        if (r.x < x0 - 1e-9 || r.right() > x1 + 1e-9 || r.y < y0 - 1e-9 || r.bottom() > y1 + 1e-9)
+            return false;
         for (const ScreenRect& b : blocked)
             if (r.intersects(b)) return false;
         return true;
     };
     if (clear(subject)) return best;
-    // Every maximal free rectangle has its sides on the screen's edges or on obstacles' sides.
-    std::vector<double> xs{0, width}, ys{0, height};
+    // Every maximal free rectangle has its sides on the safe area's edges or on obstacles' sides.
+    std::vector<double> xs{x0, x1}, ys{y0, y1};
     for (const ScreenRect& b : blocked) {
-        xs.push_back(std::clamp(b.x, 0.0, width)), xs.push_back(std::clamp(b.right(), 0.0, width));
-        ys.push_back(std::clamp(b.y, 0.0, height)),
-            ys.push_back(std::clamp(b.bottom(), 0.0, height));
+        xs.push_back(std::clamp(b.x, x0, x1)), xs.push_back(std::clamp(b.right(), x0, x1));
+        ys.push_back(std::clamp(b.y, y0, y1)), ys.push_back(std::clamp(b.bottom(), y0, y1));
     }
     std::sort(xs.begin(), xs.end()), std::sort(ys.begin(), ys.end());
     xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
@@ -114,7 +117,7 @@ std::vector<ScreenRect> candidates(double width, double height, double margin, d
 } // namespace
 
 Layout layOut(double width, double height, double margin, double gap, const ScreenRect& subject,
-              const std::vector<PanelRequest>& requests) {
+              const std::vector<PanelRequest>& requests, double safe) {
     Layout out;
     std::vector<ScreenRect> placed;
     for (const PanelRequest& req : requests) {
@@ -132,7 +135,7 @@ Layout layOut(double width, double height, double margin, double gap, const Scre
                                                       req.height * s, req.corners[c], placed)) {
                     std::vector<ScreenRect> with = placed;
                     with.push_back(r);
-                    const Frame f = frameSubject(width, height, gap, subject, with);
+                    const Frame f = frameSubject(width, height, gap, safe, subject, with);
                     const double cost = 2 * (1 - f.framing.scale) + (1 - s) + 1e-3 * double(c) +
                                         1e-6 * f.moved / std::max(width, height);
                     if (cost < bestCost - 1e-12) bestCost = cost, best = {req.name, r, s};
@@ -151,7 +154,7 @@ Layout layOut(double width, double height, double margin, double gap, const Scre
         placed.push_back(best.rect);
         out.panels.push_back(best);
     }
-    out.framing = frameSubject(width, height, gap, subject, placed).framing;
+    out.framing = frameSubject(width, height, gap, safe, subject, placed).framing;
     if (!subject.empty()) out.subject = out.framing.apply(subject);
     return out;
 }

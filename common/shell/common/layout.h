@@ -63,8 +63,10 @@ struct Layout {
 
 // Places `requests` in order on a width x height screen, `margin` pixels from its edges and
 // `gap` pixels from one another and from the subject, then frames the view. `subject` is the
-// region of the subject in the camera's image (clipped to the screen by the caller; empty: none).
+// region of the subject in the camera's image, whole (it may reach past the screen; empty:
+// none); the framing brings it inside the safe area, the screen less `safe` of its width and
+// height on each side (projectors cut the edges).
 Layout layOut(double width, double height, double margin, double gap, const ScreenRect& subject,
-              const std::vector<PanelRequest>& requests);
+              const std::vector<PanelRequest>& requests, double safe = 0);
 
 } // namespace rad

@@ -58,6 +58,9 @@ const SharedKeyEntry sharedKeyTable[] = {
 // pressed as the work ends is not taken for a quit.
 constexpr double stopGrace = 2;
 
+// The subject's safe margin, a fraction of the screen's width and height on each side
+constexpr double safeMargin = 0.03;
+
 const Rgba titleColour{1, 1, 1}, formulaColour{1.0f, 0.88f, 0.55f}, valueColour{0.85f, 0.95f, 1.0f},
     noteColour{0.72f, 0.74f, 0.78f}, panelColour{0.0f, 0.0f, 0.0f, 0.62f};
 const Rgb background{0.085, 0.095, 0.115};
@@ -272,7 +275,9 @@ void Shell::render(bool capture) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     painter_->begin3D(clipFromWorld(Bounds{{-1, -1, -1}, {1, 1, 1}}), width_, height_);
     plates_.clear();
+    painter_->resetDrawn();
     demo_->draw(*this);
+    drawn_ = painter_->drawn();
     painter_->flush();
     if (!plates_.empty()) { // the labels' plates, under their text
         painter_->begin2D(width_, height_);
@@ -317,7 +322,9 @@ ScreenRect Shell::subjectOnScreen() const {
             add(p), add(q);
         }
     if (x0 > x1) return {};
-    return ScreenRect{x0, y0, x1 - x0, y1 - y0}.intersection(screen);
+    // Not clipped to the screen: a subject reaching past an edge is framed whole (clipped, the
+    // layout took demo 3's cube to end at 838 px where it was drawn to 893 px at 1024x768)
+    return ScreenRect{x0, y0, x1 - x0, y1 - y0};
 }
 
 namespace {
@@ -417,7 +424,12 @@ void Shell::layOutFrame(bool capture) {
         r.width *= panelScale_, r.height *= panelScale_;
         requests.push_back(r);
     }
-    layout_ = layOut(width_, height_, margin, gap, subjectOnScreen(), requests);
+    // The subject inside the projectors' safe area, 3 % of the screen on each side, unless it is
+    // the whole view (seen from inside)
+    const ScreenRect subject = subjectOnScreen();
+    subjectWhole_ = subject.x == 0 && subject.y == 0 && subject.w == width_ && subject.h == height_;
+    layout_ =
+        layOut(width_, height_, margin, gap, subject, requests, subjectWhole_ ? 0 : safeMargin);
 }
 
 std::string Shell::hintText() const {
@@ -438,6 +450,12 @@ std::string Shell::layoutReport() const {
             out += buf;
     std::snprintf(buf, sizeof buf, "framing %.4f\n", layout_.framing.scale);
     out += buf;
+    if (subjectWhole_) out += "subject-is-the-view\n"; // seen from inside: no safe area
+    if (drawn_.x <= drawn_.z) { // what the painter drew in 3D, for the projected-extent check
+        std::snprintf(buf, sizeof buf, "drawn %.2f %.2f %.2f %.2f\n", drawn_.x, drawn_.y,
+                      drawn_.z - drawn_.x, drawn_.w - drawn_.y);
+        out += buf;
+    }
     for (const PlacedPanel& p : layout_.panels) {
         std::snprintf(buf, sizeof buf, "overlay %s %.2f %.2f %.2f %.2f\n", p.name.c_str(), p.rect.x,
                       p.rect.y, p.rect.w, p.rect.h);

@@ -101,6 +101,8 @@ class Shell : public App {
     double lastWork_ = -1e300;        // when a frame last began with work running (now())
     std::vector<TextItem> panelText_; // the text panel of this frame, wrapped to its width
     double smallestText_ = 0;
+    bool subjectWhole_ = false; // the subject is the whole view (seen from inside)
+    glm::dvec4 drawn_{1e300, 1e300, -1e300, -1e300}; // Painter::drawn of the last frame
 };
 
 } // namespace rad
