@@ -222,11 +222,15 @@ class ProgressiveDemo : public Demo {
         const char* names[2][2] = {
             {"(B − E)·A : reçu, par patch", "(B − E)·A: received, per patch"},
             {"ΔB·A : pas encore émis", "ΔB·A: not shot yet"}};
+        // Each row: its caption (at the size the text layer draws, never under the smallest
+        // text), then the bars below it, never reaching up into it
+        TextRenderer& text = app.text();
+        const double ts = std::max(22 * s, app.minTextSize()), captionH = text.lineHeight(ts);
         for (int r = 0; r < 2; ++r) {
             const double largest = *std::max_element(rows[r].begin(), rows[r].end()),
                          base = y + pad + rowH * (r + 1) - 2 * s;
             for (size_t p = 0; p < n && largest > 0; ++p) {
-                double bh = (rowH - 30 * s) * rows[r][p] / largest;
+                double bh = std::max(0.0, rowH - captionH - 6 * s) * rows[r][p] / largest;
                 Rgb rho = mesh_.surfaceRho[size_t(mesh_.patches[p].surface)];
                 Rgba colour = r == 1 && int(p) == next
                                   ? pink
@@ -234,8 +238,8 @@ class ProgressiveDemo : public Demo {
                 paint.rect(x + pad + barW * double(p), base - bh, std::max(barW - 1, 1.0), bh,
                            colour);
             }
-            app.text().add(app.tr(names[r][0], names[r][1]), x + pad, y + pad + rowH * r + 20 * s,
-                           22 * s, Rgba(0.9f, 0.9f, 0.9f));
+            text.add(app.tr(names[r][0], names[r][1]), x + pad,
+                     y + pad + rowH * r + text.ascent(ts), ts, Rgba(0.9f, 0.9f, 0.9f));
         }
     }
 
