@@ -51,6 +51,9 @@ struct LiveSolve { // progressive radiosity to 1 % unshot, a slice per frame (as
 class TwoPassDemo : public Demo {
   public:
     int courseStep() const override { return 13; }
+    std::string code() const override {
+        return "common/core/render/two_pass.h — TwoPassRenderer::render()";
+    }
 
     void setup(App& app) override {
         mesh_ = meshScene(scene_, {patchSize, elementSize});
@@ -179,7 +182,7 @@ class TwoPassDemo : public Demo {
     std::vector<KeyHelp> keys() const override {
         return {{"t", "deux passes / partagé / radiosité seule / + chemins spéculaires",
                  "two-pass / split / radiosity only / + specular paths"},
-                {"clic", "l’arbre de rayons d’un pixel", "a pixel's ray tree"}};
+                {"<click>", "l’arbre de rayons d’un pixel", "a pixel's ray tree"}};
     }
 
   private:

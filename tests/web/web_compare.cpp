@@ -90,6 +90,14 @@ bool fromTheItemBuffer(const std::string& state, const std::string& name) {
     return false;
 }
 
+// The numbers that count things (elements, links, sweeps): equal, not close.
+bool isCount(const std::string& name) {
+    for (const char* c : {"resolution", "rows", "sweeps", "leaves", "links", "cluster_links",
+                          "patches", "elements", "user_scene"})
+        if (name == c) return true;
+    return false;
+}
+
 void expectSameValues(const std::map<std::string, double>& web,
                       const std::map<std::string, double>& native, const std::string& state) {
     EXPECT_EQ(web.size(), native.size()) << state << ": not the same numbers";
@@ -105,7 +113,7 @@ void expectSameValues(const std::map<std::string, double>& web,
             } else {
                 EXPECT_NEAR(got, expected, 0.02 * std::abs(expected)) << state << ": " << name;
             }
-        } else if (expected == std::round(expected) && std::abs(expected) < 1e15) {
+        } else if (isCount(name)) {
             EXPECT_EQ(got, expected) << state << ": count " << name;
         } else {
             // 1e-6 relative: the two builds run the same code in the same order (one thread in
@@ -120,12 +128,20 @@ void expectSameValues(const std::map<std::string, double>& web,
             << state << ": the row moved by " << rowDistance << " of its sum " << rowSum;
 }
 
+// The native references' tolerance (tests/support/image_compare.h) with two allowances for
+// another rasteriser: SwiftShader antialiases the overlay's glyphs and the lines' edges a little
+// differently from llvmpipe (mipmapped glyph atlas, line coverage), which moves up to ~0.6 % of
+// a frame's pixels past 48 levels and its mean by up to ~1.1 levels (measured over the 13 steps
+// and the 40 reference states) without moving a shape: 1 % of the pixels and 1.5 levels. The
+// luminance criterion, which catches a picture lit differently, is unchanged.
+const ImageTolerance webTolerance{48, 0.01, 1.5, 0.02};
+
 void expectSamePicture(const fs::path& web, const fs::path& expected, const std::string& state) {
     const rad::Image8 a = rad::readPng(web.string());
     const rad::Image8 e = rad::readPng(expected.string());
     ASSERT_EQ(a.width, e.width) << state;
     ASSERT_EQ(a.height, e.height) << state;
-    const ImageComparison c = compareImages(a, e);
+    const ImageComparison c = compareImages(a, e, webTolerance);
     if (!c.pass()) {
         rad::OutputSet out;
         const fs::path diff = fs::path(RAD_TEST_OUT) / "web-native" / (state + "-diff.png");
