@@ -86,13 +86,13 @@ struct BareDraw {
         nearD = 1e-3 * b.diagonal();
         farD = 2 * b.diagonal();
         indexCount = GLsizei(idx.size());
-        program = compileProgram(R"(#version 330 core
+        program = compileProgram(R"(
 layout(location = 0) in vec3 position;
 layout(location = 1) in uint id;
 uniform mat4 clipFromWorld;
 flat out uint itemId;
 void main() { itemId = id; gl_Position = clipFromWorld * vec4(position, 1.0); })",
-                                 R"(#version 330 core
+                                 R"(
 flat in uint itemId;
 layout(location = 0) out uint item;
 void main() { item = gl_FrontFacing ? itemId : 0u; })",

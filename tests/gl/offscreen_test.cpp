@@ -26,10 +26,10 @@ TEST(Offscreen, ContextIsCoreProfile33AndNamed) {
 TEST(Offscreen, DrawsAKnownTriangle) {
     const int w = 100, h = 80;
     const auto ctx = makeHeadlessContext(w, h);
-    GLuint prog = compileProgram(R"(#version 330 core
+    GLuint prog = compileProgram(R"(
 layout(location = 0) in vec2 p;
 void main() { gl_Position = vec4(p, 0.0, 1.0); })",
-                                 R"(#version 330 core
+                                 R"(
 out vec4 c;
 void main() { c = vec4(0.0, 1.0, 0.0, 1.0); })",
                                  "test triangle");

@@ -12,10 +12,10 @@
 
 namespace {
 
-const char* vs = R"(#version 330 core
+const char* vs = R"(
 layout(location = 0) in vec2 p;
 void main() { gl_Position = vec4(p, 0.0, 1.0); })";
-const char* fs = R"(#version 330 core
+const char* fs = R"(
 out vec4 colour;
 void main() { colour = vec4(1.0, 0.5, 0.0, 1.0); })";
 
