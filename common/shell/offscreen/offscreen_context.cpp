@@ -1,5 +1,9 @@
 // The OSMesa provider of shell/common/headless.h: an OpenGL 3.3 core context drawing into a
-// buffer in memory, no display needed.
+// buffer in memory, no display needed. Built twice (common/CMakeLists.txt): linked with libOSMesa
+// (the tests, the demos' twins), or, for the command line, with RAD_OSMESA_DLOPEN naming the
+// library that the first context opens (RTLD_GLOBAL: the program's gl* and OSMesa* calls, left
+// unbound at link time, then bind to it lazily), so that a run drawing nothing never loads
+// OSMesa and LLVM (0.3 s and 50 MiB of start-up). Still one provider per program.
 #include "shell/common/headless.h"
 
 #include "gl/debug_output.h"
@@ -7,6 +11,10 @@
 #include "gl/gl.h"
 
 #include <GL/osmesa.h>
+
+#ifdef RAD_OSMESA_DLOPEN
+#include <dlfcn.h>
+#endif
 
 #include <string>
 #include <vector>
@@ -84,9 +92,23 @@ class OffscreenContext final : public HeadlessContext {
     GlInfo info_;
 };
 
+// Opens libOSMesa once, before the first GL or OSMesa call of the program (a no-op when it is
+// linked).
+void openProvider() {
+#ifdef RAD_OSMESA_DLOPEN
+    static const std::string problem = [] {
+        if (dlopen(RAD_OSMESA_DLOPEN, RTLD_NOW | RTLD_GLOBAL)) return std::string();
+        const char* why = dlerror();
+        return std::string(why ? why : RAD_OSMESA_DLOPEN);
+    }();
+    if (!problem.empty()) throw GlContextError("offscreen context: cannot open OSMesa: " + problem);
+#endif
+}
+
 } // namespace
 
 std::unique_ptr<HeadlessContext> makeHeadlessContext(int width, int height) {
+    openProvider();
     return std::make_unique<OffscreenContext>(width, height);
 }
 
