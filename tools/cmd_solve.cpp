@@ -176,7 +176,8 @@ SolvePlan check(const SolveArgs& a, const Scene& scene) {
     if (passes > 0) {
         FinalGatherOptions g;
         g.passes = int(passes);
-        if (a.quality == "high") g.lightSamples = 256, g.indirectRays = 1024;
+        if (a.quality == "high")
+            g.lightSamples = 256, g.indirectRays = 1024, g.earlyIndirectRays = 256;
         p.gather = g;
     }
     // The hemicube: R = 64 when the gather recomputes the direct light and the first bounce

@@ -13,13 +13,15 @@
 // few tenths of a percent. Everything here is seeded: the same build gives the same numbers.
 //
 // Tolerances: the goals of the defaults, 2% per surface and 5% RMSE (measured: worst surface
-// 1.1% on the built-in box and 1.8% on the OBJ copy, RMSE 2.0% and 2.2%), and of
-// --quality high, 1% and 3.5% (measured on the built-in box: 0.6%, RMSE 0.4%). The previous
+// 1.15% on the built-in box and 1.9% on the OBJ copy, RMSE 2.1% and 2.2%), and of
+// --quality high, 1% and 3.5% (measured on the built-in box: 0.75%, RMSE 0.4%); the final
+// gather's seed alone moves these by 0.2-0.4% (docs/BENCHMARKS.md, "Start-up, and fewer rays in
+// the gather's early pass"). The previous
 // defaults (no contact cuts, elements of diagonal/20) fail them: 4.5% and 5.2%
 // (docs/BENCHMARKS.md, "Accuracy at the defaults").
 //
 // `--method hierarchical` at its defaults (epsilon 1e-4, contact cuts, final gather), against the
-// same goals of 2% per surface and 5% RMSE (measured: worst surface 0.93%, RMSE 2.75%). Without
+// same goals of 2% per surface and 5% RMSE (measured: worst surface 0.9%, RMSE 2.8%). Without
 // the contact cuts, its floor leaves straddle the blocks' outlines and the short block is 2.2%
 // bright at 2e-4 (docs/BENCHMARKS.md, "Hierarchical radiosity").
 //

@@ -114,6 +114,11 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
     }
     const double lift = 1e-5 * scene.bounds().diagonal();
     const int side = std::max(1, int(std::lround(std::sqrt(double(options.indirectRays)))));
+    const int earlySide =
+        options.earlyIndirectRays > 0
+            ? std::clamp(int(std::lround(std::sqrt(double(options.earlyIndirectRays)))), 1, side)
+            : side;
+    const int passes = std::max(1, options.passes);
     std::vector<Radiosity> out(nv, Radiosity(0));
     std::vector<char> buried(nv, 0);
     std::vector<double> rayCount(nv, 0);
@@ -161,14 +166,18 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
                 direct += sum / double(k * k);
             }
             // One bounce from the solved elements
+            // (the balance heuristic's weights keep the last pass's count in every pass, so that
+            // they add to 1 with the direct light's, computed once: any fixed weights leave the
+            // estimate unbiased whatever the rays)
+            const int rows = pass + 1 < passes ? earlySide : side;
             const ShadingBasis basis = shadingBasis(n);
             const vec3 &t1 = basis.t1, &t2 = basis.t2;
             Rgb indirect(0);
             int back = 0;
-            for (int j = 0; j < side; ++j)
-                for (int i = 0; i < side; ++i) {
-                    const vec3 d = cosineDirection(n, t1, t2, (i + uniform01(s)) / side,
-                                                   (j + uniform01(s)) / side);
+            for (int j = 0; j < rows; ++j)
+                for (int i = 0; i < rows; ++i) {
+                    const vec3 d = cosineDirection(n, t1, t2, (i + uniform01(s)) / rows,
+                                                   (j + uniform01(s)) / rows);
                     ++rays;
                     const auto hit = caster.intersect(x, d, 0, 1e30);
                     if (!hit) continue;
@@ -192,9 +201,9 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
                         indirect += em * (fc / (fl + fc));
                     }
                 }
-            indirect /= double(side * side);
+            indirect /= double(rows * rows);
             out[v] = mesh.emission(el) + mesh.rho(el) * (direct + indirect);
-            buried[v] = back * 2 > side * side;
+            buried[v] = back * 2 > rows * rows;
             rayCount[v] += rays;
         });
         // Buried vertices: the mean of their unburied neighbours (a few sweeps reach inward)
@@ -222,7 +231,7 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
         }
     };
     std::vector<Radiosity> solved = B; // the element radiosities the indirect bounce reads
-    for (int pass = 0; pass < std::max(1, options.passes); ++pass) {
+    for (int pass = 0; pass < passes; ++pass) {
         if (pass > 0)
             for (size_t e = 0; e < ne; ++e) {
                 const Element& el = mesh.elements[e];

@@ -27,6 +27,10 @@ namespace rad {
 struct FinalGatherOptions {
     int lightSamples = 64;  // shadow rays per vertex, over all emitters (stratified per polygon)
     int indirectRays = 256; // cosine-distributed rays per vertex (stratified, a square)
+    // The indirect rays of each pass before the last, at most indirectRays: those passes only
+    // feed the last one's bounce, where each vertex reads hundreds of elements (each the mean of
+    // its corners), so their noise arrives averaged (and times rho). 0: indirectRays.
+    int earlyIndirectRays = 64;
     std::uint64_t seed = 1;
     // Gathers in turn: each after the first takes its element radiosities from the previous
     // gather (an element: the mean of its corners), so the one bounce it adds is itself
