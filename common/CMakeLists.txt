@@ -53,12 +53,13 @@ if(RAD_HEADLESS_PROVIDER STREQUAL "osmesa")
   target_link_libraries(rad_shell_offscreen PUBLIC rad_gl PkgConfig::OSMESA)
   # The command line's: the same provider, libOSMesa (and LLVM under it) opened with dlopen when
   # the first context is made, so that a command drawing nothing never loads it (its gl* calls
-  # bind lazily, through the PLT, once it is open). tools/CMakeLists.txt.
+  # bind lazily, through the PLT, once it is open: -z lazy, and LD_BIND_NOW must not be set).
+  # tools/CMakeLists.txt.
   add_library(rad_shell_offscreen_lazy STATIC ${RAD_SHELL_COMMON} ${RAD_SHELL_OFFSCREEN})
   target_include_directories(rad_shell_offscreen_lazy PRIVATE ${OSMESA_INCLUDE_DIRS})
   target_link_libraries(rad_shell_offscreen_lazy PUBLIC rad_gl ${CMAKE_DL_LIBS})
   target_link_options(rad_shell_offscreen_lazy INTERFACE
-                      LINKER:--unresolved-symbols=ignore-in-object-files
+                      LINKER:--unresolved-symbols=ignore-in-object-files LINKER:-z,lazy
                       LINKER:--dynamic-list=${CMAKE_CURRENT_SOURCE_DIR}/shell/offscreen/osmesa_symbols.list)
   set(RAD_OSMESA_SONAME ${pkgcfg_lib_OSMESA_OSMesa})
   if(IS_SYMLINK ${RAD_OSMESA_SONAME}) # libOSMesa.so -> libOSMesa.so.8, the name to open
