@@ -215,9 +215,8 @@ try {
   await page.keyboard.press("w");
   await until(page, (s) => s.frames > before + 2, 30, "frames after the bad OBJ");
   await input.uploadFile(good, join(out, "square.mtl"));
-  const now = await until(page, (t) => t.values.user_scene === 1 || t.error !== "", 30,
-                          "good OBJ taken");
-  if (now.error) fail(`good OBJ refused: ${now.error}`);
+  const now = await until(page, (t) => t.values.user_scene === 1, 30, "good OBJ taken");
+  if (now.error) fail(`good OBJ: an error stays: ${now.error}`);
   if (page.errors.length) fail(`step 11: console errors: ${page.errors.join(" | ")}`);
   await page.close();
 } catch (e) {
