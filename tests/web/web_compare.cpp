@@ -78,13 +78,13 @@ Native renderNative(const std::string& program, const std::string& keys, int w, 
 
 // The numbers that come out of a hemicube's item buffer: step 6's row (F0, F1, ..., its sum and
 // largest entry) and what step 7 solves from such rows. Rasterisers agree on a triangle's inside
-// but not always on a pixel whose centre lies exactly on an edge shared by two triangles, and the
-// hemicube of a regular mesh seen from a patch's centre puts many element edges exactly through
-// cell centres: SwiftShader gives some of those cells to the neighbour llvmpipe gives them to
-// (measured on step 6: pairs of adjacent elements swap a share, the row's sum 0.9513 against
-// 0.9546). So these are held to what the tie rule can move, not to 1e-6: each number within
-// 2 % and the row as a whole (the sum of |F web - F native|) within 8 % of its sum (measured:
-// 2.8 % and 5.7 % on the two reference states).
+// but not on a cell whose centre lies within their sub-pixel precision of an edge shared by two
+// triangles, and a hemicube of R = 64 has few cells per element: SwiftShader gives some edge
+// cells to the neighbour llvmpipe gives them to (measured on step 6: the item buffers differ
+// only along element edges, adjacent elements trade a share, the row's sum 0.9513 against
+// 0.9546). So these are held to what edge cells can move, not to 1e-6: each number within 2 %
+// and the row as a whole (the sum of |F web - F native|) within 8 % of its sum (measured: 2.8 %
+// and 5.7 % on the two reference states).
 bool fromTheItemBuffer(const std::string& state, const std::string& name) {
     if (state.rfind("06_hemicube_row", 0) == 0) return true;
     if (state.rfind("07_full_solve", 0) == 0) return name != "rows" && name != "sweeps";
