@@ -149,7 +149,11 @@ class HemicubeRowDemo : public Demo {
     void values(const App&, std::vector<std::pair<std::string, double>>& v) const override {
         v.push_back({"sum", sum_});
         v.push_back({"largest", largest_});
-        for (size_t j = 0; j < row_.size(); ++j) v.push_back({"F" + std::to_string(j), row_[j]});
+        for (size_t j = 0; j < row_.size(); ++j) {
+            std::string name(1, 'F'); // (GCC 12's -Wrestrict misreads "F" + to_string)
+            name += std::to_string(j);
+            v.push_back({name, row_[j]});
+        }
     }
 
     void overlay(App& app, Overlay& o) override {

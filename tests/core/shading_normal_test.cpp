@@ -131,10 +131,10 @@ std::string mirrorSphereObj(int segments, bool normals) {
                                  : std::vector<std::pair<int, int>>{
                                        {r, k}, {r + 1, k}, {r + 1, k + 1}, {r, k + 1}};
             // Counter-clockwise seen from outside: the front faces away from the centre.
-            const vec3 a = position(loop[0].first, loop[0].second);
-            const vec3 b = position(loop[1].first, loop[1].second);
-            const vec3 c = position(loop[2].first, loop[2].second);
-            if (glm::dot(glm::cross(b - a, c - a), a + b + c) < 0)
+            const vec3 p0 = position(loop[0].first, loop[0].second);
+            const vec3 p1 = position(loop[1].first, loop[1].second);
+            const vec3 p2 = position(loop[2].first, loop[2].second);
+            if (glm::dot(glm::cross(p1 - p0, p2 - p0), p0 + p1 + p2) < 0)
                 std::reverse(loop.begin(), loop.end());
             o << "f";
             for (auto [ring, seg] : loop) {

@@ -137,8 +137,9 @@ void expectSameValues(const std::map<std::string, double>& web,
             }
         } else if (countFromRays(state)) {
             // other links, so another sweep's change: only the counts are held (within 1 %)
-            if (isCount(name))
+            if (isCount(name)) {
                 EXPECT_NEAR(got, expected, std::max(2.0, 0.01 * expected)) << state << ": " << name;
+            }
         } else if (isCount(name)) {
             EXPECT_EQ(got, expected) << state << ": count " << name;
         } else {
@@ -149,9 +150,10 @@ void expectSameValues(const std::map<std::string, double>& web,
                 << state << ": " << name;
         }
     }
-    if (rowSum > 0)
+    if (rowSum > 0) {
         EXPECT_LE(rowDistance, 0.08 * rowSum)
             << state << ": the row moved by " << rowDistance << " of its sum " << rowSum;
+    }
 }
 
 // The native references' tolerance (tests/support/image_compare.h) with two allowances for

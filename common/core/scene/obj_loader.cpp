@@ -331,12 +331,12 @@ ObjText readObj(const std::string& text, const std::string& file) {
                 face.vertices.push_back(resolved - 1);
                 if (!parts[2].empty()) {
                     const long given = std::strtol(parts[2].c_str(), nullptr, 10);
-                    const long n = given > 0 ? given : normalCount + 1 + given;
-                    if (n < 1 || n > normalCount)
+                    const long normal = given > 0 ? given : normalCount + 1 + given;
+                    if (normal < 1 || normal > normalCount)
                         throw where("face vertex '" + w[k] + "': normal index " + parts[2] +
                                     " is out of range (" + std::to_string(normalCount) +
                                     " normals defined so far)");
-                    face.normals.push_back(n - 1);
+                    face.normals.push_back(normal - 1);
                     ++withNormal;
                 }
             }
