@@ -191,13 +191,17 @@ class HemicubeRowDemo : public Demo {
     }
 
   private:
+    Shooter patchShooter() const {
+        const Patch& p = mesh_.patches[size_t(patch_)];
+        return Shooter{p.polygon, 1, p.elements};
+    }
+
     void update() {
         HemicubeSettings settings;
         settings.resolution = resolution_;
         hemicube_ = std::make_unique<HemicubeRenderer>(mesh_, settings);
         HemicubeRow rowMaker(*hemicube_);
-        Shooter shooter{mesh_.patches[size_t(patch_)].polygon, 1,
-                        mesh_.patches[size_t(patch_)].elements};
+        const Shooter shooter = patchShooter();
         rowMaker.computeRow(shooter, row_);
         sum_ = std::accumulate(row_.begin(), row_.end(), 0.0);
         largest_ = *std::max_element(row_.begin(), row_.end());
@@ -217,8 +221,12 @@ class HemicubeRowDemo : public Demo {
         std::vector<Rgb> values;
         for (double f : row_) values.push_back(Rgb(f));
         display_->setElementValues(values);
+        // Three decades below the largest factor, whatever the smallest: the smallest entries
+        // belong to elements seen through a cell or two (one cell at R = 64 carries 1e-4 to
+        // 3e-4), which the rasteriser's sub-pixel ties decide, so a scale fitted to them would
+        // change with the GPU.
         scale_ = fitScale(row_);
-        scale_.lo = std::max(scale_.lo, scale_.hi * 1e-4); // four decades
+        scale_.lo = scale_.hi * 1e-3;
     }
 
     Scene scene_;

@@ -226,8 +226,11 @@ void HemicubeRenderer::drawFaces(bool readBack) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     const int n = cube_.imageSize();
     glViewport(0, 0, n, n);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_CULL_FACE); // back faces must write depth
+    GLboolean scissorWasOn = glIsEnabled(GL_SCISSOR_TEST);
+    GLint scissor[4];
+    glGetIntegerv(GL_SCISSOR_BOX, scissor);
+    glDisable(GL_SCISSOR_TEST); // the clear below covers the whole cross
+    glDisable(GL_CULL_FACE);    // back faces must write depth
     glDisable(GL_BLEND);
     glDisable(GL_DITHER);
     glEnable(GL_DEPTH_TEST);
@@ -271,6 +274,10 @@ void HemicubeRenderer::drawFaces(bool readBack) {
         if (count == 0) continue;
         const HemicubeFaceFrame& F = cube_.faces[size_t(f)];
         glViewport(F.x0, F.y0, F.width, F.height);
+        // Each face's fragments in its own rectangle of the cross, whatever a rasteriser's guard
+        // band does at the viewport's edge (the scissor state is put back afterwards).
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(F.x0, F.y0, F.width, F.height);
         glm::mat4 clip(clipFromEye(F, near_, far_) * eyeFromHemicube(F) * hemicubeFromLocal);
         glUniformMatrix4fv(clipFromWorldLoc_, 1, GL_FALSE, &clip[0][0]);
 #if RAD_GLES
@@ -303,6 +310,8 @@ void HemicubeRenderer::drawFaces(bool readBack) {
 #endif
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    if (!scissorWasOn) glDisable(GL_SCISSOR_TEST);
+    glScissor(scissor[0], scissor[1], scissor[2], scissor[3]);
     if (!depthWasOn) glDisable(GL_DEPTH_TEST);
     if (cullWasOn) glEnable(GL_CULL_FACE);
     if (blendWasOn) glEnable(GL_BLEND);

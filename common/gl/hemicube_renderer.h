@@ -54,7 +54,8 @@ class HemicubeRenderer {
     HemicubeRenderer& operator=(const HemicubeRenderer&) = delete;
 
     // Draws the hemicube at `point` with unit `normal` into the five faces and reads the ids back.
-    // Leaves the previous framebuffer and viewport bound; changes the program and vertex array.
+    // Leaves the previous framebuffer, viewport and scissor; changes the program, the vertex
+    // array, and leaves dithering off (an integer target is never dithered anyway).
     void render(const point3& point, const vec3& normal, const HemicubeDraw& draw = {});
     // Adds weight * (the delta form factors per id of the last render) to row (size
     // receiverCount()).

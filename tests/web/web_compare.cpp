@@ -80,11 +80,15 @@ Native renderNative(const std::string& program, const std::string& keys, int w, 
 // largest entry) and what step 7 solves from such rows. Rasterisers agree on a triangle's inside
 // but not on a cell whose centre lies within their sub-pixel precision of an edge shared by two
 // triangles, and a hemicube of R = 64 has few cells per element: SwiftShader gives some edge
-// cells to the neighbour llvmpipe gives them to (measured on step 6: the item buffers differ
-// only along element edges, adjacent elements trade a share, the row's sum 0.9513 against
-// 0.9546). So these are held to what edge cells can move, not to 1e-6: each number within 2 %
-// and the row as a whole (the sum of |F web - F native|) within 8 % of its sum (measured: 2.8 %
-// and 5.7 % on the two reference states).
+// cells to the neighbour llvmpipe gives them to. Measured on step 6's first state (the ids of
+// both item buffers dumped): 187 of 16 384 cells differ, along element edges, the row's sum
+// 0.9513 against 0.9546. Two causes: the sub-pixel grids (GL_SUBPIXEL_BITS 4 against 8; with
+// the corners snapped to 1/16 of a cell in the vertex shader, 34 cells differ) and SwiftShader's
+// guard band, which loses triangles crossing the eye's plane (window coordinates of 10^4 cells)
+// along a face's edge (with a near plane ten times farther, 13 cells). So these are held to what
+// edge cells can move, not to 1e-6: each number within 2 % and the row as a whole (the sum of
+// |F web - F native|) within 8 % of its sum (measured: 2.8 % and 5.7 % on the two reference
+// states; step 7's residual after its sweeps 0.83 %).
 bool fromTheItemBuffer(const std::string& state, const std::string& name) {
     if (state.rfind("06_hemicube_row", 0) == 0) return true;
     if (state.rfind("07_full_solve", 0) == 0) return name != "rows" && name != "sweeps";
@@ -92,15 +96,16 @@ bool fromTheItemBuffer(const std::string& state, const std::string& name) {
 }
 
 // The states whose picture is not compared with the native one, and why (each is still drawn,
-// checked not blank, and its numbers compared as above). Measured: step 6's false colours are
-// fitted to the row's smallest entries, which the item buffer's ties move (the picture's mean
-// 6 % darker); step 9 after its first shots picks its next shooter among near-equal ΔB·A, which
-// the same ties decide (another patch highlighted, the picture ±6 %); step 12 with clustering
-// decides its links by rays, which the web build casts through the suite's BVH and the native
-// build through Embree: grazing rays at a cluster's edge differ (1 832 leaves against 1 842).
+// checked not blank, and its numbers compared as above). Measured: step 6's false colours span
+// three decades below its largest factor, and the elements the ties move change colour (2.1 to
+// 2.9 % of the pixels past 48 levels); step 9 after its first shots picks its next shooter among
+// near-equal ΔB·A, which the same ties decide (another patch highlighted, the picture ±6 %); step
+// 12 with clustering decides its links by rays, which the web build casts through the suite's BVH
+// and the native build through Embree: grazing rays at a cluster's edge differ (1 832 leaves
+// against 1 842).
 std::string pictureNotCompared(const std::string& state) {
     if (state.rfind("06_hemicube_row", 0) == 0)
-        return "the false-colour scale follows the row's smallest entries (item-buffer ties)";
+        return "elements whose cells the item buffer's ties move change colour";
     if (state == "09_progressive-2" || state == "09_progressive-3" || state == "09_progressive-4")
         return "the next shooter is chosen among near-equal unshot powers (item-buffer ties)";
     if (state == "12_hierarchical-2") return "clustered links are decided by rays (BVH, Embree)";
