@@ -2,12 +2,14 @@
 
 #include "core/base/error.h"
 #include "core/formfactors/formfactor_analytic.h"
+#include "core/geometry/clip_homogeneous.h"
 #include "gl/context_check.h"
 #include "gl/shader.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -244,17 +246,24 @@ void HemicubeRenderer::drawFaces(bool readBack) {
 
     glUseProgram(program_);
     glBindVertexArray(vao_);
-    const std::vector<uint32_t>& indices = list_.indices();
-    const std::vector<uint32_t>& ids = list_.ids();
-#if RAD_GLES
-    // Every corner written out with its triangle's id, in the list's order
-    corners_.resize(indices.size());
-    for (size_t k = 0; k < indices.size(); ++k) {
-        const float* p = &localPositions_[size_t(indices[k]) * 3];
-        corners_[k] = {p[0], p[1], p[2], ids[k / 3]};
+    // Each face through its own camera into its part of the cross. The vertices are relative to
+    // origin_: world = origin_ + local.
+    const glm::dmat4 hemicubeFromLocal =
+        hemicubeFromWorld(frame_) * glm::translate(glm::dmat4(1.0), origin_);
+    std::array<glm::dmat4, hemicubeFaceCount> clipFromLocal;
+    for (int f = 0; f < hemicubeFaceCount; ++f) {
+        const HemicubeFaceFrame& F = cube_.faces[size_t(f)];
+        clipFromLocal[size_t(f)] =
+            clipFromEye(F, near_, far_) * eyeFromHemicube(F) * hemicubeFromLocal;
     }
+    std::array<size_t, hemicubeFaceCount + 1> faceBegin{};
+#if RAD_GLES
+    writeCorners(clipFromLocal, faceBegin);
     idBuffer_.upload(GL_ARRAY_BUFFER, corners_.data(), corners_.size() * sizeof(IdCorner));
 #else
+    for (int f = 0; f <= hemicubeFaceCount; ++f) faceBegin[size_t(f)] = list_.faceBegin(f);
+    const std::vector<uint32_t>& indices = list_.indices();
+    const std::vector<uint32_t>& ids = list_.ids();
     // The whole list in one index buffer, the ids in a texture buffer read by the fragments.
     indexBuffer_.upload(GL_ELEMENT_ARRAY_BUFFER, indices.data(), indices.size() * sizeof(uint32_t));
     idBuffer_.upload(GL_TEXTURE_BUFFER, ids.data(), ids.size() * sizeof(uint32_t));
@@ -265,12 +274,8 @@ void HemicubeRenderer::drawFaces(bool readBack) {
     glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &previousTexture);
     glBindTexture(GL_TEXTURE_BUFFER, idTexture_);
 #endif
-    // Each face through its own camera into its part of the cross. The vertices are relative to
-    // origin_: world = origin_ + local.
-    glm::dmat4 worldFromLocal = glm::translate(glm::dmat4(1.0), origin_);
-    glm::dmat4 hemicubeFromLocal = hemicubeFromWorld(frame_) * worldFromLocal;
     for (int f = 0; f < hemicubeFaceCount; ++f) {
-        const size_t begin = list_.faceBegin(f), count = list_.faceBegin(f + 1) - begin;
+        const size_t begin = faceBegin[size_t(f)], count = faceBegin[size_t(f) + 1] - begin;
         if (count == 0) continue;
         const HemicubeFaceFrame& F = cube_.faces[size_t(f)];
         glViewport(F.x0, F.y0, F.width, F.height);
@@ -278,7 +283,7 @@ void HemicubeRenderer::drawFaces(bool readBack) {
         // band does at the viewport's edge (the scissor state is put back afterwards).
         glEnable(GL_SCISSOR_TEST);
         glScissor(F.x0, F.y0, F.width, F.height);
-        glm::mat4 clip(clipFromEye(F, near_, far_) * eyeFromHemicube(F) * hemicubeFromLocal);
+        const glm::mat4 clip(clipFromLocal[size_t(f)]);
         glUniformMatrix4fv(clipFromWorldLoc_, 1, GL_FALSE, &clip[0][0]);
 #if RAD_GLES
         glDrawArrays(GL_TRIANGLES, GLint(begin), GLsizei(count));
@@ -317,6 +322,46 @@ void HemicubeRenderer::drawFaces(bool readBack) {
     if (blendWasOn) glEnable(GL_BLEND);
     checkGlError("hemicube render");
 }
+
+#if RAD_GLES
+void HemicubeRenderer::writeCorners(const std::array<glm::dmat4, hemicubeFaceCount>& clipFromLocal,
+                                    std::array<size_t, hemicubeFaceCount + 1>& faceBegin) {
+    // Every corner written out with its triangle's id, face by face. A triangle that reaches
+    // beyond twice a face's extent (or behind its near plane) is cut here first: SwiftShader's
+    // guard band loses such triangles where they cross the eye's plane, a column of cells at
+    // the face's edge (core/geometry/clip_homogeneous.h); the cuts lie outside the face.
+    constexpr double guard = 2;
+    const std::vector<uint32_t>& indices = list_.indices();
+    const std::vector<uint32_t>& ids = list_.ids();
+    corners_.clear();
+    for (int f = 0; f < hemicubeFaceCount; ++f) {
+        faceBegin[size_t(f)] = corners_.size();
+        const glm::dmat4& m = clipFromLocal[size_t(f)];
+        for (size_t k = list_.faceBegin(f); k < list_.faceBegin(f + 1); k += 3) {
+            std::array<ClipCorner, 3> t;
+            for (size_t c = 0; c < 3; ++c) {
+                const float* p = &localPositions_[size_t(indices[k + c]) * 3];
+                t[c].point = point3(p[0], p[1], p[2]);
+                t[c].clip = m * glm::dvec4(t[c].point, 1.0);
+            }
+            const uint32_t id = ids[k / 3];
+            if (insideGuard(t, guard)) { // as it is: the same floats as its neighbours
+                for (size_t c = 0; c < 3; ++c) {
+                    const float* p = &localPositions_[size_t(indices[k + c]) * 3];
+                    corners_.push_back({p[0], p[1], p[2], id});
+                }
+                continue;
+            }
+            const std::vector<ClipCorner> kept = clipToGuard(t, guard);
+            for (size_t c = 1; c + 1 < kept.size(); ++c) // a fan
+                for (const ClipCorner* q : {&kept[0], &kept[c], &kept[c + 1]})
+                    corners_.push_back(
+                        {float(q->point.x), float(q->point.y), float(q->point.z), id});
+        }
+    }
+    faceBegin[hemicubeFaceCount] = corners_.size();
+}
+#endif
 
 void HemicubeRenderer::addRow(double weight, std::vector<double>& row) const {
     cube_.addRow(items_.data(), weight, row);

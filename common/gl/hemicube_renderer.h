@@ -17,6 +17,7 @@
 #include "gl/gl.h"
 #include "gl/stream_buffer.h"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -82,6 +83,12 @@ class HemicubeRenderer {
     void makeProgram();
     void upload(const Bounds& bounds);
     void drawFaces(bool readBack); // the draw list into the five faces, then the ids read back
+#if RAD_GLES
+    // The ES path's corners of this row, face by face, cut where a GPU's clipping cannot be
+    // trusted; faceBegin[f] is face f's first corner.
+    void writeCorners(const std::array<glm::dmat4, hemicubeFaceCount>& clipFromLocal,
+                      std::array<size_t, hemicubeFaceCount + 1>& faceBegin);
+#endif
 
     HemicubeSettings settings_;
     Hemicube cube_;

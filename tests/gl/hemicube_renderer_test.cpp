@@ -92,6 +92,7 @@ TEST(HemicubeRenderer, ConvergesToTheExactPointValue) {
         ++k;
     }
     for (size_t t = 0; t < cs.size(); ++t) {
+        std::printf("%s %g %g %g %g\n", cs[t].name, err[t][0], err[t][1], err[t][2], err[t][3]);
         EXPECT_LT(err[t][2], 0.005) << cs[t].name;
         EXPECT_LT(err[t][3], err[t][0] / 2) << cs[t].name << " " << err[t][0] << " " << err[t][3];
         EXPECT_LT(err[t][3], 0.005) << cs[t].name;

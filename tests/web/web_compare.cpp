@@ -81,14 +81,14 @@ Native renderNative(const std::string& program, const std::string& keys, int w, 
 // but not on a cell whose centre lies within their sub-pixel precision of an edge shared by two
 // triangles, and a hemicube of R = 64 has few cells per element: SwiftShader gives some edge
 // cells to the neighbour llvmpipe gives them to. Measured on step 6's first state (the ids of
-// both item buffers dumped): 187 of 16 384 cells differ, along element edges, the row's sum
-// 0.9513 against 0.9546. Two causes: the sub-pixel grids (GL_SUBPIXEL_BITS 4 against 8; with
-// the corners snapped to 1/16 of a cell in the vertex shader, 34 cells differ) and SwiftShader's
-// guard band, which loses triangles crossing the eye's plane (window coordinates of 10^4 cells)
-// along a face's edge (with a near plane ten times farther, 13 cells). So these are held to what
-// edge cells can move, not to 1e-6: each number within 2 % and the row as a whole (the sum of
-// |F web - F native|) within 8 % of its sum (measured: 2.8 % and 5.7 % on the two reference
-// states; step 7's residual after its sweeps 0.83 %).
+// both item buffers dumped): 155 of 16 384 cells differ, along element edges, the row's sum
+// 0.9522 against 0.9546. The cause is the sub-pixel grids (GL_SUBPIXEL_BITS 4 against 8): with
+// the native corners snapped to 1/16 of a cell in the vertex shader (tried, not kept: it doubles
+// one analytic configuration's error at R = 512), 2 cells differ and the sums agree to 1e-16.
+// So these are held to what edge cells can move, not to 1e-6: each number within 2 % and the
+// row as a whole (the sum of |F web - F native|) within 8 % of its sum (step 7's residual after
+// its sweeps moved by 0.83 %). (A second cause, SwiftShader's guard band losing the triangles
+// that cross the eye's plane, is removed by the page's own clipping: gl/hemicube_renderer.cpp.)
 bool fromTheItemBuffer(const std::string& state, const std::string& name) {
     if (state.rfind("06_hemicube_row", 0) == 0) return true;
     if (state.rfind("07_full_solve", 0) == 0) return name != "rows" && name != "sweeps";
