@@ -17,6 +17,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(RAD_BUILD_TESTS "Build the tests" ON)
 option(RAD_BUILD_BENCH "Build the benchmarks" ON)
 option(RAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RAD_TSAN "Build with ThreadSanitizer (the threaded tests: scripts/test-tsan)" OFF)
 option(RAD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(RAD_STRICT "Warnings are errors, -Wshadow added (CI's strict build)" OFF)
 
@@ -36,6 +37,10 @@ if(RAD_SANITIZE)
   target_compile_options(rad_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                -fno-sanitize-recover=undefined)
   target_link_options(rad_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(RAD_TSAN)
+  target_compile_options(rad_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(rad_options INTERFACE -fsanitize=thread)
 endif()
 
 # The web build (preset `web`, emscripten): the library and every step as pages, nothing else.

@@ -1,7 +1,12 @@
 // Work spread over the machine's cores: parallelFor(n, body) calls body(i) once for every i in
 // [0, n), from a few threads that take the indices in small chunks (so uneven work balances).
 // The body must be safe to call concurrently for different i (write only to slot i, or to
-// per-thread state). Used by the ray-cast passes (final gather, Monte-Carlo rows, the tracer).
+// per-thread state). Used by the ray-cast passes (final gather, Monte-Carlo rows, the tracer)
+// and the hierarchical solver's sweeps.
+//
+// The threads are the process's own pool, started at the first parallel call and kept until
+// exit, so a loop costs a wake-up rather than a thread start. A parallelFor inside a body (or
+// one called while another thread's loop holds the pool) runs its loop on the calling thread.
 #pragma once
 
 #include <algorithm>
@@ -9,14 +14,19 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
-#include <thread>
-#include <vector>
 
 namespace rad {
 
 // Threads parallelFor uses: the RAD_THREADS environment variable when set (1 = serial, for
 // debugging and for reproducible timings), else the hardware's count.
 unsigned workerThreads();
+
+namespace detail {
+// Calls work(context) on `threads` threads at once, the caller's among them, and returns when
+// every call has returned; work must not throw. Where the pool is taken (a nested call, or a
+// loop of another thread), work runs once, on the caller's thread only.
+void runOnPool(unsigned threads, void (*work)(void*), void* context);
+} // namespace detail
 
 template <class Body> void parallelFor(size_t n, Body&& body, size_t chunk = 16) {
     const unsigned threads = unsigned(std::min<size_t>(workerThreads(), (n + chunk - 1) / chunk));
@@ -37,10 +47,8 @@ template <class Body> void parallelFor(size_t n, Body&& body, size_t chunk = 16)
             next = n; // the others stop at their next chunk
         }
     };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    detail::runOnPool(
+        threads, [](void* w) { (*static_cast<decltype(work)*>(w))(); }, &work);
     if (failure) std::rethrow_exception(failure);
 }
 
