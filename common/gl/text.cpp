@@ -3,6 +3,8 @@
 #include "gl/context_check.h"
 #include "gl/shader.h"
 
+#include "core/io/utf8.h"
+
 #include <stb_truetype.h>
 
 #include <algorithm>
@@ -48,22 +50,9 @@ std::vector<int> wantedCodePoints() {
 std::u32string decodeUtf8(const std::string& s) {
     std::u32string out;
     for (size_t i = 0; i < s.size();) {
-        unsigned char c = static_cast<unsigned char>(s[i]);
-        int extra = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
-        if (extra < 0 || i + size_t(extra) >= s.size() + (extra == 0 ? 1 : 0)) {
-            out.push_back(0xFFFD);
-            ++i;
-            continue;
-        }
-        char32_t cp = extra == 0 ? c : c & (0x3F >> extra);
-        bool ok = true;
-        for (int k = 1; k <= extra; ++k) {
-            unsigned char d = static_cast<unsigned char>(s[i + size_t(k)]);
-            if ((d >> 6) != 2) ok = false;
-            cp = (cp << 6) | (d & 0x3F);
-        }
-        out.push_back(ok ? cp : 0xFFFD);
-        i += ok ? size_t(extra) + 1 : 1;
+        const Utf8Char c = utf8CharAt(s, i);
+        out.push_back(c.valid ? c.code : char32_t(0xFFFD));
+        i += c.bytes;
     }
     return out;
 }

@@ -17,7 +17,8 @@ namespace rad {
 
 enum class Weight { regular, bold };
 
-// Decodes UTF-8; a malformed byte becomes U+FFFD.
+// Decodes UTF-8 as core/io/utf8.h reads it: each ill-formed byte (stray, truncated, overlong,
+// a surrogate, above U+10FFFF) becomes one U+FFFD.
 std::u32string decodeUtf8(const std::string& text);
 
 class TextRenderer {

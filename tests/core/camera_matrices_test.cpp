@@ -50,19 +50,3 @@ TEST(CameraMatrices, OrbitAndZoomKeepTheTarget) {
     zoom(c, 0.5);
     EXPECT_NEAR(glm::length(c.eye - c.target), 2.5, 1e-12);
 }
-
-TEST(CameraMatrices, ParsesCameraTextAndNamesTheOptionOnError) {
-    Camera c = parseCamera("278,273,-800:278,273,0:39.3");
-    EXPECT_EQ(c.eye, point3(278, 273, -800));
-    EXPECT_EQ(c.target, point3(278, 273, 0));
-    EXPECT_EQ(c.fovYDegrees, 39.3);
-    for (const char* bad :
-         {"", "1,2,3", "1,2:3,4,5", "1,2,3:1,2,3", "0,0,0:1,0,0:200", "a,b,c:1,2,3"}) {
-        try {
-            parseCamera(bad, "--camera");
-            ADD_FAILURE() << "accepted '" << bad << "'";
-        } catch (const InputError& e) {
-            EXPECT_NE(std::string(e.what()).find("--camera"), std::string::npos);
-        }
-    }
-}

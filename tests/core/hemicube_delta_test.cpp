@@ -160,14 +160,7 @@ TEST(HemicubeRowSum, SyntheticBuffersGiveTheirCellsSums) {
                                                      : 2;
         faces[size_t(f)].assign(size_t(F.width * F.height), id);
     }
-    std::vector<double> row(3, 0.0);
-    h.addRowFromFaces(faces, 1.0, row);
-    double side = (1 - 4 * formFactorB3(1, 1, 1)) / 4;
-    EXPECT_NEAR(row[0], 4 * formFactorB3(1, 1, 1), 1e-12);
-    EXPECT_NEAR(row[1], 2 * side, 1e-12);
-    EXPECT_NEAR(row[2], side, 1e-12);
-    // The same buffers in the cross layout, weighted: half of everything; out-of-range ids ignored.
-    std::vector<uint32_t> cross(h.delta.size(), 7u);
+    std::vector<uint32_t> cross(h.delta.size(), 7u); // the five faces in the cross layout
     for (int f = 0; f < hemicubeFaceCount; ++f) {
         const auto& F = h.faces[size_t(f)];
         for (int j = 0; j < F.height; ++j)
@@ -175,6 +168,13 @@ TEST(HemicubeRowSum, SyntheticBuffersGiveTheirCellsSums) {
                 cross[h.cellIndex(HemicubeFace(f), i, j)] =
                     faces[size_t(f)][size_t(j * F.width + i)];
     }
+    std::vector<double> row(3, 0.0);
+    h.addRow(cross.data(), 1.0, row);
+    double side = (1 - 4 * formFactorB3(1, 1, 1)) / 4;
+    EXPECT_NEAR(row[0], 4 * formFactorB3(1, 1, 1), 1e-12);
+    EXPECT_NEAR(row[1], 2 * side, 1e-12);
+    EXPECT_NEAR(row[2], side, 1e-12);
+    // Weighted: half of everything (out-of-range ids, the cross's unused corners, ignored).
     std::vector<double> half(3, 0.0);
     h.addRow(cross.data(), 0.5, half);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(half[size_t(k)], 0.5 * row[size_t(k)], 1e-15);

@@ -22,10 +22,10 @@ TEST(Random, SplitMix64MatchesThePublishedSequence) {
 }
 
 TEST(Random, SameSeedSameSequenceOtherSeedOther) {
-    Rng a(42), b(42), c(43);
+    std::uint64_t a = 42, b = 42, c = 43;
     std::vector<double> xa, xb, xc;
-    for (int i = 0; i < 1000; ++i) xa.push_back(a.uniform()), xb.push_back(b.uniform());
-    for (int i = 0; i < 1000; ++i) xc.push_back(c.uniform());
+    for (int i = 0; i < 1000; ++i) xa.push_back(uniform01(a)), xb.push_back(uniform01(b));
+    for (int i = 0; i < 1000; ++i) xc.push_back(uniform01(c));
     EXPECT_EQ(xa, xb);
     int same = 0;
     for (size_t i = 0; i < xa.size(); ++i) same += xa[i] == xc[i];
@@ -68,11 +68,11 @@ TEST(Random, NeighbouringStreamsAreIndependentNotShifted) {
 }
 
 TEST(Random, UniformHasTheMeanAndVarianceOfU01) {
-    Rng r(1);
+    std::uint64_t r = 1;
     const int n = 200000;
     double sum = 0, sum2 = 0, lo = 1, hi = 0;
     for (int i = 0; i < n; ++i) {
-        const double u = r.uniform();
+        const double u = uniform01(r);
         sum += u, sum2 += u * u, lo = std::min(lo, u), hi = std::max(hi, u);
     }
     EXPECT_GE(lo, 0.0);
@@ -93,11 +93,12 @@ TEST(Random, StrataSideRoundsToASquare) {
 
 TEST(Random, StratifiedGridPutsOneSampleInEveryCell) {
     const int side = 16;
-    Rng r(3);
+    std::uint64_t r = 3;
     std::vector<int> count(size_t(side * side), 0);
     for (int j = 0; j < side; ++j)
         for (int i = 0; i < side; ++i) {
-            const double x = stratified(i, side, r.uniform()), y = stratified(j, side, r.uniform());
+            const double x = stratified(i, side, uniform01(r)),
+                         y = stratified(j, side, uniform01(r));
             ASSERT_GE(x, 0.0);
             ASSERT_LT(x, 1.0);
             const int cx = int(x * side), cy = int(y * side);
@@ -135,7 +136,7 @@ TEST(Random, CosineDirectionsHaveTheMomentsOfCosThetaOverPi) {
     const vec3 n = glm::normalize(vec3(0.3, -0.5, 0.8));
     const ShadingBasis b = shadingBasis(n);
     const int side = 100, count = side * side * 2;
-    Rng r(11);
+    std::uint64_t r = 11;
     double sumCos = 0, sumX = 0, sumX2 = 0;
     int below = 0;
     for (int pass = 0; pass < 2; ++pass)
@@ -143,8 +144,8 @@ TEST(Random, CosineDirectionsHaveTheMomentsOfCosThetaOverPi) {
             for (int i = 0; i < side; ++i) {
                 // Plain (unstratified) samples in the first pass, stratified in the second: both
                 // are unbiased, so the 4-standard-error band of plain sampling holds for the sum.
-                const double u1 = pass == 0 ? r.uniform() : stratified(i, side, r.uniform());
-                const double u2 = pass == 0 ? r.uniform() : stratified(j, side, r.uniform());
+                const double u1 = pass == 0 ? uniform01(r) : stratified(i, side, uniform01(r));
+                const double u2 = pass == 0 ? uniform01(r) : stratified(j, side, uniform01(r));
                 const vec3 d = cosineDirection(n, b.t1, b.t2, u1, u2);
                 ASSERT_NEAR(glm::length(d), 1, 1e-12);
                 const double c = glm::dot(d, n), x = glm::dot(d, b.t1);

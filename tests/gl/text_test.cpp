@@ -1,6 +1,7 @@
 // Overlay text: the font has every glyph the French and English overlays use, drawn letters are
 // as tall as their size says (readable on a projector: >= 24 px at 1080p), widths scale with the
 // size, and malformed UTF-8 does not crash.
+#include "core/io/utf8.h"
 #include "gl/text.h"
 #include "shell/common/headless.h"
 
@@ -24,6 +25,16 @@ TEST(Text, Utf8DecodesAccentsAndRejectsBadBytes) {
                          "b"),
               std::u32string(U"a\uFFFDb"));
     EXPECT_EQ(decodeUtf8("\xc3"), std::u32string(U"\uFFFD")); // truncated sequence
+}
+
+// The overlay reads text as the rest of the suite does (core/io/utf8.h): an overlong '/' or an
+// encoded surrogate is not a character, whatever its bits would decode to.
+TEST(Text, Utf8RefusesOverlongAndSurrogateSequencesAsCoreDoes) {
+    EXPECT_EQ(decodeUtf8("\xc0\xaf"), std::u32string(U"\uFFFD\uFFFD"));
+    EXPECT_EQ(decodeUtf8("\xed\xa0\x80!"), std::u32string(U"\uFFFD\uFFFD\uFFFD!"));
+    EXPECT_EQ(decodeUtf8("\xf4\x90\x80\x80").size(), 4u); // above U+10FFFF
+    const std::string mixed = "a\xe2\x86\x92\xc0\xafz\xf0\x9f";
+    EXPECT_EQ(decodeUtf8(mixed), decodeUtf8(sanitizeUtf8(mixed))); // one U+FFFD per bad byte
 }
 
 TEST(Text, LettersAreAsTallAsTheirSizeAndWidthsScale) {

@@ -41,15 +41,6 @@ inline std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t index) {
     return mix64(mix64(seed + 0x632BE59BD9B4E019ull) ^ (index * 0x9E3779B97F4A7C15ull));
 }
 
-// The generator as a value, for code that keeps its state in one place.
-struct Rng {
-    std::uint64_t state = 0;
-    Rng() = default;
-    explicit Rng(std::uint64_t s) : state(s) {}
-    std::uint64_t next() { return splitMix64(state); }
-    double uniform() { return uniform01(state); } // [0, 1)
-};
-
 // The side k of the k x k strata of `samples` samples (rounded to a square, at least 1).
 inline int strataSide(int samples) {
     return std::max(1, int(std::lround(std::sqrt(double(samples)))));
@@ -61,9 +52,9 @@ inline double stratified(int cell, int side, double u) {
 }
 
 // Two unit tangents t1, t2 with t1 x t2 = n for a unit normal n: t1 is n crossed with the world
-// y axis, or with x where n is close to x. (Not core/geometry/tangent_frame.h's frame, which
-// takes the axis least aligned with n: this one is kept because the renderers' sample sequences,
-// and so their images, are laid out in it.)
+// x axis, or with y where n is close to x (|n.x| > 0.5). (Not core/geometry/tangent_frame.h's
+// frame, which takes the axis least aligned with n: this one is kept because the renderers' sample
+// sequences, and so their images, are laid out in it.)
 struct ShadingBasis {
     vec3 t1, t2;
 };

@@ -1,12 +1,9 @@
 #include "core/display/camera_matrices.h"
 
-#include "core/base/error.h"
-
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 namespace rad {
@@ -60,42 +57,6 @@ void orbit(Camera& c, double yaw, double pitch) {
 void zoom(Camera& c, double factor) {
     factor = std::clamp(factor, 0.05, 20.0);
     c.eye = c.target + (c.eye - c.target) * factor;
-}
-
-namespace {
-
-bool parseTriple(const std::string& s, vec3& v) {
-    std::istringstream in(s);
-    char c1 = 0, c2 = 0;
-    if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',') return false;
-    in >> std::ws;
-    return in.eof() && isFinite(v);
-}
-
-} // namespace
-
-Camera parseCamera(const std::string& text, const std::string& option) {
-    std::vector<std::string> parts;
-    std::stringstream ss(text);
-    for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
-    Camera c;
-    auto fail = [&](const std::string& why) {
-        throw InputError(option + " '" + text + "': " + why +
-                         " (expected ex,ey,ez:tx,ty,tz[:fov])");
-    };
-    if (parts.size() < 2 || parts.size() > 3) fail("needs an eye and a target");
-    if (!parseTriple(parts[0], c.eye)) fail("the eye is not three numbers");
-    if (!parseTriple(parts[1], c.target)) fail("the target is not three numbers");
-    if (glm::length(c.target - c.eye) <= 0) fail("the eye and the target coincide");
-    if (parts.size() == 3) {
-        std::istringstream in(parts[2]);
-        if (!(in >> c.fovYDegrees) || !(in >> std::ws).eof() ||
-            !(c.fovYDegrees > 0 && c.fovYDegrees < 180))
-            fail("the field of view must be in (0, 180) degrees");
-    }
-    if (glm::length(glm::cross(c.forward(), c.up)) < 1e-9)
-        c.up = vec3(0, 0, 1); // looking straight up or down
-    return c;
 }
 
 } // namespace rad

@@ -29,8 +29,4 @@ void orbit(Camera& camera, double yaw, double pitch);
 // Moves the eye towards (factor < 1) or away from (factor > 1) the target.
 void zoom(Camera& camera, double factor);
 
-// Parses "ex,ey,ez:tx,ty,tz[:fov]" (eye, target, optional vertical field of view in degrees);
-// the up vector stays +y. Throws InputError naming `option` when the text is not that.
-Camera parseCamera(const std::string& text, const std::string& option = "--camera");
-
 } // namespace rad

@@ -1,6 +1,7 @@
 #include "core/display/display_lod.h"
 
 #include "core/display/display_grids.h"
+#include "core/geometry/weld_key.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,22 +48,28 @@ inline int outcode(const glm::dvec4& c) {
 
 } // namespace
 
-DisplayLod::DisplayLod(const Mesh& mesh) : vertices_(mesh.vertices) {
-    const size_t elementCount = mesh.elements.size();
-    std::vector<char> claimed(elementCount, 0);
-    std::vector<int> users(mesh.vertices.size(), 0); // elements with that corner
+namespace {
+
+// Who meets each vertex: users[v], the elements with that corner; placeUsers[vertexPlace[v]],
+// how many planes have a vertex at v's place (rounded as the mesher rounds them).
+struct VertexSharing {
+    std::vector<int> users, vertexPlace, placeUsers;
+};
+
+VertexSharing vertexSharing(const Mesh& mesh) {
+    VertexSharing s;
+    s.users.assign(mesh.vertices.size(), 0);
     for (const Element& e : mesh.elements)
         for (int k = 0; k < e.cornerCount; ++k) {
             const int v = e.corners[size_t(k)];
-            if (v >= 0 && size_t(v) < users.size()) ++users[size_t(v)];
+            if (v >= 0 && size_t(v) < s.users.size()) ++s.users[size_t(v)];
         }
-    // Vertices by place (rounded as the mesher rounds them): how many planes have one there.
     Bounds box;
     for (const point3& v : mesh.vertices) box.add(v);
-    const double quantum = std::max(1e-9, box.diagonal() * 1e-9);
-    std::map<std::tuple<long long, long long, long long>, int> placeIndex;
-    std::vector<int> vertexPlace(mesh.vertices.size(), -1), vertexPlane(mesh.vertices.size(), -1);
-    std::vector<int> placeUsers;
+    const double quantum = weldQuantum(box.diagonal());
+    std::map<WeldKey, int> placeIndex;
+    std::vector<int> vertexPlane(mesh.vertices.size(), -1);
+    s.vertexPlace.assign(mesh.vertices.size(), -1);
     for (const Element& e : mesh.elements)
         for (int k = 0; k < e.cornerCount; ++k) {
             const int v = e.corners[size_t(k)];
@@ -70,40 +77,98 @@ DisplayLod::DisplayLod(const Mesh& mesh) : vertices_(mesh.vertices) {
             vertexPlane[size_t(v)] = e.plane;
             const point3& q = mesh.vertices[size_t(v)];
             auto [it, added] =
-                placeIndex.try_emplace({std::llround(q.x / quantum), std::llround(q.y / quantum),
-                                        std::llround(q.z / quantum)},
-                                       int(placeUsers.size()));
-            if (added) placeUsers.push_back(0);
-            ++placeUsers[size_t(it->second)]; // one vertex of one plane (vertices are per plane)
-            vertexPlace[size_t(v)] = it->second;
+                placeIndex.try_emplace(weldKey(q, quantum), int(s.placeUsers.size()));
+            if (added) s.placeUsers.push_back(0);
+            ++s.placeUsers[size_t(it->second)]; // one vertex of one plane (vertices are per plane)
+            s.vertexPlace[size_t(v)] = it->second;
         }
-    auto placeOf = [&](int v) { return size_t(vertexPlace[size_t(v)]); };
-    for (const DisplayGrid& mg : displayGrids(mesh)) {
-        // Still the uniform mesh's cells? (Each cell one unrefined quad on the grid's points,
-        // no element in two grids.)
-        const size_t nu = size_t(std::max(mg.nu, 0)), nv = size_t(std::max(mg.nv, 0));
-        bool ok = nu > 0 && nv > 0 && mg.cells.size() == nu * nv &&
-                  mg.points.size() == (nu + 1) * (nv + 1);
-        std::vector<int> mine;
-        for (size_t i = 0; ok && i < nu; ++i)
-            for (size_t j = 0; ok && j < nv; ++j) {
-                const int e = mg.cells[i * nv + j];
-                if (e < 0 || size_t(e) >= elementCount || claimed[size_t(e)]) {
-                    ok = false;
-                    break;
-                }
-                const Element& el = mesh.elements[size_t(e)];
-                auto point = [&](size_t a, size_t c) { return mg.points[a * (nv + 1) + c]; };
-                ok = el.level == 0 && el.cornerCount == 4 && el.corners[0] == point(i, j) &&
-                     el.corners[1] == point(i + 1, j) && el.corners[2] == point(i + 1, j + 1) &&
-                     el.corners[3] == point(i, j + 1);
-                if (ok) claimed[size_t(e)] = 1, mine.push_back(e);
+    return s;
+}
+
+// Whether a display grid is still the uniform mesh's cells (each cell one unrefined quad on the
+// grid's points, no element in two grids); if so its cells are marked in `claimed`.
+bool claimCells(const Mesh& mesh, const DisplayGrid& mg, std::vector<char>& claimed) {
+    const size_t elementCount = mesh.elements.size();
+    const size_t nu = size_t(std::max(mg.nu, 0)), nv = size_t(std::max(mg.nv, 0));
+    bool ok =
+        nu > 0 && nv > 0 && mg.cells.size() == nu * nv && mg.points.size() == (nu + 1) * (nv + 1);
+    std::vector<int> mine;
+    for (size_t i = 0; ok && i < nu; ++i)
+        for (size_t j = 0; ok && j < nv; ++j) {
+            const int e = mg.cells[i * nv + j];
+            if (e < 0 || size_t(e) >= elementCount || claimed[size_t(e)]) {
+                ok = false;
+                break;
             }
-        for (int p : mg.points) ok = ok && p >= 0 && size_t(p) < mesh.vertices.size();
-        if (!ok) {
-            for (int e : mine) claimed[size_t(e)] = 0;
-            continue;
+            const Element& el = mesh.elements[size_t(e)];
+            auto point = [&](size_t a, size_t c) { return mg.points[a * (nv + 1) + c]; };
+            ok = el.level == 0 && el.cornerCount == 4 && el.corners[0] == point(i, j) &&
+                 el.corners[1] == point(i + 1, j) && el.corners[2] == point(i + 1, j + 1) &&
+                 el.corners[3] == point(i, j + 1);
+            if (ok) claimed[size_t(e)] = 1, mine.push_back(e);
         }
+    for (int p : mg.points) ok = ok && p >= 0 && size_t(p) < mesh.vertices.size();
+    if (!ok)
+        for (int e : mine) claimed[size_t(e)] = 0;
+    return ok;
+}
+
+// The shortest side of a grid's cells; at(i, j) is point (i, j).
+template <class At> double shortestCellSide(int nu, int nv, At&& at) {
+    double shortest = 1e300;
+    for (int i = 0; i <= nu; ++i)
+        for (int j = 0; j <= nv; ++j) {
+            if (i < nu) shortest = std::min(shortest, glm::length(at(i + 1, j) - at(i, j)));
+            if (j < nv) shortest = std::min(shortest, glm::length(at(i, j + 1) - at(i, j)));
+        }
+    return shortest;
+}
+
+// Border points where another element meets the grid: one of its plane using the same vertex, or
+// one of another plane (across a crease) with a vertex at the same place. Those stay on every
+// merged block's outline, so both sides keep meeting vertex to vertex.
+std::vector<char> sharedBorderPoints(const std::vector<int>& points, int nu, int nv,
+                                     const VertexSharing& sharing) {
+    std::vector<char> shared(points.size(), 0);
+    for (int i = 0; i <= nu; ++i)
+        for (int j = 0; j <= nv; ++j) {
+            if (i != 0 && i != nu && j != 0 && j != nv) continue;
+            const int inside = (i > 0 && j > 0) + (i < nu && j > 0) + (i > 0 && j < nv) +
+                               (i < nu && j < nv); // cells of the grid around it
+            const size_t p = size_t(i) * size_t(nv + 1) + size_t(j);
+            const int v = points[p];
+            shared[p] = sharing.users[size_t(v)] > inside ||
+                        sharing.placeUsers[size_t(sharing.vertexPlace[size_t(v)])] > 1;
+        }
+    return shared;
+}
+
+// Kept (shared) points along each border line, as prefix counts (bottom, top, left, right).
+std::array<std::vector<int>, 4> keptPrefixes(const std::vector<char>& shared, int nu, int nv) {
+    std::array<std::vector<int>, 4> out;
+    for (int line = 0; line < 4; ++line) {
+        const bool alongI = line < 2;
+        const int n = alongI ? nu : nv, fixed = line == 1 ? nv : line == 3 ? nu : 0;
+        auto& prefix = out[size_t(line)];
+        prefix.assign(size_t(n) + 2, 0);
+        for (int x = 0; x <= n; ++x) {
+            const size_t p = alongI ? size_t(x) * size_t(nv + 1) + size_t(fixed)
+                                    : size_t(fixed) * size_t(nv + 1) + size_t(x);
+            prefix[size_t(x) + 1] = prefix[size_t(x)] + shared[p];
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+DisplayLod::DisplayLod(const Mesh& mesh) : vertices_(mesh.vertices) {
+    const size_t elementCount = mesh.elements.size();
+    std::vector<char> claimed(elementCount, 0);
+    const VertexSharing sharing = vertexSharing(mesh);
+    for (const DisplayGrid& mg : displayGrids(mesh)) {
+        if (!claimCells(mesh, mg, claimed)) continue;
+        const size_t nv = size_t(mg.nv);
         Grid g;
         g.nu = mg.nu, g.nv = mg.nv;
         g.points = mg.points, g.cells = mg.cells;
@@ -114,39 +179,9 @@ DisplayLod::DisplayLod(const Mesh& mesh) : vertices_(mesh.vertices) {
             return mesh.vertices[size_t(g.points[size_t(i) * (nv + 1) + size_t(j)])];
         };
         g.corners = {at(0, 0), at(g.nu, 0), at(g.nu, g.nv), at(0, g.nv)};
-        g.shortestSide = 1e300;
-        for (int i = 0; i <= g.nu; ++i)
-            for (int j = 0; j <= g.nv; ++j) {
-                if (i < g.nu)
-                    g.shortestSide = std::min(g.shortestSide, glm::length(at(i + 1, j) - at(i, j)));
-                if (j < g.nv)
-                    g.shortestSide = std::min(g.shortestSide, glm::length(at(i, j + 1) - at(i, j)));
-            }
-        // Border points where another element meets the grid: one of its plane using the same
-        // vertex, or one of another plane (across a crease) with a vertex at the same place.
-        // Those stay on every merged block's outline, so both sides keep meeting vertex to vertex.
-        g.sharedPoint.assign(g.points.size(), 0);
-        for (int i = 0; i <= g.nu; ++i)
-            for (int j = 0; j <= g.nv; ++j) {
-                if (i != 0 && i != g.nu && j != 0 && j != g.nv) continue;
-                const int inside = (i > 0 && j > 0) + (i < g.nu && j > 0) + (i > 0 && j < g.nv) +
-                                   (i < g.nu && j < g.nv); // cells of the grid around it
-                const size_t p = size_t(i) * (nv + 1) + size_t(j);
-                const int v = g.points[p];
-                g.sharedPoint[p] = users[size_t(v)] > inside || placeUsers[placeOf(v)] > 1;
-            }
-        // Kept points along each border line, as prefix counts (bottom, top, left, right).
-        for (int line = 0; line < 4; ++line) {
-            const bool alongI = line < 2;
-            const int n = alongI ? g.nu : g.nv, fixed = line == 1 ? g.nv : line == 3 ? g.nu : 0;
-            auto& prefix = g.keptPrefix[size_t(line)];
-            prefix.assign(size_t(n) + 2, 0);
-            for (int x = 0; x <= n; ++x) {
-                const size_t p = alongI ? size_t(x) * (nv + 1) + size_t(fixed)
-                                        : size_t(fixed) * (nv + 1) + size_t(x);
-                prefix[size_t(x) + 1] = prefix[size_t(x)] + g.sharedPoint[p];
-            }
-        }
+        g.shortestSide = shortestCellSide(g.nu, g.nv, at);
+        g.sharedPoint = sharedBorderPoints(g.points, g.nu, g.nv, sharing);
+        g.keptPrefix = keptPrefixes(g.sharedPoint, g.nu, g.nv);
         grids_.push_back(std::move(g));
     }
     restBegin_ = int(order_.size());

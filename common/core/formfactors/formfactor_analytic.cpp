@@ -147,13 +147,6 @@ double areaToAreaUnoccluded(const Polygon& from, const Polygon& to, const Quadra
     return integral / from.area;
 }
 
-std::vector<Polygon> elementPolygons(const Mesh& mesh) {
-    std::vector<Polygon> out;
-    out.reserve(mesh.elements.size());
-    for (size_t e = 0; e < mesh.elements.size(); ++e) out.push_back(mesh.elementPolygon(int(e)));
-    return out;
-}
-
 AnalyticRow::AnalyticRow(std::vector<Polygon> receivers) : receivers_(std::move(receivers)) {}
 
 void AnalyticRow::computeRow(const Shooter& shooter, std::vector<double>& row) {

@@ -51,9 +51,6 @@ struct QuadratureOptions {
 double areaToAreaUnoccluded(const Polygon& from, const Polygon& to,
                             const QuadratureOptions& q = {});
 
-// The outlines of a mesh's elements, in element order (the receivers of a row).
-std::vector<Polygon> elementPolygons(const Mesh& mesh);
-
 // The analytic row: Lambert's exact point value at each of the shooter's sample points,
 // weighted by the points' shares of its area. No occlusion: every receiver in front counts.
 class AnalyticRow : public FormFactorRow {

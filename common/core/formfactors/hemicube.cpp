@@ -112,21 +112,6 @@ void Hemicube::addRow(const uint32_t* items, double weight, std::vector<double>&
     }
 }
 
-void Hemicube::addRowFromFaces(const std::array<std::vector<uint32_t>, hemicubeFaceCount>& items,
-                               double weight, std::vector<double>& row) const {
-    for (int f = 0; f < hemicubeFaceCount; ++f) {
-        const HemicubeFaceFrame& F = faces[size_t(f)];
-        RAD_CHECK(items[size_t(f)].size() == size_t(F.width) * size_t(F.height),
-                  "one item per cell of the face");
-        for (int j = 0; j < F.height; ++j)
-            for (int i = 0; i < F.width; ++i) {
-                uint32_t id = items[size_t(f)][size_t(j) * size_t(F.width) + size_t(i)];
-                if (id != 0 && id <= row.size())
-                    row[id - 1] += weight * cellDelta(HemicubeFace(f), i, j);
-            }
-    }
-}
-
 glm::dmat4 worldFromHemicube(const TangentFrame& t) {
     return glm::dmat4(glm::dvec4(t.u, 0), glm::dvec4(t.v, 0), glm::dvec4(t.n, 0),
                       glm::dvec4(t.origin, 1));

@@ -76,9 +76,6 @@ struct Hemicube {
     // weight * delta to row[k]. Id 0 is nothing (or a back face); ids beyond row.size() are
     // ignored. `items` holds imageSize()^2 ids in the cross layout.
     void addRow(const uint32_t* items, double weight, std::vector<double>& row) const;
-    // The same from five separate item buffers, face f's of width x height ids, rows bottom first.
-    void addRowFromFaces(const std::array<std::vector<uint32_t>, hemicubeFaceCount>& items,
-                         double weight, std::vector<double>& row) const;
 };
 
 // The course's delta form factor at a cell centre d (hemicube frame, on the unit cube) for a

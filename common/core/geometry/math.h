@@ -3,6 +3,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rad {
@@ -14,6 +15,12 @@ using Rgb = glm::dvec3;       // one value per colour band (red, green, blue)
 using Radiosity = glm::dvec3; // W/m² per band
 
 inline constexpr double pi = 3.14159265358979323846;
+
+// The largest of a colour's bands (a reflectance's, a power's): what a per-band quantity is
+// compared by where one number must decide.
+inline double maxBand(const Rgb& c) {
+    return std::max({c.r, c.g, c.b});
+}
 
 // Returns true when every component is a finite number.
 inline bool isFinite(const vec3& v) {

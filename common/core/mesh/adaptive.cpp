@@ -1,5 +1,7 @@
 #include "core/mesh/adaptive.h"
 
+#include "core/geometry/weld_key.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -12,17 +14,14 @@ namespace {
 
 // Positions rounded to a fine grid, per flat piece, so that a midpoint made from either side of
 // an edge finds the same vertex.
-using Key = std::tuple<int, long long, long long, long long>;
+using Key = std::pair<int, WeldKey>;
 
 struct VertexIndex {
     Mesh& mesh;
     double quantum;
     std::map<Key, int> byPosition;
 
-    Key key(int plane, const point3& p) const {
-        return {plane, std::llround(p.x / quantum), std::llround(p.y / quantum),
-                std::llround(p.z / quantum)};
-    }
+    Key key(int plane, const point3& p) const { return {plane, weldKey(p, quantum)}; }
     int find(int plane, const point3& p) const {
         auto it = byPosition.find(key(plane, p));
         return it == byPosition.end() ? -1 : it->second;
@@ -37,7 +36,7 @@ struct VertexIndex {
 double meshQuantum(const Mesh& mesh) {
     Bounds b;
     for (auto& v : mesh.vertices) b.add(v);
-    return std::max(1e-12, b.diagonal() * 1e-9);
+    return weldQuantum(b.diagonal());
 }
 
 VertexIndex indexVertices(Mesh& mesh) {
@@ -102,14 +101,12 @@ void findHangingVertices(Mesh& mesh) {
     findHanging(mesh, indexVertices(mesh));
 }
 
-Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity,
-                     const AdaptiveOptions& options) {
-    const size_t n = mesh.elements.size();
-    Refinement r;
-    r.parentOf.resize(n);
-    for (size_t i = 0; i < n; ++i) r.parentOf[i] = int(i);
+namespace {
 
-    // Neighbours: elements of one flat piece that share a corner, or a T-vertex and its host
+// Neighbours: elements of one flat piece that share a corner, or a T-vertex and its host; each
+// pair once, (smaller index, larger).
+std::set<std::pair<int, int>> neighbourPairs(const Mesh& mesh) {
+    const size_t n = mesh.elements.size();
     std::vector<std::vector<int>> usersOf(mesh.vertices.size());
     for (size_t i = 0; i < n; ++i)
         for (int k = 0; k < mesh.elements[i].cornerCount; ++k)
@@ -123,6 +120,61 @@ Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity,
     for (auto& h : mesh.hanging)
         for (int a : usersOf[size_t(h.vertex)])
             pairs.insert({std::min(a, h.host), std::max(a, h.host)});
+    return pairs;
+}
+
+// Splits element i into four (quad: about its centre; triangle: its edges' midpoints); the first
+// child takes its place, the others are appended to the mesh and its patch, recorded in r.
+void splitInFour(Mesh& mesh, VertexIndex& index, size_t i, Refinement& r) {
+    const Element parent = mesh.elements[i];
+    auto P = [&](int k) { return mesh.vertices[size_t(parent.corners[size_t(k)])]; };
+    const int c = parent.cornerCount;
+    std::array<int, 4> mid{};
+    for (int k = 0; k < c; ++k)
+        mid[size_t(k)] = index.findOrAdd(parent.plane, 0.5 * (P(k) + P((k + 1) % c)));
+    std::vector<std::vector<int>> children;
+    auto corner = [&](int k) { return parent.corners[size_t(k)]; };
+    if (c == 4) {
+        const int centre = index.findOrAdd(parent.plane, 0.25 * (P(0) + P(1) + P(2) + P(3)));
+        children = {{corner(0), mid[0], centre, mid[3]},
+                    {mid[0], corner(1), mid[1], centre},
+                    {centre, mid[1], corner(2), mid[2]},
+                    {mid[3], centre, mid[2], corner(3)}};
+    } else {
+        children = {{corner(0), mid[0], mid[2]},
+                    {mid[0], corner(1), mid[1]},
+                    {mid[2], mid[1], corner(2)},
+                    {mid[0], mid[1], mid[2]}};
+    }
+    auto& patchElements = mesh.patches[size_t(parent.patch)].elements;
+    for (size_t k = 0; k < children.size(); ++k) {
+        Element child = parent;
+        child.level = parent.level + 1;
+        child.cornerCount = int(children[k].size());
+        for (size_t q = 0; q < children[k].size(); ++q) child.corners[q] = children[k][q];
+        setOutline(mesh, child);
+        int childIndex = int(i);
+        if (k == 0)
+            mesh.elements[i] = child;
+        else {
+            childIndex = int(mesh.elements.size());
+            mesh.elements.push_back(child);
+            patchElements.push_back(childIndex);
+            r.parentOf.push_back(int(i));
+        }
+        r.changed.push_back(childIndex);
+    }
+    ++r.split;
+}
+
+} // namespace
+
+Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity,
+                     const AdaptiveOptions& options) {
+    const size_t n = mesh.elements.size();
+    Refinement r;
+    r.parentOf.resize(n);
+    for (size_t i = 0; i < n; ++i) r.parentOf[i] = int(i);
 
     // Mark both elements of every pair that differ by more than the threshold
     auto level = [&](int i) {
@@ -130,7 +182,7 @@ Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity,
         return b.r + b.g + b.b;
     };
     std::vector<char> marked(n, 0);
-    for (auto [a, b] : pairs) {
+    for (auto [a, b] : neighbourPairs(mesh)) {
         const double la = level(a), lb = level(b);
         const double local = std::max(la, lb);
         if (local > 0 && std::abs(la - lb) > options.threshold * local)
@@ -142,46 +194,8 @@ Refinement subdivide(Mesh& mesh, const std::vector<Radiosity>& radiosity,
     for (size_t i = 0; i < n; ++i) {
         if (!marked[i]) continue;
         if (mesh.elements.size() + 3 > options.maxElements) break;
-        const Element parent = mesh.elements[i];
-        if (longestEdge(mesh, parent) < 2 * options.minSize) continue;
-        auto P = [&](int k) { return mesh.vertices[size_t(parent.corners[size_t(k)])]; };
-        const int c = parent.cornerCount;
-        std::array<int, 4> mid{};
-        for (int k = 0; k < c; ++k)
-            mid[size_t(k)] = index.findOrAdd(parent.plane, 0.5 * (P(k) + P((k + 1) % c)));
-        std::vector<std::vector<int>> children;
-        auto corner = [&](int k) { return parent.corners[size_t(k)]; };
-        if (c == 4) {
-            const int centre = index.findOrAdd(parent.plane, 0.25 * (P(0) + P(1) + P(2) + P(3)));
-            children = {{corner(0), mid[0], centre, mid[3]},
-                        {mid[0], corner(1), mid[1], centre},
-                        {centre, mid[1], corner(2), mid[2]},
-                        {mid[3], centre, mid[2], corner(3)}};
-        } else {
-            children = {{corner(0), mid[0], mid[2]},
-                        {mid[0], corner(1), mid[1]},
-                        {mid[2], mid[1], corner(2)},
-                        {mid[0], mid[1], mid[2]}};
-        }
-        auto& patchElements = mesh.patches[size_t(parent.patch)].elements;
-        for (size_t k = 0; k < children.size(); ++k) {
-            Element child = parent;
-            child.level = parent.level + 1;
-            child.cornerCount = int(children[k].size());
-            for (size_t q = 0; q < children[k].size(); ++q) child.corners[q] = children[k][q];
-            setOutline(mesh, child);
-            int childIndex = int(i);
-            if (k == 0)
-                mesh.elements[i] = child;
-            else {
-                childIndex = int(mesh.elements.size());
-                mesh.elements.push_back(child);
-                patchElements.push_back(childIndex);
-                r.parentOf.push_back(int(i));
-            }
-            r.changed.push_back(childIndex);
-        }
-        ++r.split;
+        if (longestEdge(mesh, mesh.elements[i]) < 2 * options.minSize) continue;
+        splitInFour(mesh, index, i, r);
     }
     findHanging(mesh, index);
     return r;

@@ -2,6 +2,7 @@
 
 #include "core/display/camera.h"
 #include "core/geometry/ray_caster.h"
+#include "core/geometry/weld_key.h"
 
 #include <algorithm>
 #include <cmath>
@@ -129,7 +130,8 @@ bool buried(const RayCaster& caster, const std::vector<Polygon>& polys, const po
     return back >= 3;
 }
 
-using Key = std::tuple<int, int, long long, long long, long long>;
+// A vertex by surface, flat piece and weld grid position.
+using Key = std::tuple<int, int, WeldKey>;
 
 // Contact segments per polygon (by index into polys): an edge of another polygon lying in its
 // plane, that other polygon standing on its front side, clipped to it. Edges sorted by the x of
@@ -209,8 +211,7 @@ struct VertexIndex {
     double quantum;
     std::map<Key, int> byPosition;
     Key key(const Element& e, const point3& x) const {
-        return Key{e.surface, e.plane, std::llround(x.x / quantum), std::llround(x.y / quantum),
-                   std::llround(x.z / quantum)};
+        return Key{e.surface, e.plane, weldKey(x, quantum)};
     }
     VertexIndex(Mesh& m, double q) : mesh(m), quantum(q) {
         for (const Element& e : mesh.elements)
@@ -321,7 +322,9 @@ ContactCutStats cutAlongContacts(const Scene& scene, Mesh& mesh) {
         polyIndex[{sp.surface[i], sp.localPolygon[i]}] = int(i);
     const RayCaster caster(polys);
     const double lift = 1e-5 * diagonal;
-    VertexIndex index(mesh, std::max(1e-12, 1e-7 * diagonal));
+    // A coarser grid than the mesher's (1e-7 of the diagonal): a cut point is computed along an
+    // element's edge, not copied, and must still find the corner it lands on
+    VertexIndex index(mesh, weldQuantum(diagonal, 1e-7));
     const size_t firstNew = mesh.vertices.size();
 
     std::vector<Element> out;

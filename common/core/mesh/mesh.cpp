@@ -1,6 +1,7 @@
 #include "core/mesh/mesh.h"
 
 #include "core/base/error.h"
+#include "core/geometry/weld_key.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,13 @@ Polygon Mesh::elementPolygon(int e) const {
     return p;
 }
 
+std::vector<Polygon> elementPolygons(const Mesh& mesh) {
+    std::vector<Polygon> out;
+    out.reserve(mesh.elements.size());
+    for (size_t e = 0; e < mesh.elements.size(); ++e) out.push_back(mesh.elementPolygon(int(e)));
+    return out;
+}
+
 double Mesh::totalArea() const {
     double a = 0;
     for (auto& e : elements) a += e.area;
@@ -28,10 +36,11 @@ double Mesh::totalArea() const {
 
 namespace {
 
-// A point rounded to a grid fine next to the scene, so that equal vertices compare equal.
-using Key = std::tuple<long long, long long, long long>;
+// A point rounded to the weld grid (core/geometry/weld_key.h), so that equal vertices compare
+// equal.
+using Key = WeldKey;
 Key keyOf(const point3& p, double quantum) {
-    return {std::llround(p.x / quantum), std::llround(p.y / quantum), std::llround(p.z / quantum)};
+    return weldKey(p, quantum);
 }
 
 // Cuts along an edge, in double (length / size may be beyond any integer type).
@@ -196,13 +205,109 @@ void checkElementCount(double elements, const MeshOptions& options, const std::s
                          count(bytesPerElement) + " bytes each): " + options.sizeHint);
 }
 
+namespace {
+
+// The polygons of a surface grouped into smooth pieces: polygons that share a vertex and whose
+// normals differ by less than 5 degrees (a crease is sharper; the Cornell red wall's two
+// triangles, 0.3 degrees apart, are one piece), in the order of their first polygon.
+std::vector<std::vector<const Polygon*>> smoothPieces(const Surface& surf, double quantum) {
+    const size_t n = surf.polygons.size();
+    std::vector<size_t> root(n);
+    for (size_t i = 0; i < n; ++i) root[i] = i;
+    auto find = [&](size_t i) {
+        while (root[i] != i) i = root[i] = root[root[i]];
+        return i;
+    };
+    std::map<Key, std::vector<size_t>> byVertex;
+    for (size_t i = 0; i < n; ++i)
+        for (auto& v : surf.polygons[i].vertices) byVertex[keyOf(v, quantum)].push_back(i);
+    const double creaseCos = std::cos(5.0 * pi / 180.0);
+    for (auto& [key, polys] : byVertex)
+        for (size_t a : polys)
+            for (size_t c : polys)
+                if (glm::dot(surf.polygons[a].normal, surf.polygons[c].normal) > creaseCos)
+                    root[find(a)] = find(c);
+    std::map<size_t, std::vector<const Polygon*>> pieces;
+    for (size_t i = 0; i < n; ++i) pieces[find(i)].push_back(&surf.polygons[i]);
+    std::vector<std::vector<const Polygon*>> planes;
+    for (auto& [r, group] : pieces) planes.push_back(group);
+    return planes;
+}
+
+// A quad v cut into nu x nv elements (bilinear), in patches of perPatch x perPatch elements (the
+// last block may be smaller).
+void cutQuad(Builder& b, int surface, int plane, const std::vector<point3>& v, int nu, int nv,
+             int perPatch) {
+    auto at = [&](int i, int j) {
+        double s = double(i) / nu, t = double(j) / nv;
+        return (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] + (1 - s) * t * v[3];
+    };
+    for (int bi = 0; bi < nu; bi += perPatch)
+        for (int bj = 0; bj < nv; bj += perPatch) {
+            int bi1 = std::min(nu, bi + perPatch), bj1 = std::min(nv, bj + perPatch);
+            b.patch(surface, {at(bi, bj), at(bi1, bj), at(bi1, bj1), at(bi, bj1)});
+            int patch = int(b.mesh.patches.size()) - 1;
+            for (int i = bi; i < bi1; ++i)
+                for (int j = bj; j < bj1; ++j) {
+                    b.element(patch, surface, plane,
+                              {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+                }
+        }
+}
+
+// A triangle v cut into edgeCuts² elements of a triangular grid, in patches that are the
+// triangles of a coarse grid, perPatch element cuts each. When the cuts do not divide evenly, the
+// coarse triangles along the edge v1-v2 are cut short by it (the last block is smaller, as on a
+// quad).
+void cutTriangle(Builder& b, int surface, int plane, const std::vector<point3>& v, int edgeCuts,
+                 int perPatch) {
+    auto at = [&](int i, int j) {
+        return v[0] + (double(i) / edgeCuts) * (v[1] - v[0]) +
+               (double(j) / edgeCuts) * (v[2] - v[0]);
+    };
+    const int m = perPatch;
+    const int coarse = (edgeCuts + m - 1) / m;
+    for (int I = 0; I < coarse; ++I)
+        for (int J = 0; I + J < coarse; ++J)
+            for (int inverted = 0; inverted < 2; ++inverted) {
+                // How far the block reaches before the edge v1-v2 (i + j = edgeCuts).
+                int r = edgeCuts - (I + J + inverted) * m;
+                if (r <= 0) continue;
+                r = std::min(r, m);
+                int i0 = I * m, j0 = J * m;
+                // Local grid coordinates (a, c) of the block, a + c <= m, mapped to the global
+                // grid keeping the orientation; an inverted block's a runs towards the edge
+                // v1-v2 and stops at a = r.
+                auto Q = [&](int a, int c) {
+                    return inverted ? at(i0 + m - c, j0 + a + c) : at(i0 + a, j0 + c);
+                };
+                if (!inverted)
+                    b.patch(surface, {Q(0, 0), Q(r, 0), Q(0, r)});
+                else if (r == m)
+                    b.patch(surface, {Q(0, 0), Q(m, 0), Q(0, m)});
+                else // the inverted block cut short: a trapezium
+                    b.patch(surface, {Q(0, 0), Q(r, 0), Q(r, m - r), Q(0, m)});
+                int patch = int(b.mesh.patches.size()) - 1;
+                const int reach = inverted ? m : r; // a + c < reach, a < r
+                for (int a = 0; a < r; ++a)
+                    for (int c = 0; a + c < reach; ++c) {
+                        b.element(patch, surface, plane, {Q(a, c), Q(a + 1, c), Q(a, c + 1)});
+                        if (a + c + 1 < reach)
+                            b.element(patch, surface, plane,
+                                      {Q(a + 1, c), Q(a + 1, c + 1), Q(a, c + 1)});
+                    }
+            }
+}
+
+} // namespace
+
 Mesh meshScene(const Scene& scene, const MeshOptions& options) {
     // The element count, before anything is allocated
     checkElementCount(estimateElements(scene, options), options, "the mesh");
     double meshed = 0; // elements of the groups cut so far, their cuts tied to their neighbours'
     Mesh mesh;
     mesh.metresPerUnit = scene.metresPerUnit;
-    double quantum = std::max(1e-9, scene.bounds().diagonal() * 1e-9);
+    double quantum = weldQuantum(scene.bounds().diagonal());
     Builder b{mesh, quantum, {}};
     int nextPlane = 0; // smooth pieces, numbered across all surfaces
     double elementSize = options.elementSize > 0 ? options.elementSize : options.patchSize;
@@ -215,30 +320,7 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
         const Surface& surf = scene.surfaces[si];
         mesh.surfaceRho.push_back(scene.materialOf(surf).rho);
         mesh.surfaceEmission.push_back(scene.materialOf(surf).emission);
-        // Group the polygons into smooth pieces: polygons that share a vertex and whose normals
-        // differ by less than 5 degrees (a crease is sharper; the Cornell red wall's two
-        // triangles, 0.3 degrees apart, are one piece).
-        const size_t n = surf.polygons.size();
-        std::vector<size_t> root(n);
-        for (size_t i = 0; i < n; ++i) root[i] = i;
-        auto find = [&](size_t i) {
-            while (root[i] != i) i = root[i] = root[root[i]];
-            return i;
-        };
-        std::map<Key, std::vector<size_t>> byVertex;
-        for (size_t i = 0; i < n; ++i)
-            for (auto& v : surf.polygons[i].vertices) byVertex[keyOf(v, quantum)].push_back(i);
-        const double creaseCos = std::cos(5.0 * pi / 180.0);
-        for (auto& [key, polys] : byVertex)
-            for (size_t a : polys)
-                for (size_t c : polys)
-                    if (glm::dot(surf.polygons[a].normal, surf.polygons[c].normal) > creaseCos)
-                        root[find(a)] = find(c);
-        std::map<size_t, std::vector<const Polygon*>> pieces;
-        for (size_t i = 0; i < n; ++i) pieces[find(i)].push_back(&surf.polygons[i]);
-        std::vector<std::vector<const Polygon*>> planes;
-        for (auto& [r, group] : pieces) planes.push_back(group);
-        for (auto& group : planes) {
+        for (auto& group : smoothPieces(surf, quantum)) {
             const int plane = nextPlane++; // unique over the whole mesh
             // Each polygon's index in the surface; a joined quad takes its first triangle's.
             std::vector<int> source;
@@ -254,71 +336,9 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
                 b.polygon = source[gi];
                 const auto& v = group[gi]->vertices;
                 if (v.size() == 4) {
-                    int nu = cuts[gi][0], nv = cuts[gi][1];
-                    auto at = [&](int i, int j) {
-                        double s = double(i) / nu, t = double(j) / nv;
-                        return (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] +
-                               (1 - s) * t * v[3];
-                    };
-                    // Patches: blocks of perPatch x perPatch elements (the last block may be
-                    // smaller).
-                    for (int bi = 0; bi < nu; bi += perPatch)
-                        for (int bj = 0; bj < nv; bj += perPatch) {
-                            int bi1 = std::min(nu, bi + perPatch),
-                                bj1 = std::min(nv, bj + perPatch);
-                            b.patch(int(si), {at(bi, bj), at(bi1, bj), at(bi1, bj1), at(bi, bj1)});
-                            int patch = int(mesh.patches.size()) - 1;
-                            for (int i = bi; i < bi1; ++i)
-                                for (int j = bj; j < bj1; ++j) {
-                                    b.element(
-                                        patch, int(si), plane,
-                                        {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
-                                }
-                        }
+                    cutQuad(b, int(si), plane, v, cuts[gi][0], cuts[gi][1], perPatch);
                 } else if (v.size() == 3) {
-                    const int edgeCuts = cuts[gi][0];
-                    auto at = [&](int i, int j) {
-                        return v[0] + (double(i) / edgeCuts) * (v[1] - v[0]) +
-                               (double(j) / edgeCuts) * (v[2] - v[0]);
-                    };
-                    // Patches: the triangles of a coarse grid, perPatch element cuts each. When
-                    // the cuts do not divide evenly, the coarse triangles along the edge v1-v2
-                    // are cut short by it (the last block is smaller, as on a quad).
-                    const int m = perPatch;
-                    const int coarse = (edgeCuts + m - 1) / m;
-                    for (int I = 0; I < coarse; ++I)
-                        for (int J = 0; I + J < coarse; ++J)
-                            for (int inverted = 0; inverted < 2; ++inverted) {
-                                // How far the block reaches before the edge v1-v2 (i + j =
-                                // edgeCuts).
-                                int r = edgeCuts - (I + J + inverted) * m;
-                                if (r <= 0) continue;
-                                r = std::min(r, m);
-                                int i0 = I * m, j0 = J * m;
-                                // Local grid coordinates (a, c) of the block, a + c <= m, mapped
-                                // to the global grid keeping the orientation; an inverted block's
-                                // a runs towards the edge v1-v2 and stops at a = r.
-                                auto Q = [&](int a, int c) {
-                                    return inverted ? at(i0 + m - c, j0 + a + c)
-                                                    : at(i0 + a, j0 + c);
-                                };
-                                if (!inverted)
-                                    b.patch(int(si), {Q(0, 0), Q(r, 0), Q(0, r)});
-                                else if (r == m)
-                                    b.patch(int(si), {Q(0, 0), Q(m, 0), Q(0, m)});
-                                else // the inverted block cut short: a trapezium
-                                    b.patch(int(si), {Q(0, 0), Q(r, 0), Q(r, m - r), Q(0, m)});
-                                int patch = int(mesh.patches.size()) - 1;
-                                const int reach = inverted ? m : r; // a + c < reach, a < r
-                                for (int a = 0; a < r; ++a)
-                                    for (int c = 0; a + c < reach; ++c) {
-                                        b.element(patch, int(si), plane,
-                                                  {Q(a, c), Q(a + 1, c), Q(a, c + 1)});
-                                        if (a + c + 1 < reach)
-                                            b.element(patch, int(si), plane,
-                                                      {Q(a + 1, c), Q(a + 1, c + 1), Q(a, c + 1)});
-                                    }
-                            }
+                    cutTriangle(b, int(si), plane, v, cuts[gi][0], perPatch);
                 } else {
                     // Other convex polygons (OBJ n-gons): one patch, fanned into triangle elements.
                     b.patch(int(si), v);

@@ -69,6 +69,10 @@ struct Mesh {
     double squareMetresPerUnit() const { return metresPerUnit * metresPerUnit; }
 };
 
+// The outlines of a mesh's elements, in element order (the receivers of a row, the polygons a
+// ray caster over the elements holds).
+std::vector<Polygon> elementPolygons(const Mesh& mesh);
+
 // Cuts every polygon of the scene into a grid (quads) or a triangular grid (triangles) whose
 // edges are at most the sizes asked. Edges shared by two polygons of one flat piece of a surface
 // are cut the same way, so the elements meet vertex to vertex (no T-junctions).

@@ -14,21 +14,6 @@
 
 namespace rad {
 
-namespace {
-
-std::vector<Polygon> elementPolygons(const Mesh& mesh) {
-    std::vector<Polygon> out;
-    out.reserve(mesh.elements.size());
-    for (size_t e = 0; e < mesh.elements.size(); ++e) out.push_back(mesh.elementPolygon(int(e)));
-    return out;
-}
-
-double maxBand(const Rgb& c) {
-    return std::max({c.r, c.g, c.b});
-}
-
-} // namespace
-
 TwoPassRenderer::TwoPassRenderer(const Scene& scene, const Mesh& mesh,
                                  const std::vector<Radiosity>& elementRadiosity)
     : scene_(scene), mesh_(mesh), vertexB_(vertexRadiosity(mesh, elementRadiosity)),

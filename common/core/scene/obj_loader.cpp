@@ -417,16 +417,11 @@ void checkSimple(const std::vector<point3>& loop, const std::string& file, int l
     }
 }
 
-Scene buildScene(const std::string& objText, const std::string& file,
-                 const std::function<const std::string*(const std::string&)>& mtlTextOf,
-                 const std::function<std::string(const std::string&)>& mtlPathOf) {
-    if (objText.find_first_not_of(" \t\r\n") == std::string::npos)
-        throw InputError(located(file, 0, "empty file: no vertices or faces"));
-    ObjText obj = readObj(objText, file);
-    if (obj.faces.empty())
-        throw InputError(located(file, 0, "no faces ('f' lines): nothing to light"));
-
-    // Every library is read, each once, before any name is looked up.
+// Every library the OBJ names is read, each once, before any name is looked up.
+std::vector<Material>
+readLibraries(const ObjText& obj, const std::string& file,
+              const std::function<const std::string*(const std::string&)>& mtlTextOf,
+              const std::function<std::string(const std::string&)>& mtlPathOf) {
     std::vector<Material> materials;
     std::set<std::string> read;
     for (auto& [line, lib] : obj.mtllibs) {
@@ -437,29 +432,28 @@ Scene buildScene(const std::string& objText, const std::string& file,
                 file, line, "material library '" + mtlPathOf(lib) + "' not found or unreadable"));
         readMtl(*text, mtlPathOf(lib), materials);
     }
-    Scene scene;
-    // The file name is bytes: a name that is not UTF-8 is shown with U+FFFD in its place.
-    scene.name = sanitizeUtf8(fs::path(file).stem().string());
-    std::map<std::string, int> materialIndex; // the first definition of a name wins
-    for (auto& m : materials) materialIndex.emplace(m.name, scene.addMaterial(m));
-    for (auto& [line, name] : obj.usedMaterials)
-        if (!materialIndex.count(name))
-            throw InputError(
-                located(file, line, "material '" + name + "' is not defined in any MTL file"));
+    return materials;
+}
 
+// The faces by surface: one group per (shape name, material), in the order first met, exact
+// duplicate polygons (the same vertex cycle) dropped and counted.
+struct FaceGroups {
+    std::map<std::pair<std::string, int>, std::vector<std::vector<point3>>> loops;
+    std::map<std::pair<std::string, int>, std::vector<std::vector<vec3>>> normals;
+    std::vector<std::pair<std::string, int>> order;
+    int duplicates = 0;
+};
+
+FaceGroups groupFaces(const ObjText& obj, const std::string& file, Scene& scene,
+                      const std::map<std::string, int>& materialIndex) {
     // Unnamed shapes are named by their place among the shapes kept.
     std::vector<std::string> shapeNames;
     for (size_t si = 0; si < obj.shapes.size(); ++si)
         shapeNames.push_back(obj.shapes[si].name.empty() ? "surface" + std::to_string(si)
                                                          : obj.shapes[si].name);
     int fallback = -1; // a grey material for faces that name none
-
-    // One surface per (name, material); faces with the same name and material are merged.
-    std::map<std::pair<std::string, int>, std::vector<std::vector<point3>>> groups;
-    std::map<std::pair<std::string, int>, std::vector<std::vector<vec3>>> groupNormals;
-    std::vector<std::pair<std::string, int>> order;
+    FaceGroups out;
     std::set<std::vector<double>> seen; // to drop exact duplicate polygons
-    int duplicates = 0;
     for (auto& face : obj.faces) {
         std::vector<point3> loop;
         for (long vi : face.vertices) loop.push_back(obj.vertices[size_t(vi)]);
@@ -485,22 +479,20 @@ Scene buildScene(const std::string& objText, const std::string& file,
         std::rotate(loop.begin(), start, loop.end());
         for (auto& p : loop) key.insert(key.end(), {p.x, p.y, p.z});
         if (!seen.insert(key).second) {
-            ++duplicates;
+            ++out.duplicates;
             continue;
         }
         auto g = std::make_pair(shapeNames[size_t(face.shape)], mat);
-        if (!groups.count(g)) order.push_back(g);
-        groups[g].push_back(loop);
-        groupNormals[g].push_back(std::move(normals));
+        if (!out.loops.count(g)) out.order.push_back(g);
+        out.loops[g].push_back(loop);
+        out.normals[g].push_back(std::move(normals));
     }
-    std::map<std::string, int> nameUses;
-    for (auto& g : order) nameUses[g.first]++;
-    int degenerate = 0;
-    for (auto& g : order) {
-        std::string name = g.first;
-        if (nameUses[name] > 1) name += ":" + scene.materials[size_t(g.second)].name;
-        degenerate += scene.addSurface(name, g.second, groups[g], groupNormals[g]);
-    }
+    return out;
+}
+
+// The warnings of a scene read (faces dropped, nothing emits), then its check, its message
+// located in the file.
+void finishScene(Scene& scene, const std::string& file, int degenerate, int duplicates) {
     if (degenerate > 0)
         scene.warnings.push_back(std::to_string(degenerate) + " degenerate (zero-area) face" +
                                  (degenerate > 1 ? "s" : "") + " dropped");
@@ -520,6 +512,36 @@ Scene buildScene(const std::string& objText, const std::string& file,
     } catch (const InputError& e) {
         throw InputError(located(file, 0, e.what()));
     }
+}
+
+Scene buildScene(const std::string& objText, const std::string& file,
+                 const std::function<const std::string*(const std::string&)>& mtlTextOf,
+                 const std::function<std::string(const std::string&)>& mtlPathOf) {
+    if (objText.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw InputError(located(file, 0, "empty file: no vertices or faces"));
+    ObjText obj = readObj(objText, file);
+    if (obj.faces.empty())
+        throw InputError(located(file, 0, "no faces ('f' lines): nothing to light"));
+    const std::vector<Material> materials = readLibraries(obj, file, mtlTextOf, mtlPathOf);
+    Scene scene;
+    // The file name is bytes: a name that is not UTF-8 is shown with U+FFFD in its place.
+    scene.name = sanitizeUtf8(fs::path(file).stem().string());
+    std::map<std::string, int> materialIndex; // the first definition of a name wins
+    for (auto& m : materials) materialIndex.emplace(m.name, scene.addMaterial(m));
+    for (auto& [line, name] : obj.usedMaterials)
+        if (!materialIndex.count(name))
+            throw InputError(
+                located(file, line, "material '" + name + "' is not defined in any MTL file"));
+    FaceGroups groups = groupFaces(obj, file, scene, materialIndex);
+    std::map<std::string, int> nameUses;
+    for (auto& g : groups.order) nameUses[g.first]++;
+    int degenerate = 0;
+    for (auto& g : groups.order) {
+        std::string name = g.first;
+        if (nameUses[name] > 1) name += ":" + scene.materials[size_t(g.second)].name;
+        degenerate += scene.addSurface(name, g.second, groups.loops[g], groups.normals[g]);
+    }
+    finishScene(scene, file, degenerate, groups.duplicates);
     return scene;
 }
 

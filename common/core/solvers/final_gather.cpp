@@ -30,25 +30,19 @@ struct LightPiece {
     }
 };
 
-} // namespace
-
-std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
-                                        const std::vector<Radiosity>& B,
-                                        const FinalGatherOptions& options,
-                                        FinalGatherStats* stats) {
-    const Stopwatch clock;
-    const size_t nv = mesh.vertices.size(), ne = mesh.elements.size();
-    // The emitters, from the scene's polygons (exact geometry), split into quads and triangles
+// The emitters, from the scene's polygons (exact geometry), split into quads and triangles, each
+// with its share of `lightSamples` (k x k, by area).
+std::vector<LightPiece> lightPieces(const Scene& scene, int lightSamples) {
     std::vector<LightPiece> lights;
     double lightArea = 0;
     for (size_t si = 0; si < scene.surfaces.size(); ++si) {
         const Surface& surface = scene.surfaces[si];
         const Rgb e = scene.materialOf(surface).emission;
         if (!(e.r > 0 || e.g > 0 || e.b > 0)) continue;
-        for (size_t pi_ = 0; pi_ < surface.polygons.size(); ++pi_) {
-            const Polygon& p = surface.polygons[pi_];
+        for (size_t index = 0; index < surface.polygons.size(); ++index) {
+            const Polygon& p = surface.polygons[index];
             const auto& v = p.vertices;
-            const int sIndex = int(si), pIndex = int(pi_);
+            const int sIndex = int(si), pIndex = int(index);
             if (v.size() == 4) {
                 lights.push_back({v[0], v[1], v[2], v[3], p.normal, e, 1, sIndex, pIndex, 0});
             } else {
@@ -63,27 +57,209 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
         const double area = l.c == l.d ? 0.5 * glm::length(glm::cross(l.b - l.a, l.c - l.a))
                                        : 0.5 * glm::length(glm::cross(l.c - l.a, l.d - l.b));
         l.area = area;
-        const double share = lightArea > 0 ? options.lightSamples * area / lightArea : 1;
+        const double share = lightArea > 0 ? lightSamples * area / lightArea : 1;
         l.samples = std::max(1, int(std::lround(std::sqrt(share))));
     }
-    // The piece of an emitter polygon that holds point y (a fan's triangle, by its areas)
-    auto pieceOf = [&](int surface, int polygon, const point3& y) -> const LightPiece* {
-        const LightPiece* found = nullptr;
-        for (const LightPiece& l : lights) {
-            if (l.surface != surface || l.polygon != polygon) continue;
-            if (!found) found = &l;
-            if (l.c != l.d) return &l;
-            const double whole = glm::length(glm::cross(l.b - l.a, l.c - l.a));
-            const double parts = glm::length(glm::cross(l.a - y, l.b - y)) +
-                                 glm::length(glm::cross(l.b - y, l.c - y)) +
-                                 glm::length(glm::cross(l.c - y, l.a - y));
-            if (parts <= whole * (1 + 1e-9)) return &l;
+    return lights;
+}
+
+// The piece of an emitter polygon that holds point y (a fan's triangle, by its areas)
+const LightPiece* pieceOf(const std::vector<LightPiece>& lights, int surface, int polygon,
+                          const point3& y) {
+    const LightPiece* found = nullptr;
+    for (const LightPiece& l : lights) {
+        if (l.surface != surface || l.polygon != polygon) continue;
+        if (!found) found = &l;
+        if (l.c != l.d) return &l;
+        const double whole = glm::length(glm::cross(l.b - l.a, l.c - l.a));
+        const double parts = glm::length(glm::cross(l.a - y, l.b - y)) +
+                             glm::length(glm::cross(l.b - y, l.c - y)) +
+                             glm::length(glm::cross(l.c - y, l.a - y));
+        if (parts <= whole * (1 + 1e-9)) return &l;
+    }
+    return found;
+}
+
+// Each vertex: the first element that uses it (its normal and surface), the sum of the pulls
+// towards its elements' centres, and its neighbours along their edges.
+struct VertexPlaces {
+    std::vector<int> owner;
+    std::vector<vec3> inward;
+    std::vector<std::vector<int>> neighbours;
+};
+
+VertexPlaces vertexPlaces(const Mesh& mesh) {
+    const size_t nv = mesh.vertices.size();
+    VertexPlaces p{std::vector<int>(nv, -1), std::vector<vec3>(nv, vec3(0)),
+                   std::vector<std::vector<int>>(nv)};
+    for (size_t e = 0; e < mesh.elements.size(); ++e) {
+        const Element& el = mesh.elements[e];
+        point3 centre(0);
+        for (int k = 0; k < el.cornerCount; ++k)
+            centre += mesh.vertices[size_t(el.corners[size_t(k)])];
+        centre /= double(el.cornerCount);
+        for (int k = 0; k < el.cornerCount; ++k) {
+            const int v = el.corners[size_t(k)];
+            if (p.owner[size_t(v)] < 0) p.owner[size_t(v)] = int(e);
+            p.inward[size_t(v)] += centre - mesh.vertices[size_t(v)];
+            p.neighbours[size_t(v)].push_back(el.corners[size_t((k + 1) % el.cornerCount)]);
+            p.neighbours[size_t(v)].push_back(
+                el.corners[size_t((k + el.cornerCount - 1) % el.cornerCount)]);
         }
-        return found;
-    };
-    // The elements as the caster's polygons: a hit names the element
-    std::vector<Polygon> polys(ne);
-    for (size_t e = 0; e < ne; ++e) polys[e] = mesh.elementPolygon(int(e));
+    }
+    return p;
+}
+
+// What one pass of the gather reads: the scene's emitters, the element mesh and its two casters,
+// the vertices' places, and the ray counts.
+struct Gatherer {
+    const Mesh& mesh;
+    const std::vector<LightPiece>& lights;
+    const RayCaster& caster;  // every element: a hit names the element
+    const RayCaster& shadows; // the elements that do not emit
+    const VertexPlaces& places;
+    double lift;
+    int side, earlySide, passes; // indirect rays: side² (the last pass), earlySide² (the others)
+    std::uint64_t seed;
+
+    // Vertex v nudged into its elements (a vertex on an outline or a corner), in their plane: at
+    // an inner vertex the elements' pulls cancel, and what is left of their sum is rounding,
+    // pointing anywhere (off the plane, behind it, where every ray meets the surface's own back
+    // and the vertex would be taken as buried); then lifted off the plane.
+    point3 gatherPoint(size_t v, const Element& el) const {
+        const vec3 n = el.normal;
+        const double scale = std::sqrt(el.area);
+        const vec3 pull = places.inward[v] - glm::dot(places.inward[v], n) * n;
+        const double len = glm::length(pull);
+        return mesh.vertices[v] + (len > 1e-6 * scale ? 1e-3 * scale / len * pull : vec3(0)) +
+               lift * n;
+    }
+
+    // The emitters' light at x (normal n), k x k stratified shadow rays per piece, weighted by
+    // the balance heuristic against the cosine rays, which also meet emitters.
+    Rgb direct(const point3& x, const vec3& n, std::uint64_t& s, double& rays) const {
+        Rgb direct(0);
+        for (const LightPiece& l : lights) {
+            const int k = l.samples;
+            Rgb sum(0);
+            for (int j = 0; j < k; ++j)
+                for (int i = 0; i < k; ++i) {
+                    const double su = (i + uniform01(s)) / k, tv = (j + uniform01(s)) / k;
+                    const point3 y = l.at(su, tv);
+                    vec3 d = y - x;
+                    const double r2 = glm::dot(d, d), r = std::sqrt(r2);
+                    if (!(r > 0)) continue;
+                    d /= r;
+                    const double cx = glm::dot(n, d), cy = -glm::dot(l.normal, d);
+                    if (cx <= 0 || cy <= 0) continue;
+                    ++rays;
+                    if (shadows.occluded(x, d, 0, r)) continue;
+                    const double fl = k * k * r2 / (cy * l.area), fc = side * side * cx / pi;
+                    sum += l.emission * (cx * cy / (pi * r2) * l.jacobian(su, tv) * fl / (fl + fc));
+                }
+            direct += sum / double(k * k);
+        }
+        return direct;
+    }
+
+    // One bounce from the solved elements Bin, by rows x rows stratified cosine rays: a front
+    // face gives its B - E, an emitter met also its light weighted against the light samples (the
+    // balance heuristic's weights keep the last pass's count in every pass, so that they add to 1
+    // with the direct light's, computed once: any fixed weights leave the estimate unbiased
+    // whatever the rays). `back` counts the rays that met a back face.
+    Rgb indirect(const point3& x, const vec3& n, int rows, const std::vector<Radiosity>& Bin,
+                 std::uint64_t& s, double& rays, int& back) const {
+        const ShadingBasis basis = shadingBasis(n);
+        const vec3 &t1 = basis.t1, &t2 = basis.t2;
+        Rgb indirect(0);
+        for (int j = 0; j < rows; ++j)
+            for (int i = 0; i < rows; ++i) {
+                const vec3 d = cosineDirection(n, t1, t2, (i + uniform01(s)) / rows,
+                                               (j + uniform01(s)) / rows);
+                ++rays;
+                const auto hit = caster.intersect(x, d, 0, 1e30);
+                if (!hit) continue;
+                const Element& h = mesh.elements[size_t(hit->polygon)];
+                if (glm::dot(h.normal, d) >= 0) {
+                    ++back;
+                    continue;
+                }
+                indirect += Bin[size_t(hit->polygon)] - mesh.emission(h);
+                const Rgb em = mesh.emission(h);
+                if (em.r > 0 || em.g > 0 || em.b > 0) {
+                    const point3 y = x + hit->t * d;
+                    const LightPiece* l = pieceOf(lights, h.surface, h.polygon, y);
+                    if (!l) continue;
+                    const double r2 = hit->t * hit->t, cy = -glm::dot(l->normal, d);
+                    const double cx = glm::dot(n, d);
+                    if (cy <= 0 || cx <= 0) continue;
+                    const double fl = l->samples * l->samples * r2 / (cy * l->area),
+                                 fc = side * side * cx / pi;
+                    indirect += em * (fc / (fl + fc));
+                }
+            }
+        return indirect / double(rows * rows);
+    }
+
+    // One pass over every vertex: out[v], and buried[v] when most of its rays met back faces.
+    // The direct light is the same in every pass: computed in the first, kept in directAt.
+    void pass(int pass, const std::vector<Radiosity>& Bin, std::vector<Radiosity>& out,
+              std::vector<char>& buried, std::vector<Rgb>& directAt,
+              std::vector<double>& rayCount) const {
+        parallelFor(mesh.vertices.size(), [&](size_t v) {
+            if (places.owner[v] < 0) return;
+            const Element& el = mesh.elements[size_t(places.owner[v])];
+            const point3 x = gatherPoint(v, el);
+            std::uint64_t s = streamSeed(seed + std::uint64_t(pass) * 7919, v);
+            double rays = 0;
+            if (pass == 0) directAt[v] += direct(x, el.normal, s, rays);
+            const int rows = pass + 1 < passes ? earlySide : side;
+            int back = 0;
+            const Rgb bounce = indirect(x, el.normal, rows, Bin, s, rays, back);
+            out[v] = mesh.emission(el) + mesh.rho(el) * (directAt[v] + bounce);
+            buried[v] = back * 2 > rows * rows;
+            rayCount[v] += rays;
+        });
+    }
+};
+
+} // namespace
+
+size_t repairBuriedVertices(const std::vector<std::vector<int>>& neighbours,
+                            std::vector<char>& buried, std::vector<Radiosity>& out) {
+    size_t count = 0;
+    for (char b : buried) count += b != 0;
+    for (int sweep = 0; sweep < 64; ++sweep) {
+        bool changed = false, left = false;
+        std::vector<char> next = buried;
+        for (size_t v = 0; v < buried.size(); ++v) {
+            if (!buried[v]) continue;
+            Radiosity sum(0);
+            int n = 0;
+            for (int u : neighbours[v])
+                if (!buried[size_t(u)]) sum += out[size_t(u)], ++n;
+            if (n > 0) {
+                out[v] = sum / double(n);
+                next[v] = 0;
+                changed = true;
+            } else {
+                left = true;
+            }
+        }
+        buried = next;
+        if (!changed || !left) break;
+    }
+    return count;
+}
+
+std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
+                                        const std::vector<Radiosity>& B,
+                                        const FinalGatherOptions& options,
+                                        FinalGatherStats* stats) {
+    const Stopwatch clock;
+    const size_t nv = mesh.vertices.size(), ne = mesh.elements.size();
+    const std::vector<LightPiece> lights = lightPieces(scene, options.lightSamples);
+    const std::vector<Polygon> polys = elementPolygons(mesh);
     const RayCaster caster(polys);
     // Shadow rays end on an emitter: cast against the other elements only, so that a ray
     // grazing the emitter's own plane is not stopped by it in the kernel's single precision
@@ -93,145 +269,23 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
         if (!(em.r > 0 || em.g > 0 || em.b > 0)) blockers.push_back(polys[e]);
     }
     const RayCaster shadows(blockers);
-    // Each vertex: its normal and surface, and a point nudged into its elements
-    std::vector<int> owner(nv, -1);
-    std::vector<vec3> inward(nv, vec3(0));
-    std::vector<std::vector<int>> neighbours(nv);
-    for (size_t e = 0; e < ne; ++e) {
-        const Element& el = mesh.elements[e];
-        point3 centre(0);
-        for (int k = 0; k < el.cornerCount; ++k)
-            centre += mesh.vertices[size_t(el.corners[size_t(k)])];
-        centre /= double(el.cornerCount);
-        for (int k = 0; k < el.cornerCount; ++k) {
-            const int v = el.corners[size_t(k)];
-            if (owner[size_t(v)] < 0) owner[size_t(v)] = int(e);
-            inward[size_t(v)] += centre - mesh.vertices[size_t(v)];
-            neighbours[size_t(v)].push_back(el.corners[size_t((k + 1) % el.cornerCount)]);
-            neighbours[size_t(v)].push_back(
-                el.corners[size_t((k + el.cornerCount - 1) % el.cornerCount)]);
-        }
-    }
-    const double lift = 1e-5 * scene.bounds().diagonal();
+    const VertexPlaces places = vertexPlaces(mesh);
     const int side = std::max(1, int(std::lround(std::sqrt(double(options.indirectRays)))));
     const int earlySide =
         options.earlyIndirectRays > 0
             ? std::clamp(int(std::lround(std::sqrt(double(options.earlyIndirectRays)))), 1, side)
             : side;
-    const int passes = std::max(1, options.passes);
+    const Gatherer gather{mesh,        lights,    caster,
+                          shadows,     places,    1e-5 * scene.bounds().diagonal(),
+                          side,        earlySide, std::max(1, options.passes),
+                          options.seed};
     std::vector<Radiosity> out(nv, Radiosity(0));
     std::vector<char> buried(nv, 0);
     std::vector<double> rayCount(nv, 0);
-    size_t buriedCount = 0;
     std::vector<Rgb> directAt(nv, Rgb(0));
-    const std::vector<LightPiece> noLights;
-    auto gatherPass = [&](int pass, const std::vector<Radiosity>& Bin) {
-        parallelFor(nv, [&](size_t v) {
-            if (owner[v] < 0) return;
-            const Element& el = mesh.elements[size_t(owner[v])];
-            const vec3 n = el.normal;
-            // Nudged into its elements (a vertex on an outline or a corner), in their plane: at an
-            // inner vertex the elements' pulls cancel, and what is left of their sum is rounding,
-            // pointing anywhere (off the plane, behind it, where every ray meets the surface's
-            // own back and the vertex would be taken as buried)
-            const double scale = std::sqrt(el.area);
-            const vec3 pull = inward[v] - glm::dot(inward[v], n) * n;
-            const double len = glm::length(pull);
-            const point3 x = mesh.vertices[v] +
-                             (len > 1e-6 * scale ? 1e-3 * scale / len * pull : vec3(0)) + lift * n;
-            std::uint64_t s = streamSeed(options.seed + std::uint64_t(pass) * 7919, v);
-            double rays = 0;
-            // Direct light (the same in every pass: computed in the first)
-            Rgb& direct = directAt[v];
-            for (const LightPiece& l : pass > 0 ? noLights : lights) {
-                const int k = l.samples;
-                Rgb sum(0);
-                for (int j = 0; j < k; ++j)
-                    for (int i = 0; i < k; ++i) {
-                        const double su = (i + uniform01(s)) / k, tv = (j + uniform01(s)) / k;
-                        const point3 y = l.at(su, tv);
-                        vec3 d = y - x;
-                        const double r2 = glm::dot(d, d), r = std::sqrt(r2);
-                        if (!(r > 0)) continue;
-                        d /= r;
-                        const double cx = glm::dot(n, d), cy = -glm::dot(l.normal, d);
-                        if (cx <= 0 || cy <= 0) continue;
-                        ++rays;
-                        if (shadows.occluded(x, d, 0, r)) continue;
-                        // Balance heuristic against the cosine rays, which also meet emitters
-                        const double fl = k * k * r2 / (cy * l.area), fc = side * side * cx / pi;
-                        sum += l.emission *
-                               (cx * cy / (pi * r2) * l.jacobian(su, tv) * fl / (fl + fc));
-                    }
-                direct += sum / double(k * k);
-            }
-            // One bounce from the solved elements
-            // (the balance heuristic's weights keep the last pass's count in every pass, so that
-            // they add to 1 with the direct light's, computed once: any fixed weights leave the
-            // estimate unbiased whatever the rays)
-            const int rows = pass + 1 < passes ? earlySide : side;
-            const ShadingBasis basis = shadingBasis(n);
-            const vec3 &t1 = basis.t1, &t2 = basis.t2;
-            Rgb indirect(0);
-            int back = 0;
-            for (int j = 0; j < rows; ++j)
-                for (int i = 0; i < rows; ++i) {
-                    const vec3 d = cosineDirection(n, t1, t2, (i + uniform01(s)) / rows,
-                                                   (j + uniform01(s)) / rows);
-                    ++rays;
-                    const auto hit = caster.intersect(x, d, 0, 1e30);
-                    if (!hit) continue;
-                    const Element& h = mesh.elements[size_t(hit->polygon)];
-                    if (glm::dot(h.normal, d) >= 0) {
-                        ++back;
-                        continue;
-                    }
-                    indirect += Bin[size_t(hit->polygon)] - mesh.emission(h);
-                    const Rgb em = mesh.emission(h);
-                    if (em.r > 0 || em.g > 0 || em.b > 0) {
-                        // The emitter met: its light, weighted against the light samples
-                        const point3 y = x + hit->t * d;
-                        const LightPiece* l = pieceOf(h.surface, h.polygon, y);
-                        if (!l) continue;
-                        const double r2 = hit->t * hit->t, cy = -glm::dot(l->normal, d);
-                        const double cx = glm::dot(n, d);
-                        if (cy <= 0 || cx <= 0) continue;
-                        const double fl = l->samples * l->samples * r2 / (cy * l->area),
-                                     fc = side * side * cx / pi;
-                        indirect += em * (fc / (fl + fc));
-                    }
-                }
-            indirect /= double(rows * rows);
-            out[v] = mesh.emission(el) + mesh.rho(el) * (direct + indirect);
-            buried[v] = back * 2 > rows * rows;
-            rayCount[v] += rays;
-        });
-        // Buried vertices: the mean of their unburied neighbours (a few sweeps reach inward)
-        buriedCount = 0;
-        for (size_t v = 0; v < nv; ++v) buriedCount += buried[v] != 0;
-        for (int sweep = 0; sweep < 64; ++sweep) {
-            bool changed = false, left = false;
-            std::vector<char> next = buried;
-            for (size_t v = 0; v < nv; ++v) {
-                if (!buried[v]) continue;
-                Radiosity sum(0);
-                int count = 0;
-                for (int u : neighbours[v])
-                    if (!buried[size_t(u)]) sum += out[size_t(u)], ++count;
-                if (count > 0) {
-                    out[v] = sum / double(count);
-                    next[v] = 0;
-                    changed = true;
-                } else {
-                    left = true;
-                }
-            }
-            buried = next;
-            if (!changed || !left) break;
-        }
-    };
+    size_t buriedCount = 0;
     std::vector<Radiosity> solved = B; // the element radiosities the indirect bounce reads
-    for (int pass = 0; pass < passes; ++pass) {
+    for (int pass = 0; pass < gather.passes; ++pass) {
         if (pass > 0)
             for (size_t e = 0; e < ne; ++e) {
                 const Element& el = mesh.elements[e];
@@ -239,7 +293,8 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
                 for (int k = 0; k < el.cornerCount; ++k) sum += out[size_t(el.corners[size_t(k)])];
                 solved[e] = sum / double(el.cornerCount);
             }
-        gatherPass(pass, solved);
+        gather.pass(pass, solved, out, buried, directAt, rayCount);
+        buriedCount = repairBuriedVertices(places.neighbours, buried, out);
     }
     if (stats) {
         stats->seconds = clock.seconds();

@@ -51,4 +51,11 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
                                         const FinalGatherOptions& options,
                                         FinalGatherStats* stats = nullptr);
 
+// The buried vertices' repair: each vertex marked in `buried` whose neighbours (along its
+// elements' edges) include unburied ones takes their mean in `out` and is unmarked; sweeps repeat
+// (at most 64) while some change and some are left, so the mean reaches inward. Returns how many
+// were marked at the start.
+size_t repairBuriedVertices(const std::vector<std::vector<int>>& neighbours,
+                            std::vector<char>& buried, std::vector<Radiosity>& out);
+
 } // namespace rad

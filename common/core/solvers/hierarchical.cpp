@@ -5,6 +5,7 @@
 #include "core/base/stopwatch.h"
 #include "core/formfactors/lambert.h"
 #include "core/geometry/ray_caster.h"
+#include "core/geometry/weld_key.h"
 #include "core/mesh/adaptive.h"
 #include "core/mesh/contact_cuts.h"
 
@@ -18,10 +19,6 @@
 namespace rad {
 
 namespace {
-
-double maxBand(const Rgb& c) {
-    return std::max({c.r, c.g, c.b});
-}
 
 Polygon makePolygon(std::vector<point3> vertices) {
     Polygon p;
@@ -523,13 +520,11 @@ Mesh HierarchicalSolver::leafMesh() const {
         mesh.surfaceRho.push_back(scene_.materialOf(s).rho);
         mesh.surfaceEmission.push_back(scene_.materialOf(s).emission);
     }
-    const double quantum = std::max(1e-12, scene_.bounds().diagonal() * 1e-9);
-    std::map<std::tuple<int, long long, long long, long long>, int> vertexOf;
+    const double quantum = weldQuantum(scene_.bounds().diagonal());
+    std::map<std::pair<int, WeldKey>, int> vertexOf;
     auto vertex = [&](int plane, const point3& p) {
         auto [it, inserted] =
-            vertexOf.try_emplace({plane, std::llround(p.x / quantum), std::llround(p.y / quantum),
-                                  std::llround(p.z / quantum)},
-                                 int(mesh.vertices.size()));
+            vertexOf.try_emplace({plane, weldKey(p, quantum)}, int(mesh.vertices.size()));
         if (inserted) mesh.vertices.push_back(p);
         return it->second;
     };

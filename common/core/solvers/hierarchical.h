@@ -122,9 +122,13 @@ struct HierarchicalStats {
     size_t links = 0, leaves = 0, nodes = 0, clusterLinks = 0;
     size_t initialLinks = 0; // links after the first refinement
     int iterations = 0, refinements = 0;
+    // Not the system's residual: the change between the last two sweeps, the leaves' open area
+    // times their largest band of |B_new - B_old| over the same sum of |B_new| (1 before the
+    // first sweep). converged() compares it with the tolerance; the CLI's JSON and demo 12 print
+    // it under this name.
     double residual = 1;
     double refineSeconds = 0, solveSeconds = 0; // links (form factors, rays) and sweeps
-    std::vector<double> history;                // residual after each sweep
+    std::vector<double> history;                // `residual` after each sweep
 };
 
 class HierarchicalSolver {
@@ -142,8 +146,6 @@ class HierarchicalSolver {
     // Re-refines every link against the current radiosities; returns how many links it split.
     // The first call (made by the constructor) builds the links from the roots.
     size_t refine();
-    // Sets a new epsilon (the next refine() splits against it; links are never merged back).
-    void setEpsilon(double epsilon) { options_.epsilon = epsilon; }
 
     const std::vector<HierarchicalNode>& nodes() const { return nodes_; }
     const std::vector<HierarchicalLink>& links() const { return links_; }

@@ -2,6 +2,7 @@
 // form factor, its spread and its visibility), how much it may get wrong, which end the oracle
 // splits, and the open fraction of a node (the part of it not buried in a solid).
 #include "core/base/parallel_for.h"
+#include "core/base/random.h"
 #include "core/formfactors/lambert.h"
 #include "core/geometry/ray_caster.h"
 #include "core/solvers/hierarchical.h"
@@ -14,21 +15,8 @@ namespace rad {
 
 namespace {
 
-double maxBand(const Rgb& c) {
-    return std::max({c.r, c.g, c.b});
-}
-
-// A small, fast generator for the rays' jitter (splitmix64): each link seeds its own, so the
-// result does not depend on the threads' order.
-std::uint64_t nextRandom(std::uint64_t& state) {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-}
-double uniform01(std::uint64_t& state) {
-    return double(nextRandom(state) >> 11) * (1.0 / 9007199254740992.0);
-}
+// The rays' jitter is base/random.h's SplitMix64: each link seeds its own stream, so the result
+// does not depend on the threads' order.
 
 // A point uniform on a convex polygon (a triangle of its fan by area, then a point in it).
 point3 pointOnPolygon(const Polygon& p, std::uint64_t& state) {

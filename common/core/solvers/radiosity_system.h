@@ -77,7 +77,9 @@ class RadiositySystem {
 // in a closed scene), F_ii = 0 for a plane element, and reciprocity A_i F_ij = A_j F_ji.
 struct FormFactorChecks {
     double meanRowSum = 0;        // mean over i of sum_j F_ij
-    double largestSelf = 0;       // the largest F_ii
+    double largestSelf = 0;       // the largest F_ii: 0 by construction, as the assembly writes
+                                  // F_ii = 0 (a plane element does not see itself); the course's
+                                  // statement shown by demo 7, not a measurement of the rows
     double medianReciprocity = 0; // median over pairs i < j seen either way of
                                   // |A_i F_ij - A_j F_ji| / max(A_i F_ij, A_j F_ji)
 };
