@@ -2,6 +2,7 @@
 
 #include "core/base/error.h"
 #include "core/base/parallel_for.h"
+#include "core/base/random.h"
 #include "core/display/camera.h"
 #include "core/formfactors/formfactor_analytic.h"
 #include "core/geometry/ray_caster.h"
@@ -10,7 +11,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <random>
 
 namespace rad {
 
@@ -32,12 +32,7 @@ namespace {
 // A seed from the options' seed and the shooter's vertices, so that a row does not depend on
 // the order in which rows are asked for.
 uint64_t rowSeed(uint64_t seed, const Polygon& shooter) {
-    auto mix = [](uint64_t z) { // splitmix64
-        z += 0x9e3779b97f4a7c15ull;
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    };
+    auto mix = [](uint64_t z) { return splitMix64(z); }; // one step from state z
     uint64_t h = mix(seed);
     for (const point3& p : shooter.vertices)
         for (int c = 0; c < 3; ++c) {
@@ -48,8 +43,9 @@ uint64_t rowSeed(uint64_t seed, const Polygon& shooter) {
     return h;
 }
 
-// Rays are cast in chunks of this many, each with its own generator (seeded from the row's
-// seed and the chunk's index), so that the counts are the same on any number of threads.
+// Rays are cast in chunks of this many, each drawing from its own stream of base/random.h
+// (streamSeed of the row's seed and the chunk's index), so that the counts are the same on any
+// number of threads and with any standard library.
 constexpr long long raysPerChunk = 1 << 14;
 
 // Casts the rays of one shooter through the Embree caster built over `scene`;
@@ -77,18 +73,17 @@ void castRays(const Polygon& shooter, const std::vector<Polygon>& scene, const R
     parallelFor(
         chunks,
         [&](size_t c) {
-            std::mt19937_64 rng(seed ^ (0x9e3779b97f4a7c15ull * (c + 1)));
-            std::uniform_real_distribution<double> uniform(0.0, 1.0);
+            std::uint64_t state = streamSeed(seed, c); // the same numbers on any library
+            auto uniform = [&state] { return uniform01(state); };
             std::vector<long long> local(scene.size(), 0);
             const long long begin = (long long)c * raysPerChunk;
             const long long end = std::min(options.rays, begin + raysPerChunk);
             for (long long r = begin; r < end; ++r) {
                 // A uniform point of the patch and a cosine-distributed direction (Malley)
-                const double u1 = uniform(rng), u2 = uniform(rng), u3 = uniform(rng);
+                const double u1 = uniform(), u2 = uniform(), u3 = uniform();
                 const point3 o = fromPoint ? *fromPoint : uniformPointOn(shooter, u1, u2, u3);
-                const double a = uniform(rng), phi = 2 * pi * uniform(rng), s = std::sqrt(a);
-                const vec3 d = s * std::cos(phi) * frame.u + s * std::sin(phi) * frame.v +
-                               std::sqrt(1 - a) * frame.n;
+                const double a = uniform(), b = uniform();
+                const vec3 d = cosineDirection(frame.n, frame.u, frame.v, a, b);
                 auto skipped = [&](int j) {
                     const Polygon& p = scene[size_t(j)];
                     return ignore[size_t(j)] ||
