@@ -206,3 +206,33 @@ TEST(DisplayMesh, DrawsThroughEveryTVertex) {
     std::vector<Radiosity> uniform(c.mesh.vertices.size(), Rgb(2.0));
     for (auto& v : d.vertexValues(uniform, c.mesh)) EXPECT_NEAR(v.r, 2.0, 1e-12);
 }
+
+namespace {
+
+// The first of the two unit squares cut into 2 x 2 elements, its left column at `left`, its
+// right column at `right` (each band), the other square uniform; subdivided once at `threshold`.
+// Returns the elements split.
+int splitsBetweenColumns(double left, double right, double threshold) {
+    Mesh mesh = meshScene(twoSquares(), {0, 0.5});
+    std::vector<Radiosity> B(mesh.elements.size(), Radiosity(1));
+    for (size_t i = 0; i < B.size(); ++i)
+        if (mesh.elements[i].surface == 0)
+            B[i] = Radiosity(mesh.elements[i].centre.x < 0.5 ? left : right);
+    return subdivide(mesh, B, {threshold, 0.0, 100000}).split;
+}
+
+} // namespace
+
+// The criterion is relative to the brighter of the two: 1 and 1.5 differ by a third of 1.5, under
+// 0.4, so nothing is split (measured against the darker they would differ by a half).
+TEST(Adaptive, ThresholdIsAFractionOfTheBrighterNeighbour) {
+    EXPECT_EQ(splitsBetweenColumns(1.0, 1.5, 0.4), 0);
+    EXPECT_EQ(splitsBetweenColumns(1.0, 1.5, 0.3), 4); // both columns of the first square
+}
+
+// A lit element beside a black one differs by the whole of the brighter: both are split at any
+// threshold below 1 (the darker's radiosity, 0, gives no scale).
+TEST(Adaptive, ALitElementBesideABlackOneIsSplit) {
+    EXPECT_EQ(splitsBetweenColumns(0.0, 1.0, 0.9), 4);
+    EXPECT_EQ(splitsBetweenColumns(0.0, 0.0, 0.9), 0);
+}

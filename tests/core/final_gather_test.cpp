@@ -63,3 +63,93 @@ TEST(FinalGather, FewerEarlyRaysKeepTheFurnaceExact) {
         EXPECT_NEAR(mean, 2.0, 0.02) << "earlyIndirectRays " << early;
     }
 }
+
+namespace {
+
+// The Cornell box meshed without contact cuts (meshScene alone): the floor's elements run on
+// under the two blocks, which have no bottom faces, so the floor's vertices there sit inside a
+// closed solid. Gathered from the emission alone, with few rays.
+struct BuriedFloor {
+    Scene scene = cornellBox();
+    Mesh mesh = meshScene(scene, {140, 35});
+    FinalGatherStats stats;
+    std::vector<Radiosity> out;
+    std::vector<int> floorVertices;
+    BuriedFloor() {
+        // Every element reflects 1 W/m² besides what it emits: any ray that meets a front face
+        // brings light, so a vertex is black only where its rays meet back faces (and its light
+        // samples are shadowed)
+        std::vector<Radiosity> B(mesh.elements.size());
+        for (size_t e = 0; e < B.size(); ++e) B[e] = mesh.emission(mesh.elements[e]) + Rgb(1);
+        FinalGatherOptions options;
+        options.lightSamples = 4, options.indirectRays = 16, options.passes = 1;
+        out = gatherAtVertices(scene, mesh, B, options, &stats);
+        int floor = -1;
+        for (size_t s = 0; s < scene.surfaces.size(); ++s)
+            if (scene.surfaces[s].name == "floor") floor = int(s);
+        std::vector<char> seen(mesh.vertices.size(), 0);
+        for (const Element& e : mesh.elements)
+            if (e.surface == floor)
+                for (int k = 0; k < e.cornerCount; ++k)
+                    if (!seen[size_t(e.corners[size_t(k)])]++)
+                        floorVertices.push_back(e.corners[size_t(k)]);
+    }
+    // Under the short block's footprint (its floor corners (130, 65), (82, 225), (240, 272),
+    // (290, 114)), well inside it.
+    static bool underShortBlock(const point3& p) {
+        const glm::dvec2 c[4] = {{130, 65}, {82, 225}, {240, 272}, {290, 114}};
+        for (int k = 0; k < 4; ++k) {
+            const glm::dvec2 a = c[k], b = c[(k + 1) % 4], q(p.x, p.z);
+            const glm::dvec2 edge = b - a, to = q - a;
+            // inside: on the same side of every edge as the centre, 20 mm in at least
+            if (edge.x * to.y - edge.y * to.x > -20 * glm::length(edge)) return false;
+        }
+        return true;
+    }
+};
+
+} // namespace
+
+// The floor's vertices under the blocks meet back faces with most of their rays: the gather
+// marks them buried (counted in its statistics): the floor's vertices under the two footprints
+// of about 160 x 160 mm² each, on a 35 mm grid, a few tens, and far fewer than the floor's.
+TEST(FinalGatherBuried, FloorVerticesUnderTheBlocksAreMarked) {
+    const BuriedFloor f;
+    EXPECT_GE(f.stats.buried, 16u);
+    EXPECT_LT(f.stats.buried, f.floorVertices.size() / 2);
+}
+
+// A buried vertex's own gather is black (no light reaches it, every bounce meets a back face):
+// repaired, it takes its open neighbours' light, so no floor vertex is dark and the ones under the
+// short block are not far below the floor's mean.
+TEST(FinalGatherBuried, FloorUnderTheBlocksTakesTheLightAroundIt) {
+    const BuriedFloor f;
+    double sum = 0;
+    for (int v : f.floorVertices) sum += maxBand(f.out[size_t(v)]);
+    const double mean = sum / double(f.floorVertices.size());
+    int under = 0;
+    for (int v : f.floorVertices) {
+        const double b = maxBand(f.out[size_t(v)]);
+        EXPECT_GT(b, 0.05 * mean) << "floor vertex " << v << " is dark";
+        if (BuriedFloor::underShortBlock(f.mesh.vertices[size_t(v)])) {
+            ++under;
+            EXPECT_GT(b, 0.2 * mean) << "vertex " << v << " under the short block";
+        }
+    }
+    EXPECT_GE(under, 4);
+}
+
+// The repair itself on a chain 0 - 1 - 2 - 3 (1, 2, 3 buried) and an isolated pair 4 - 5 (both
+// buried): the chain fills inward in three sweeps with vertex 0's value; the pair, with no open
+// neighbour, keeps its own values and stays marked.
+TEST(FinalGatherBuried, RepairFillsInwardAndLeavesClosedGroups) {
+    const std::vector<std::vector<int>> neighbours = {{1}, {0, 2}, {1, 3}, {2}, {5}, {4}};
+    std::vector<char> buried = {0, 1, 1, 1, 1, 1};
+    std::vector<Radiosity> out = {Radiosity(4), Radiosity(0), Radiosity(0),
+                                  Radiosity(0), Radiosity(7), Radiosity(9)};
+    EXPECT_EQ(repairBuriedVertices(neighbours, buried, out), 5u);
+    for (int v = 0; v < 4; ++v) EXPECT_EQ(out[size_t(v)], Radiosity(4)) << v;
+    EXPECT_EQ(out[4], Radiosity(7));
+    EXPECT_EQ(out[5], Radiosity(9));
+    EXPECT_EQ(buried, (std::vector<char>{0, 0, 0, 0, 1, 1}));
+}

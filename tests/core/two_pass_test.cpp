@@ -12,6 +12,7 @@
 #include "core/geometry/ray_caster.h"
 #include "core/mesh/mesh.h"
 #include "core/render/path_tracer.h"
+#include "core/render/specular_bounce.h"
 #include "core/render/two_pass.h"
 #include "core/scene/builtin_scenes.h"
 
@@ -87,6 +88,29 @@ TEST(Fresnel, NormalIncidenceCriticalAngleAndSnell) {
     EXPECT_LT(t.y, 0);
     EXPECT_NEAR(t.z, 0, 1e-15);
     EXPECT_NEAR(glm::length(t), 1, 1e-12);
+}
+
+// The split at a glass surface takes Fresnel's reflectance for the angle it is met at, checked
+// against the textbook's angle form: rs = -sin(i - t) / sin(i + t), rp = tan(i - t) / tan(i + t),
+// R = (rs² + rp²) / 2, with Snell's sin i = n sin t; into glass of index 1.5 at 45 degrees
+// (R = 0.0502) and out of it at 30 degrees inside (below the critical angle of 41.8 degrees).
+TEST(Fresnel, GlassSplitReflectsFresnelsShareAtAnAngle) {
+    auto angleForm = [](double i, double t) {
+        const double rs = -std::sin(i - t) / std::sin(i + t),
+                     rp = std::tan(i - t) / std::tan(i + t);
+        return 0.5 * (rs * rs + rp * rp);
+    };
+    const vec3 n(0, 1, 0);
+    const double in = pi / 4, inT = std::asin(std::sin(in) / 1.5);
+    const GlassSplit into = glassSplit(glm::normalize(vec3(1, -1, 0)), n, n, 1.5);
+    EXPECT_TRUE(into.entering);
+    EXPECT_NEAR(into.reflectance, angleForm(in, inT), 1e-12);
+    EXPECT_NEAR(into.reflectance, 0.0502, 1e-4);
+    const double out = pi / 6, outT = std::asin(1.5 * std::sin(out));
+    const GlassSplit leaving = glassSplit(vec3(std::sin(out), std::cos(out), 0), n, n, 1.5);
+    EXPECT_FALSE(leaving.entering);
+    EXPECT_NEAR(leaving.reflectance, angleForm(outT, out), 1e-12);
+    EXPECT_GT(leaving.reflectance, 0.01);
 }
 
 TEST(TwoPass, SpecularFurnaceEveryPixelSeesTheUniformRadiance) {
