@@ -82,8 +82,8 @@ void castRays(const Polygon& shooter, const std::vector<Polygon>& scene, const R
                 // A uniform point of the patch and a cosine-distributed direction (Malley)
                 const double u1 = uniform(), u2 = uniform(), u3 = uniform();
                 const point3 o = fromPoint ? *fromPoint : uniformPointOn(shooter, u1, u2, u3);
-                const double a = uniform(), b = uniform();
-                const vec3 d = cosineDirection(frame.n, frame.u, frame.v, a, b);
+                const double u4 = uniform(), u5 = uniform();
+                const vec3 d = cosineDirection(frame.n, frame.u, frame.v, u4, u5);
                 auto skipped = [&](int j) {
                     const Polygon& p = scene[size_t(j)];
                     return ignore[size_t(j)] ||
