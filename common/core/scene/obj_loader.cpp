@@ -243,6 +243,101 @@ bool parseIndex(const std::string& text, long& out) {
     return !text.empty() && *end == '\0' && errno != ERANGE;
 }
 
+// A vertex statement "v x y z [w]": three finite coordinates within the limit.
+template <class Where> point3 readVertex(const Words& w, Where&& where) {
+    if (w.size() < 4) throw where("a vertex needs three coordinates (v x y z)");
+    double xyz[3];
+    for (size_t c = 1; c < w.size() && c <= 4; ++c) {
+        double x;
+        if (!parseNumber(w[c], x)) throw where("'" + w[c] + "' is not a number");
+        if (!std::isfinite(x)) throw where("vertex coordinate '" + w[c] + "' is not finite");
+        if (c <= 3 && std::abs(x) > largestCoordinate)
+            throw where("vertex coordinate " + w[c] + " is too large (limit 1e9)");
+        if (c <= 3) xyz[c - 1] = x;
+    }
+    return {xyz[0], xyz[1], xyz[2]};
+}
+
+// A normal statement "vn x y z": finite, with a direction; returned unit.
+template <class Where> vec3 readNormal(const Words& w, Where&& where) {
+    if (w.size() != 4) throw where("a normal needs three coordinates (vn x y z)");
+    vec3 n;
+    for (int c = 0; c < 3; ++c) {
+        double x;
+        if (!parseNumber(w[size_t(c) + 1], x))
+            throw where("'" + w[size_t(c) + 1] + "' is not a number");
+        if (!std::isfinite(x))
+            throw where("normal coordinate '" + w[size_t(c) + 1] + "' is not finite");
+        n[c] = x;
+    }
+    // Scaled by its largest component first: any finite non-zero vector has a direction.
+    const double largest = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
+    if (largest > 0) n /= largest;
+    const double length = glm::length(n);
+    if (!(length > 0))
+        throw where("the normal (" + w[1] + ", " + w[2] + ", " + w[3] +
+                    ") has no direction (zero length)");
+    return n / length;
+}
+
+// A face statement "f v[/vt][/vn] ...": its vertices (and normals, all or none) as 0-based
+// indices into what `out` holds so far (negative indices count back from the last).
+template <class Where>
+ObjFace readFace(const Words& w, int line, const ObjText& out, const std::string& material,
+                 Where&& where) {
+    if (w.size() < 4)
+        throw where("a face needs at least 3 vertices, this one has " +
+                    std::to_string(w.size() - 1));
+    if (w.size() - 1 > largestFace)
+        throw where("a face of " + std::to_string(w.size() - 1) +
+                    " vertices is more than the limit of " + std::to_string(largestFace));
+    ObjFace face{line, int(out.shapes.size()) - 1, material, {}, {}};
+    long count = long(out.vertices.size());
+    const long normalCount = long(out.normals.size());
+    size_t withNormal = 0;
+    for (size_t k = 1; k < w.size(); ++k) {
+        std::string parts[3];
+        size_t n = 0;
+        for (size_t start = 0;; ++n) {
+            size_t slash = w[k].find('/', start);
+            if (n < 3) parts[n] = w[k].substr(start, slash - start);
+            if (slash == std::string::npos) break;
+            start = slash + 1;
+        }
+        long index = 0, other = 0;
+        if (n > 2 || !parseIndex(parts[0], index) ||
+            (!parts[1].empty() && !parseIndex(parts[1], other)) ||
+            (!parts[2].empty() && !parseIndex(parts[2], other)))
+            throw where("face vertex '" + w[k] +
+                        "' is not an index (the forms are v, v/vt, v//vn, v/vt/vn)");
+        if (index == 0) throw where("face vertex index 0: OBJ indices start at 1");
+        for (int p = 1; p <= 2; ++p)
+            if (!parts[p].empty() && std::strtol(parts[p].c_str(), nullptr, 10) == 0)
+                throw where("face vertex '" + w[k] + "': " + (p == 1 ? "texture" : "normal") +
+                            " index 0: OBJ indices start at 1");
+        long resolved = index > 0 ? index : count + 1 + index;
+        if (resolved < 1 || resolved > count)
+            throw where("face vertex index " + parts[0] + " is out of range (" +
+                        std::to_string(count) + " vertices defined so far)");
+        face.vertices.push_back(resolved - 1);
+        if (!parts[2].empty()) {
+            const long given = std::strtol(parts[2].c_str(), nullptr, 10);
+            const long normal = given > 0 ? given : normalCount + 1 + given;
+            if (normal < 1 || normal > normalCount)
+                throw where("face vertex '" + w[k] + "': normal index " + parts[2] +
+                            " is out of range (" + std::to_string(normalCount) +
+                            " normals defined so far)");
+            face.normals.push_back(normal - 1);
+            ++withNormal;
+        }
+    }
+    if (withNormal != 0 && withNormal != face.vertices.size())
+        throw where("the face gives normals (v//vn or v/vt/vn) for " + std::to_string(withNormal) +
+                    " of its " + std::to_string(face.vertices.size()) +
+                    " vertices: give one for each, or none");
+    return face;
+}
+
 // Reads the OBJ statements the suite uses and refuses what it cannot read right: malformed
 // numbers, zero or out-of-range indices, faces of fewer than 3 vertices, non-finite or huge
 // coordinates, normals that are not finite or have no direction, faces that give normals for
@@ -261,92 +356,12 @@ ObjText readObj(const std::string& text, const std::string& file) {
         const std::string& key = w[0];
         if (!knownStatements.count(key)) throw where("unknown statement '" + key + "'");
         if (key == "v") {
-            if (w.size() < 4) throw where("a vertex needs three coordinates (v x y z)");
-            double xyz[3];
-            for (size_t c = 1; c < w.size() && c <= 4; ++c) {
-                double x;
-                if (!parseNumber(w[c], x)) throw where("'" + w[c] + "' is not a number");
-                if (!std::isfinite(x))
-                    throw where("vertex coordinate '" + w[c] + "' is not finite");
-                if (c <= 3 && std::abs(x) > largestCoordinate)
-                    throw where("vertex coordinate " + w[c] + " is too large (limit 1e9)");
-                if (c <= 3) xyz[c - 1] = x;
-            }
-            out.vertices.push_back({xyz[0], xyz[1], xyz[2]});
+            out.vertices.push_back(readVertex(w, where));
         } else if (key == "vn") {
-            if (w.size() != 4) throw where("a normal needs three coordinates (vn x y z)");
-            vec3 n;
-            for (int c = 0; c < 3; ++c) {
-                double x;
-                if (!parseNumber(w[size_t(c) + 1], x))
-                    throw where("'" + w[size_t(c) + 1] + "' is not a number");
-                if (!std::isfinite(x))
-                    throw where("normal coordinate '" + w[size_t(c) + 1] + "' is not finite");
-                n[c] = x;
-            }
-            // Scaled by its largest component first: any finite non-zero vector has a direction.
-            const double largest = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
-            if (largest > 0) n /= largest;
-            const double length = glm::length(n);
-            if (!(length > 0))
-                throw where("the normal (" + w[1] + ", " + w[2] + ", " + w[3] +
-                            ") has no direction (zero length)");
-            out.normals.push_back(n / length);
+            out.normals.push_back(readNormal(w, where));
         } else if (key == "f") {
-            if (w.size() < 4)
-                throw where("a face needs at least 3 vertices, this one has " +
-                            std::to_string(w.size() - 1));
-            if (w.size() - 1 > largestFace)
-                throw where("a face of " + std::to_string(w.size() - 1) +
-                            " vertices is more than the limit of " + std::to_string(largestFace));
-            ObjFace face{line, int(out.shapes.size()) - 1, material, {}, {}};
-            long count = long(out.vertices.size());
-            const long normalCount = long(out.normals.size());
-            size_t withNormal = 0;
-            for (size_t k = 1; k < w.size(); ++k) {
-                std::string parts[3];
-                size_t n = 0;
-                for (size_t start = 0;; ++n) {
-                    size_t slash = w[k].find('/', start);
-                    if (n < 3) parts[n] = w[k].substr(start, slash - start);
-                    if (slash == std::string::npos) break;
-                    start = slash + 1;
-                }
-                long index = 0, other = 0;
-                if (n > 2 || !parseIndex(parts[0], index) ||
-                    (!parts[1].empty() && !parseIndex(parts[1], other)) ||
-                    (!parts[2].empty() && !parseIndex(parts[2], other)))
-                    throw where("face vertex '" + w[k] +
-                                "' is not an index (the forms are v, v/vt, v//vn, v/vt/vn)");
-                if (index == 0) throw where("face vertex index 0: OBJ indices start at 1");
-                for (int p = 1; p <= 2; ++p)
-                    if (!parts[p].empty() && std::strtol(parts[p].c_str(), nullptr, 10) == 0)
-                        throw where("face vertex '" + w[k] +
-                                    "': " + (p == 1 ? "texture" : "normal") +
-                                    " index 0: OBJ indices start at 1");
-                long resolved = index > 0 ? index : count + 1 + index;
-                if (resolved < 1 || resolved > count)
-                    throw where("face vertex index " + parts[0] + " is out of range (" +
-                                std::to_string(count) + " vertices defined so far)");
-                face.vertices.push_back(resolved - 1);
-                if (!parts[2].empty()) {
-                    const long given = std::strtol(parts[2].c_str(), nullptr, 10);
-                    const long normal = given > 0 ? given : normalCount + 1 + given;
-                    if (normal < 1 || normal > normalCount)
-                        throw where("face vertex '" + w[k] + "': normal index " + parts[2] +
-                                    " is out of range (" + std::to_string(normalCount) +
-                                    " normals defined so far)");
-                    face.normals.push_back(normal - 1);
-                    ++withNormal;
-                }
-            }
-            if (withNormal != 0 && withNormal != face.vertices.size())
-                throw where("the face gives normals (v//vn or v/vt/vn) for " +
-                            std::to_string(withNormal) + " of its " +
-                            std::to_string(face.vertices.size()) +
-                            " vertices: give one for each, or none");
+            out.faces.push_back(readFace(w, line, out, material, where));
             out.shapes.back().hasFaces = true;
-            out.faces.push_back(std::move(face));
         } else if (key == "l" || key == "p") {
             out.shapes.back().hasOther = true;
         } else if (key == "o" || key == "g") {
