@@ -42,6 +42,35 @@ void Polygon::init() {
     }
 }
 
+namespace {
+
+// The sine of the angle at a between b and c, 0 where a side has no length.
+double sineAt(const point3& a, const point3& b, const point3& c) {
+    const double lengths = glm::length(b - a) * glm::length(c - a);
+    return lengths > 0 ? glm::length(glm::cross(b - a, c - a)) / lengths : 0;
+}
+
+} // namespace
+
+std::vector<std::array<point3, 3>> convexTriangles(const std::vector<point3>& v) {
+    std::vector<std::array<point3, 3>> out;
+    bool flat = false;
+    for (size_t f = 1; f + 1 < v.size() && !flat; ++f)
+        flat = !(sineAt(v[0], v[f], v[f + 1]) > 1e-9);
+    if (!flat) {
+        for (size_t f = 1; f + 1 < v.size(); ++f) out.push_back({v[0], v[f], v[f + 1]});
+        return out;
+    }
+    point3 centre{0, 0, 0};
+    for (const point3& p : v) centre += p;
+    centre /= double(v.size()); // the vertex mean: inside a convex polygon
+    for (size_t i = 0; i < v.size(); ++i) {
+        const point3 &a = v[i], &b = v[(i + 1) % v.size()];
+        if (a != b) out.push_back({centre, a, b});
+    }
+    return out;
+}
+
 double Polygon::planarityError() const {
     point3 mean{0, 0, 0};
     for (auto& p : vertices) mean += p;

@@ -4,6 +4,7 @@
 
 #include "core/geometry/math.h"
 
+#include <array>
 #include <vector>
 
 namespace rad {
@@ -24,6 +25,14 @@ struct Polygon {
 
 // Newell's normal of a vertex loop, not normalised: its length is twice the area.
 vec3 newellNormal(const std::vector<point3>& vertices);
+
+// The triangles of a convex polygon, none of them flat: the fan from vertex 0 where each of its
+// triangles has an angle at vertex 0 of more than 1e-9 radians, else the fan from the centroid
+// (strictly inside), whose triangles all have area where no two neighbouring vertices coincide.
+// A vertex lying on a straight edge (a T-vertex, where a neighbour's corner meets the edge) makes
+// the first fan hold a flat triangle, of no area and no normal. Each triangle keeps the polygon's
+// orientation. At most vertices.size() triangles.
+std::vector<std::array<point3, 3>> convexTriangles(const std::vector<point3>& vertices);
 
 // Splits a simple planar polygon (convex or concave) into triangles by ear clipping, keeping
 // the orientation. Returns vertex indices, three per triangle.

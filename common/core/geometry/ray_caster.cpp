@@ -2,6 +2,8 @@
 // the other; common/CMakeLists.txt compiles exactly one of the two.
 #include "core/geometry/ray_caster.h"
 
+#include "core/base/check.h"
+
 #include <embree3/rtcore.h>
 
 #include <limits>
@@ -107,6 +109,8 @@ RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 
 namespace {
 void fillRay(RTCRay& r, const point3& o, const vec3& d, double tMin, double tMax) {
+    RAD_CHECK(RayCaster::traceable(o, d, tMin, tMax),
+              "a ray of finite origin and direction within 1.844e18 (RayCaster's rules)");
     r.org_x = float(o.x), r.org_y = float(o.y), r.org_z = float(o.z);
     r.dir_x = float(d.x), r.dir_y = float(d.y), r.dir_z = float(d.z);
     r.tnear = float(tMin);

@@ -12,11 +12,15 @@
 //  - the triangles are in float (in both kernels; Embree rounds the ray too): a ray leaving a
 //    polygon should pass that polygon as `ignore` rather than rely on tMin alone (a grazing ray
 //    can meet its own plane again at a t far from 0);
-//  - both sides of a polygon are hit; the caller decides what a back face means.
+//  - both sides of a polygon are hit; the caller decides what a back face means;
+//  - each coordinate of o and d is finite and within 1.844e18 (Embree's FLT_LARGE), tMin and
+//    tMax are not NaN (`traceable`): a query breaking it is a bug of its caller (a NaN normal),
+//    stopped by RAD_CHECK with this rule's name rather than deep in the kernel.
 #pragma once
 
 #include "core/geometry/polygon.h"
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,6 +52,14 @@ class RayCaster {
     // the visibility term H of the course, one ray at a time.
     bool occluded(const point3& o, const vec3& d, double tMin, double tMax, int ignore = -1,
                   int ignore2 = -1) const;
+
+    // The rule above on a query's ray.
+    static bool traceable(const point3& o, const vec3& d, double tMin, double tMax) {
+        constexpr double large = 1.844e18;
+        for (int i = 0; i < 3; ++i)
+            if (!(std::fabs(o[i]) <= large && std::fabs(d[i]) <= large)) return false;
+        return !std::isnan(tMin) && !std::isnan(tMax);
+    }
 
     size_t polygonCount() const;
     size_t triangleCount() const;

@@ -50,7 +50,7 @@ int cutsFor(double length, double size) {
 double elementsOf(size_t corners, double cutsU, double cutsV) {
     if (corners == 4) return cutsU * cutsV;
     if (corners == 3) return cutsU * cutsU;
-    return double(corners) - 2;
+    return double(corners); // convexTriangles: at most one a corner
 }
 
 std::string count(double x) {
@@ -320,11 +320,12 @@ Mesh meshScene(const Scene& scene, const MeshOptions& options) {
                                     }
                             }
                 } else {
-                    // Other convex polygons (OBJ n-gons): one patch, fanned into triangle elements.
+                    // Other convex polygons (OBJ n-gons): one patch, fanned into triangle elements
+                    // none of which is flat (a T-vertex would make one, with no normal).
                     b.patch(int(si), v);
                     int patch = int(mesh.patches.size()) - 1;
-                    for (size_t f = 1; f + 1 < v.size(); ++f)
-                        b.element(patch, int(si), plane, {v[0], v[f], v[f + 1]});
+                    for (const auto& t : convexTriangles(v))
+                        b.element(patch, int(si), plane, {t[0], t[1], t[2]});
                 }
             }
         }

@@ -52,9 +52,8 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
             if (v.size() == 4) {
                 lights.push_back({v[0], v[1], v[2], v[3], p.normal, e, 1, sIndex, pIndex, 0});
             } else {
-                for (size_t f = 1; f + 1 < v.size(); ++f)
-                    lights.push_back(
-                        {v[0], v[f], v[f + 1], v[f + 1], p.normal, e, 1, sIndex, pIndex, 0});
+                for (const auto& t : convexTriangles(v)) // none flat: each has an area
+                    lights.push_back({t[0], t[1], t[2], t[2], p.normal, e, 1, sIndex, pIndex, 0});
             }
             lightArea += p.area;
         }

@@ -172,8 +172,7 @@ HierarchicalSolver::rootOutlines(const ScenePolygons& flat) const {
         if (v.size() <= 4)
             out[i].push_back({v, false});
         else
-            for (size_t f = 1; f + 1 < v.size(); ++f)
-                out[i].push_back({{v[0], v[f], v[f + 1]}, false});
+            for (const auto& t : convexTriangles(v)) out[i].push_back({{t[0], t[1], t[2]}, false});
     }
     return out;
 }
