@@ -1,8 +1,6 @@
 #include "camera_args.h"
 
-#include "core/base/error.h"
-
-#include <cmath>
+#include "command_support.h"
 
 namespace rad {
 
@@ -19,22 +17,8 @@ ImageSize checkImageSize(const CameraArgs& a) {
 }
 
 Camera checkCamera(const CameraArgs& a, const Scene& scene) {
-    Camera c = scene.viewCamera();
-    if (!a.eye.empty()) c.eye = parseVector3(a.eye, "--eye");
-    if (!a.target.empty()) c.target = parseVector3(a.target, "--target");
-    if (!a.up.empty()) c.up = parseVector3(a.up, "--up");
-    if (!a.fov.empty()) {
-        c.fovYDegrees = parseNumber(a.fov, "--fov");
-        if (!(c.fovYDegrees >= 0.01 && c.fovYDegrees <= 175))
-            throw InputError("--fov: expected degrees in [0.01, 175], got '" + a.fov + "'");
-    }
-    const vec3 view = c.target - c.eye;
-    if (!(glm::length(view) > 1e-6 * scene.bounds().diagonal()))
-        throw InputError("--eye and --target: the camera needs them apart");
-    if (!(glm::length(c.up) > 0)) throw InputError("--up: must not be zero");
-    if (!(glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) > 1e-5))
-        throw InputError("--up: must not be along the view direction (from --eye to --target)");
-    return c;
+    // The same check as solve and render: one rule for every command's camera
+    return checkViewCamera({a.eye, a.target, a.up, a.fov}, scene);
 }
 
 } // namespace rad

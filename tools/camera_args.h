@@ -20,7 +20,8 @@ struct CameraArgs {
 
 void addCameraOptions(CLI::App& cmd, CameraArgs& a);
 
-// The scene's camera with the options applied; throws InputError naming a bad option.
+// The scene's camera with the options applied and checked as solve and render check theirs
+// (checkViewCamera, command_support.h); throws InputError naming a bad option.
 Camera checkCamera(const CameraArgs& a, const Scene& scene);
 ImageSize checkImageSize(const CameraArgs& a);
 

@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace rad {
 
@@ -38,14 +39,40 @@ struct CompareArgs {
     bool json = false;
 };
 
+// --max-error and --max-rmse, checked before any work: none (a negative number) or a fraction
+// >= 0 (0 asks for identical images).
+struct Thresholds {
+    std::optional<double> maxError, maxRmse;
+};
+
+std::optional<double> thresholdOption(const std::string& text, const std::string& option) {
+    if (text.empty()) return std::nullopt;
+    const double x = parseNumber(text, option);
+    if (!(x >= 0))
+        throw InputError(option + ": expected a fraction >= 0 (0.05 is 5%), got '" + text + "'");
+    return x;
+}
+
+// A PFM whose every value is a finite number: a NaN or an infinity has no error to measure, and
+// would pass every threshold (a comparison with NaN is false).
+ImageF readFinitePfm(const std::string& path) {
+    ImageF im = readPfm(path);
+    size_t bad = 0;
+    for (float x : im.rgb) bad += !std::isfinite(x);
+    if (bad > 0)
+        throw InputError(path + ": " + std::to_string(bad) +
+                         " values are NaN or infinite: compare needs finite radiances");
+    return im;
+}
+
 // The images read and checked: the same size, the second reference as the first if none.
 struct CompareImages {
     ImageF solved, reference, second;
 };
 
 CompareImages readImages(const CompareArgs& a) {
-    CompareImages im{readPfm(a.solved), readPfm(a.reference), {}};
-    im.second = a.reference2.empty() ? im.reference : readPfm(a.reference2);
+    CompareImages im{readFinitePfm(a.solved), readFinitePfm(a.reference), {}};
+    im.second = a.reference2.empty() ? im.reference : readFinitePfm(a.reference2);
     const ImageF &solved = im.solved, &reference = im.reference;
     if (im.second.width != reference.width || im.second.height != reference.height)
         throw InputError(a.reference2 + ": not the size of " + a.reference);
@@ -164,12 +191,12 @@ double surfaceErrors(const CompareArgs& a, const Scene& scene, const SurfaceMean
 }
 
 void runCompare(const CompareArgs& a) {
+    const Thresholds limits{thresholdOption(a.maxError, "--max-error"),
+                            thresholdOption(a.maxRmse, "--max-rmse")};
     Scene scene = loadSceneArgument(a.scene);
     scene.validate();
+    const Camera camera = checkCamera(a.camera, scene);
     const CompareImages im = readImages(a);
-    CameraArgs view = a.camera;
-    view.size = std::to_string(im.solved.width) + "x" + std::to_string(im.solved.height);
-    const Camera camera = checkCamera(view, scene);
     const SurfaceMeans means = surfaceMeansOf(scene, camera, im);
     const ImageError e = imageError(a, im, means);
 
@@ -189,10 +216,10 @@ void runCompare(const CompareArgs& a) {
                         : ("  (less the references' noise, " +
                            std::to_string(100 * e.referenceNoise).substr(0, 4) + "% per pixel)")
                               .c_str());
+    // Written so that a NaN fails: it is within no limit
     bool failed = false;
-    if (!a.maxError.empty() && std::fabs(worst) > parseNumber(a.maxError, "--max-error"))
-        failed = true;
-    if (!a.maxRmse.empty() && e.rmse > parseNumber(a.maxRmse, "--max-rmse")) failed = true;
+    if (limits.maxError && !(std::fabs(worst) <= *limits.maxError)) failed = true;
+    if (limits.maxRmse && !(e.rmse <= *limits.maxRmse)) failed = true;
     if (failed)
         throw InputError("the solved image is farther from the reference than --max-error / "
                          "--max-rmse allow");

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 
 using namespace radtest;
@@ -85,4 +87,93 @@ TEST(RoundThree, AFaceWithAVertexOnItsOwnEdgeSolvesAsWithout) {
     }
     auto r = runCommand(exe + " render " + t + " --quiet --size 32x32 --image " + dir + "r.png");
     EXPECT_EQ(r.status, 0) << r.err;
+}
+
+namespace {
+
+// A PFM of w x h pixels, every value `value`, except pixel 0's red, which is `first`.
+std::string writePfm(const std::string& path, int w, int h, float value, float first) {
+    std::vector<float> px(size_t(w) * size_t(h) * 3, value);
+    px[0] = first;
+    std::ofstream f(path, std::ios::binary);
+    f << "PF\n" << w << " " << h << "\n-1\n";
+    f.write(reinterpret_cast<const char*>(px.data()), std::streamsize(px.size() * sizeof(float)));
+    return path;
+}
+
+size_t lines(const std::string& s) {
+    return size_t(std::count(s.begin(), s.end(), '\n'));
+}
+
+} // namespace
+
+// Class 5: a NaN image passed --max-rmse 0.01 --max-error 0.01 ("RMSE nan%").
+TEST(RoundThree, CompareRefusesImagesThatAreNotFiniteNumbers) {
+    const std::string dir = outDir("compare-nan");
+    const std::string good = dir + "good.pfm";
+    auto r = runCommand(exe + " solve cornell --quiet --size 32x32 --hdr " + good);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const float nan = std::nanf(""), inf = INFINITY;
+    for (float bad : {nan, inf}) {
+        const std::string all = writePfm(dir + "all.pfm", 32, 32, bad, bad);
+        const std::string one = writePfm(dir + "one.pfm", 32, 32, 0.1f, bad);
+        for (const std::string& args : {all + " " + good, good + " " + all, good + " " + one}) {
+            r = runCommand(exe + " compare cornell " + args +
+                           " --max-rmse 0.01 --max-error 0.01 --json");
+            EXPECT_EQ(r.status, 1) << args << "\n" << r.out;
+            EXPECT_EQ(lines(r.err), 1u) << r.err;
+            EXPECT_NE(r.err.find("NaN or infinite"), std::string::npos) << r.err;
+            EXPECT_EQ(r.out, "") << "no table, no JSON for an image that cannot be judged";
+        }
+    }
+    // The good image against itself passes the tightest limits
+    r = runCommand(exe + " compare cornell " + good + " " + good + " --max-rmse 0 --max-error 0");
+    EXPECT_EQ(r.status, 0) << r.err;
+}
+
+// Class 18: compare checked its limits after printing its table, and took a negative one.
+TEST(RoundThree, CompareChecksItsLimitsBeforeItsWork) {
+    const std::string dir = outDir("compare-limits");
+    const std::string img = writePfm(dir + "a.pfm", 32, 32, 0.1f, 0.1f);
+    for (const std::string opt :
+         {"--max-rmse -0.01", "--max-error -1", "--max-rmse nan", "--max-error x"}) {
+        auto r = runCommand(exe + " compare cornell " + img + " " + img + " " + opt);
+        EXPECT_EQ(r.status, 1) << opt;
+        EXPECT_EQ(r.out, "") << opt << ": nothing printed before the refusal";
+        EXPECT_EQ(lines(r.err), 1u) << r.err;
+        EXPECT_NE(r.err.find(opt.substr(0, opt.find(' '))), std::string::npos) << r.err;
+    }
+    // Checked before the images are read: a missing image is not what is reported
+    auto r = runCommand(exe + " compare cornell missing.pfm missing.pfm --max-rmse -1");
+    EXPECT_NE(r.err.find("--max-rmse"), std::string::npos) << r.err;
+}
+
+// Classes 2 and 18: pathtrace and compare took --eye 1e20 and aborted in Embree; their --up
+// messages differed from solve's. One check: the same refusal, word for word, from each.
+TEST(RoundThree, EveryCommandChecksTheCameraAlike) {
+    const std::string dir = outDir("camera");
+    const std::string img = writePfm(dir + "a.pfm", 16, 16, 0.1f, 0.1f);
+    const std::map<std::string, std::string> commands = {
+        {"solve", "solve cornell --quiet --size 16x16 --image " + dir + "s.png"},
+        {"render", "render cornell --quiet --size 16x16 --image " + dir + "r.png"},
+        {"pathtrace", "pathtrace cornell --quiet --size 16x16 --spp 1 --hdr " + dir + "p.pfm"},
+        {"compare", "compare cornell " + img + " " + img}};
+    for (const char* bad :
+         {"--eye 1e20,0,0", "--eye 1e30,1,1", "--eye 1e300,0,0", "--target -1e20,0,0", "--up 0,0,0",
+          "--up 0,0,1", "--fov 180", "--eye 278,273,0 --target 278,273,0"}) {
+        std::string first;
+        for (const auto& [name, command] : commands) {
+            auto r = runCommand(exe + " " + command + " " + bad);
+            EXPECT_EQ(r.status, 1) << name << " " << bad << ": " << r.err;
+            EXPECT_EQ(lines(r.err), 1u) << name << " " << bad << ": " << r.err;
+            if (first.empty()) first = r.err;
+            EXPECT_EQ(r.err, first) << name << " " << bad;
+        }
+        for (const char* f : {"s.png", "r.png", "p.pfm"}) EXPECT_FALSE(fs::exists(dir + f)) << f;
+    }
+    // A tiny but valid up vector is a direction for every command
+    for (const auto& [name, command] : commands) {
+        auto r = runCommand(exe + " " + command + " --up 1e-200,1e-200,0");
+        EXPECT_EQ(r.status, 0) << name << ": " << r.err;
+    }
 }
