@@ -177,3 +177,48 @@ TEST(RoundThree, EveryCommandChecksTheCameraAlike) {
         EXPECT_EQ(r.status, 0) << name << ": " << r.err;
     }
 }
+
+// Class 4: outputs were never compared with inputs: --stats s.obj replaced the scene with JSON,
+// --export m.mtl the material file, a demo's --out ./demo its own binary. Each spelling of an
+// input (itself, ./, a symbolic link, a hard link, sub/..) is refused, and the file is intact.
+TEST(RoundThree, NoOutputReplacesAnInputWhateverItsSpelling) {
+    const std::string dir = outDir("inputs");
+    const std::string scene = tVertexCornell(dir); // t.obj and cornell.mtl
+    fs::create_directories(dir + "sub");
+    fs::create_symlink("t.obj", dir + "link.obj");
+    fs::create_hard_link(dir + "cornell.mtl", dir + "hard.mtl");
+    const std::string program = dir + "radiosity-copy", demo = dir + "demo-copy";
+    fs::copy_file(exe, program);
+    fs::copy_file(binary("11_scenes-offscreen"), demo);
+    const std::string objBytes = slurp(scene), mtlBytes = slurp(dir + "cornell.mtl"),
+                      programBytes = slurp(program), demoBytes = slurp(demo);
+    const std::string cd = "cd " + dir + " && ";
+    const std::string solve = cd + exe + " solve t.obj --quiet --size 16x16 ";
+    const std::vector<std::string> cases = {
+        solve + "--stats t.obj",
+        solve + "--stats ./t.obj",
+        solve + "--hdr link.obj",
+        solve + "--export sub/../cornell.mtl",
+        solve + "--image hard.mtl",
+        solve + "--image ok.png --stats " + dir + "cornell.mtl",
+        cd + exe + " render t.obj --quiet --size 16x16 --image cornell.mtl",
+        cd + exe + " pathtrace t.obj --quiet --size 16x16 --spp 1 --hdr ./t.obj",
+        cd + program + " solve cornell --quiet --size 16x16 --stats radiosity-copy",
+        cd + demo + " --size 32x32 --out ./demo-copy",
+    };
+    for (const std::string& c : cases) {
+        auto r = runCommand(c);
+        EXPECT_EQ(r.status, 1) << c << "\n" << r.err;
+        EXPECT_EQ(lines(r.err), 1u) << c << "\n" << r.err;
+        EXPECT_NE(r.err.find("an input of this run"), std::string::npos) << c << "\n" << r.err;
+    }
+    EXPECT_TRUE(slurp(scene) == objBytes);
+    EXPECT_TRUE(slurp(dir + "cornell.mtl") == mtlBytes);
+    EXPECT_TRUE(slurp(program) == programBytes);
+    EXPECT_TRUE(slurp(demo) == demoBytes);
+    EXPECT_TRUE(fs::is_symlink(dir + "link.obj"));
+    EXPECT_FALSE(fs::exists(dir + "ok.png")) << "the whole set is refused";
+    // A new file beside the inputs is written as before
+    auto r = runCommand(solve + "--stats t.json");
+    EXPECT_EQ(r.status, 0) << r.err;
+}

@@ -2,6 +2,7 @@
 
 #include "core/base/check.h"
 #include "core/base/error.h"
+#include "core/io/input_files.h"
 
 #include <algorithm>
 #include <atomic>
@@ -254,6 +255,7 @@ size_t OutputSet::add(const std::string& option, const std::string& path) {
                 refuse("cannot write in folder '" + folder + "': " + errnoText(errno));
         }
     }
+    refuseAnInput(o);
     // The same file twice, however spelt: only the last would be kept
     for (const Output& other : outputs_)
         if (other.device == o.device && other.inode == o.inode && other.newName == o.newName)
@@ -299,10 +301,18 @@ void OutputSet::stage(size_t slot, std::string bytes) {
     }
 }
 
+void OutputSet::refuseAnInput(const Output& o) {
+    if (!o.newName.empty()) return; // a new file is no input
+    if (const auto input = inputFileWithIdentity(o.device, o.inode))
+        throw InputError(o.who + ": is " + *input + ", an input of this run: not replaced");
+}
+
 void OutputSet::commit() {
     RAD_CHECK(!committed_, "commit: once");
     for (const Output& o : outputs_) RAD_CHECK(o.staged, "commit: every slot staged");
     try {
+        // An input read after the outputs were added (a library the scene names) is still kept
+        for (const Output& o : outputs_) refuseAnInput(o);
         // The streams, once every file is staged: a failure here still leaves no file
         std::fflush(stdout);
         for (Output& o : outputs_) {

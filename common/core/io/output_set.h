@@ -10,6 +10,7 @@
 //                       -> written through, after every file is staged, before the renames
 //   a directory, a block device, a socket, a read-only file, a FIFO nobody reads -> refused
 //   the same file as another output of the set (whatever the spelling)            -> refused
+//   a file this run reads (the scene, its materials, an image, the program itself) -> refused
 // SIGINT, SIGTERM, SIGHUP and SIGPIPE remove the staged temporary files before the program dies.
 // Commits into the same folder hold its lock, so concurrent runs leave one run's set whole.
 #pragma once
@@ -55,6 +56,8 @@ class OutputSet {
         unsigned long long device = 0, inode = 0; // the file's identity, for duplicates
         std::string newName; // a new file: its name in the folder (with device, inode)
     };
+    // Throws InputError when o names a file this run reads (core/io/input_files.h).
+    static void refuseAnInput(const Output& o);
     void discard();
     std::vector<Output> outputs_;
     bool committed_ = false;

@@ -1,6 +1,7 @@
 #include "core/io/text_file.h"
 
 #include "core/base/error.h"
+#include "core/io/input_files.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -45,6 +46,7 @@ std::string readTextFile(const std::string& path, const std::string& what, std::
     if (!ec && size > limit) throw tooLarge(sizeInWords(size));
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!f) throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
+    noteInputFile(path, what); // no output of this run may replace it
     // Read at most limit + 1 bytes: the file may have grown since its size was taken.
     std::string text;
     char buf[1 << 16];
