@@ -83,7 +83,10 @@ void addPathTraceCommand(CLI::App& app) {
     cmd->add_option("--exposure", a->exposure,
                     "PNG: display value = exposure x radiance (default: automatic)");
     cmd->add_flag("--quiet", a->quiet, "no progress line");
-    cmd->callback([a] { runPathTrace(*a); });
+    cmd->callback([a, cmd] {
+        refuseEmptyOutputs(*cmd, {"--hdr", "--image"});
+        runPathTrace(*a);
+    });
 }
 
 } // namespace rad

@@ -209,7 +209,10 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--hdr", a->hdr, "write its linear radiance per pixel (PFM)");
     cmd->add_option("--radiosity-image", a->radiosityImage, "write the radiosity-only view (PNG)");
     cmd->add_flag("--quiet", a->quiet, "no progress bar");
-    cmd->callback([a] { runRender(*a); });
+    cmd->callback([a, cmd] {
+        refuseEmptyOutputs(*cmd, {"--image", "--hdr"});
+        runRender(*a);
+    });
 }
 
 } // namespace rad

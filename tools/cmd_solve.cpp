@@ -524,7 +524,10 @@ void addSolveCommand(CLI::App& app) {
     cmd->add_option("--export", a->exportPly,
                     "write the mesh with vertex colours and radiosity (PLY)");
     cmd->add_flag("--quiet", a->quiet, "no progress line");
-    cmd->callback([a] { runSolve(*a); });
+    cmd->callback([a, cmd] {
+        refuseEmptyOutputs(*cmd, {"--image", "--hdr", "--stats", "--export"});
+        runSolve(*a);
+    });
 }
 
 } // namespace rad

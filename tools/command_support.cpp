@@ -2,6 +2,7 @@
 
 #include "core/base/error.h"
 #include "core/display/tonemap.h"
+#include "core/io/output_set.h"
 #include "core/io/text_parse.h"
 
 #include <algorithm>
@@ -112,6 +113,15 @@ int hemicubeOption(const std::string& text) {
             "--hemicube: expected an even resolution (the side faces are R x R/2 cells), got '" +
             text + "'");
     return int(r);
+}
+
+void refuseEmptyOutputs(const CLI::App& cmd, std::initializer_list<const char*> options) {
+    for (const char* name : options) {
+        const CLI::Option* o = cmd.get_option(name);
+        if (o->count() == 0) continue;
+        for (const std::string& path : o->results())
+            if (path.empty()) OutputSet().add(name, path); // throws: an empty file name
+    }
 }
 
 void addViewOptions(CLI::App& cmd, ViewArgs& a) {

@@ -59,6 +59,11 @@ void checkMeshSizes(const std::string& elementSize, const std::string& patchSize
 // --hemicube: an even resolution in [2, HemicubeSettings::maxResolution].
 int hemicubeOption(const std::string& text);
 
+// Output options given an empty name (`--image ''`): refused by OutputSet's own check (an
+// InputError "OPTION : an empty file name"), before any work. An option not given is no output;
+// one given empty is a mistake, never "no output".
+void refuseEmptyOutputs(const CLI::App& cmd, std::initializer_list<const char*> options);
+
 // The camera options as typed (empty: the scene's own).
 struct ViewArgs {
     std::string eye, target, up, fov;

@@ -222,3 +222,30 @@ TEST(RoundThree, NoOutputReplacesAnInputWhateverItsSpelling) {
     auto r = runCommand(solve + "--stats t.json");
     EXPECT_EQ(r.status, 0) << r.err;
 }
+
+// Class 15: an empty output name wrote nothing and exited 0.
+TEST(RoundThree, AnEmptyOutputNameIsRefused) {
+    const std::string dir = outDir("empty-names");
+    const std::string png = dir + "a.png";
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"solve cornell --quiet --size 16x16 --image ''", "--image"},
+        {"solve cornell --quiet --size 16x16 --stats '' --image " + png, "--stats"},
+        {"solve cornell --quiet --size 16x16 --hdr '' --image " + png, "--hdr"},
+        {"solve cornell --quiet --size 16x16 --export '' --image " + png, "--export"},
+        {"solve cornell --quiet --method hierarchical --stats '' --image " + png, "--stats"},
+        {"render cornell --quiet --size 16x16 --image ''", "--image"},
+        {"pathtrace cornell --quiet --size 16x16 --spp 1 --hdr ''", "--hdr"},
+        {"pathtrace cornell --quiet --size 16x16 --spp 1 --image '' --hdr " + dir + "p.pfm",
+         "--image"},
+    };
+    for (const auto& [args, option] : cases) {
+        auto r = runCommand(exe + " " + args);
+        EXPECT_EQ(r.status, 1) << args << "\n" << r.err;
+        EXPECT_EQ(r.err, "radiosity: " + option + " '': an empty file name\n") << args;
+    }
+    auto r =
+        runCommand(binary("11_scenes-offscreen") + " --size 32x32 --out " + png + " --layout ''");
+    EXPECT_EQ(r.status, 2) << r.err; // the demos' option errors, as for --out x.jpg
+    EXPECT_NE(r.err.find("--layout '': an empty file name"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_empty(dir)) << "nothing written";
+}

@@ -193,7 +193,7 @@ void OutputSet::discard() {
 }
 
 size_t OutputSet::add(const std::string& option, const std::string& path) {
-    const std::string who = option.empty() ? path : option + " " + path;
+    const std::string who = option.empty() ? path : option + " " + (path.empty() ? "''" : path);
     auto refuse = [&](const std::string& why) { throw InputError(who + ": " + why); };
     Output o;
     o.option = option;

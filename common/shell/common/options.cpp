@@ -29,10 +29,10 @@ ShellOptions parseOptions(int argc, char** argv, bool offscreen) {
             if (!ext.empty() && ext != ".png")
                 throw InputError("--out '" + quotableUtf8(o.out) + "': the image is written as " +
                                  "PNG; give a name ending in .png, not " + quotableUtf8(ext));
-        } else if (a == "--layout" && offscreen) {
-            o.layout = value();
-        } else if (a == "--values" && offscreen) {
-            o.values = value();
+        } else if ((a == "--layout" || a == "--values") && offscreen) {
+            // Given, a report is written: an empty name is a mistake, not "no report"
+            (a == "--layout" ? o.layout : o.values) = value();
+            if (argv[i][0] == '\0') throw InputError(a + " '': an empty file name");
         } else if (a == "--live" && offscreen) {
             o.live = true;
         } else if (a == "--check-keys" && offscreen) {
