@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <sys/stat.h>
 
 using namespace radtest;
 namespace fs = std::filesystem;
@@ -248,4 +249,34 @@ TEST(RoundThree, AnEmptyOutputNameIsRefused) {
     EXPECT_EQ(r.status, 2) << r.err; // the demos' option errors, as for --out x.jpg
     EXPECT_NE(r.err.find("--layout '': an empty file name"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::is_empty(dir)) << "nothing written";
+}
+
+// Class 10: compare read /dev/zero until memory ran out, blocked on a FIFO, and allocated what
+// a 30-byte header claimed (2147483647² pixels: "out of memory"; 16384²: 3.2 GB for 32 s).
+TEST(RoundThree, PfmInputsFollowTheInputRules) {
+    const std::string dir = outDir("pfm-inputs");
+    const std::string good = writePfm(dir + "good.pfm", 16, 16, 0.1f, 0.1f);
+    const std::string fifo = dir + "fifo.pfm";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    std::ofstream(dir + "huge.pfm") << "PF\n2147483647 2147483647\n-1\n";
+    std::ofstream(dir + "big.pfm") << "PF\n16384 16384\n-1\n" << std::string(1000, '\0');
+    // A whole 16x16 header with one row too few
+    std::ofstream(dir + "short.pfm") << "PF\n16 16\n-1\n" << std::string(16 * 15 * 12, '\0');
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"/dev/zero", "not a regular file"},
+        {fifo, "not a regular file"},
+        {dir, "is a directory"},
+        {dir + "huge.pfm", "truncated PFM"},
+        {dir + "big.pfm", "truncated PFM"},
+        {dir + "short.pfm", "truncated PFM"},
+        {dir + "none.pfm", "not found"}};
+    for (const auto& [input, why] : cases)
+        for (const std::string& order : {input + " " + good, good + " " + input}) {
+            auto r =
+                runCommand("ulimit -v 2000000; timeout 20 " + exe + " compare cornell " + order);
+            EXPECT_EQ(r.status, 1) << order << "\n" << r.err; // not 124 (timeout), not 4
+            EXPECT_EQ(lines(r.err), 1u) << r.err;
+            EXPECT_NE(r.err.find(why), std::string::npos) << order << "\n" << r.err;
+            EXPECT_EQ(r.out, "");
+        }
 }
