@@ -280,3 +280,30 @@ TEST(RoundThree, PfmInputsFollowTheInputRules) {
             EXPECT_EQ(r.out, "");
         }
 }
+
+#if defined(__SANITIZE_ADDRESS__)
+#define RAD_ROUND3_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RAD_ROUND3_ASAN 1
+#endif
+#endif
+#ifndef RAD_ROUND3_ASAN // AddressSanitizer reserves more address space than the limit
+// Class 3: demo twins under a memory limit died on std::bad_alloc (exit 134); step 6's
+// Monte-Carlo row also on Embree's out-of-memory error, a std::runtime_error.
+TEST(RoundThree, ADemoTwinOutOfMemoryExitsFour) {
+    const std::string dir = outDir("demo-memory");
+    for (const char* demo : {"01_form_factor", "06_hemicube_row", "11_scenes"}) {
+        auto r = runCommand("ulimit -v 1500000; timeout 120 " +
+                            binary(std::string(demo) + "-offscreen") + " --size 8192x8192 --out " +
+                            dir + "big.png");
+        EXPECT_EQ(r.status, 4) << demo << "\n" << r.err;
+        const std::string last = std::string(demo) + "-offscreen: out of memory\n";
+        EXPECT_TRUE(r.err.size() >= last.size() &&
+                    r.err.compare(r.err.size() - last.size(), last.size(), last) == 0)
+            << demo << "\n"
+            << r.err;
+        EXPECT_FALSE(fs::exists(dir + "big.png")) << demo;
+    }
+}
+#endif

@@ -7,16 +7,19 @@
 #include <embree3/rtcore.h>
 
 #include <limits>
+#include <new>
 #include <stdexcept>
 
 namespace rad {
 
 namespace {
 
-// Embree reports its own failures (out of memory, invalid arguments) through the device's error
-// code: nothing valid polygons can cause, so a failure of the program, thrown once checked.
+// Embree reports its own failures through the device's error code. Out of memory is what it is
+// everywhere else, std::bad_alloc (exit 4); anything else (invalid arguments) nothing valid
+// polygons can cause: a failure of the program, thrown once checked.
 void checkDevice(RTCDevice device, const char* what) {
     const RTCError code = rtcGetDeviceError(device);
+    if (code == RTC_ERROR_OUT_OF_MEMORY) throw std::bad_alloc();
     if (code != RTC_ERROR_NONE)
         throw std::runtime_error(std::string("ray-casting kernel (Embree) failed ") + what +
                                  ": error " + std::to_string(int(code)));
@@ -65,7 +68,10 @@ RayCaster::RayCaster(const std::vector<Polygon>& polygons) : impl_(std::make_uni
     Impl& m = *impl_;
     m.polygons = polygons.size();
     m.device = rtcNewDevice("verbose=0");
-    if (!m.device) throw std::runtime_error("ray-casting kernel (Embree): no device");
+    if (!m.device) {
+        checkDevice(nullptr, "making its device"); // the error of a device not made
+        throw std::runtime_error("ray-casting kernel (Embree): no device");
+    }
     m.scene = rtcNewScene(m.device);
     rtcSetSceneFlags(m.scene,
                      RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));

@@ -2,7 +2,8 @@
 // [--lang fr|en] [--layout FILE] [--values FILE] [--live] replays the keys through the shell's
 // handler, draws one frame, writes it; with --live, as a window runs: frames after each key while
 // the work goes on. --check-keys prints Shell::checkKeys. Exit status: 0 written, 1 a file could
-// not be written, 2 bad options or keys, 3 no GL context, 4 a demo that declares a shell's key.
+// not be written, 2 bad options or keys, 3 no GL context, 4 out of memory (also where no handler
+// catches it) or a demo that declares a shell's key.
 #include "core/base/error.h"
 #include "core/io/image.h"
 #include "core/io/output_set.h"
@@ -11,13 +12,42 @@
 #include "shell/common/shell.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <functional>
+#include <new>
 #include <stdexcept>
 
 namespace rad {
 
+namespace {
+
+std::string demoProgram = "demo"; // for the terminate handler's line
+
+// Out of memory where no handler catches it (a worker thread, a destructor): the same line and
+// status as the handler below.
+[[noreturn]] void onTerminate() {
+    if (const std::exception_ptr e = std::current_exception()) {
+        try {
+            std::rethrow_exception(e);
+        } catch (const std::bad_alloc&) {
+            std::fprintf(stderr, "%s-offscreen: out of memory\n", demoProgram.c_str());
+            std::_Exit(4);
+        } catch (const std::length_error&) {
+            std::fprintf(stderr, "%s-offscreen: out of memory\n", demoProgram.c_str());
+            std::_Exit(4);
+        } catch (...) {
+        }
+    }
+    std::abort();
+}
+
+} // namespace
+
 int runDemo(int argc, char** argv, DemoFactory make) {
+    std::set_terminate(onTerminate);
     std::string program = programName(argc > 0 ? argv[0] : nullptr);
+    demoProgram = program;
     ShellOptions options;
     try {
         options = parseShellOptions(argc, argv, true);
@@ -94,6 +124,12 @@ int runDemo(int argc, char** argv, DemoFactory make) {
     } catch (const GlContextError& e) {
         std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
         return 3;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "%s-offscreen: out of memory\n", program.c_str());
+        return 4;
+    } catch (const std::length_error&) { // a size beyond what a container holds (a logic_error)
+        std::fprintf(stderr, "%s-offscreen: out of memory\n", program.c_str());
+        return 4;
     } catch (const std::logic_error& e) {
         std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
         return 4;
