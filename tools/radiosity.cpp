@@ -6,10 +6,16 @@
 //   radiosity pathtrace SCENE --hdr ref.pfm   a path-traced reference image
 //   radiosity compare SCENE a.pfm ref.pfm     per-surface error and RMSE against a reference
 //   radiosity render SCENE [options]         two-pass: radiosity, then ray tracing (step 13)
-// Errors: one line naming what is wrong, a usage line for bad options, non-zero exit: 1 bad
-// input (and output lost on a full or closed standard output), 2 bad command line, 3 no GL
-// context, 4 out of memory. A solve stopped by --max-iterations exits 0 with a warning on
-// stderr (even with --quiet).
+// Errors (docs/DESIGN.md, "Errors"): one line naming what is wrong, non-zero exit:
+//   1  bad input: a scene file, an option's value outside what it allows (--hemicube 3), an
+//      output path, or output lost on a full or closed standard output (rad::InputError);
+//   2  a command line that does not parse: an unknown option (--hemicub 3), a missing argument
+//      or value, a repeated option, with the usage line (CLI11's ParseError);
+//   3  no GL context (rad::GlContextError);
+//   4  out of memory, wherever it happens (std::bad_alloc, std::length_error);
+//   70 an internal error: any other exception is a bug of the program, reported as one
+//      (EX_SOFTWARE of sysexits.h); a broken invariant (RAD_CHECK) aborts.
+// A solve stopped by --max-iterations exits 0 with a warning on stderr (even with --quiet).
 #include "commands.h"
 
 #include "core/base/error.h"
@@ -26,6 +32,8 @@
 
 namespace {
 
+constexpr int internalError = 70; // EX_SOFTWARE: a bug of the program, not of its input
+
 // Out of memory where no handler can catch it (a destructor, a noexcept function): the same
 // line and exit status as everywhere else.
 [[noreturn]] void onTerminate() {
@@ -39,6 +47,12 @@ namespace {
         } catch (const std::length_error&) {
             std::fputs("radiosity: out of memory\n", stderr);
             std::_Exit(4);
+        } catch (const std::exception& x) {
+            std::fprintf(stderr,
+                         "radiosity: internal error (a bug of the program, not of its input): "
+                         "%s\n",
+                         x.what());
+            std::_Exit(internalError);
         } catch (...) {
         }
     }
@@ -96,6 +110,10 @@ int run(int argc, char** argv) {
     } catch (const std::length_error&) { // a size beyond what a container can hold
         std::cerr << "radiosity: out of memory\n";
         return 4;
+    } catch (const std::exception& e) { // Embree's runtime_error, invalid_argument, out_of_range
+        std::cerr << "radiosity: internal error (a bug of the program, not of its input): "
+                  << e.what() << "\n";
+        return internalError;
     }
     return 0;
 }

@@ -307,3 +307,43 @@ TEST(RoundThree, ADemoTwinOutOfMemoryExitsFour) {
     }
 }
 #endif
+
+// Issue 28, bugs 3 and 4: one error policy (docs/DESIGN.md, "Errors: one policy"); each exit
+// status of tools/radiosity.cpp's header for one kind of failure.
+TEST(RoundThree, EachExitStatusMeansOneKindOfFailure) {
+    const std::string dir = outDir("exit-codes");
+    struct Case {
+        std::string args;
+        int status;
+        std::string names; // a word the one line (the first, for 2) must hold
+    };
+    const std::vector<Case> cases = {
+        {"solve cornell --quiet --size 16x16 --image " + dir + "ok.png", 0, ""},
+        {"solve cornell --hemicube 3", 1, "--hemicube"},
+        {"solve cornell --size 0x0", 1, "--size"},
+        {"solve " + dir + "missing.obj", 1, "missing.obj"},
+        {"solve cornell --hemicub 3", 2, "--hemicub"},
+        {"solve", 2, "SCENE"},
+        {"bogus-command", 2, ""}, // its message is class 20's, not this round's
+        {"solve cornell --size", 2, "--size"},
+    };
+    for (const Case& c : cases) {
+        auto r = runCommand(exe + " " + c.args);
+        EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.err;
+        if (c.status == 1) {
+            EXPECT_EQ(lines(r.err), 1u) << c.args << "\n" << r.err;
+        }
+        if (c.status == 2) {
+            EXPECT_NE(r.err.find("usage: "), std::string::npos) << c.args << "\n" << r.err;
+        }
+        EXPECT_NE(r.err.substr(0, r.err.find('\n')).find(c.names), std::string::npos)
+            << c.args << "\n"
+            << r.err;
+    }
+    EXPECT_TRUE(fs::exists(dir + "ok.png"));
+    // A demo's option values are its option errors: 2, with the usage
+    auto r = runCommand(binary("01_form_factor-offscreen") + " --size 0x0 --out " + dir + "d.png");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "d.png"));
+}

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace rad {
 
@@ -18,9 +19,9 @@ ProgressiveSolver::ProgressiveSolver(const Mesh& mesh, FormFactorRow& rows,
                                      ProgressiveOptions options)
     : mesh_(mesh), rows_(&rows), options_(options) {
     if (rows.receiverCount() != mesh.elements.size())
-        throw InputError(std::string("the form-factor source '") + rows.name() + "' has " +
-                         std::to_string(rows.receiverCount()) + " receivers, the mesh " +
-                         std::to_string(mesh.elements.size()) + " elements");
+        throw std::logic_error(std::string("the form-factor source '") + rows.name() + "' has " +
+                               std::to_string(rows.receiverCount()) + " receivers, the mesh " +
+                               std::to_string(mesh.elements.size()) + " elements");
     // B and dB start at E
     for (auto& e : mesh.elements) {
         B_.push_back(mesh.emission(e));
@@ -227,9 +228,9 @@ void ProgressiveSolver::beginRefine(const Refinement& refinement, FormFactorRow&
     rows_ = &rows;
     const size_t n = mesh_.elements.size();
     if (rows.receiverCount() != n)
-        throw InputError(std::string("the form-factor source '") + rows.name() + "' has " +
-                         std::to_string(rows.receiverCount()) + " receivers, the refined mesh " +
-                         std::to_string(n) + " elements");
+        throw std::logic_error(std::string("the form-factor source '") + rows.name() + "' has " +
+                               std::to_string(rows.receiverCount()) +
+                               " receivers, the refined mesh " + std::to_string(n) + " elements");
     // New elements inherit their parent's unshot radiosity
     B_.resize(n), dB_.resize(n);
     for (size_t j = 0; j < n; ++j) {
