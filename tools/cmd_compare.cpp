@@ -9,6 +9,7 @@
 //    the non-emitting surfaces, relative to the reference's mean over the same pixels.
 // Prints a table, or JSON with --json; --max-error and --max-rmse make it a check (exit 1).
 #include "camera_args.h"
+#include "command_support.h"
 #include "commands.h"
 
 #include "core/base/error.h"
@@ -193,7 +194,7 @@ double surfaceErrors(const CompareArgs& a, const Scene& scene, const SurfaceMean
 void runCompare(const CompareArgs& a) {
     const Thresholds limits{thresholdOption(a.maxError, "--max-error"),
                             thresholdOption(a.maxRmse, "--max-rmse")};
-    Scene scene = loadSceneArgument(a.scene);
+    Scene scene = loadCommandScene(a.scene);
     scene.validate();
     const Camera camera = checkCamera(a.camera, scene);
     const CompareImages im = readImages(a);

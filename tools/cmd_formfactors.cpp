@@ -1,6 +1,7 @@
 // radiosity formfactors SCENE: the matrix of form factors F[i][j] between the polygons of a
 // scene (one patch per polygon, no meshing), by the hemicube (with occlusion), the exact point
 // formula (no occlusion) or Monte Carlo (area to area, with occlusion).
+#include "command_support.h"
 #include "commands.h"
 
 #include "core/base/error.h"
@@ -163,7 +164,7 @@ void printTable(const FormFactorsOptions& o, const FormFactorsPlan& p, const Sce
 
 void run(const FormFactorsOptions& o) {
     const FormFactorsPlan plan = checkOptions(o);
-    Scene scene = loadSceneArgument(o.scene);
+    Scene scene = loadCommandScene(o.scene);
     const std::vector<NamedPatch> patches = patchesOf(scene);
     std::vector<Polygon> polygons;
     for (auto& p : patches) polygons.push_back(p.polygon);

@@ -30,7 +30,7 @@ struct PathTraceArgs {
 };
 
 void runPathTrace(const PathTraceArgs& a) {
-    Scene scene = loadSceneArgument(a.scene);
+    Scene scene = loadCommandScene(a.scene);
     scene.validate();
     const Camera camera = checkCamera(a.camera, scene);
     const ImageSize size = checkImageSize(a.camera);

@@ -141,7 +141,7 @@ std::unique_ptr<SolvePipeline> solveDiffuse(const RenderArgs& a, const RenderPla
 
 void runRender(const RenderArgs& a) {
     Stopwatch clock;
-    Scene scene = loadSceneArgument(a.scene);
+    Scene scene = loadCommandScene(a.scene);
     scene.validate();
     const RenderPlan plan = checkRender(a, scene);
     RenderOutputs out;

@@ -411,7 +411,7 @@ void runSolve(const SolveArgs& args) {
     Stopwatch clock;
     ProgressLine progress(args.quiet, clock);
 
-    Scene scene = loadSceneArgument(args.scene);
+    Scene scene = loadCommandScene(args.scene);
     scene.validate();
     const SolvePlan plan = check(args, scene);
     Outputs out;

@@ -86,7 +86,7 @@ nlohmann::json hierarchicalStats(const HierarchicalSolver& solver, const Hierarc
 void runHierarchical(const SolveArgs& args) {
     Stopwatch clock;
     ProgressLine progress(args.quiet, clock);
-    Scene scene = loadSceneArgument(args.scene);
+    Scene scene = loadCommandScene(args.scene);
     scene.validate();
     const HierarchicalOptions ho = checkHierarchical(args);
     std::optional<FinalGatherOptions> gather;

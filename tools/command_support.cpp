@@ -4,6 +4,7 @@
 #include "core/display/tonemap.h"
 #include "core/io/output_set.h"
 #include "core/io/text_parse.h"
+#include "core/scene/builtin_scenes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -41,6 +42,13 @@ vec3 unitDirection(const vec3& v) {
 }
 
 } // namespace
+
+Scene loadCommandScene(const std::string& argument) {
+    Scene scene = loadSceneArgument(argument);
+    for (const std::string& w : scene.warnings)
+        std::fprintf(stderr, "radiosity: warning: %s\n", w.c_str());
+    return scene;
+}
 
 std::string shortNumber(double x) {
     char buf[32];

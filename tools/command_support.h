@@ -19,6 +19,11 @@
 
 namespace rad {
 
+// The scene a command names (loadSceneArgument), its warnings (faces without a material made
+// grey, degenerate or duplicate faces dropped, no emitter) printed on stderr as "radiosity:
+// warning: ...", under --quiet too: quiet silences progress, not problems.
+Scene loadCommandScene(const std::string& argument);
+
 // x as printf's %g writes it (the numbers quoted in messages).
 std::string shortNumber(double x);
 

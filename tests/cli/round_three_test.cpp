@@ -347,3 +347,25 @@ TEST(RoundThree, EachExitStatusMeansOneKindOfFailure) {
     EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir + "d.png"));
 }
+
+// Class 9: the scene's warnings were printed by info only, on stdout, without the prefix.
+TEST(RoundThree, SceneWarningsReachStderrFromEveryCommand) {
+    const std::string dir = outDir("warnings");
+    // A face without a material, a duplicate of it and a degenerate one; no emitter
+    const std::string obj = dir + "w.obj";
+    std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 1 2 3 4\nf 1 1 2\n";
+    const std::vector<std::string> commands = {
+        "solve " + obj + " --quiet --size 8x8 --image " + dir + "s.png",
+        "solve " + obj + " --quiet --method hierarchical --size 8x8 --image " + dir + "h.png",
+        "render " + obj + " --quiet --size 8x8 --image " + dir + "r.png",
+        "pathtrace " + obj + " --quiet --size 8x8 --spp 1 --hdr " + dir + "p.pfm"};
+    for (const std::string& c : commands) {
+        auto r = runCommand(exe + " " + c);
+        EXPECT_EQ(r.status, 0) << c << "\n" << r.err;
+        EXPECT_EQ(r.out, "") << c;
+        for (const char* what : {"name no material", "degenerate", "duplicate"}) {
+            const std::regex line(std::string("(^|\n)radiosity: warning: [^\n]*") + what);
+            EXPECT_TRUE(std::regex_search(r.err, line)) << c << ": " << what << "\n" << r.err;
+        }
+    }
+}
