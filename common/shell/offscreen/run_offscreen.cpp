@@ -42,6 +42,67 @@ std::string demoProgram = "demo"; // for the terminate handler's line
     std::abort();
 }
 
+// The frame of the replayed keys, written with its reports; its own key errors exit 2 here, and
+// the rest throw to runDemo's handlers.
+int drawDemo(const ShellOptions& options, const std::string& program, DemoFactory make) {
+    // The output checked before the work
+    if (options.checkKeys) {
+        const auto context = makeHeadlessContext(options.width, options.height);
+        Shell shell(make(), program, options.language, true);
+        shell.start(options.width, options.height);
+        std::printf("%s", shell.checkKeys().c_str());
+        return 0;
+    }
+    OutputSet out;
+    const size_t png = out.add("--out", options.out);
+    const size_t layout = options.layout.empty() ? 0 : out.add("--layout", options.layout);
+    const size_t values = options.values.empty() ? 0 : out.add("--values", options.values);
+    const auto context = makeHeadlessContext(options.width, options.height);
+    Shell shell(make(), program, options.language, !options.live);
+    shell.start(options.width, options.height);
+    // Live: frames while the work goes on, as the window's display loop draws them
+    const auto frames = [&] {
+        const double until = shell.now() + 120;
+        do shell.render();
+        while (shell.working() && shell.now() < until);
+    };
+    try {
+        if (options.live) frames();
+        for (ShellAction a : shell.replay(options.keys, options.live ? std::function<void()>(frames)
+                                                                     : std::function<void()>()))
+            if (a == ShellAction::nextStep || a == ShellAction::previousStep)
+                std::fprintf(stderr,
+                             "%s-offscreen: n / p start another program; ignored offscreen\n",
+                             program.c_str());
+            else if (a == ShellAction::screenshot || a == ShellAction::fullScreen)
+                std::fprintf(stderr,
+                             "%s-offscreen: s and f act on a window; ignored offscreen (the "
+                             "image is --out)\n",
+                             program.c_str());
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
+        return 2;
+    }
+    shell.render();
+    glFinish();
+    checkGlError("offscreen frame");
+    out.stage(png, pngBytes(context->readPixels()));
+    if (!options.layout.empty()) {
+        out.stage(layout, shell.layoutReport() + shell.glyphReport());
+    }
+    if (!options.values.empty()) {
+        std::string text;
+        for (const auto& [name, value] : shell.values()) {
+            char number[32];
+            std::snprintf(number, sizeof number, "%.17g", value);
+            text += name + " " + number + "\n";
+        }
+        out.stage(values, text);
+    }
+    out.commit();
+    return 0;
+}
+
 } // namespace
 
 int runDemo(int argc, char** argv, DemoFactory make) {
@@ -64,63 +125,7 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         return 0;
     }
     try {
-        // The output checked before the work
-        if (options.checkKeys) {
-            const auto context = makeHeadlessContext(options.width, options.height);
-            Shell shell(make(), program, options.language, true);
-            shell.start(options.width, options.height);
-            std::printf("%s", shell.checkKeys().c_str());
-            return 0;
-        }
-        OutputSet out;
-        const size_t png = out.add("--out", options.out);
-        const size_t layout = options.layout.empty() ? 0 : out.add("--layout", options.layout);
-        const size_t values = options.values.empty() ? 0 : out.add("--values", options.values);
-        const auto context = makeHeadlessContext(options.width, options.height);
-        Shell shell(make(), program, options.language, !options.live);
-        shell.start(options.width, options.height);
-        // Live: frames while the work goes on, as the window's display loop draws them
-        const auto frames = [&] {
-            const double until = shell.now() + 120;
-            do shell.render();
-            while (shell.working() && shell.now() < until);
-        };
-        try {
-            if (options.live) frames();
-            for (ShellAction a :
-                 shell.replay(options.keys, options.live ? std::function<void()>(frames)
-                                                         : std::function<void()>()))
-                if (a == ShellAction::nextStep || a == ShellAction::previousStep)
-                    std::fprintf(stderr,
-                                 "%s-offscreen: n / p start another program; ignored offscreen\n",
-                                 program.c_str());
-                else if (a == ShellAction::screenshot || a == ShellAction::fullScreen)
-                    std::fprintf(stderr,
-                                 "%s-offscreen: s and f act on a window; ignored offscreen (the "
-                                 "image is --out)\n",
-                                 program.c_str());
-        } catch (const InputError& e) {
-            std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
-            return 2;
-        }
-        shell.render();
-        glFinish();
-        checkGlError("offscreen frame");
-        out.stage(png, pngBytes(context->readPixels()));
-        if (!options.layout.empty()) {
-            out.stage(layout, shell.layoutReport() + shell.glyphReport());
-        }
-        if (!options.values.empty()) {
-            std::string text;
-            for (const auto& [name, value] : shell.values()) {
-                char number[32];
-                std::snprintf(number, sizeof number, "%.17g", value);
-                text += name + " " + number + "\n";
-            }
-            out.stage(values, text);
-        }
-        out.commit();
-        return 0;
+        return drawDemo(options, program, make);
     } catch (const GlContextError& e) {
         std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
         return 3;
