@@ -30,7 +30,7 @@ struct PathTraceArgs {
 };
 
 void runPathTrace(const PathTraceArgs& a) {
-    Scene scene = loadSceneArgument(a.scene);
+    Scene scene = loadCommandScene(a.scene);
     scene.validate();
     const Camera camera = checkCamera(a.camera, scene);
     const ImageSize size = checkImageSize(a.camera);
@@ -83,7 +83,10 @@ void addPathTraceCommand(CLI::App& app) {
     cmd->add_option("--exposure", a->exposure,
                     "PNG: display value = exposure x radiance (default: automatic)");
     cmd->add_flag("--quiet", a->quiet, "no progress line");
-    cmd->callback([a] { runPathTrace(*a); });
+    cmd->callback([a, cmd] {
+        refuseEmptyOutputs(*cmd, {"--hdr", "--image"});
+        runPathTrace(*a);
+    });
 }
 
 } // namespace rad

@@ -141,7 +141,7 @@ std::unique_ptr<SolvePipeline> solveDiffuse(const RenderArgs& a, const RenderPla
 
 void runRender(const RenderArgs& a) {
     Stopwatch clock;
-    Scene scene = loadSceneArgument(a.scene);
+    Scene scene = loadCommandScene(a.scene);
     scene.validate();
     const RenderPlan plan = checkRender(a, scene);
     RenderOutputs out;
@@ -209,7 +209,10 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--hdr", a->hdr, "write its linear radiance per pixel (PFM)");
     cmd->add_option("--radiosity-image", a->radiosityImage, "write the radiosity-only view (PNG)");
     cmd->add_flag("--quiet", a->quiet, "no progress bar");
-    cmd->callback([a] { runRender(*a); });
+    cmd->callback([a, cmd] {
+        refuseEmptyOutputs(*cmd, {"--image", "--hdr"});
+        runRender(*a);
+    });
 }
 
 } // namespace rad

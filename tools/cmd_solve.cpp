@@ -411,7 +411,7 @@ void runSolve(const SolveArgs& args) {
     Stopwatch clock;
     ProgressLine progress(args.quiet, clock);
 
-    Scene scene = loadSceneArgument(args.scene);
+    Scene scene = loadCommandScene(args.scene);
     scene.validate();
     const SolvePlan plan = check(args, scene);
     Outputs out;
@@ -524,7 +524,10 @@ void addSolveCommand(CLI::App& app) {
     cmd->add_option("--export", a->exportPly,
                     "write the mesh with vertex colours and radiosity (PLY)");
     cmd->add_flag("--quiet", a->quiet, "no progress line");
-    cmd->callback([a] { runSolve(*a); });
+    cmd->callback([a, cmd] {
+        refuseEmptyOutputs(*cmd, {"--image", "--hdr", "--stats", "--export"});
+        runSolve(*a);
+    });
 }
 
 } // namespace rad

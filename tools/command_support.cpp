@@ -2,7 +2,9 @@
 
 #include "core/base/error.h"
 #include "core/display/tonemap.h"
+#include "core/io/output_set.h"
 #include "core/io/text_parse.h"
+#include "core/scene/builtin_scenes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,6 +42,13 @@ vec3 unitDirection(const vec3& v) {
 }
 
 } // namespace
+
+Scene loadCommandScene(const std::string& argument) {
+    Scene scene = loadSceneArgument(argument);
+    for (const std::string& w : scene.warnings)
+        std::fprintf(stderr, "radiosity: warning: %s\n", w.c_str());
+    return scene;
+}
 
 std::string shortNumber(double x) {
     char buf[32];
@@ -112,6 +121,15 @@ int hemicubeOption(const std::string& text) {
             "--hemicube: expected an even resolution (the side faces are R x R/2 cells), got '" +
             text + "'");
     return int(r);
+}
+
+void refuseEmptyOutputs(const CLI::App& cmd, std::initializer_list<const char*> options) {
+    for (const char* name : options) {
+        const CLI::Option* o = cmd.get_option(name);
+        if (o->count() == 0) continue;
+        for (const std::string& path : o->results())
+            if (path.empty()) OutputSet().add(name, path); // throws: an empty file name
+    }
 }
 
 void addViewOptions(CLI::App& cmd, ViewArgs& a) {

@@ -19,6 +19,11 @@
 
 namespace rad {
 
+// The scene a command names (loadSceneArgument), its warnings (faces without a material made
+// grey, degenerate or duplicate faces dropped, no emitter) printed on stderr as "radiosity:
+// warning: ...", under --quiet too: quiet silences progress, not problems.
+Scene loadCommandScene(const std::string& argument);
+
 // x as printf's %g writes it (the numbers quoted in messages).
 std::string shortNumber(double x);
 
@@ -58,6 +63,11 @@ void checkMeshSizes(const std::string& elementSize, const std::string& patchSize
                     double elementDivisor, MeshOptions& mesh);
 // --hemicube: an even resolution in [2, HemicubeSettings::maxResolution].
 int hemicubeOption(const std::string& text);
+
+// Output options given an empty name (`--image ''`): refused by OutputSet's own check (an
+// InputError "OPTION : an empty file name"), before any work. An option not given is no output;
+// one given empty is a mistake, never "no output".
+void refuseEmptyOutputs(const CLI::App& cmd, std::initializer_list<const char*> options);
 
 // The camera options as typed (empty: the scene's own).
 struct ViewArgs {

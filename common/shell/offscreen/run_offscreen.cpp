@@ -2,7 +2,8 @@
 // [--lang fr|en] [--layout FILE] [--values FILE] [--live] replays the keys through the shell's
 // handler, draws one frame, writes it; with --live, as a window runs: frames after each key while
 // the work goes on. --check-keys prints Shell::checkKeys. Exit status: 0 written, 1 a file could
-// not be written, 2 bad options or keys, 3 no GL context, 4 a demo that declares a shell's key.
+// not be written, 2 bad options or keys, 3 no GL context, 4 out of memory (also where no handler
+// catches it) or a demo that declares a shell's key.
 #include "core/base/error.h"
 #include "core/io/image.h"
 #include "core/io/output_set.h"
@@ -11,13 +12,103 @@
 #include "shell/common/shell.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <functional>
+#include <new>
 #include <stdexcept>
 
 namespace rad {
 
+namespace {
+
+std::string demoProgram = "demo"; // for the terminate handler's line
+
+// Out of memory where no handler catches it (a worker thread, a destructor): the same line and
+// status as the handler below.
+[[noreturn]] void onTerminate() {
+    if (const std::exception_ptr e = std::current_exception()) {
+        try {
+            std::rethrow_exception(e);
+        } catch (const std::bad_alloc&) {
+            std::fprintf(stderr, "%s-offscreen: out of memory\n", demoProgram.c_str());
+            std::_Exit(4);
+        } catch (const std::length_error&) {
+            std::fprintf(stderr, "%s-offscreen: out of memory\n", demoProgram.c_str());
+            std::_Exit(4);
+        } catch (...) {
+        }
+    }
+    std::abort();
+}
+
+// The frame of the replayed keys, written with its reports; its own key errors exit 2 here, and
+// the rest throw to runDemo's handlers.
+int drawDemo(const ShellOptions& options, const std::string& program, DemoFactory make) {
+    // The output checked before the work
+    if (options.checkKeys) {
+        const auto context = makeHeadlessContext(options.width, options.height);
+        Shell shell(make(), program, options.language, true);
+        shell.start(options.width, options.height);
+        std::printf("%s", shell.checkKeys().c_str());
+        return 0;
+    }
+    OutputSet out;
+    const size_t png = out.add("--out", options.out);
+    const size_t layout = options.layout.empty() ? 0 : out.add("--layout", options.layout);
+    const size_t values = options.values.empty() ? 0 : out.add("--values", options.values);
+    const auto context = makeHeadlessContext(options.width, options.height);
+    Shell shell(make(), program, options.language, !options.live);
+    shell.start(options.width, options.height);
+    // Live: frames while the work goes on, as the window's display loop draws them
+    const auto frames = [&] {
+        const double until = shell.now() + 120;
+        do shell.render();
+        while (shell.working() && shell.now() < until);
+    };
+    try {
+        if (options.live) frames();
+        for (ShellAction a : shell.replay(options.keys, options.live ? std::function<void()>(frames)
+                                                                     : std::function<void()>()))
+            if (a == ShellAction::nextStep || a == ShellAction::previousStep)
+                std::fprintf(stderr,
+                             "%s-offscreen: n / p start another program; ignored offscreen\n",
+                             program.c_str());
+            else if (a == ShellAction::screenshot || a == ShellAction::fullScreen)
+                std::fprintf(stderr,
+                             "%s-offscreen: s and f act on a window; ignored offscreen (the "
+                             "image is --out)\n",
+                             program.c_str());
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
+        return 2;
+    }
+    shell.render();
+    glFinish();
+    checkGlError("offscreen frame");
+    out.stage(png, pngBytes(context->readPixels()));
+    if (!options.layout.empty()) {
+        out.stage(layout, shell.layoutReport() + shell.glyphReport());
+    }
+    if (!options.values.empty()) {
+        std::string text;
+        for (const auto& [name, value] : shell.values()) {
+            char number[32];
+            std::snprintf(number, sizeof number, "%.17g", value);
+            text += name + " " + number + "\n";
+        }
+        out.stage(values, text);
+    }
+    out.commit();
+    return 0;
+}
+
+} // namespace
+
 int runDemo(int argc, char** argv, DemoFactory make) {
+    std::set_terminate(onTerminate);
     std::string program = programName(argc > 0 ? argv[0] : nullptr);
+    demoProgram = program;
     ShellOptions options;
     try {
         options = parseShellOptions(argc, argv, true);
@@ -34,66 +125,16 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         return 0;
     }
     try {
-        // The output checked before the work
-        if (options.checkKeys) {
-            const auto context = makeHeadlessContext(options.width, options.height);
-            Shell shell(make(), program, options.language, true);
-            shell.start(options.width, options.height);
-            std::printf("%s", shell.checkKeys().c_str());
-            return 0;
-        }
-        OutputSet out;
-        const size_t png = out.add("--out", options.out);
-        const size_t layout = options.layout.empty() ? 0 : out.add("--layout", options.layout);
-        const size_t values = options.values.empty() ? 0 : out.add("--values", options.values);
-        const auto context = makeHeadlessContext(options.width, options.height);
-        Shell shell(make(), program, options.language, !options.live);
-        shell.start(options.width, options.height);
-        // Live: frames while the work goes on, as the window's display loop draws them
-        const auto frames = [&] {
-            const double until = shell.now() + 120;
-            do shell.render();
-            while (shell.working() && shell.now() < until);
-        };
-        try {
-            if (options.live) frames();
-            for (ShellAction a :
-                 shell.replay(options.keys, options.live ? std::function<void()>(frames)
-                                                         : std::function<void()>()))
-                if (a == ShellAction::nextStep || a == ShellAction::previousStep)
-                    std::fprintf(stderr,
-                                 "%s-offscreen: n / p start another program; ignored offscreen\n",
-                                 program.c_str());
-                else if (a == ShellAction::screenshot || a == ShellAction::fullScreen)
-                    std::fprintf(stderr,
-                                 "%s-offscreen: s and f act on a window; ignored offscreen (the "
-                                 "image is --out)\n",
-                                 program.c_str());
-        } catch (const InputError& e) {
-            std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
-            return 2;
-        }
-        shell.render();
-        glFinish();
-        checkGlError("offscreen frame");
-        out.stage(png, pngBytes(context->readPixels()));
-        if (!options.layout.empty()) {
-            out.stage(layout, shell.layoutReport() + shell.glyphReport());
-        }
-        if (!options.values.empty()) {
-            std::string text;
-            for (const auto& [name, value] : shell.values()) {
-                char number[32];
-                std::snprintf(number, sizeof number, "%.17g", value);
-                text += name + " " + number + "\n";
-            }
-            out.stage(values, text);
-        }
-        out.commit();
-        return 0;
+        return drawDemo(options, program, make);
     } catch (const GlContextError& e) {
         std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
         return 3;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "%s-offscreen: out of memory\n", program.c_str());
+        return 4;
+    } catch (const std::length_error&) { // a size beyond what a container holds (a logic_error)
+        std::fprintf(stderr, "%s-offscreen: out of memory\n", program.c_str());
+        return 4;
     } catch (const std::logic_error& e) {
         std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
         return 4;
