@@ -65,6 +65,10 @@ endforeach()
 add_test(NAME window.names_and_full_screen
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_names.sh $<TARGET_FILE:03_hemicube_cells>)
 set_tests_properties(window.names_and_full_screen PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# n / p: the next step's program is started and signals its first frame; the window stays till then
+add_test(NAME window.handover_keeps_a_frame
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/handover.sh $<TARGET_FILE_DIR:01_form_factor>)
+set_tests_properties(window.handover_keeps_a_frame PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 add_test(NAME window.demo_without_display_names_its_twin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/no_display.sh $<TARGET_FILE:01_form_factor>)
 # The reference states are read when the tests are listed: a new line in states.txt rebuilds

@@ -1,6 +1,15 @@
 // The window runner: a freeglut window driving the shell. Redraws on input (and continuously
-// while the demo animates or a message shows); `n` / `p` replace this program by the next or
-// previous course step's (exec, keeping the language, the size and full screen).
+// while the demo animates or a message shows).
+//
+// `n` / `p` hand the screen over to the next or previous course step without a gap: this program
+// starts that step's program (fork and exec, with the language, the window's size and place, and
+// full screen) and keeps its own window, its last frame redrawn with "computing…" over it,
+// until the new program says that its first frame is on screen; then this one ends. The new
+// program's window has no background of its own (WindowOptions::keepScreen), so until it draws
+// it shows what the screen held: this window's last frame. The signal is one byte on a pipe
+// whose write end the new program inherits, named with the place by the environment variable
+// RAD_HANDOVER="FD X Y" (X, Y: where the window's frame was; -1 -1 in full screen). If the new
+// program ends without a frame (it cannot start, a bad option), this one stays and says so.
 #include "core/base/error.h"
 #include "shell/common/options.h"
 #include "shell/common/shell.h"
@@ -11,8 +20,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
+#include <poll.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+extern char** environ;
 
 namespace rad {
 
@@ -26,13 +41,92 @@ bool started = false; // the demo's setup is done (before: the "computing" frame
 bool waitingShown = false;
 int windowedWidth = 1280, windowedHeight = 720; // the size to return to from full screen
 
+// The hand-over to another course step (see the top of this file)
+struct Handover {
+    pid_t child = -1;   // the next step's program, started by n / p
+    int fromChild = -1; // read end: one byte once the child's first frame is on screen
+    int toParent = -1;  // in a program started by a hand-over: the write end, until that frame
+    bool waiting() const { return fromChild >= 0; }
+};
+Handover handover;
+
 void quit() {
     shell.reset(); // GL objects go while the context is current
     glutLeaveMainLoop();
 }
 
-// Starts the course step next to this one (delta = +1 or -1) in place of this program.
+// Polls the pipe of the hand-over, every 10 ms while it lasts: a byte, the next step is on screen
+// and this program ends; end of file, the next program ended without a frame and this one stays.
+void pollHandover(int) {
+    if (!handover.waiting()) return;
+    pollfd p{handover.fromChild, POLLIN, 0};
+    if (poll(&p, 1, 0) == 0) {
+        glutTimerFunc(10, pollHandover, 0);
+        return;
+    }
+    char byte = 0;
+    const ssize_t got = read(handover.fromChild, &byte, 1);
+    close(handover.fromChild);
+    handover.fromChild = -1;
+    if (got == 1) {
+        quit();
+        return;
+    }
+    int status = 0;
+    waitpid(handover.child, &status, 0);
+    shell->progress("");
+    shell->message(shell->tr("L’étape n’a pas pu démarrer (voir le terminal).",
+                             "The step could not start (see the terminal)."));
+    glutPostRedisplay();
+}
+
+// Starts `next` for the hand-over; false when it could not be started.
+bool startHandover(const std::filesystem::path& next, const CourseStep& step) {
+    const std::string lang = shell->language() == Language::fr ? "fr" : "en";
+    // The windowed size, not the full screen's: leaving full screen in the next program gives a
+    // window that fits the screen
+    const std::string size = std::to_string(windowedWidth) + "x" + std::to_string(windowedHeight);
+    const std::string path = next.string();
+    std::vector<const char*> args{path.c_str(), "--lang", lang.c_str(), "--size", size.c_str()};
+    if (fullscreen) args.push_back("--fullscreen");
+    args.push_back(nullptr);
+    int fds[2];
+    if (pipe2(fds, O_CLOEXEC) != 0) return false;
+    // The window's frame where it is now (the client's corner less the decorations)
+    const int x = fullscreen ? -1 : glutGet(GLUT_WINDOW_X) - glutGet(GLUT_WINDOW_BORDER_WIDTH),
+              y = fullscreen ? -1 : glutGet(GLUT_WINDOW_Y) - glutGet(GLUT_WINDOW_HEADER_HEIGHT);
+    const std::string variable = "RAD_HANDOVER=" + std::to_string(fds[1]) + " " +
+                                 std::to_string(std::max(x, -1)) + " " +
+                                 std::to_string(std::max(y, -1));
+    // The environment is built before fork: the child only calls async-signal-safe functions
+    std::vector<char*> env;
+    for (char** e = environ; *e; ++e)
+        if (std::strncmp(*e, "RAD_HANDOVER=", 13) != 0) env.push_back(*e);
+    env.push_back(const_cast<char*>(variable.c_str()));
+    env.push_back(nullptr);
+    std::fflush(stdout);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        fcntl(fds[1], F_SETFD, 0); // the write end survives the exec
+        execve(path.c_str(), const_cast<char* const*>(args.data()), env.data());
+        _exit(127);
+    }
+    close(fds[1]);
+    if (pid < 0) {
+        close(fds[0]);
+        return false;
+    }
+    handover.child = pid;
+    handover.fromChild = fds[0];
+    shell->progress(shell->tr("calcul en cours… étape ", "computing… step ") +
+                    std::to_string(step.number) + " — " + shell->tr(step.titleFr, step.titleEn));
+    glutTimerFunc(10, pollHandover, 0);
+    return true;
+}
+
+// Hands the screen over to the course step next to this one (delta = +1 or -1).
 void switchStep(int delta) {
+    if (handover.waiting()) return; // one hand-over at a time
     const CourseStep* here = shell->courseStep();
     std::filesystem::path dir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
     const auto& steps = courseSteps();
@@ -40,27 +134,41 @@ void switchStep(int delta) {
     for (size_t i = 0; i < steps.size(); ++i)
         if (here && steps[i].number == here->number) at = int(i);
     for (int i = at + delta; i >= 0 && i < int(steps.size()); i += delta) {
-        std::filesystem::path next = dir / steps[size_t(i)].program;
+        const std::filesystem::path next = dir / steps[size_t(i)].program;
         if (!std::filesystem::exists(next)) continue;
-        std::string lang = shell->language() == Language::fr ? "fr" : "en";
-        // The windowed size, not the full screen's: leaving full screen in the next program
-        // gives a window that fits the screen
-        std::string size = std::to_string(windowedWidth) + "x" + std::to_string(windowedHeight);
-        std::string nextPath = next.string();
-        std::vector<const char*> args{nextPath.c_str(), "--lang", lang.c_str(), "--size",
-                                      size.c_str()};
-        if (fullscreen) args.push_back("--fullscreen");
-        args.push_back(nullptr);
-        const std::string self = shell->program(); // for the message: the shell goes first
-        shell.reset();
-        std::fflush(stdout);
-        execv(nextPath.c_str(), const_cast<char* const*>(args.data()));
-        std::fprintf(stderr, "%s: cannot start %s\n", self.c_str(), nextPath.c_str());
-        std::exit(1);
+        if (!startHandover(next, steps[size_t(i)]))
+            shell->message(shell->tr("Impossible de lancer ", "Cannot start ") + next.string());
+        return;
     }
     shell->message(
         shell->tr(delta > 0 ? "C’est la dernière étape construite." : "C’est la première étape.",
                   delta > 0 ? "This is the last step built." : "This is the first step."));
+}
+
+// In a program started by a hand-over: its first frame is on screen, the previous step's
+// program may end.
+void signalHandedOver() {
+    if (handover.toParent < 0) return;
+    glFinish();
+    const char byte = 'R';
+    if (write(handover.toParent, &byte, 1) != 1) std::perror("RAD_HANDOVER");
+    close(handover.toParent);
+    handover.toParent = -1;
+}
+
+// RAD_HANDOVER="FD X Y" (see the top of this file): the pipe to signal and the window's place.
+// The variable is taken out of the environment, so that no later program reads it.
+void readHandover(WindowOptions& w) {
+    const char* v = std::getenv("RAD_HANDOVER");
+    if (!v) return;
+    int fd = -1, x = -1, y = -1;
+    if (std::sscanf(v, "%d %d %d", &fd, &x, &y) == 3 && fd > 2 && fcntl(fd, F_GETFD) != -1) {
+        fcntl(fd, F_SETFD, FD_CLOEXEC);
+        handover.toParent = fd;
+        w.x = x, w.y = y;
+        w.keepScreen = true;
+    }
+    unsetenv("RAD_HANDOVER");
 }
 
 void act(ShellAction a) {
@@ -99,10 +207,10 @@ void act(ShellAction a) {
     }
     case ShellAction::nextStep:
         switchStep(+1);
-        return;
+        break;
     case ShellAction::previousStep:
         switchStep(-1);
-        return;
+        break;
     }
     glutPostRedisplay();
 }
@@ -110,19 +218,23 @@ void act(ShellAction a) {
 void display() {
     if (!shell) return;
     if (!started) { // the window is up before the demo's setup: say it is computing
-        shell->renderWaiting();
-        glutSwapBuffers();
+        if (handover.toParent < 0) { // (after a hand-over, the last step's frame stays)
+            shell->renderWaiting();
+            glutSwapBuffers();
+        }
         waitingShown = true;
         return;
     }
     shell->render();
     glutSwapBuffers();
+    signalHandedOver();
     ++frames;
     if (options.quitAfterFrames && frames >= options.quitAfterFrames) {
         act(shell->key('q'));
         return;
     }
-    if (shell->animating() || options.quitAfterFrames) glutPostRedisplay();
+    // While handing over, the last frame stays as drawn (with "computing…")
+    if (!handover.waiting() && (shell->animating() || options.quitAfterFrames)) glutPostRedisplay();
 }
 
 void reshape(int w, int h) {
@@ -133,7 +245,7 @@ void reshape(int w, int h) {
 }
 
 void keyboard(unsigned char k, int, int) {
-    if (shell && started) act(shell->key(k));
+    if (shell && started && !handover.waiting()) act(shell->key(k));
 }
 
 void special(int k, int, int) {
@@ -144,11 +256,11 @@ void special(int k, int, int) {
                : k == GLUT_KEY_PAGE_UP   ? key::pageUp
                : k == GLUT_KEY_PAGE_DOWN ? key::pageDown
                                          : 0;
-    if (shell && started && code) act(shell->key(code));
+    if (shell && started && !handover.waiting() && code) act(shell->key(code));
 }
 
 void mouse(int button, int state, int x, int y) {
-    if (!shell || !started) return;
+    if (!shell || !started || handover.waiting()) return;
     if (button == 3 || button == 4) { // the wheel, as freeglut reports it
         if (state == GLUT_DOWN) shell->wheel(button == 3 ? 1 : -1);
     } else {
@@ -165,6 +277,54 @@ void motion(int x, int y) {
     if (!shell || !started) return;
     shell->mouseMove(x, y);
     glutPostRedisplay();
+}
+
+// Opens the step's window (with the hand-over's place and look when one started this program)
+// and registers the callbacks.
+void openDemoWindow(char** argv, const std::string& program) {
+    WindowOptions w;
+    const CourseStep* step = shell->courseStep();
+    w.title = step ? std::to_string(step->number) + ". " + step->titleFr + " — " + step->titleEn
+                   : program;
+    w.width = options.width;
+    w.height = options.height;
+    w.program = program;
+    w.offscreenTwin = program + "-offscreen";
+    w.fullscreen = options.fullscreen;
+    readHandover(w);
+    int glutArgc = 1;
+    openWindow(glutArgc, argv, w);
+    // The windowed size fits the screen (a full screen's size passed on is not a window's)
+    windowedWidth = std::min(options.width, screenWidth() * 9 / 10);
+    windowedHeight = std::min(options.height, screenHeight() * 9 / 10);
+    fullscreen = options.fullscreen;
+    glutDisplayFunc(display);
+    glutReshapeFunc(reshape);
+    glutKeyboardFunc(keyboard);
+    glutSpecialFunc(special);
+    glutMouseFunc(mouse);
+    glutMotionFunc(motion);
+}
+
+// The demo's setup and the --keys replay; false when a scripted quit ended the program.
+bool startDemo() {
+    // A first frame at once, before the demo's setup (which may take seconds): the title and
+    // "computing" (after a hand-over, the previous step's last frame stays instead); up to a
+    // second for the window manager to show the window
+    shell->prepare(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
+    for (int k = 0; k < 100 && !waitingShown; ++k) {
+        glutPostRedisplay();
+        glutMainLoopEvent();
+        if (!waitingShown) usleep(10000);
+    }
+    shell->start(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
+    started = true;
+    for (ShellAction a : shell->replay(options.keys)) {
+        if (a == ShellAction::quit) return false;
+        // A scripted n / p hands over as the keys would (the hand-over's test)
+        if (a == ShellAction::nextStep || a == ShellAction::previousStep) act(a);
+    }
+    return true;
 }
 
 } // namespace
@@ -186,43 +346,12 @@ int runDemo(int argc, char** argv, DemoFactory make) {
         return 0;
     }
     shell = std::make_unique<Shell>(make(), program, options.language, false);
-    WindowOptions w;
-    const CourseStep* step = shell->courseStep();
-    w.title = step ? std::to_string(step->number) + ". " + step->titleFr + " — " + step->titleEn
-                   : program;
-    w.width = options.width;
-    w.height = options.height;
-    w.program = program;
-    w.offscreenTwin = program + "-offscreen";
-    w.fullscreen = options.fullscreen;
-    int glutArgc = 1;
-    openWindow(glutArgc, argv, w);
-    // The windowed size fits the screen (a full screen's size passed on is not a window's)
-    windowedWidth = std::min(options.width, screenWidth() * 9 / 10);
-    windowedHeight = std::min(options.height, screenHeight() * 9 / 10);
-    fullscreen = options.fullscreen;
-    glutDisplayFunc(display);
-    glutReshapeFunc(reshape);
-    glutKeyboardFunc(keyboard);
-    glutSpecialFunc(special);
-    glutMouseFunc(mouse);
-    glutMotionFunc(motion);
+    openDemoWindow(argv, program);
     try {
-        // A first frame at once, before the demo's setup (which may take seconds): the title
-        // and "computing"; up to a second for the window manager to show the window
-        shell->prepare(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
-        for (int k = 0; k < 100 && !waitingShown; ++k) {
-            glutPostRedisplay();
-            glutMainLoopEvent();
-            if (!waitingShown) usleep(10000);
+        if (!startDemo()) {
+            shell.reset();
+            return 0;
         }
-        shell->start(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
-        started = true;
-        for (ShellAction a : shell->replay(options.keys))
-            if (a == ShellAction::quit) {
-                shell.reset();
-                return 0;
-            }
     } catch (const InputError& e) {
         std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
         return 2;

@@ -105,10 +105,14 @@ bool ewmhFullScreen(Display* display) {
 // the window is given the shell's background colour (the colour of its first frame, with
 // "computing…") and, when it opens full screen, the state _NET_WM_STATE_FULLSCREEN, which the
 // window manager reads as it maps it: the first thing seen is then the full-screen window.
+// Started by the previous step's hand-over (keepScreen), the window keeps no background at all:
+// until its first frame it shows what the screen held, that step's last frame.
 bool beforeMap = false; // openWindow is between glutCreateWindow's start and its end
 void prepareMap(Display* display, Window window) {
     XWindowAttributes a;
-    if (XGetWindowAttributes(display, window, &a) && a.visual && a.visual->red_mask) {
+    if (current.keepScreen) {
+        XSetWindowBackgroundPixmap(display, window, None); // the screen's pixels stay
+    } else if (XGetWindowAttributes(display, window, &a) && a.visual && a.visual->red_mask) {
         const auto channel = [](double v, unsigned long mask) {
             const int shift = __builtin_ctzl(mask);
             return static_cast<unsigned long>(v * double(mask >> shift) + 0.5) << shift;
@@ -151,6 +155,7 @@ int openWindow(int& argc, char** argv, const WindowOptions& options) {
     } else {
         glutInitWindowSize(std::min(options.width, screenWidth()),
                            std::min(options.height, screenHeight()));
+        if (options.x >= 0 && options.y >= 0) glutInitWindowPosition(options.x, options.y);
     }
     glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
     beforeMap = true;

@@ -14,6 +14,10 @@ struct WindowOptions {
     std::string program;             // this program's name, for messages
     std::string offscreenTwin;       // the program to suggest when there is no display
     bool fullscreen = false;         // open at the screen's size, already full screen
+    int x = -1, y = -1; // where the window's frame goes (-1: the window manager's choice)
+    // The window shows what the screen held under it until its first frame (no background of its
+    // own): the previous course step's last frame, during a hand-over (run_window.cpp)
+    bool keepScreen = false;
 };
 
 // Initialises freeglut, opens the window, makes its context current and checks that it draws.
