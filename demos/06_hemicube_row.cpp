@@ -81,14 +81,11 @@ class HemicubeRowDemo : public Demo {
 
     bool click(App& app, int x, int y) override {
         // The element under the cursor: a ray from the eye through the pixel, first hit.
-        glm::dmat4 worldFromClip = glm::inverse(app.clipFromWorld(display_->bounds()));
-        double nx = (x + 0.5) / app.width() * 2 - 1, ny = 1 - (y + 0.5) / app.height() * 2;
-        glm::dvec4 a = worldFromClip * glm::dvec4(nx, ny, -1, 1),
-                   b = worldFromClip * glm::dvec4(nx, ny, 1, 1);
-        point3 o = point3(a) / a.w;
+        const App::PixelRay ray = app.rayThrough(x, y, display_->bounds());
         double t = 0;
-        int e = firstHit(elements_, o, glm::normalize(point3(b) / b.w - o), 0, t);
+        const int e = firstHit(elements_, ray.nearPoint, ray.direction(), 0, t);
         if (e < 0) return false;
+        if (mesh_.elements[size_t(e)].patch == patch_) return true; // the same patch: no work
         patch_ = mesh_.elements[size_t(e)].patch;
         update();
         return true;

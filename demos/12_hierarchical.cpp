@@ -61,8 +61,9 @@ class HierarchicalDemo : public Demo {
 
     bool key(App&, int k) override {
         if (k == '+' || k == '-') {
-            setBounded(epsilon_, k == '+' ? epsilon_ * 2 : epsilon_ / 2, 1e-6, 1e-1);
-            rebuild(true);
+            // At a bound ε stays as it is: nothing to solve again
+            if (setBounded(epsilon_, k == '+' ? epsilon_ * 2 : epsilon_ / 2, 1e-6, 1e-1))
+                rebuild(true);
         } else if (k == 'c') {
             clustering_ = !clustering_;
             rebuild(true);
@@ -78,13 +79,9 @@ class HierarchicalDemo : public Demo {
 
     bool click(App& app, int x, int y) override {
         // The leaf under the cursor: a ray from the eye through the pixel, first hit
-        const glm::dmat4 worldFromClip = glm::inverse(app.clipFromWorld(renderer_->bounds()));
-        const double nx = (x + 0.5) / app.width() * 2 - 1, ny = 1 - (y + 0.5) / app.height() * 2;
-        const glm::dvec4 a = worldFromClip * glm::dvec4(nx, ny, -1, 1),
-                         b = worldFromClip * glm::dvec4(nx, ny, 1, 1);
-        const point3 o = point3(a) / a.w;
+        const App::PixelRay ray = app.rayThrough(x, y, renderer_->bounds());
         double t = 0;
-        const int e = firstHit(outlines_, o, glm::normalize(point3(b) / b.w - o), 0, t);
+        const int e = firstHit(outlines_, ray.nearPoint, ray.direction(), 0, t);
         if (e < 0) return false;
         selected_ = leaves_[size_t(e)];
         return true;

@@ -91,10 +91,8 @@ class TwoPassDemo : public Demo {
     }
 
     bool click(App& app, int x, int y) override {
-        const glm::dmat4 worldFromClip = glm::inverse(app.clipFromWorld(renderer_->bounds()));
-        const double nx = (x + 0.5) / app.width() * 2 - 1, ny = 1 - (y + 0.5) / app.height() * 2;
-        const glm::dvec4 b = worldFromClip * glm::dvec4(nx, ny, 1, 1);
-        return pick(app.camera().eye, point3(b) / b.w - app.camera().eye);
+        const App::PixelRay ray = app.rayThrough(x, y, renderer_->bounds());
+        return pick(app.camera().eye, ray.farPoint - app.camera().eye);
     }
 
     Bounds subject(const App&) const override { return renderer_->bounds(); }

@@ -1,14 +1,15 @@
 // The --keys string of the offscreen twins as an adversarial user types it: a key pressed at a
-// setting's bound costs nothing (no recompute), a bad token is named by its position with a short
-// excerpt (never the whole string), nothing after a quit key is accepted, a token's values are
-// whole numbers with nothing after them, and every message is valid UTF-8 (keys are split by
-// character, never by byte).
+// setting's bound costs nothing (no recompute), nor a click on what is already chosen, a bad token
+// is named by its position with a short excerpt (never the whole string), nothing after a quit key
+// is accepted, a token's values are whole numbers with nothing after them, and every message is
+// valid UTF-8 (keys are split by character, never by byte).
 #include "core/io/image.h"
 #include "support/run_command.h"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ostream>
 #include <string>
 
 using radtest::binary;
@@ -20,10 +21,10 @@ std::string out(const std::string& name) {
     return std::string(RAD_TEST_OUT) + "/keys-" + name;
 }
 
-// `count` copies of a key, expanded by the shell (a long --keys string without a long command).
-std::string repeated(char key, int count) {
-    return "\"$(printf '%" + std::to_string(count) + "s' '' | tr ' ' '" + std::string(1, key) +
-           "')\"";
+// `count` copies of a key token ("+", "<down>", "<click:1,2>"), expanded by the shell (a long
+// --keys string without a long command).
+std::string repeatedToken(const std::string& token, int count) {
+    return "\"$(printf '" + token + "%.0s' $(seq 1 " + std::to_string(count) + "))\"";
 }
 
 // Strict UTF-8 (RFC 3629): no stray or missing continuation, no overlong form, no surrogate.
@@ -63,25 +64,72 @@ Timed timedRun(const std::string& command) {
 
 } // namespace
 
-// Ten '+' take the setting from its default to its top (rays 4^k up to 1 048 576 in step 1, a
-// resolution doubling up to 256 or 512 in steps 4 and 6); 2000 '+' give the same state, hence the
-// same image, and may cost only the parsing of the extra keys. Before, each extra '+' recomputed
-// at the top setting (over two minutes for 2000). The slack, 5 s, is several times what a
-// recompute at the top costs on a slow machine, and far below 1990 of them.
-TEST(DemoKeys, KeysAtABoundDoNotRecompute) {
-    for (const std::string demo : {"01_form_factor", "04_hemicube_projection", "06_hemicube_row"}) {
-        const std::string program = binary(demo + "-offscreen") + " --size 320x180 --out ";
-        const Timed ten =
-            timedRun(program + out(demo + "-10.png") + " --keys " + repeated('+', 10));
-        const Timed many =
-            timedRun(program + out(demo + "-2000.png") + " --keys " + repeated('+', 2000));
-        ASSERT_EQ(ten.result.status, 0) << demo << ten.result.err;
-        ASSERT_EQ(many.result.status, 0) << demo << many.result.err;
-        EXPECT_LT(many.seconds, ten.seconds + 5) << demo;
-        EXPECT_EQ(rad::readPng(out(demo + "-10.png")).rgba,
-                  rad::readPng(out(demo + "-2000.png")).rgba)
-            << demo << ": the setting stops at its bound";
-    }
+// Every bounded key of every demo: `presses` take the setting from its default to its bound (rays
+// 4^k in step 1, its tilt and its height, the grid of step 2, the resolutions of steps 3 to 6, the
+// threshold of step 10, ε of step 12); 2000 more give the same state, hence the same image, and
+// may cost only the parsing of the extra keys. Before, each extra '+' recomputed at the top
+// setting in steps 1, 4 and 6 (over two minutes for 2000), and step 12 solved again at its bound
+// on every '+' or '-' (8 presses of '-' 24 s, 16 presses 95 s). The slack, 5 s, is several times
+// what a recompute at the bound costs on a slow machine, and far below 2000 of them.
+struct BoundedKey {
+    const char* demo;
+    const char* token;
+    int presses;
+};
+
+void PrintTo(const BoundedKey& k, std::ostream* os) {
+    *os << k.demo << " " << k.token;
+}
+
+class KeysAtABound : public ::testing::TestWithParam<BoundedKey> {};
+
+TEST_P(KeysAtABound, DoNotRecompute) {
+    const BoundedKey& k = GetParam();
+    const std::string demo = k.demo;
+    const std::string program = binary(demo + "-offscreen") + " --size 320x180 --out ";
+    const std::string name = demo + "-" + std::to_string(int(k.token[0]));
+    const Timed few =
+        timedRun(program + out(name + "-few.png") + " --keys " + repeatedToken(k.token, k.presses));
+    const Timed many = timedRun(program + out(name + "-many.png") + " --keys " +
+                                repeatedToken(k.token, k.presses + 2000));
+    ASSERT_EQ(few.result.status, 0) << demo << few.result.err;
+    ASSERT_EQ(many.result.status, 0) << demo << many.result.err;
+    EXPECT_LT(many.seconds, few.seconds + 5) << demo << " " << k.token;
+    EXPECT_EQ(rad::readPng(out(name + "-few.png")).rgba, rad::readPng(out(name + "-many.png")).rgba)
+        << demo << " " << k.token << ": the setting stops at its bound";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    DemoKeys, KeysAtABound,
+    ::testing::Values(
+        BoundedKey{"01_form_factor", "+", 10}, BoundedKey{"01_form_factor", "-", 10},
+        BoundedKey{"01_form_factor", "<down>", 20}, BoundedKey{"01_form_factor", "a", 10},
+        BoundedKey{"01_form_factor", "z", 10}, BoundedKey{"02_hemisphere", "+", 10},
+        BoundedKey{"02_hemisphere", "-", 10}, BoundedKey{"03_hemicube_cells", "+", 10},
+        BoundedKey{"03_hemicube_cells", "-", 10}, BoundedKey{"04_hemicube_projection", "+", 10},
+        BoundedKey{"04_hemicube_projection", "-", 10}, BoundedKey{"05_occlusion", "+", 10},
+        BoundedKey{"05_occlusion", "-", 10}, BoundedKey{"06_hemicube_row", "+", 10},
+        BoundedKey{"06_hemicube_row", "-", 10}, BoundedKey{"10_subdivision", "+", 10},
+        BoundedKey{"10_subdivision", "-", 15}, BoundedKey{"12_hierarchical", "+", 10},
+        BoundedKey{"12_hierarchical", "-", 10}),
+    [](const ::testing::TestParamInfo<BoundedKey>& info) {
+        std::string name = std::string(info.param.demo).substr(0, 2) + "_";
+        const std::string token = info.param.token;
+        name += token == "+" ? "plus" : token == "-" ? "minus" : token == "<down>" ? "down" : token;
+        return "step" + name;
+    });
+
+// Clicking the patch already chosen is no work (step 6): 300 clicks on it cost no more than one
+// (before, each click computed the row again: 300 clicks 15.9 s).
+TEST(DemoKeys, ClickingTheChosenPatchAgainDoesNotRecompute) {
+    const std::string program = binary("06_hemicube_row-offscreen") + " --size 320x180 --out ";
+    const Timed once = timedRun(program + out("click-1.png") + " --keys '<click:170,120>'");
+    const Timed many = timedRun(program + out("click-300.png") + " --keys " +
+                                repeatedToken("<click:170,120>", 300));
+    ASSERT_EQ(once.result.status, 0) << once.result.err;
+    ASSERT_EQ(many.result.status, 0) << many.result.err;
+    EXPECT_LT(many.seconds, once.seconds + 3);
+    EXPECT_EQ(rad::readPng(out("click-1.png")).rgba, rad::readPng(out("click-300.png")).rgba);
 }
 
 // One line, a few hundred bytes at most, whatever the string's length: the fault's position in

@@ -109,6 +109,15 @@ class App {
     // the layout's framing (the image shifted and scaled to keep the subject clear of overlays).
     glm::dmat4 clipFromWorld(const Bounds& scene) const;
 
+    // The line through pixel (x, y) of the view that clipFromWorld(scene) draws, from its point on
+    // the near plane to its point on the far plane: what a click at that pixel points at (it
+    // passes through the eye, the layout's framing included).
+    struct PixelRay {
+        point3 nearPoint, farPoint;
+        vec3 direction() const { return glm::normalize(farPoint - nearPoint); }
+    };
+    PixelRay rayThrough(int x, int y, const Bounds& scene) const;
+
     Painter& painter() { return *painter_; }
     TextRenderer& text() { return *text_; }
     // Text at a world point (seen through the painter's last begin3D), centred on it; size in

@@ -168,6 +168,14 @@ glm::dmat4 App::clipFromWorld(const Bounds& scene) const {
     return frame * raw;
 }
 
+App::PixelRay App::rayThrough(int x, int y, const Bounds& scene) const {
+    const glm::dmat4 worldFromClip = glm::inverse(clipFromWorld(scene));
+    const double nx = (x + 0.5) / width_ * 2 - 1, ny = 1 - (y + 0.5) / height_ * 2;
+    const glm::dvec4 a = worldFromClip * glm::dvec4(nx, ny, -1, 1),
+                     b = worldFromClip * glm::dvec4(nx, ny, 1, 1);
+    return {point3(a) / a.w, point3(b) / b.w};
+}
+
 void App::label(const point3& at, const std::string& utf8, const Rgba& colour, double size,
                 double rise) {
     const std::string t = sanitizeUtf8(utf8);
