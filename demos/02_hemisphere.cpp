@@ -61,7 +61,7 @@ class HemisphereDemo : public Demo {
 
     void step(App&) override { stage_ = (stage_ + 1) % 3; }
 
-    bool key(App&, int k) override {
+    bool key(App& app, int k) override {
         bool changed = true;
         if (k == key::left || k == key::right)
             centre_.x += k == key::right ? 0.1 : -0.1;
@@ -73,8 +73,17 @@ class HemisphereDemo : public Demo {
             changed = setBounded(grid_, k == '+' ? grid_ * 2 : grid_ / 2, 2, 256);
         else
             return false;
-        if (changed) update();
+        if (changed) recompute(app);
         return true;
+    }
+
+    // After a key: from a 128 grid up (about a second at 256) the shell shows the picture with a
+    // progress line first
+    void recompute(App& app) {
+        if (grid_ < 128) return update();
+        app.work(app.tr("calcul en cours… grille ", "computing… grid ") + std::to_string(grid_) +
+                     " × " + std::to_string(grid_),
+                 [this] { update(); });
     }
 
     Bounds subject(const App&) const override {

@@ -49,7 +49,7 @@ class HemicubeProjectionDemo : public Demo {
         update();
     }
 
-    bool key(App&, int k) override {
+    bool key(App& app, int k) override {
         bool changed = true;
         if (k == key::left || k == key::right)
             centre_.x += k == key::right ? 0.1 : -0.1;
@@ -63,8 +63,17 @@ class HemicubeProjectionDemo : public Demo {
             unfolded_ = !unfolded_;
         else
             return false;
-        if (changed) update();
+        if (changed) recompute(app);
         return true;
+    }
+
+    // After a key: from R = 128 up (a second or two at 256) the shell shows the picture with a
+    // progress line first
+    void recompute(App& app) {
+        if (resolution_ < 128) return update();
+        app.work(app.tr("calcul en cours… hémicube R = ", "computing… hemicube R = ") +
+                     std::to_string(resolution_),
+                 [this] { update(); });
     }
 
     Bounds subject(const App&) const override {

@@ -24,6 +24,7 @@
 #include "core/scene/builtin_scenes.h"
 #include "gl/hemicube_renderer.h"
 #include "gl/hemicube_view.h"
+#include "gl/image_quad.h"
 #include "gl/legend.h"
 #include "gl/scene_renderer.h"
 #include "shell/common/demo.h"
@@ -66,7 +67,7 @@ class HemicubeRowDemo : public Demo {
         update();
     }
 
-    bool key(App&, int k) override {
+    bool key(App& app, int k) override {
         int n = int(mesh_.patches.size());
         bool changed = true;
         if (k == key::left || k == key::right)
@@ -75,7 +76,7 @@ class HemicubeRowDemo : public Demo {
             changed = setBounded(resolution_, k == '+' ? resolution_ * 2 : resolution_ / 2, 4, 512);
         else
             return false;
-        if (changed) update();
+        if (changed) recompute(app);
         return true;
     }
 
@@ -87,7 +88,7 @@ class HemicubeRowDemo : public Demo {
         if (e < 0) return false;
         if (mesh_.elements[size_t(e)].patch == patch_) return true; // the same patch: no work
         patch_ = mesh_.elements[size_t(e)].patch;
-        update();
+        recompute(app);
         return true;
     }
 
@@ -121,16 +122,9 @@ class HemicubeRowDemo : public Demo {
         double s = at.scale, side = 360 * s, x0 = at.rect.x + 6 * s, y0 = at.rect.y + 46 * s;
         paint.begin2D(app.width(), app.height());
         paint.rect(x0 - 6 * s, y0 - 6 * s, side + 12 * s, side + 12 * s, Rgba(0, 0, 0, 0.7f));
-        const auto& items = hemicube_->items();
-        int n = hemicube_->hemicube().imageSize();
-        double cell = side / n;
-        for (int r = 0; r < n; ++r) // rows bottom first: row r is drawn from the bottom up
-            for (int c = 0; c < n; ++c) {
-                uint32_t id = items[size_t(r) * size_t(n) + size_t(c)];
-                if (id)
-                    paint.rect(x0 + c * cell, y0 + side - (r + 1) * cell, cell + 0.3, cell + 0.3,
-                               itemColour(id));
-            }
+        paint.flush({false, false});
+        items_->draw(x0, y0, side, side, app.width(), app.height()); // one texture, any R
+        paint.begin2D(app.width(), app.height());
         const PlacedPanel key = app.panel("legend");
         LegendStyle legend;
         legend.x = key.rect.x + 10 * key.scale, legend.y = key.rect.y + 50 * key.scale,
@@ -188,6 +182,15 @@ class HemicubeRowDemo : public Demo {
     }
 
   private:
+    // The row again after a key or a click: from R = 256 up (a second or more) the shell shows
+    // the picture with a progress line first
+    void recompute(App& app) {
+        if (resolution_ < 256) return update();
+        app.work(app.tr("calcul en cours… hémicube R = ", "computing… hemicube R = ") +
+                     std::to_string(resolution_),
+                 [this] { update(); });
+    }
+
     void update() {
         HemicubeSettings settings;
         settings.resolution = resolution_;
@@ -196,6 +199,7 @@ class HemicubeRowDemo : public Demo {
         Shooter shooter{mesh_.patches[size_t(patch_)].polygon, 1,
                         mesh_.patches[size_t(patch_)].elements};
         rowMaker.computeRow(shooter, row_);
+        showItems();
         sum_ = std::accumulate(row_.begin(), row_.end(), 0.0);
         largest_ = *std::max_element(row_.begin(), row_.end());
         // The open front of the box. Like with like: the hemicube sees from the centre of i with
@@ -218,11 +222,32 @@ class HemicubeRowDemo : public Demo {
         scale_.lo = std::max(scale_.lo, scale_.hi * 1e-4); // four decades
     }
 
+    // The item buffer as a picture, one pixel a cell (rows bottom first in the buffer); a cell
+    // that sees nothing is dark
+    void showItems() {
+        const auto& items = hemicube_->items();
+        const int n = hemicube_->hemicube().imageSize();
+        Image8 image(n, n);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const uint32_t id = items[size_t(n - 1 - y) * size_t(n) + size_t(x)];
+                const Rgba c = id ? itemColour(id) : Rgba(0, 0, 0);
+                std::uint8_t* px = image.at(x, y);
+                px[0] = std::uint8_t(std::lround(255 * c.r));
+                px[1] = std::uint8_t(std::lround(255 * c.g));
+                px[2] = std::uint8_t(std::lround(255 * c.b));
+                px[3] = 255;
+            }
+        if (!items_) items_ = std::make_unique<ImageQuad>();
+        items_->set(image);
+    }
+
     Scene scene_;
     Mesh mesh_;
     std::vector<Polygon> elements_;
     std::unique_ptr<SceneRenderer> display_;
     std::unique_ptr<HemicubeRenderer> hemicube_;
+    std::unique_ptr<ImageQuad> items_; // the item buffer, unfolded
     std::vector<double> row_;
     int patch_ = 0, resolution_ = 64;
     double sum_ = 0, largest_ = 0, unoccludedOpening_ = 0;

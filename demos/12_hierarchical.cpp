@@ -59,17 +59,19 @@ class HierarchicalDemo : public Demo {
         upload();
     }
 
-    bool key(App&, int k) override {
+    bool key(App& app, int k) override {
         if (k == '+' || k == '-') {
             // At a bound ε stays as it is: nothing to solve again
             if (setBounded(epsilon_, k == '+' ? epsilon_ * 2 : epsilon_ / 2, 1e-6, 1e-1))
-                rebuild(true);
+                app.work(solving(app), [this] { rebuild(true); });
         } else if (k == 'c') {
             clustering_ = !clustering_;
-            rebuild(true);
+            app.work(solving(app), [this] { rebuild(true); });
         } else if (k == key::enter) {
-            solver_->solve();
-            upload();
+            app.work(solving(app), [this] {
+                solver_->solve();
+                upload();
+            });
         } else if (k == 'w')
             style_.wireframe = !style_.wireframe;
         else
@@ -179,6 +181,13 @@ class HierarchicalDemo : public Demo {
     }
 
   private:
+    // The progress line while a solve runs (up to a second or more): the shell draws it first
+    std::string solving(const App& app) const {
+        return app.tr("calcul en cours… ε = ", "computing… ε = ") + app.number(epsilon_, 2) +
+               app.tr(", grappes ", ", clustering ") +
+               (clustering_ ? app.tr("oui", "on") : app.tr("non", "off"));
+    }
+
     void rebuild(bool solve) {
         HierarchicalOptions options;
         options.epsilon = epsilon_;

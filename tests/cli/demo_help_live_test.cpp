@@ -134,3 +134,37 @@ TEST(DemoLive, EscAsTheWorkEndsDoesNotQuit) {
                               RAD_TEST_OUT + "/help-live-esc.png");
     EXPECT_EQ(r.status, 2) << r.err;
 }
+
+// A key that starts a computation of a second or more that cannot be sliced (a hemicube at a
+// fine resolution, a hierarchical solve) goes through App::work: as a window, one frame shows the
+// picture as it was with a progress line, then the work runs, then its result shows. Before, the
+// window froze for 1 to 6 s on the old picture with nothing said (issue 24 item 4).
+TEST(DemoLive, ALongRecomputeIsAnnouncedByAFrameFirst) {
+    struct Case {
+        std::string demo, keys, progress, after;
+    } cases[] = {
+        {"02_hemisphere", "+++", "computing… grid 128 × 128", ""},
+        {"04_hemicube_projection", "+++", "computing… hemicube R = 128", "R = 128"},
+        {"05_occlusion", "+", "computing… hemicube R = 256", ""},
+        {"06_hemicube_row", "+++", "computing… hemicube R = 512", "R = 512"},
+        {"12_hierarchical", "+", "computing… ε = 4.0·10⁻⁴", "ε = 4.0·10⁻⁴"},
+        {"12_hierarchical", "c", "clustering on", "clustering: on"},
+    };
+    for (const Case& c : cases) {
+        const std::string layout = std::string(RAD_TEST_OUT) + "/work-" + c.demo + ".txt";
+        const auto r = runCommand(
+            binary(c.demo + "-offscreen") + " --size 960x540 --lang en --live --keys '" + c.keys +
+            "' --out " + RAD_TEST_OUT + "/work-" + c.demo + ".png --layout " + layout);
+        ASSERT_EQ(r.status, 0) << c.demo << "\n" << r.err;
+        std::vector<std::string> seen, shown;
+        for (const std::string& l : lines(radtest::slurp(layout))) {
+            if (startsWith(l, "progress-seen ")) seen.push_back(l.substr(14));
+            if (startsWith(l, "line ")) shown.push_back(l.substr(5));
+        }
+        EXPECT_TRUE(contains(seen, c.progress)) << c.demo << " " << c.keys;
+        EXPECT_FALSE(contains(shown, "computing")) << c.demo << ": the work ran, the line went";
+        if (!c.after.empty()) {
+            EXPECT_TRUE(contains(shown, c.after)) << c.demo << " " << c.keys;
+        }
+    }
+}

@@ -23,6 +23,7 @@
 #include "shell/common/layout.h"
 
 #include <algorithm>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -136,6 +137,13 @@ class App {
     // title and "computing…", so a long setup never leaves a black window.)
     void progress(const std::string& text) { progress_ = sanitizeUtf8(text); }
     const std::string& progressLine() const { return progress_; }
+    // Work a key asks for that may take a second or more and cannot be sliced (a hemicube at a
+    // fine resolution, a hierarchical solve): in a window the shell first draws one frame, the
+    // picture as it is with `line` as the progress line, then runs `work` before the next frame,
+    // so a long computation never starts behind an unchanged screen. Offscreen it runs at once.
+    // A second request before the first has run replaces it (work reads the demo's state when
+    // it runs, so the last key's setting is the one computed).
+    void work(const std::string& line, std::function<void()> work);
     double now() const; // seconds since the program started
 
   protected:
@@ -146,6 +154,9 @@ class App {
     std::unique_ptr<Painter> painter_;
     std::unique_ptr<TextRenderer> text_;
     std::string message_, progress_;
+    std::function<void()> pending_;  // App::work, waiting for its frame to be shown
+    std::string progressBeforeWork_; // the progress line App::work replaced
+    bool pendingShown_ = false;      // the frame announcing pending_ has been drawn
     struct Plate {
         double x, y, w, h;
         Rgba colour;

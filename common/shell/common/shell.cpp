@@ -213,6 +213,17 @@ Shell::Shell(std::unique_ptr<Demo> demo, std::string program, Language language,
 
 Shell::~Shell() = default;
 
+void App::work(const std::string& line, std::function<void()> work) {
+    if (offscreen_) {
+        work();
+        return;
+    }
+    if (!pending_) progressBeforeWork_ = progress_;
+    pending_ = std::move(work);
+    pendingShown_ = false;
+    progress_ = sanitizeUtf8(line);
+}
+
 void App::message(const std::string& text) {
     message_ = sanitizeUtf8(text);
     std::printf("%s\n", message_.c_str());
@@ -266,6 +277,14 @@ void Shell::resize(int width, int height) {
 }
 
 void Shell::render(bool capture) {
+    // Work asked for by App::work whose announcing frame is on screen: now
+    if (pending_ && pendingShown_) {
+        const std::function<void()> work = std::move(pending_);
+        pending_ = nullptr;
+        progress_ = progressBeforeWork_;
+        work();
+    }
+    if (pending_) pendingShown_ = true; // this frame announces it
     const bool working = animate_ || !progress_.empty();
     if (working) lastWork_ = now();
     text_->setMinimumSize(minTextSize());
@@ -472,6 +491,7 @@ std::string Shell::layoutReport() const {
     std::snprintf(buf, sizeof buf, "text-min %.3f\n", smallestText_);
     out += buf;
     for (const std::string& line : textShown()) out += "line " + line + "\n";
+    for (const std::string& line : progressSeen_) out += "progress-seen " + line + "\n";
     return out;
 }
 
@@ -595,6 +615,9 @@ void Shell::drawOverlay(bool capture) {
         const ScreenRect& r = panel->rect;
         p.rect(r.x, r.y, r.w, r.h, panelColour);
         t.add(progress_, r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, formulaColour);
+        if ((progressSeen_.empty() || progressSeen_.back() != progress_) &&
+            progressSeen_.size() < 100)
+            progressSeen_.push_back(progress_);
     }
 
     // The help: every key, the demo's first.

@@ -37,7 +37,8 @@ class Shell : public App {
     const Layout& laidOut() const { return layout_; }
     double smallestTextDrawn() const { return smallestText_; }
     // The last frame's layout as text: "size W H", "subject X Y W H" (or "subject none"), one
-    // "overlay NAME X Y W H" per overlay, "text-min PX".
+    // "overlay NAME X Y W H" per overlay, "text-min PX", a "line TEXT" per line of text shown,
+    // and a "progress-seen TEXT" per progress line drawn in any frame so far (in order).
     std::string layoutReport() const;
     // "glyphs-missing" and then, as U+XXXX, each code point the overlay font has no glyph for,
     // in the last frame's text and in the step's declarations in both languages (its title, its
@@ -105,6 +106,8 @@ class Shell : public App {
     bool settle_ = false;             // the work ended during the last frame: one more frame
     double lastWork_ = -1e300;        // when a frame last began with work running (now())
     std::vector<TextItem> panelText_; // the text panel of this frame, wrapped to its width
+    std::vector<std::string>
+        progressSeen_; // each progress line drawn so far, in order (100 at most)
     double smallestText_ = 0;
     bool subjectWhole_ = false; // the subject is the whole view (seen from inside)
     glm::dvec4 drawn_{1e300, 1e300, -1e300, -1e300}; // Painter::drawn of the last frame
