@@ -69,6 +69,7 @@ class TwoPassDemo : public Demo {
         style_.shading = Shading::gouraud;
         // The first ray tree: the pixel that sees the glass sphere a little above its centre
         pick(app.camera().eye, point3(170, 130, 170) - app.camera().eye);
+        clicked_ = false;
     }
 
     bool cancel(App& app) override { // Esc: keep the solution as far as it went
@@ -92,6 +93,7 @@ class TwoPassDemo : public Demo {
 
     bool click(App& app, int x, int y) override {
         const App::PixelRay ray = app.rayThrough(x, y, renderer_->bounds());
+        clicked_ = true;
         return pick(app.camera().eye, ray.farPoint - app.camera().eye);
     }
 
@@ -175,6 +177,32 @@ class TwoPassDemo : public Demo {
                           "au plafond (lumière diffuse après un rebond spéculaire)",
                           "still missing: the glass's caustic on the floor, the mirror's light on "
                           "the ceiling (diffuse light after a specular bounce)"));
+        treeNote(app, o);
+    }
+
+    // A word on the clicked pixel's ray tree where the drawing alone would puzzle: near the
+    // mirror's centre the reflected ray heads back to the camera and leaves through the box's
+    // opening, drawn as a short stroke cut at the view's edge; a ray that leaves the box meets
+    // nothing.
+    void treeNote(App& app, Overlay& o) const {
+        if (!clicked_ || tree_.size() < 2) return;
+        const vec3 in = tree_[0].to - tree_[0].from;
+        bool back = false, escaped = false;
+        for (const RaySegment& s : tree_) {
+            if (!s.escaped || s.kind == RaySegment::eye) continue;
+            escaped = true;
+            back = back || (s.kind == RaySegment::reflected && glm::dot(s.to - s.from, in) < 0);
+        }
+        if (back)
+            o.note(app.tr("rayon choisi : un reflet le renvoie vers la caméra ; il sort par "
+                          "l’ouverture de la boîte sans rien rencontrer (trait coupé au bord)",
+                          "chosen ray: a reflection sends it back towards the camera; it leaves "
+                          "through the box's opening and meets nothing (the stroke is cut at the "
+                          "edge)"));
+        else if (escaped)
+            o.note(app.tr("rayon choisi : une branche sort de la boîte, ne rencontre rien et "
+                          "n’apporte rien",
+                          "chosen ray: a branch leaves the box, meets nothing and adds nothing"));
     }
 
     std::vector<KeyHelp> keys() const override {
@@ -280,6 +308,7 @@ class TwoPassDemo : public Demo {
     int rows_ = 0;
     double rays_ = 0;
     std::vector<RaySegment> tree_;
+    bool clicked_ = false; // tree_ is a pixel the user clicked (not the opening's example)
     Mode mode_ = twoPass;
 };
 

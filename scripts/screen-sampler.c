@@ -1,7 +1,7 @@
 /* Captures the X root window every PERIOD milliseconds until the file STOP exists; for each capture
- * prints "N SECONDS COLOURS" (distinct colours, counted up to 4096) and writes OUT/NNN.ppm at half
- * size. For scripts/measure-handover: import and xwd take 250-450 ms a capture on a loaded
- * machine, too slow to see a 0.3 s gap. Build: cc -O2 screen-sampler.c -lX11 */
+ * prints "N SECONDS COLOURS HASH" (distinct colours, counted up to 4096; a hash of the pixels) and
+ * writes OUT/NNN.ppm at half size. For scripts/measure-handover: import and xwd take 250-450 ms a
+ * capture on a loaded machine, too slow to see a 0.3 s gap. Build: cc -O2 screen-sampler.c -lX11 */
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 #include <stdio.h>
@@ -15,6 +15,15 @@ static double seconds(void) {
     struct timespec t;
     clock_gettime(CLOCK_REALTIME, &t);
     return (double)t.tv_sec + t.tv_nsec * 1e-9;
+}
+
+/* A hash of the pixels (FNV-1a over a sparse grid): equal captures, equal hashes. */
+static unsigned long hashOf(const XImage* im) {
+    unsigned long h = 1469598103934665603ul;
+    for (int y = 0; y < im->height; y += 3)
+        for (int x = 0; x < im->width; x += 3)
+            h = (h ^ XGetPixel((XImage*)im, x, y)) * 1099511628211ul;
+    return h;
 }
 
 /* Distinct pixel values, up to `cap`, by a small open-addressing set. */
@@ -64,13 +73,13 @@ int main(int argc, char** argv) {
     struct stat st;
     for (int n = 1; stat(argv[2], &st) != 0; ++n) {
         const double t = seconds();
-        XImage* im = XGetImage(d, root, 0, 0, (unsigned)a.width, (unsigned)a.height, AllPlanes,
-                               ZPixmap);
+        XImage* im =
+            XGetImage(d, root, 0, 0, (unsigned)a.width, (unsigned)a.height, AllPlanes, ZPixmap);
         if (!im) return 1;
         char path[4096];
         snprintf(path, sizeof path, "%s/%03d.ppm", argv[3], n);
         writeHalf(im, path);
-        printf("%d %.3f %d\n", n, t, distinct(im, 4096));
+        printf("%d %.3f %d %016lx\n", n, t, distinct(im, 4096), hashOf(im));
         fflush(stdout);
         XDestroyImage(im);
         const double spent = seconds() - t;

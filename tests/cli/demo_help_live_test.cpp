@@ -168,3 +168,12 @@ TEST(DemoLive, ALongRecomputeIsAnnouncedByAFrameFirst) {
         }
     }
 }
+
+// Step 13: a click near the mirror's centre sends the ray back to the camera, out through the
+// box's opening, drawn as a short stroke cut at the view's edge; a note says so (before: a stub
+// with no word, issue 24 item 12). The click is placed as a window shows the frame.
+TEST(DemoKeys, AClickOnTheMirrorsCentreIsExplained) {
+    const std::vector<std::string> text = shownText("13_two_pass", "<click:432,404>");
+    EXPECT_TRUE(contains(text, "sends it back towards the camera"));
+    EXPECT_FALSE(contains(shownText("13_two_pass", ""), "chosen ray")) << "no note before a click";
+}

@@ -62,7 +62,10 @@ constexpr double stopGrace = 2;
 constexpr double safeMargin = 0.03;
 
 const Rgba titleColour{1, 1, 1}, formulaColour{1.0f, 0.88f, 0.55f}, valueColour{0.85f, 0.95f, 1.0f},
-    noteColour{0.72f, 0.74f, 0.78f}, panelColour{0.0f, 0.0f, 0.0f, 0.62f};
+    noteColour{0.72f, 0.74f, 0.78f}, panelColour{0.0f, 0.0f, 0.0f, 0.62f},
+    // over a picture that fills the view (seen from inside: step 11's bright windows showed
+    // through, and the grey notes were lost on them), the panels are darker
+    panelOverPicture{0.0f, 0.0f, 0.0f, 0.82f};
 const Rgb background{0.085, 0.095, 0.115};
 
 std::string superscript(int n) {
@@ -587,11 +590,12 @@ void Shell::drawOverlay(bool capture) {
     Painter& p = *painter_;
     TextRenderer& t = *text_;
     p.begin2D(width_, height_);
+    const Rgba plate = subjectWhole_ ? panelOverPicture : panelColour;
 
     // The step's title and the demo's lines, where the layout put them.
     if (const PlacedPanel* panel = layout_.find("text")) {
         const ScreenRect& r = panel->rect;
-        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        p.rect(r.x, r.y, r.w, r.h, plate);
         double y = r.y + pad;
         for (const TextItem& it : panelText_) {
             t.add(it.text, r.x + pad, y + t.ascent(it.size), it.size, it.colour, it.weight);
@@ -602,18 +606,18 @@ void Shell::drawOverlay(bool capture) {
     const double hintSize = 26 * s;
     if (const PlacedPanel* panel = layout_.find("hint")) {
         const ScreenRect& r = panel->rect;
-        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        p.rect(r.x, r.y, r.w, r.h, plate);
         t.add(hintText(), r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, noteColour);
     }
     if (const PlacedPanel* panel = layout_.find("message"); panel && !capture) {
         const ScreenRect& r = panel->rect;
-        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        p.rect(r.x, r.y, r.w, r.h, plate);
         t.add(message_, r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, valueColour);
     }
 
     if (const PlacedPanel* panel = layout_.find("progress")) {
         const ScreenRect& r = panel->rect;
-        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        p.rect(r.x, r.y, r.w, r.h, plate);
         t.add(progress_, r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, formulaColour);
         if ((progressSeen_.empty() || progressSeen_.back() != progress_) &&
             progressSeen_.size() < 100)
@@ -758,6 +762,8 @@ std::vector<ShellAction> Shell::replay(const std::string& keys,
             mouseUp(0, e.x, e.y);
             break;
         case KeyEvent::Kind::click:
+            // The pixel as a window would show it: laid out as the frame drawn before the click
+            if (text_) layOutFrame(false);
             mouseDown(0, e.x, e.y);
             mouseUp(0, e.x, e.y);
             break;
