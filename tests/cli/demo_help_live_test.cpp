@@ -177,3 +177,26 @@ TEST(DemoKeys, AClickOnTheMirrorsCentreIsExplained) {
     EXPECT_TRUE(contains(text, "sends it back towards the camera"));
     EXPECT_FALSE(contains(shownText("13_two_pass", ""), "chosen ray")) << "no note before a click";
 }
+
+// The text panel and the hint keep the largest place they took on the screen, so the picture is
+// framed once and does not jump when a stage, a note or a language has a shorter text (issue 24
+// item 9: demo 6's picture moved by 143 px at 1024x768 on each `l`, demo 12's by 20 px on `c`).
+// Run as a window: "framing-changes" counts the frames whose subject moved from the one before
+// (the first frame is one).
+TEST(DemoLive, ThePictureDoesNotJumpWhenAPanelShrinks) {
+    struct Case {
+        std::string demo, keys;
+        int changes;
+    } cases[] = {{"06_hemicube_row", "lll", 1}, {"12_hierarchical", "cc", 2}};
+    for (const Case& c : cases) {
+        const std::string layout = std::string(RAD_TEST_OUT) + "/jump-" + c.demo + ".txt";
+        const auto r =
+            runCommand(binary(c.demo + "-offscreen") + " --size 1024x768 --live --keys '" + c.keys +
+                       "' --out " + RAD_TEST_OUT + "/jump-" + c.demo + ".png --layout " + layout);
+        ASSERT_EQ(r.status, 0) << c.demo << "\n" << r.err;
+        int changes = -1;
+        for (const std::string& l : lines(radtest::slurp(layout)))
+            if (startsWith(l, "framing-changes ")) changes = std::stoi(l.substr(16));
+        EXPECT_EQ(changes, c.changes) << c.demo << " " << c.keys;
+    }
+}

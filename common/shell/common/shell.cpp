@@ -7,6 +7,7 @@
 #include "shell/common/key_string.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -425,16 +426,24 @@ void Shell::layOutFrame(bool capture) {
         }
         if (full) break;
     }
+    // The text panel keeps the largest place it took on this screen (size and text scale): the
+    // picture is framed once around it and does not jump when a stage or a language has fewer
+    // lines (it moved by ~120 px between demo 2's stages)
+    const std::array<double, 3> screen{double(width_), double(height_), textScale_};
+    if (screen != reservedFor_) reservedFor_ = screen, reservedW_ = reservedH_ = reservedHintW_ = 0;
+    textPanelW_ = panelW + 2 * pad, textPanelH_ = panelH + 2 * pad;
+    if (!panelText_.empty())
+        reservedW_ = std::max(reservedW_, textPanelW_),
+        reservedH_ = std::max(reservedH_, textPanelH_);
     std::vector<PanelRequest> requests;
     if (!panelText_.empty())
-        requests.push_back({"text", panelW + 2 * pad, panelH + 2 * pad, {Corner::topLeft}, 1});
+        requests.push_back({"text", reservedW_, reservedH_, {Corner::topLeft}, 1});
     // The hint at the bottom left, a message at the bottom right
     const double hintSize = 26 * s;
-    requests.push_back({"hint",
-                        t.width(hintText(), hintSize) + 2 * pad,
-                        t.lineHeight(hintSize) + pad,
-                        {Corner::bottomLeft},
-                        1});
+    hintW_ = t.width(hintText(), hintSize) + 2 * pad; // (its width kept too: it has a language)
+    reservedHintW_ = std::max(reservedHintW_, hintW_);
+    requests.push_back(
+        {"hint", reservedHintW_, t.lineHeight(hintSize) + pad, {Corner::bottomLeft}, 1});
     if (!capture && !message_.empty() && (messageUntil_ > now() || offscreen_))
         requests.push_back({"message",
                             t.width(message_, hintSize) + 2 * pad,
@@ -458,8 +467,12 @@ void Shell::layOutFrame(bool capture) {
     // the whole view (seen from inside)
     const ScreenRect subject = subjectOnScreen();
     subjectWhole_ = subject.x == 0 && subject.y == 0 && subject.w == width_ && subject.h == height_;
+    const ScreenRect before = layout_.subject;
     layout_ =
         layOut(width_, height_, margin, gap, subject, requests, subjectWhole_ ? 0 : safeMargin);
+    const ScreenRect& now = layout_.subject;
+    if (before.x != now.x || before.y != now.y || before.w != now.w || before.h != now.h)
+        ++framingChanges_;
 }
 
 std::string Shell::hintText() const {
@@ -493,6 +506,7 @@ std::string Shell::layoutReport() const {
     }
     std::snprintf(buf, sizeof buf, "text-min %.3f\n", smallestText_);
     out += buf;
+    out += "framing-changes " + std::to_string(framingChanges_) + "\n";
     for (const std::string& line : textShown()) out += "line " + line + "\n";
     for (const std::string& line : progressSeen_) out += "progress-seen " + line + "\n";
     return out;
@@ -594,8 +608,8 @@ void Shell::drawOverlay(bool capture) {
 
     // The step's title and the demo's lines, where the layout put them.
     if (const PlacedPanel* panel = layout_.find("text")) {
-        const ScreenRect& r = panel->rect;
-        p.rect(r.x, r.y, r.w, r.h, plate);
+        const ScreenRect& r = panel->rect; // the place kept for it; the plate as large as the text
+        p.rect(r.x, r.y, std::min(r.w, textPanelW_), std::min(r.h, textPanelH_), plate);
         double y = r.y + pad;
         for (const TextItem& it : panelText_) {
             t.add(it.text, r.x + pad, y + t.ascent(it.size), it.size, it.colour, it.weight);
@@ -606,7 +620,7 @@ void Shell::drawOverlay(bool capture) {
     const double hintSize = 26 * s;
     if (const PlacedPanel* panel = layout_.find("hint")) {
         const ScreenRect& r = panel->rect;
-        p.rect(r.x, r.y, r.w, r.h, plate);
+        p.rect(r.x, r.y, std::min(r.w, hintW_), r.h, plate);
         t.add(hintText(), r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, noteColour);
     }
     if (const PlacedPanel* panel = layout_.find("message"); panel && !capture) {

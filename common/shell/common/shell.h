@@ -6,6 +6,7 @@
 #include "shell/common/course.h"
 #include "shell/common/demo.h"
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -38,7 +39,8 @@ class Shell : public App {
     double smallestTextDrawn() const { return smallestText_; }
     // The last frame's layout as text: "size W H", "subject X Y W H" (or "subject none"), one
     // "overlay NAME X Y W H" per overlay, "text-min PX", a "line TEXT" per line of text shown,
-    // and a "progress-seen TEXT" per progress line drawn in any frame so far (in order).
+    // a "framing-changes N" (the frames so far whose subject moved from the frame before), and a
+    // "progress-seen TEXT" per progress line drawn in any frame so far (in order).
     std::string layoutReport() const;
     // "glyphs-missing" and then, as U+XXXX, each code point the overlay font has no glyph for,
     // in the last frame's text and in the step's declarations in both languages (its title, its
@@ -108,6 +110,12 @@ class Shell : public App {
     std::vector<TextItem> panelText_; // the text panel of this frame, wrapped to its width
     std::vector<std::string>
         progressSeen_; // each progress line drawn so far, in order (100 at most)
+    // The text panel's and the hint's places: the largest they took on this screen (width,
+    // height, text scale)
+    std::array<double, 3> reservedFor_{0, 0, 0};
+    double reservedW_ = 0, reservedH_ = 0, textPanelW_ = 0, textPanelH_ = 0;
+    double reservedHintW_ = 0, hintW_ = 0; // the hint's width kept, and this frame's
+    int framingChanges_ = 0; // frames whose subject rectangle moved from the frame before
     double smallestText_ = 0;
     bool subjectWhole_ = false; // the subject is the whole view (seen from inside)
     glm::dvec4 drawn_{1e300, 1e300, -1e300, -1e300}; // Painter::drawn of the last frame
