@@ -386,12 +386,11 @@ std::vector<std::string> wrap(const TextRenderer& t, const std::string& text, do
 
 } // namespace
 
-void Shell::layOutFrame(bool capture) {
-    const double s = uiScale(), margin = 24 * s, pad = 16 * s, gap = 12 * s;
-    panelScale_ = std::max(s, minTextSize() / 24);
+// The text panel: the step's title, then the demo's lines, each wrapped to the panel's width (at
+// most 60 % of a wide screen); lines past 62 % of the height are left out. Sets panelText_ and
+// the panel's size, textPanelW_ and textPanelH_.
+void Shell::fillTextPanel(double s, double margin, double pad) {
     TextRenderer& t = *text_;
-    // The text panel: the step's title, then the demo's lines, each wrapped to the panel's width
-    // (at most 60 % of a wide screen); lines past 62 % of the height are left out.
     std::vector<TextItem> items;
     if (step_) {
         std::string title = tr("Étape ", "Step ") + std::to_string(step_->number) + " — " +
@@ -426,12 +425,19 @@ void Shell::layOutFrame(bool capture) {
         }
         if (full) break;
     }
+    textPanelW_ = panelW + 2 * pad, textPanelH_ = panelH + 2 * pad;
+}
+
+void Shell::layOutFrame(bool capture) {
+    const double s = uiScale(), margin = 24 * s, pad = 16 * s, gap = 12 * s;
+    panelScale_ = std::max(s, minTextSize() / 24);
+    TextRenderer& t = *text_;
+    fillTextPanel(s, margin, pad);
     // The text panel keeps the largest place it took on this screen (size and text scale): the
     // picture is framed once around it and does not jump when a stage or a language has fewer
     // lines (it moved by ~120 px between demo 2's stages)
     const std::array<double, 3> screen{double(width_), double(height_), textScale_};
     if (screen != reservedFor_) reservedFor_ = screen, reservedW_ = reservedH_ = reservedHintW_ = 0;
-    textPanelW_ = panelW + 2 * pad, textPanelH_ = panelH + 2 * pad;
     if (!panelText_.empty())
         reservedW_ = std::max(reservedW_, textPanelW_),
         reservedH_ = std::max(reservedH_, textPanelH_);

@@ -91,6 +91,7 @@ class Shell : public App {
         Weight weight;
     };
     void layOutFrame(bool capture);
+    void fillTextPanel(double s, double margin, double pad);
     ScreenRect subjectOnScreen() const;
     void drawOverlay(bool capture);
     std::string hintText() const;
