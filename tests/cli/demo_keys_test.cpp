@@ -112,9 +112,9 @@ INSTANTIATE_TEST_SUITE_P(
         BoundedKey{"06_hemicube_row", "-", 10}, BoundedKey{"10_subdivision", "+", 10},
         BoundedKey{"10_subdivision", "-", 15}, BoundedKey{"12_hierarchical", "+", 10},
         BoundedKey{"12_hierarchical", "-", 10}),
-    [](const ::testing::TestParamInfo<BoundedKey>& info) {
-        std::string name = std::string(info.param.demo).substr(0, 2) + "_";
-        const std::string token = info.param.token;
+    [](const ::testing::TestParamInfo<BoundedKey>& p) {
+        std::string name = std::string(p.param.demo).substr(0, 2) + "_";
+        const std::string token = p.param.token;
         name += token == "+" ? "plus" : token == "-" ? "minus" : token == "<down>" ? "down" : token;
         return "step" + name;
     });
