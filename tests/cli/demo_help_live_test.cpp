@@ -134,3 +134,69 @@ TEST(DemoLive, EscAsTheWorkEndsDoesNotQuit) {
                               RAD_TEST_OUT + "/help-live-esc.png");
     EXPECT_EQ(r.status, 2) << r.err;
 }
+
+// A key that starts a computation of a second or more that cannot be sliced (a hemicube at a
+// fine resolution, a hierarchical solve) goes through App::work: as a window, one frame shows the
+// picture as it was with a progress line, then the work runs, then its result shows. Before, the
+// window froze for 1 to 6 s on the old picture with nothing said (issue 24 item 4).
+TEST(DemoLive, ALongRecomputeIsAnnouncedByAFrameFirst) {
+    struct Case {
+        std::string demo, keys, progress, after;
+    } cases[] = {
+        {"02_hemisphere", "+++", "computing… grid 128 × 128", ""},
+        {"04_hemicube_projection", "+++", "computing… hemicube R = 128", "R = 128"},
+        {"05_occlusion", "+", "computing… hemicube R = 256", ""},
+        {"06_hemicube_row", "+++", "computing… hemicube R = 512", "R = 512"},
+        {"12_hierarchical", "+", "computing… ε = 4.0·10⁻⁴", "ε = 4.0·10⁻⁴"},
+        {"12_hierarchical", "c", "clustering on", "clustering: on"},
+    };
+    for (const Case& c : cases) {
+        const std::string layout = std::string(RAD_TEST_OUT) + "/work-" + c.demo + ".txt";
+        const auto r = runCommand(
+            binary(c.demo + "-offscreen") + " --size 960x540 --lang en --live --keys '" + c.keys +
+            "' --out " + RAD_TEST_OUT + "/work-" + c.demo + ".png --layout " + layout);
+        ASSERT_EQ(r.status, 0) << c.demo << "\n" << r.err;
+        std::vector<std::string> seen, shown;
+        for (const std::string& l : lines(radtest::slurp(layout))) {
+            if (startsWith(l, "progress-seen ")) seen.push_back(l.substr(14));
+            if (startsWith(l, "line ")) shown.push_back(l.substr(5));
+        }
+        EXPECT_TRUE(contains(seen, c.progress)) << c.demo << " " << c.keys;
+        EXPECT_FALSE(contains(shown, "computing")) << c.demo << ": the work ran, the line went";
+        if (!c.after.empty()) {
+            EXPECT_TRUE(contains(shown, c.after)) << c.demo << " " << c.keys;
+        }
+    }
+}
+
+// Step 13: a click near the mirror's centre sends the ray back to the camera, out through the
+// box's opening, drawn as a short stroke cut at the view's edge; a note says so (before: a stub
+// with no word, issue 24 item 12). The click is placed as a window shows the frame.
+TEST(DemoKeys, AClickOnTheMirrorsCentreIsExplained) {
+    const std::vector<std::string> text = shownText("13_two_pass", "<click:432,404>");
+    EXPECT_TRUE(contains(text, "sends it back towards the camera"));
+    EXPECT_FALSE(contains(shownText("13_two_pass", ""), "chosen ray")) << "no note before a click";
+}
+
+// The text panel and the hint keep the largest place they took on the screen, so the picture is
+// framed once and does not jump when a stage, a note or a language has a shorter text (issue 24
+// item 9: demo 6's picture moved by 143 px at 1024x768 on each `l`, demo 12's by 20 px on `c`).
+// Run as a window: "framing-changes" counts the frames whose subject moved from the one before
+// (the first frame is one).
+TEST(DemoLive, ThePictureDoesNotJumpWhenAPanelShrinks) {
+    struct Case {
+        std::string demo, keys;
+        int changes;
+    } cases[] = {{"06_hemicube_row", "lll", 1}, {"12_hierarchical", "cc", 2}};
+    for (const Case& c : cases) {
+        const std::string layout = std::string(RAD_TEST_OUT) + "/jump-" + c.demo + ".txt";
+        const auto r =
+            runCommand(binary(c.demo + "-offscreen") + " --size 1024x768 --live --keys '" + c.keys +
+                       "' --out " + RAD_TEST_OUT + "/jump-" + c.demo + ".png --layout " + layout);
+        ASSERT_EQ(r.status, 0) << c.demo << "\n" << r.err;
+        int changes = -1;
+        for (const std::string& l : lines(radtest::slurp(layout)))
+            if (startsWith(l, "framing-changes ")) changes = std::stoi(l.substr(16));
+        EXPECT_EQ(changes, c.changes) << c.demo << " " << c.keys;
+    }
+}

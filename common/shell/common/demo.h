@@ -23,6 +23,7 @@
 #include "shell/common/layout.h"
 
 #include <algorithm>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -109,6 +110,15 @@ class App {
     // the layout's framing (the image shifted and scaled to keep the subject clear of overlays).
     glm::dmat4 clipFromWorld(const Bounds& scene) const;
 
+    // The line through pixel (x, y) of the view that clipFromWorld(scene) draws, from its point on
+    // the near plane to its point on the far plane: what a click at that pixel points at (it
+    // passes through the eye, the layout's framing included).
+    struct PixelRay {
+        point3 nearPoint, farPoint;
+        vec3 direction() const { return glm::normalize(farPoint - nearPoint); }
+    };
+    PixelRay rayThrough(int x, int y, const Bounds& scene) const;
+
     Painter& painter() { return *painter_; }
     TextRenderer& text() { return *text_; }
     // Text at a world point (seen through the painter's last begin3D), centred on it; size in
@@ -127,6 +137,13 @@ class App {
     // title and "computing…", so a long setup never leaves a black window.)
     void progress(const std::string& text) { progress_ = sanitizeUtf8(text); }
     const std::string& progressLine() const { return progress_; }
+    // Work a key asks for that may take a second or more and cannot be sliced (a hemicube at a
+    // fine resolution, a hierarchical solve): in a window the shell first draws one frame, the
+    // picture as it is with `line` as the progress line, then runs `work` before the next frame,
+    // so a long computation never starts behind an unchanged screen. Offscreen it runs at once.
+    // A second request before the first has run replaces it (work reads the demo's state when
+    // it runs, so the last key's setting is the one computed).
+    void work(const std::string& line, std::function<void()> work);
     double now() const; // seconds since the program started
 
   protected:
@@ -137,6 +154,9 @@ class App {
     std::unique_ptr<Painter> painter_;
     std::unique_ptr<TextRenderer> text_;
     std::string message_, progress_;
+    std::function<void()> pending_;  // App::work, waiting for its frame to be shown
+    std::string progressBeforeWork_; // the progress line App::work replaced
+    bool pendingShown_ = false;      // the frame announcing pending_ has been drawn
     struct Plate {
         double x, y, w, h;
         Rgba colour;

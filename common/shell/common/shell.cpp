@@ -7,6 +7,7 @@
 #include "shell/common/key_string.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -62,7 +63,10 @@ constexpr double stopGrace = 2;
 constexpr double safeMargin = 0.03;
 
 const Rgba titleColour{1, 1, 1}, formulaColour{1.0f, 0.88f, 0.55f}, valueColour{0.85f, 0.95f, 1.0f},
-    noteColour{0.72f, 0.74f, 0.78f}, panelColour{0.0f, 0.0f, 0.0f, 0.62f};
+    noteColour{0.72f, 0.74f, 0.78f}, panelColour{0.0f, 0.0f, 0.0f, 0.62f},
+    // over a picture that fills the view (seen from inside: step 11's bright windows showed
+    // through, and the grey notes were lost on them), the panels are darker
+    panelOverPicture{0.0f, 0.0f, 0.0f, 0.82f};
 const Rgb background{0.085, 0.095, 0.115};
 
 std::string superscript(int n) {
@@ -168,6 +172,14 @@ glm::dmat4 App::clipFromWorld(const Bounds& scene) const {
     return frame * raw;
 }
 
+App::PixelRay App::rayThrough(int x, int y, const Bounds& scene) const {
+    const glm::dmat4 worldFromClip = glm::inverse(clipFromWorld(scene));
+    const double nx = (x + 0.5) / width_ * 2 - 1, ny = 1 - (y + 0.5) / height_ * 2;
+    const glm::dvec4 a = worldFromClip * glm::dvec4(nx, ny, -1, 1),
+                     b = worldFromClip * glm::dvec4(nx, ny, 1, 1);
+    return {point3(a) / a.w, point3(b) / b.w};
+}
+
 void App::label(const point3& at, const std::string& utf8, const Rgba& colour, double size,
                 double rise) {
     const std::string t = sanitizeUtf8(utf8);
@@ -204,6 +216,17 @@ Shell::Shell(std::unique_ptr<Demo> demo, std::string program, Language language,
 }
 
 Shell::~Shell() = default;
+
+void App::work(const std::string& line, std::function<void()> work) {
+    if (offscreen_) {
+        work();
+        return;
+    }
+    if (!pending_) progressBeforeWork_ = progress_;
+    pending_ = std::move(work);
+    pendingShown_ = false;
+    progress_ = sanitizeUtf8(line);
+}
 
 void App::message(const std::string& text) {
     message_ = sanitizeUtf8(text);
@@ -258,6 +281,14 @@ void Shell::resize(int width, int height) {
 }
 
 void Shell::render(bool capture) {
+    // Work asked for by App::work whose announcing frame is on screen: now
+    if (pending_ && pendingShown_) {
+        const std::function<void()> work = std::move(pending_);
+        pending_ = nullptr;
+        progress_ = progressBeforeWork_;
+        work();
+    }
+    if (pending_) pendingShown_ = true; // this frame announces it
     const bool working = animate_ || !progress_.empty();
     if (working) lastWork_ = now();
     text_->setMinimumSize(minTextSize());
@@ -355,12 +386,11 @@ std::vector<std::string> wrap(const TextRenderer& t, const std::string& text, do
 
 } // namespace
 
-void Shell::layOutFrame(bool capture) {
-    const double s = uiScale(), margin = 24 * s, pad = 16 * s, gap = 12 * s;
-    panelScale_ = std::max(s, minTextSize() / 24);
+// The text panel: the step's title, then the demo's lines, each wrapped to the panel's width (at
+// most 60 % of a wide screen); lines past 62 % of the height are left out. Sets panelText_ and
+// the panel's size, textPanelW_ and textPanelH_.
+void Shell::fillTextPanel(double s, double margin, double pad) {
     TextRenderer& t = *text_;
-    // The text panel: the step's title, then the demo's lines, each wrapped to the panel's width
-    // (at most 60 % of a wide screen); lines past 62 % of the height are left out.
     std::vector<TextItem> items;
     if (step_) {
         std::string title = tr("Étape ", "Step ") + std::to_string(step_->number) + " — " +
@@ -395,16 +425,31 @@ void Shell::layOutFrame(bool capture) {
         }
         if (full) break;
     }
+    textPanelW_ = panelW + 2 * pad, textPanelH_ = panelH + 2 * pad;
+}
+
+void Shell::layOutFrame(bool capture) {
+    const double s = uiScale(), margin = 24 * s, pad = 16 * s, gap = 12 * s;
+    panelScale_ = std::max(s, minTextSize() / 24);
+    TextRenderer& t = *text_;
+    fillTextPanel(s, margin, pad);
+    // The text panel keeps the largest place it took on this screen (size and text scale): the
+    // picture is framed once around it and does not jump when a stage or a language has fewer
+    // lines (it moved by ~120 px between demo 2's stages)
+    const std::array<double, 3> screen{double(width_), double(height_), textScale_};
+    if (screen != reservedFor_) reservedFor_ = screen, reservedW_ = reservedH_ = reservedHintW_ = 0;
+    if (!panelText_.empty())
+        reservedW_ = std::max(reservedW_, textPanelW_),
+        reservedH_ = std::max(reservedH_, textPanelH_);
     std::vector<PanelRequest> requests;
     if (!panelText_.empty())
-        requests.push_back({"text", panelW + 2 * pad, panelH + 2 * pad, {Corner::topLeft}, 1});
+        requests.push_back({"text", reservedW_, reservedH_, {Corner::topLeft}, 1});
     // The hint at the bottom left, a message at the bottom right
     const double hintSize = 26 * s;
-    requests.push_back({"hint",
-                        t.width(hintText(), hintSize) + 2 * pad,
-                        t.lineHeight(hintSize) + pad,
-                        {Corner::bottomLeft},
-                        1});
+    hintW_ = t.width(hintText(), hintSize) + 2 * pad; // (its width kept too: it has a language)
+    reservedHintW_ = std::max(reservedHintW_, hintW_);
+    requests.push_back(
+        {"hint", reservedHintW_, t.lineHeight(hintSize) + pad, {Corner::bottomLeft}, 1});
     if (!capture && !message_.empty() && (messageUntil_ > now() || offscreen_))
         requests.push_back({"message",
                             t.width(message_, hintSize) + 2 * pad,
@@ -428,8 +473,12 @@ void Shell::layOutFrame(bool capture) {
     // the whole view (seen from inside)
     const ScreenRect subject = subjectOnScreen();
     subjectWhole_ = subject.x == 0 && subject.y == 0 && subject.w == width_ && subject.h == height_;
+    const ScreenRect before = layout_.subject;
     layout_ =
         layOut(width_, height_, margin, gap, subject, requests, subjectWhole_ ? 0 : safeMargin);
+    const ScreenRect& now = layout_.subject;
+    if (before.x != now.x || before.y != now.y || before.w != now.w || before.h != now.h)
+        ++framingChanges_;
 }
 
 std::string Shell::hintText() const {
@@ -463,7 +512,9 @@ std::string Shell::layoutReport() const {
     }
     std::snprintf(buf, sizeof buf, "text-min %.3f\n", smallestText_);
     out += buf;
+    out += "framing-changes " + std::to_string(framingChanges_) + "\n";
     for (const std::string& line : textShown()) out += "line " + line + "\n";
+    for (const std::string& line : progressSeen_) out += "progress-seen " + line + "\n";
     return out;
 }
 
@@ -559,11 +610,12 @@ void Shell::drawOverlay(bool capture) {
     Painter& p = *painter_;
     TextRenderer& t = *text_;
     p.begin2D(width_, height_);
+    const Rgba plate = subjectWhole_ ? panelOverPicture : panelColour;
 
     // The step's title and the demo's lines, where the layout put them.
     if (const PlacedPanel* panel = layout_.find("text")) {
-        const ScreenRect& r = panel->rect;
-        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        const ScreenRect& r = panel->rect; // the place kept for it; the plate as large as the text
+        p.rect(r.x, r.y, std::min(r.w, textPanelW_), std::min(r.h, textPanelH_), plate);
         double y = r.y + pad;
         for (const TextItem& it : panelText_) {
             t.add(it.text, r.x + pad, y + t.ascent(it.size), it.size, it.colour, it.weight);
@@ -574,19 +626,22 @@ void Shell::drawOverlay(bool capture) {
     const double hintSize = 26 * s;
     if (const PlacedPanel* panel = layout_.find("hint")) {
         const ScreenRect& r = panel->rect;
-        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        p.rect(r.x, r.y, std::min(r.w, hintW_), r.h, plate);
         t.add(hintText(), r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, noteColour);
     }
     if (const PlacedPanel* panel = layout_.find("message"); panel && !capture) {
         const ScreenRect& r = panel->rect;
-        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        p.rect(r.x, r.y, r.w, r.h, plate);
         t.add(message_, r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, valueColour);
     }
 
     if (const PlacedPanel* panel = layout_.find("progress")) {
         const ScreenRect& r = panel->rect;
-        p.rect(r.x, r.y, r.w, r.h, panelColour);
+        p.rect(r.x, r.y, r.w, r.h, plate);
         t.add(progress_, r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, formulaColour);
+        if ((progressSeen_.empty() || progressSeen_.back() != progress_) &&
+            progressSeen_.size() < 100)
+            progressSeen_.push_back(progress_);
     }
 
     // The help: every key, the demo's first.
@@ -727,6 +782,8 @@ std::vector<ShellAction> Shell::replay(const std::string& keys,
             mouseUp(0, e.x, e.y);
             break;
         case KeyEvent::Kind::click:
+            // The pixel as a window would show it: laid out as the frame drawn before the click
+            if (text_) layOutFrame(false);
             mouseDown(0, e.x, e.y);
             mouseUp(0, e.x, e.y);
             break;

@@ -6,6 +6,7 @@
 #include "shell/common/course.h"
 #include "shell/common/demo.h"
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -37,7 +38,9 @@ class Shell : public App {
     const Layout& laidOut() const { return layout_; }
     double smallestTextDrawn() const { return smallestText_; }
     // The last frame's layout as text: "size W H", "subject X Y W H" (or "subject none"), one
-    // "overlay NAME X Y W H" per overlay, "text-min PX".
+    // "overlay NAME X Y W H" per overlay, "text-min PX", a "line TEXT" per line of text shown,
+    // a "framing-changes N" (the frames so far whose subject moved from the frame before), and a
+    // "progress-seen TEXT" per progress line drawn in any frame so far (in order).
     std::string layoutReport() const;
     // "glyphs-missing" and then, as U+XXXX, each code point the overlay font has no glyph for,
     // in the last frame's text and in the step's declarations in both languages (its title, its
@@ -88,6 +91,7 @@ class Shell : public App {
         Weight weight;
     };
     void layOutFrame(bool capture);
+    void fillTextPanel(double s, double margin, double pad);
     ScreenRect subjectOnScreen() const;
     void drawOverlay(bool capture);
     std::string hintText() const;
@@ -105,6 +109,14 @@ class Shell : public App {
     bool settle_ = false;             // the work ended during the last frame: one more frame
     double lastWork_ = -1e300;        // when a frame last began with work running (now())
     std::vector<TextItem> panelText_; // the text panel of this frame, wrapped to its width
+    std::vector<std::string>
+        progressSeen_; // each progress line drawn so far, in order (100 at most)
+    // The text panel's and the hint's places: the largest they took on this screen (width,
+    // height, text scale)
+    std::array<double, 3> reservedFor_{0, 0, 0};
+    double reservedW_ = 0, reservedH_ = 0, textPanelW_ = 0, textPanelH_ = 0;
+    double reservedHintW_ = 0, hintW_ = 0; // the hint's width kept, and this frame's
+    int framingChanges_ = 0; // frames whose subject rectangle moved from the frame before
     double smallestText_ = 0;
     bool subjectWhole_ = false; // the subject is the whole view (seen from inside)
     glm::dvec4 drawn_{1e300, 1e300, -1e300, -1e300}; // Painter::drawn of the last frame
