@@ -83,6 +83,9 @@ int drawDemo(const ShellOptions& options, const std::string& program, DemoFactor
         std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
         return 2;
     }
+    // Two frames, as a window shows after its first refresh: what the overlay says about the
+    // frame drawn (step 11's triangles drawn, its level of detail) comes from the frame before.
+    shell.render();
     shell.render();
     glFinish();
     checkGlError("offscreen frame");
