@@ -219,19 +219,52 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
     drawFaces(draw.readBack);
 }
 
-void HemicubeRenderer::drawFaces(bool readBack) {
-    GLint previousFbo = 0, viewport[4];
-    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFbo);
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    GLboolean depthWasOn = glIsEnabled(GL_DEPTH_TEST), cullWasOn = glIsEnabled(GL_CULL_FACE),
-              blendWasOn = glIsEnabled(GL_BLEND);
+namespace {
+
+// The GL state a hemicube render changes and puts back (framebuffer, viewport, scissor, the
+// depth, cull and blend switches, and on desktop GL the texture-buffer binding of unit 0).
+struct SavedGlState {
+    GLint fbo = 0, viewport[4] = {}, scissor[4] = {};
+    GLboolean depth = GL_FALSE, cull = GL_FALSE, blend = GL_FALSE, scissorTest = GL_FALSE;
+#if !RAD_GLES
+    GLint texture = 0, unit = 0;
+#endif
+    SavedGlState() {
+        glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fbo);
+        glGetIntegerv(GL_VIEWPORT, viewport);
+        glGetIntegerv(GL_SCISSOR_BOX, scissor);
+        depth = glIsEnabled(GL_DEPTH_TEST), cull = glIsEnabled(GL_CULL_FACE);
+        blend = glIsEnabled(GL_BLEND), scissorTest = glIsEnabled(GL_SCISSOR_TEST);
+#if !RAD_GLES
+        glGetIntegerv(GL_ACTIVE_TEXTURE, &unit);
+        glActiveTexture(GL_TEXTURE0);
+        glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &texture);
+        glActiveTexture(GLenum(unit));
+#endif
+    }
+    void restore() const {
+#if !RAD_GLES
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_BUFFER, GLuint(texture));
+        glActiveTexture(GLenum(unit));
+#endif
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(fbo));
+        glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+        if (!scissorTest) glDisable(GL_SCISSOR_TEST);
+        glScissor(scissor[0], scissor[1], scissor[2], scissor[3]);
+        if (!depth) glDisable(GL_DEPTH_TEST);
+        if (cull) glEnable(GL_CULL_FACE);
+        if (blend) glEnable(GL_BLEND);
+    }
+};
+
+} // namespace
+
+void HemicubeRenderer::clearItemBuffer() {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     const int n = cube_.imageSize();
     glViewport(0, 0, n, n);
-    GLboolean scissorWasOn = glIsEnabled(GL_SCISSOR_TEST);
-    GLint scissor[4];
-    glGetIntegerv(GL_SCISSOR_BOX, scissor);
-    glDisable(GL_SCISSOR_TEST); // the clear below covers the whole cross
+    glDisable(GL_SCISSOR_TEST); // the clear covers the whole cross
     glDisable(GL_CULL_FACE);    // back faces must write depth
     glDisable(GL_BLEND);
     glDisable(GL_DITHER);
@@ -243,9 +276,9 @@ void HemicubeRenderer::drawFaces(bool readBack) {
     glClearBufferuiv(GL_COLOR, 0, nothing);
     const GLfloat farthest = 1.0f;
     glClearBufferfv(GL_DEPTH, 0, &farthest);
+}
 
-    glUseProgram(program_);
-    glBindVertexArray(vao_);
+std::array<glm::dmat4, hemicubeFaceCount> HemicubeRenderer::faceTransforms() const {
     // Each face through its own camera into its part of the cross. The vertices are relative to
     // origin_: world = origin_ + local.
     const glm::dmat4 hemicubeFromLocal =
@@ -256,11 +289,16 @@ void HemicubeRenderer::drawFaces(bool readBack) {
         clipFromLocal[size_t(f)] =
             clipFromEye(F, near_, far_) * eyeFromHemicube(F) * hemicubeFromLocal;
     }
-    std::array<size_t, hemicubeFaceCount + 1> faceBegin{};
+    return clipFromLocal;
+}
+
+void HemicubeRenderer::uploadList(const std::array<glm::dmat4, hemicubeFaceCount>& clipFromLocal,
+                                  std::array<size_t, hemicubeFaceCount + 1>& faceBegin) {
 #if RAD_GLES
     writeCorners(clipFromLocal, faceBegin);
     idBuffer_.upload(GL_ARRAY_BUFFER, corners_.data(), corners_.size() * sizeof(IdCorner));
 #else
+    (void)clipFromLocal;
     for (int f = 0; f <= hemicubeFaceCount; ++f) faceBegin[size_t(f)] = list_.faceBegin(f);
     const std::vector<uint32_t>& indices = list_.indices();
     const std::vector<uint32_t>& ids = list_.ids();
@@ -268,12 +306,33 @@ void HemicubeRenderer::drawFaces(bool readBack) {
     indexBuffer_.upload(GL_ELEMENT_ARRAY_BUFFER, indices.data(), indices.size() * sizeof(uint32_t));
     idBuffer_.upload(GL_TEXTURE_BUFFER, ids.data(), ids.size() * sizeof(uint32_t));
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
-    GLint previousTexture = 0, previousUnit = 0;
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &previousUnit);
     glActiveTexture(GL_TEXTURE0);
-    glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &previousTexture);
     glBindTexture(GL_TEXTURE_BUFFER, idTexture_);
 #endif
+}
+
+void HemicubeRenderer::readItems() {
+    // The five faces at once: the cross image of ids.
+    const int n = cube_.imageSize();
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+#if RAD_GLES
+    // ES reads an integer target only as RGBA_INTEGER: four words a cell, the id first
+    readRgba_.resize(items_.size() * 4);
+    glReadPixels(0, 0, n, n, GL_RGBA_INTEGER, GL_UNSIGNED_INT, readRgba_.data());
+    for (size_t k = 0; k < items_.size(); ++k) items_[k] = readRgba_[4 * k];
+#else
+    glReadPixels(0, 0, n, n, GL_RED_INTEGER, GL_UNSIGNED_INT, items_.data());
+#endif
+}
+
+void HemicubeRenderer::drawFaces(bool readBack) {
+    const SavedGlState saved;
+    clearItemBuffer();
+    glUseProgram(program_);
+    glBindVertexArray(vao_);
+    const std::array<glm::dmat4, hemicubeFaceCount> clipFromLocal = faceTransforms();
+    std::array<size_t, hemicubeFaceCount + 1> faceBegin{};
+    uploadList(clipFromLocal, faceBegin);
     for (int f = 0; f < hemicubeFaceCount; ++f) {
         const size_t begin = faceBegin[size_t(f)], count = faceBegin[size_t(f) + 1] - begin;
         if (count == 0) continue;
@@ -293,33 +352,12 @@ void HemicubeRenderer::drawFaces(bool readBack) {
                        reinterpret_cast<void*>(begin * sizeof(uint32_t)));
 #endif
     }
-
-    if (readBack) {
-        // Read the five faces back at once: the cross image of ids.
-        glPixelStorei(GL_PACK_ALIGNMENT, 4);
-#if RAD_GLES
-        // ES reads an integer target only as RGBA_INTEGER: four words a cell, the id first
-        readRgba_.resize(items_.size() * 4);
-        glReadPixels(0, 0, n, n, GL_RGBA_INTEGER, GL_UNSIGNED_INT, readRgba_.data());
-        for (size_t k = 0; k < items_.size(); ++k) items_[k] = readRgba_[4 * k];
-#else
-        glReadPixels(0, 0, n, n, GL_RED_INTEGER, GL_UNSIGNED_INT, items_.data());
-#endif
-    } else {
+    if (readBack)
+        readItems();
+    else
         glFinish();
-    }
     glBindVertexArray(0);
-#if !RAD_GLES
-    glBindTexture(GL_TEXTURE_BUFFER, GLuint(previousTexture));
-    glActiveTexture(GLenum(previousUnit));
-#endif
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
-    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    if (!scissorWasOn) glDisable(GL_SCISSOR_TEST);
-    glScissor(scissor[0], scissor[1], scissor[2], scissor[3]);
-    if (!depthWasOn) glDisable(GL_DEPTH_TEST);
-    if (cullWasOn) glEnable(GL_CULL_FACE);
-    if (blendWasOn) glEnable(GL_BLEND);
+    saved.restore();
     checkGlError("hemicube render");
 }
 

@@ -83,6 +83,12 @@ class HemicubeRenderer {
     void makeProgram();
     void upload(const Bounds& bounds);
     void drawFaces(bool readBack); // the draw list into the five faces, then the ids read back
+    void clearItemBuffer();        // bound, cleared, with the state a render needs
+    std::array<glm::dmat4, hemicubeFaceCount> faceTransforms() const; // clip from local, per face
+    // This row's triangles and ids to the GPU; faceBegin[f]: face f's first index or corner
+    void uploadList(const std::array<glm::dmat4, hemicubeFaceCount>& clipFromLocal,
+                    std::array<size_t, hemicubeFaceCount + 1>& faceBegin);
+    void readItems(); // the cross image of ids into items_
 #if RAD_GLES
     // The ES path's corners of this row, face by face, cut where a GPU's clipping cannot be
     // trusted; faceBegin[f] is face f's first corner.
