@@ -138,6 +138,7 @@ class HemicubeRowDemo : public Demo {
     }
 
     void values(const App&, std::vector<std::pair<std::string, double>>& v) const override {
+        v.push_back({"resolution", double(resolution_)});
         v.push_back({"sum", sum_});
         v.push_back({"largest", largest_});
         for (size_t j = 0; j < row_.size(); ++j) {

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -20,39 +21,26 @@ namespace rad {
 namespace {
 
 // Every receiver in its own id; a back face writes depth (it occludes) but id 0 (it receives
-// nothing). Integer output: exact, never blended, dithered or sRGB-encoded. Vertices are shared
-// between receivers, so the id is the triangle's: the list of ids of this row's triangles, in
-// drawing order, is read at firstTriangle + gl_PrimitiveID. OpenGL ES 3.0 (the web build) has
-// neither gl_PrimitiveID nor texture buffers: there each triangle's three corners are written
-// out with its id, passed on as a flat varying (GL_ES is defined by GLSL ES).
+// nothing). Integer output: exact, never blended, dithered or sRGB-encoded. The corners arrive
+// already in normalised device coordinates: the CPU has cut each triangle to the face's guard
+// region and placed its corners on the 1/16-cell grid (writeCorners), so the GPU only
+// rasterises, and any two GPUs draw the same cells. The id is a flat varying, which OpenGL takes
+// from a triangle's last corner (the provoking vertex): each triangle's last corner is a copy of
+// its own carrying the id, its first two are the face's shared vertices.
 const char* vertexSource = R"(
-layout(location = 0) in vec3 position;
-#ifdef GL_ES
+layout(location = 0) in vec3 ndc;
 layout(location = 1) in uint triangleId;
 flat out uint id;
-#endif
-uniform mat4 clipFromWorld;
 void main() {
-#ifdef GL_ES
     id = triangleId;
-#endif
-    gl_Position = clipFromWorld * vec4(position, 1.0);
+    gl_Position = vec4(ndc, 1.0);
 })";
 
 const char* fragmentSource = R"(
-#ifdef GL_ES
 flat in uint id;
-#else
-uniform usamplerBuffer triangleIds;
-uniform int firstTriangle;
-#endif
 layout(location = 0) out uint item;
 void main() {
-#ifdef GL_ES
     item = gl_FrontFacing ? id : 0u;
-#else
-    item = gl_FrontFacing ? texelFetch(triangleIds, firstTriangle + gl_PrimitiveID).r : 0u;
-#endif
 })";
 
 } // namespace
@@ -136,33 +124,22 @@ void HemicubeRenderer::makeItemBuffer() {
 
 void HemicubeRenderer::makeProgram() {
     program_ = compileProgram(vertexSource, fragmentSource, "hemicube item buffer");
-    clipFromWorldLoc_ = glGetUniformLocation(program_, "clipFromWorld");
-    firstTriangleLoc_ = glGetUniformLocation(program_, "firstTriangle");
-#if !RAD_GLES
-    glUseProgram(program_);
-    glUniform1i(glGetUniformLocation(program_, "triangleIds"), 0);
-    glUseProgram(0);
-#endif
 }
 
 void HemicubeRenderer::upload(const Bounds& bounds) {
-    // The shared vertices once, relative to the scene's centre (float precision); the index
-    // and triangle-id lists are filled per row.
+    // The shared vertices stay on the CPU, relative to the scene's centre; each row's corners are
+    // transformed, cut and written out with their ids (writeCorners) into one stream buffer.
     origin_ = bounds.centre();
-    std::vector<float> vertices;
-    vertices.reserve(receivers_.positions.size() * 3);
-    for (const point3& v : receivers_.positions) {
-        point3 local = v - origin_;
-        vertices.insert(vertices.end(), {float(local.x), float(local.y), float(local.z)});
-    }
+    localPositions_.clear();
+    localPositions_.reserve(receivers_.positions.size());
+    for (const point3& v : receivers_.positions) localPositions_.push_back(v - origin_);
 
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
-#if RAD_GLES
-    // The corners of this row's triangles with their ids, rewritten per row (drawFaces)
-    localPositions_ = std::move(vertices);
     const IdCorner none{};
-    idBuffer_.upload(GL_ARRAY_BUFFER, &none, sizeof none);
+    cornerBuffer_.upload(GL_ARRAY_BUFFER, &none, sizeof none);
+    const uint32_t first = 0;
+    indexBuffer_.upload(GL_ELEMENT_ARRAY_BUFFER, &first, sizeof first); // kept by the vertex array
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(IdCorner), nullptr);
     glEnableVertexAttribArray(1);
@@ -170,25 +147,6 @@ void HemicubeRenderer::upload(const Bounds& bounds) {
                            reinterpret_cast<void*>(offsetof(IdCorner, id)));
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    maxTriangles_ = std::numeric_limits<GLint>::max();
-#else
-    glGenBuffers(1, &vbo_);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(),
-                 GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_.id());
-    glBindVertexArray(0);
-    const uint32_t none = 0;
-    idBuffer_.upload(GL_TEXTURE_BUFFER, &none, sizeof none);
-    glGenTextures(1, &idTexture_);
-    glBindTexture(GL_TEXTURE_BUFFER, idTexture_);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, idBuffer_.id());
-    glBindTexture(GL_TEXTURE_BUFFER, 0);
-    glBindBuffer(GL_TEXTURE_BUFFER, 0);
-    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTriangles_);
-#endif
 }
 
 HemicubeRenderer::~HemicubeRenderer() {
@@ -196,8 +154,6 @@ HemicubeRenderer::~HemicubeRenderer() {
     glDeleteFramebuffers(1, &fbo_);
     glDeleteRenderbuffers(1, &depth_);
     glDeleteTextures(1, &colour_);
-    glDeleteTextures(1, &idTexture_);
-    glDeleteBuffers(1, &vbo_);
     glDeleteVertexArrays(1, &vao_);
 }
 
@@ -211,10 +167,6 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
     list_.build(receivers_, drawnReceivers(receiverCount_, draw.only, draw.skip), cube_, frame_,
                 settings_.cullFaces);
     lastTriangles_ = list_.triangleCount();
-    if (lastTriangles_ > size_t(maxTriangles_))
-        throw GlContextError("hemicube: " + std::to_string(lastTriangles_) +
-                             " triangles in one row exceed this OpenGL's texture buffer size " +
-                             std::to_string(maxTriangles_));
     // Draw them with the Z-buffer into the five faces, and read the ids back.
     drawFaces(draw.readBack);
 }
@@ -222,32 +174,18 @@ void HemicubeRenderer::render(const point3& point, const vec3& normal, const Hem
 namespace {
 
 // The GL state a hemicube render changes and puts back (framebuffer, viewport, scissor, the
-// depth, cull and blend switches, and on desktop GL the texture-buffer binding of unit 0).
+// depth, cull and blend switches).
 struct SavedGlState {
     GLint fbo = 0, viewport[4] = {}, scissor[4] = {};
     GLboolean depth = GL_FALSE, cull = GL_FALSE, blend = GL_FALSE, scissorTest = GL_FALSE;
-#if !RAD_GLES
-    GLint texture = 0, unit = 0;
-#endif
     SavedGlState() {
         glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fbo);
         glGetIntegerv(GL_VIEWPORT, viewport);
         glGetIntegerv(GL_SCISSOR_BOX, scissor);
         depth = glIsEnabled(GL_DEPTH_TEST), cull = glIsEnabled(GL_CULL_FACE);
         blend = glIsEnabled(GL_BLEND), scissorTest = glIsEnabled(GL_SCISSOR_TEST);
-#if !RAD_GLES
-        glGetIntegerv(GL_ACTIVE_TEXTURE, &unit);
-        glActiveTexture(GL_TEXTURE0);
-        glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &texture);
-        glActiveTexture(GLenum(unit));
-#endif
     }
     void restore() const {
-#if !RAD_GLES
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_BUFFER, GLuint(texture));
-        glActiveTexture(GLenum(unit));
-#endif
         glBindFramebuffer(GL_FRAMEBUFFER, GLuint(fbo));
         glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
         if (!scissorTest) glDisable(GL_SCISSOR_TEST);
@@ -292,25 +230,6 @@ std::array<glm::dmat4, hemicubeFaceCount> HemicubeRenderer::faceTransforms() con
     return clipFromLocal;
 }
 
-void HemicubeRenderer::uploadList(const std::array<glm::dmat4, hemicubeFaceCount>& clipFromLocal,
-                                  std::array<size_t, hemicubeFaceCount + 1>& faceBegin) {
-#if RAD_GLES
-    writeCorners(clipFromLocal, faceBegin);
-    idBuffer_.upload(GL_ARRAY_BUFFER, corners_.data(), corners_.size() * sizeof(IdCorner));
-#else
-    (void)clipFromLocal;
-    for (int f = 0; f <= hemicubeFaceCount; ++f) faceBegin[size_t(f)] = list_.faceBegin(f);
-    const std::vector<uint32_t>& indices = list_.indices();
-    const std::vector<uint32_t>& ids = list_.ids();
-    // The whole list in one index buffer, the ids in a texture buffer read by the fragments.
-    indexBuffer_.upload(GL_ELEMENT_ARRAY_BUFFER, indices.data(), indices.size() * sizeof(uint32_t));
-    idBuffer_.upload(GL_TEXTURE_BUFFER, ids.data(), ids.size() * sizeof(uint32_t));
-    glBindBuffer(GL_TEXTURE_BUFFER, 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_BUFFER, idTexture_);
-#endif
-}
-
 void HemicubeRenderer::readItems() {
     // The five faces at once: the cross image of ids.
     const int n = cube_.imageSize();
@@ -330,9 +249,11 @@ void HemicubeRenderer::drawFaces(bool readBack) {
     clearItemBuffer();
     glUseProgram(program_);
     glBindVertexArray(vao_);
-    const std::array<glm::dmat4, hemicubeFaceCount> clipFromLocal = faceTransforms();
     std::array<size_t, hemicubeFaceCount + 1> faceBegin{};
-    uploadList(clipFromLocal, faceBegin);
+    writeCorners(faceTransforms(), faceBegin);
+    cornerBuffer_.upload(GL_ARRAY_BUFFER, corners_.data(), corners_.size() * sizeof(IdCorner));
+    indexBuffer_.upload(GL_ELEMENT_ARRAY_BUFFER, cornerIndices_.data(),
+                        cornerIndices_.size() * sizeof(uint32_t));
     for (int f = 0; f < hemicubeFaceCount; ++f) {
         const size_t begin = faceBegin[size_t(f)], count = faceBegin[size_t(f) + 1] - begin;
         if (count == 0) continue;
@@ -342,15 +263,8 @@ void HemicubeRenderer::drawFaces(bool readBack) {
         // band does at the viewport's edge (the scissor state is put back afterwards).
         glEnable(GL_SCISSOR_TEST);
         glScissor(F.x0, F.y0, F.width, F.height);
-        const glm::mat4 clip(clipFromLocal[size_t(f)]);
-        glUniformMatrix4fv(clipFromWorldLoc_, 1, GL_FALSE, &clip[0][0]);
-#if RAD_GLES
-        glDrawArrays(GL_TRIANGLES, GLint(begin), GLsizei(count));
-#else
-        glUniform1i(firstTriangleLoc_, GLint(begin / 3));
         glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
                        reinterpret_cast<void*>(begin * sizeof(uint32_t)));
-#endif
     }
     if (readBack)
         readItems();
@@ -361,45 +275,73 @@ void HemicubeRenderer::drawFaces(bool readBack) {
     checkGlError("hemicube render");
 }
 
-#if RAD_GLES
+namespace {
+
+// A corner's place in its face, in normalised device coordinates, on the grid of 1/16 of a cell:
+// the coarsest sub-pixel grid OpenGL ES 3.0 allows (GL_SUBPIXEL_BITS >= 4; llvmpipe has 8,
+// SwiftShader 4). Computed here in double precision, the same on every machine, and exact in
+// float, so every rasteriser starts from the same window positions and decides each cell's
+// centre the same way; the edge moves by at most 1/32 of a cell.
+glm::vec3 snappedNdc(const glm::dvec4& clip, const HemicubeFaceFrame& face) {
+    const double halfW = 0.5 * face.width, halfH = 0.5 * face.height; // cells per NDC unit
+    const double x = std::round(clip.x / clip.w * halfW * 16) / 16;
+    const double y = std::round(clip.y / clip.w * halfH * 16) / 16;
+    return {float(x / halfW), float(y / halfH), float(clip.z / clip.w)};
+}
+
+} // namespace
+
 void HemicubeRenderer::writeCorners(const std::array<glm::dmat4, hemicubeFaceCount>& clipFromLocal,
                                     std::array<size_t, hemicubeFaceCount + 1>& faceBegin) {
-    // Every corner written out with its triangle's id, face by face. A triangle that reaches
-    // beyond twice a face's extent (or behind its near plane) is cut here first: SwiftShader's
-    // guard band loses such triangles where they cross the eye's plane, a column of cells at
-    // the face's edge (core/geometry/clip_homogeneous.h); the cuts lie outside the face.
+    // The corners of this row in device coordinates, face by face, and three indices per
+    // triangle. A triangle that reaches beyond twice a face's extent (or behind its near plane)
+    // is cut first (core/geometry/clip_homogeneous.h): the cuts at the sides lie outside the
+    // face, the near cut is where a GPU would make it, and no corner is left at w <= 0. The GPU
+    // clips nothing then: its own clipping and guard band differ between rasterisers
+    // (SwiftShader's lost the triangles that cross the eye's plane, a column of cells at a
+    // face's edge).
     constexpr double guard = 2;
     const std::vector<uint32_t>& indices = list_.indices();
     const std::vector<uint32_t>& ids = list_.ids();
     corners_.clear();
+    cornerIndices_.clear();
+    const auto corner = [&](const glm::vec3& p, uint32_t id) {
+        corners_.push_back({p.x, p.y, p.z, id});
+        return uint32_t(corners_.size() - 1);
+    };
     for (int f = 0; f < hemicubeFaceCount; ++f) {
-        faceBegin[size_t(f)] = corners_.size();
+        faceBegin[size_t(f)] = cornerIndices_.size();
         const glm::dmat4& m = clipFromLocal[size_t(f)];
+        const HemicubeFaceFrame& face = cube_.faces[size_t(f)];
+        faceVertices_.next(localPositions_.size());
+        // A shared vertex is transformed and written once per face, however many triangles it has
+        const auto vertex = [&](uint32_t v) -> const FaceVertex& {
+            return faceVertices_.get(v, [&](FaceVertex& out) {
+                out.clip = m * glm::dvec4(localPositions_[v], 1.0);
+                out.inside = insideGuard(out.clip, guard);
+                out.ndc = snappedNdc(out.clip, face);
+                out.slot = out.inside ? corner(out.ndc, 0) : 0;
+            });
+        };
         for (size_t k = list_.faceBegin(f); k < list_.faceBegin(f + 1); k += 3) {
-            std::array<ClipCorner, 3> t;
-            for (size_t c = 0; c < 3; ++c) {
-                const float* p = &localPositions_[size_t(indices[k + c]) * 3];
-                t[c].point = point3(p[0], p[1], p[2]);
-                t[c].clip = m * glm::dvec4(t[c].point, 1.0);
-            }
             const uint32_t id = ids[k / 3];
-            if (insideGuard(t, guard)) { // as it is: the same floats as its neighbours
-                for (size_t c = 0; c < 3; ++c) {
-                    const float* p = &localPositions_[size_t(indices[k + c]) * 3];
-                    corners_.push_back({p[0], p[1], p[2], id});
-                }
+            const FaceVertex* c[3] = {&vertex(indices[k]), &vertex(indices[k + 1]),
+                                      &vertex(indices[k + 2])};
+            if (c[0]->inside && c[1]->inside && c[2]->inside) {
+                cornerIndices_.insert(cornerIndices_.end(),
+                                      {c[0]->slot, c[1]->slot, corner(c[2]->ndc, id)});
                 continue;
             }
+            std::array<ClipCorner, 3> t;
+            for (size_t i = 0; i < 3; ++i) t[i] = {c[i]->clip, localPositions_[indices[k + i]]};
             const std::vector<ClipCorner> kept = clipToGuard(t, guard);
-            for (size_t c = 1; c + 1 < kept.size(); ++c) // a fan
-                for (const ClipCorner* q : {&kept[0], &kept[c], &kept[c + 1]})
-                    corners_.push_back(
-                        {float(q->point.x), float(q->point.y), float(q->point.z), id});
+            for (size_t i = 1; i + 1 < kept.size(); ++i) // a fan, each triangle its own corners
+                for (const ClipCorner* q : {&kept[0], &kept[i], &kept[i + 1]})
+                    cornerIndices_.push_back(corner(snappedNdc(q->clip, face), id));
         }
     }
-    faceBegin[hemicubeFaceCount] = corners_.size();
+    faceBegin[hemicubeFaceCount] = cornerIndices_.size();
 }
-#endif
 
 void HemicubeRenderer::addRow(double weight, std::vector<double>& row) const {
     cube_.addRow(items_.data(), weight, row);

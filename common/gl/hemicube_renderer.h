@@ -85,16 +85,11 @@ class HemicubeRenderer {
     void drawFaces(bool readBack); // the draw list into the five faces, then the ids read back
     void clearItemBuffer();        // bound, cleared, with the state a render needs
     std::array<glm::dmat4, hemicubeFaceCount> faceTransforms() const; // clip from local, per face
-    // This row's triangles and ids to the GPU; faceBegin[f]: face f's first index or corner
-    void uploadList(const std::array<glm::dmat4, hemicubeFaceCount>& clipFromLocal,
-                    std::array<size_t, hemicubeFaceCount + 1>& faceBegin);
     void readItems(); // the cross image of ids into items_
-#if RAD_GLES
-    // The ES path's corners of this row, face by face, cut where a GPU's clipping cannot be
-    // trusted; faceBegin[f] is face f's first corner.
+    // This row's corners, face by face, in device coordinates, cut to each face's guard region
+    // and snapped to 1/16 of a cell, and their indices; faceBegin[f]: face f's first index
     void writeCorners(const std::array<glm::dmat4, hemicubeFaceCount>& clipFromLocal,
                       std::array<size_t, hemicubeFaceCount + 1>& faceBegin);
-#endif
 
     HemicubeSettings settings_;
     Hemicube cube_;
@@ -107,19 +102,43 @@ class HemicubeRenderer {
     HemicubeDrawList list_; // this row's triangles per face and their receivers' ids
     std::vector<uint32_t> items_;
     size_t lastTriangles_ = 0;
-    GLuint program_ = 0, vao_ = 0, vbo_ = 0, fbo_ = 0, colour_ = 0, depth_ = 0;
-    StreamBuffer indexBuffer_, idBuffer_; // this row's triangles and their ids, rewritten per row
-    GLuint idTexture_ = 0;
-#if RAD_GLES
-    struct IdCorner { // a triangle's corner as the ES path draws it, with the triangle's id
+    GLuint program_ = 0, vao_ = 0, fbo_ = 0, colour_ = 0, depth_ = 0;
+    struct IdCorner { // a triangle's corner as drawn: device coordinates and the triangle's id
         float x, y, z;
         uint32_t id;
     };
-    std::vector<float> localPositions_; // the shared vertices, for the corners written per row
-    std::vector<IdCorner> corners_;
+    std::vector<point3> localPositions_; // the shared vertices, relative to origin_
+    struct FaceVertex {                  // a shared vertex as one face sees it
+        glm::dvec4 clip;
+        glm::vec3 ndc; // snapped to 1/16 of a cell
+        bool inside;   // within the face's guard region
+        uint32_t slot; // where its corner is in corners_ (when inside)
+    };
+    class FaceVertexCache { // each shared vertex transformed at most once per face
+      public:
+        void next(size_t vertexCount) {
+            if (stamp_.size() != vertexCount || ++now_ == 0) {
+                stamp_.assign(vertexCount, 0);
+                vertices_.resize(vertexCount);
+                now_ = 1;
+            }
+        }
+        template <class Make> const FaceVertex& get(uint32_t v, Make&& make) {
+            if (stamp_[v] != now_) make(vertices_[v]), stamp_[v] = now_;
+            return vertices_[v];
+        }
+
+      private:
+        std::vector<FaceVertex> vertices_;
+        std::vector<uint32_t> stamp_;
+        uint32_t now_ = 0;
+    } faceVertices_;
+    std::vector<IdCorner> corners_;           // this row's corners
+    std::vector<uint32_t> cornerIndices_;     // three per triangle; the last carries the id
+    StreamBuffer cornerBuffer_, indexBuffer_; // both on the GPU, rewritten per row
+#if RAD_GLES
     std::vector<uint32_t> readRgba_;
 #endif
-    GLint clipFromWorldLoc_ = -1, firstTriangleLoc_ = -1, maxTriangles_ = 0;
 };
 
 // The hemicube row for the solvers: one hemicube per sample point of the shooter, each weighted

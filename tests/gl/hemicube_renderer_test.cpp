@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 using namespace rad;
@@ -67,35 +68,41 @@ std::vector<Config> configs() {
 }
 } // namespace
 
-// The hemicube error is the cells cut by the target's outline: it falls about as 1/R. Claims:
-// below 0.5% at R = 256 for these large targets (F from 0.03 to 0.24), and the error at R = 512
-// at least 2x smaller than at R = 64 (a single resolution can be lucky; a factor 8 cannot).
+// The hemicube error is the cells cut by the target's outline: it falls about as 1/R, but at
+// one resolution it depends on where the outline happens to cross the cell centres (the
+// "parallel wide" target reads 0.24% at R = 512 and 0.44% at R = 510). So each claim is on the
+// mean error over the nine even resolutions from R - 8 to R + 8. Claims: below 0.5% near R = 256
+// for these large targets (F from 0.03 to 0.24; measured 0.018% to 0.46%), and near R = 512 at
+// least 4x smaller than near R = 64 (1/R gives 8x; measured 6.7x to 21x). Snapping the corners
+// to 1/16 of a cell (gl/hemicube_renderer.cpp) leaves these means as they were without it
+// (within 4% of their values over 21 resolutions each, measured when it was introduced).
 TEST(HemicubeRenderer, ConvergesToTheExactPointValue) {
     const auto ctx = makeHeadlessContext(16, 16);
     std::vector<Config> cs = configs();
     std::vector<Polygon> targets;
     for (const Config& c : cs) targets.push_back(c.target);
-    double err[4][4];
-    int k = 0;
-    for (int R : {64, 128, 256, 512}) {
-        // One renderer per resolution; each configuration draws only its own target.
-        HemicubeRenderer r(targets, at(R));
-        for (size_t t = 0; t < cs.size(); ++t) {
-            HemicubeDraw only;
-            only.only = {int(t)};
-            r.render(cs[t].p, cs[t].n, only);
-            std::vector<double> row(targets.size(), 0.0);
-            r.addRow(1.0, row);
-            double exact = pointToPolygon(cs[t].p, cs[t].n, cs[t].target.vertices);
-            err[t][k] = std::abs(row[t] - exact) / exact;
+    const std::array<int, 3> around = {64, 256, 512};
+    double err[4][3] = {};
+    for (size_t k = 0; k < around.size(); ++k) {
+        for (int R = around[k] - 8; R <= around[k] + 8; R += 2) {
+            // One renderer per resolution; each configuration draws only its own target.
+            HemicubeRenderer r(targets, at(R));
+            for (size_t t = 0; t < cs.size(); ++t) {
+                HemicubeDraw only;
+                only.only = {int(t)};
+                r.render(cs[t].p, cs[t].n, only);
+                std::vector<double> row(targets.size(), 0.0);
+                r.addRow(1.0, row);
+                const double exact = pointToPolygon(cs[t].p, cs[t].n, cs[t].target.vertices);
+                err[t][k] += std::abs(row[t] - exact) / exact / 9;
+            }
         }
-        ++k;
     }
     for (size_t t = 0; t < cs.size(); ++t) {
-        std::printf("%s %g %g %g %g\n", cs[t].name, err[t][0], err[t][1], err[t][2], err[t][3]);
-        EXPECT_LT(err[t][2], 0.005) << cs[t].name;
-        EXPECT_LT(err[t][3], err[t][0] / 2) << cs[t].name << " " << err[t][0] << " " << err[t][3];
-        EXPECT_LT(err[t][3], 0.005) << cs[t].name;
+        std::printf("%s: mean error near R = 64, 256, 512: %g %g %g\n", cs[t].name, err[t][0],
+                    err[t][1], err[t][2]);
+        EXPECT_LT(err[t][1], 0.005) << cs[t].name;
+        EXPECT_LT(err[t][2], err[t][0] / 4) << cs[t].name;
     }
 }
 
@@ -198,8 +205,9 @@ TEST(HemicubeRenderer, BackFacesOccludeButReceiveNothing) {
 
 // The ids in the item buffer are exactly the receivers': a 300 x 300 grid of squares (90000
 // receivers, ids past 16 bits) over the top face at R = 256; every cell whose centre is clear of
-// a square's edge (by 2% of a square, far more than the rasteriser's subpixel snapping) holds
-// exactly the id of the square above its centre.
+// a square's edge (by 5% of a square, 0.043 cells: more than the 1/32 of a cell by which the
+// corners' snapping to 1/16 of a cell moves an edge) holds exactly the id of the square above
+// its centre.
 TEST(HemicubeRenderer, IdsAreExactBeyond16Bits) {
     const auto ctx = makeHeadlessContext(16, 16);
     const int n = 300;
@@ -219,7 +227,7 @@ TEST(HemicubeRenderer, IdsAreExactBeyond16Bits) {
         for (int i = 0; i < 256; ++i) {
             vec3 c = h.cellDirection(HemicubeFace::top, i + 0.5, j + 0.5);
             double gx = (c.x + 1) / 2 * n, gy = (c.y + 1) / 2 * n;
-            auto clear = [](double g) { return std::abs(g - std::round(g)) > 0.02; };
+            auto clear = [](double g) { return std::abs(g - std::round(g)) > 0.05; };
             if (!clear(gx) || !clear(gy)) continue;
             uint32_t expected = uint32_t(int(gy) * n + int(gx)) + 1;
             ASSERT_EQ(top[size_t(j * 256 + i)], expected) << i << " " << j;

@@ -10,7 +10,7 @@
 //  - The numbers (Demo::values: step 3's sums of delta form factors, step 6's row and its sum,
 //    step 7's residual after its sweeps, step 12's leaves and links): equal to the native
 //    program's to 1e-6 relative, counts exactly; those drawn through a hemicube's item buffer
-//    within what a rasteriser's tie rule can move (fromTheItemBuffer).
+//    within what a rasteriser's tie rule can move (itemBufferTolerance).
 //  - The frames shown right after n and p: not blank.
 //  - A malformed OBJ given to step 11's page: the message shown there is the native loader's
 //    (the paths aside: the page reads the file from its own file system).
@@ -77,37 +77,34 @@ Native renderNative(const std::string& program, const std::string& keys, int w, 
 }
 
 // The numbers that come out of a hemicube's item buffer: step 6's row (F0, F1, ..., its sum and
-// largest entry) and what step 7 solves from such rows. Rasterisers agree on a triangle's inside
-// but not on a cell whose centre lies within their sub-pixel precision of an edge shared by two
-// triangles, and a hemicube of R = 64 has few cells per element: SwiftShader gives some edge
-// cells to the neighbour llvmpipe gives them to. Measured on step 6's first state (the ids of
-// both item buffers dumped): 155 of 16 384 cells differ, along element edges, the row's sum
-// 0.9522 against 0.9546. The cause is the sub-pixel grids (GL_SUBPIXEL_BITS 4 against 8): with
-// the native corners snapped to 1/16 of a cell in the vertex shader (tried, not kept: it doubles
-// one analytic configuration's error at R = 512), 2 cells differ and the sums agree to 1e-16.
-// So these are held to what edge cells can move, not to 1e-6: each number within 2 % and the
-// row as a whole (the sum of |F web - F native|) within 8 % of its sum (step 7's residual after
-// its sweeps moved by 0.83 %). (A second cause, SwiftShader's guard band losing the triangles
-// that cross the eye's plane, is removed by the page's own clipping: gl/hemicube_renderer.cpp.)
-bool fromTheItemBuffer(const std::string& state, const std::string& name) {
-    if (state.rfind("06_hemicube_row", 0) == 0) return true;
-    if (state.rfind("07_full_solve", 0) == 0) return name != "rows" && name != "sweeps";
-    return false;
+// largest entry) and what step 7 solves from such rows. Both builds draw the same corners: the
+// CPU cuts each triangle to its face's guard region and puts its corners on the grid of 1/16 of
+// a cell (gl/hemicube_renderer.cpp), the coarsest sub-pixel grid OpenGL ES 3.0 allows, so
+// llvmpipe (8 sub-pixel bits) and SwiftShader (4) decide every cell centre alike except where an
+// edge passes exactly through one and their tie rules or last float bits differ. Measured on step
+// 6's first state (both item buffers dumped, R = 64): 2 of 16 384 cells differ (before the
+// snapping: 155, along element edges, and the row's sum 0.9522 against 0.9546). So step 6's
+// numbers are held to a few cells: each within 4 cells of the largest delta form factor, 4 / (pi
+// R^2) (the top face's centre cell), and the row in L1 within 8 such cells; step 7's, which sum
+// rows of many hemicubes, within 1e-3 relative (measured: 2.1e-4 at most).
+double itemBufferTolerance(const std::string& state, const std::string& name,
+                           const std::map<std::string, double>& native) {
+    if (state.rfind("06_hemicube_row", 0) == 0 && name != "resolution") {
+        const double R = native.at("resolution");
+        return 4 * 4 / (3.14159265358979 * R * R);
+    }
+    if (state.rfind("07_full_solve", 0) == 0 && name != "rows" && name != "sweeps")
+        return 1e-3 * std::abs(native.at(name));
+    return -1; // not drawn through an item buffer
 }
 
 // The states whose picture is not compared with the native one, and why (each is still drawn,
-// checked not blank, and its numbers compared as above). Measured: step 6's false colours span
-// three decades below its largest factor, and the elements the ties move change colour (2.1 to
-// 2.9 % of the pixels past 48 levels); step 9 after its first shots picks its next shooter among
-// near-equal ΔB·A, which the same ties decide (another patch highlighted, the picture ±6 %); step
-// 12 with clustering decides its links by rays, which the web build casts through the suite's BVH
-// and the native build through Embree: grazing rays at a cluster's edge differ (1 832 leaves
-// against 1 842).
+// checked not blank, and its numbers compared as above): step 12 with clustering decides its
+// links by rays, which the web build casts through the suite's BVH and the native build through
+// Embree: grazing rays at a cluster's edge differ (1 832 leaves against 1 842), and the picture
+// by 1.6 levels on average. (Steps 6 and 9, whose false colours and next shooter follow the item
+// buffer's cells, are compared since both builds draw the same cells.)
 std::string pictureNotCompared(const std::string& state) {
-    if (state.rfind("06_hemicube_row", 0) == 0)
-        return "elements whose cells the item buffer's ties move change colour";
-    if (state == "09_progressive-2" || state == "09_progressive-3" || state == "09_progressive-4")
-        return "the next shooter is chosen among near-equal unshot powers (item-buffer ties)";
     if (state == "12_hierarchical-2") return "clustered links are decided by rays (BVH, Embree)";
     return "";
 }
@@ -128,18 +125,18 @@ bool isCount(const std::string& name) {
 void expectSameValues(const std::map<std::string, double>& web,
                       const std::map<std::string, double>& native, const std::string& state) {
     EXPECT_EQ(web.size(), native.size()) << state << ": not the same numbers";
-    double rowDistance = 0, rowSum = 0;
+    double rowDistance = 0, rowCells = 0; // step 6: the row's L1 distance, one cell's largest F
     for (const auto& [name, expected] : native) {
         const auto found = web.find(name);
         ASSERT_NE(found, web.end()) << state << ": the page has no " << name;
         const double got = found->second;
-        if (fromTheItemBuffer(state, name)) {
+        const double cells = itemBufferTolerance(state, name, native);
+        if (cells >= 0) {
             if (name.size() > 1 && name[0] == 'F' && std::isdigit(name[1])) {
                 rowDistance += std::abs(got - expected);
-                rowSum += expected;
-            } else {
-                EXPECT_NEAR(got, expected, 0.02 * std::abs(expected)) << state << ": " << name;
+                rowCells = cells / 4;
             }
+            EXPECT_NEAR(got, expected, cells) << state << ": " << name;
         } else if (countFromRays(state)) {
             // other links, so another sweep's change: only the counts are held (within 1 %)
             if (isCount(name)) {
@@ -155,9 +152,10 @@ void expectSameValues(const std::map<std::string, double>& web,
                 << state << ": " << name;
         }
     }
-    if (rowSum > 0) {
-        EXPECT_LE(rowDistance, 0.08 * rowSum)
-            << state << ": the row moved by " << rowDistance << " of its sum " << rowSum;
+    if (rowCells > 0) {
+        EXPECT_LE(rowDistance, 8 * rowCells)
+            << state << ": the row moved by " << rowDistance << ", " << rowDistance / rowCells
+            << " cells of the largest delta form factor";
     }
 }
 

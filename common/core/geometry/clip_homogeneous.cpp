@@ -24,10 +24,15 @@ constexpr int planeCount = 5;
 
 } // namespace
 
+bool insideGuard(const glm::dvec4& clip, double guard) {
+    for (int p = 0; p < planeCount; ++p)
+        if (distance(clip, p, guard) < 0) return false;
+    return true;
+}
+
 bool insideGuard(const std::array<ClipCorner, 3>& triangle, double guard) {
     for (const ClipCorner& c : triangle)
-        for (int p = 0; p < planeCount; ++p)
-            if (distance(c.clip, p, guard) < 0) return false;
+        if (!insideGuard(c.clip, guard)) return false;
     return true;
 }
 

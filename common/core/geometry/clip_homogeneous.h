@@ -24,7 +24,8 @@ struct ClipCorner {
     point3 point;    // what was transformed into them (local or world coordinates)
 };
 
-// True when the whole triangle lies in the region (nothing to cut).
+// True when the corner lies in the region; for a triangle, when all of it does (nothing to cut).
+bool insideGuard(const glm::dvec4& clip, double guard);
 bool insideGuard(const std::array<ClipCorner, 3>& triangle, double guard);
 
 // The part of the triangle in the region, as a convex polygon of 0 or 3 to 9 corners in the
