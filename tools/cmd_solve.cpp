@@ -9,6 +9,7 @@
 #include "core/base/error.h"
 #include "core/base/stopwatch.h"
 #include "core/display/tonemap.h"
+#include "core/display/traced_display.h"
 #include "core/geometry/ray_caster.h"
 #include "core/io/image.h"
 #include "core/io/output_set.h"
@@ -125,6 +126,11 @@ PipelineOptions checkSolve(const SolveArgs& a, const Scene& scene) {
 // The image: its size, the camera, the shading and the exposure.
 void checkView(const SolveArgs& a, const Scene& scene, SolvePlan& p) {
     p.size = parseImageSize(a.size, "--size", maxHeadlessSize());
+    // The float image and its copies stay well within memory: a GL target's bound, kept
+    if (const long pixels = long(p.size.width) * long(p.size.height); pixels > maxFloatTargetPixels)
+        throw InputError("--size: " + a.size + " has " + std::to_string(pixels) +
+                         " pixels, above the limit of " + std::to_string(maxFloatTargetPixels) +
+                         " (8192x8192) an image may hold");
     p.camera = checkViewCamera(a.view, scene);
     if (a.shading == "gouraud")
         p.shading = Shading::gouraud;
@@ -215,48 +221,39 @@ nlohmann::json solutionSummary(const Solver& solver, const SolvePlan& plan, cons
     return out;
 }
 
-// An id image: each element drawn flat in (its surface + 1), read back as floats; the radiance
-// image's pixels summed per id.
-CameraSurfaces cameraSurfaces(SceneRenderer& renderer, const DisplayMesh& display,
-                              const SolvePlan& plan, const ImageF& radiance, size_t surfaces) {
-    std::vector<Rgb> ids(display.mesh.elements.size());
-    for (size_t i = 0; i < ids.size(); ++i)
-        ids[i] = Rgb(double(display.mesh.elements[i].surface + 1));
-    renderer.setElementValues(ids);
-    SceneStyle idStyle;
-    idStyle.shading = Shading::flat;
-    idStyle.valueToRadiance = 1;
-    const int w = plan.size.width, h = plan.size.height;
-    ImageF idImage = renderRadiance(renderer, plan.camera, w, h, idStyle);
+// What the camera saw of each surface: the radiance image's pixels summed per surface, from the
+// element each pixel shows.
+CameraSurfaces cameraSurfaces(const TracedDisplay& picture, const Mesh& displayMesh,
+                              size_t surfaces) {
     CameraSurfaces seen{std::vector<long>(surfaces, 0), std::vector<Rgb>(surfaces, Rgb(0.0))};
-    for (size_t p = 0; p < size_t(w) * size_t(h); ++p) {
-        const long id = std::lround(idImage.rgb[3 * p]) - 1;
-        if (id < 0 || id >= long(surfaces)) continue;
-        seen.meanRadiance[size_t(id)] +=
-            Rgb(radiance.rgb[3 * p], radiance.rgb[3 * p + 1], radiance.rgb[3 * p + 2]);
-        ++seen.pixels[size_t(id)];
+    const std::vector<float>& rgb = picture.radiance.rgb;
+    for (size_t p = 0; p < picture.element.size(); ++p) {
+        if (picture.element[p] < 0) continue;
+        const size_t id = size_t(displayMesh.elements[size_t(picture.element[p])].surface);
+        if (id >= surfaces) continue;
+        seen.meanRadiance[id] += Rgb(rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
+        ++seen.pixels[id];
     }
     for (size_t k = 0; k < surfaces; ++k)
         if (seen.pixels[k] > 0) seen.meanRadiance[k] /= double(seen.pixels[k]);
     return seen;
 }
 
-// The HDR radiance and the tone-mapped PNG; returns what the camera saw of each surface.
+// The HDR radiance and the tone-mapped PNG, drawn on the CPU (core/display/traced_display.h: no
+// GL context); returns what the camera saw of each surface.
 CameraSurfaces writeImages(Outputs& out, const SolvePlan& plan, const Scene& scene,
                            const DisplayMesh& display, const Mesh& mesh,
                            const std::vector<Radiosity>& B, const std::vector<Radiosity>& vertexB,
                            double exposure) {
-    SceneRenderer renderer(display.mesh);
-    renderer.setElementValues(display.elementValues(B));
-    renderer.setVertexValues(display.vertexValues(vertexB, mesh));
-    SceneStyle style;
-    style.shading = plan.shading;
-    style.tonemap.exposure = exposure;
-    ImageF radiance =
-        renderRadiance(renderer, plan.camera, plan.size.width, plan.size.height, style);
-    if (out.hdr) out.set.stage(*out.hdr, pfmBytes(radiance));
-    if (out.image) out.set.stage(*out.image, pngBytes(tonemapImage(radiance, style.tonemap)));
-    return cameraSurfaces(renderer, display, plan, radiance, scene.surfaces.size());
+    TracedDisplayStyle style;
+    style.gouraud = plan.shading == Shading::gouraud;
+    const TracedDisplay picture =
+        traceDisplay(display.mesh, style.gouraud ? std::vector<Rgb>{} : display.elementValues(B),
+                     style.gouraud ? display.vertexValues(vertexB, mesh) : std::vector<Rgb>{},
+                     plan.camera, plan.size.width, plan.size.height, style);
+    if (out.hdr) out.set.stage(*out.hdr, pfmBytes(picture.radiance));
+    if (out.image) out.set.stage(*out.image, pngBytes(tonemapImage(picture.radiance, {exposure})));
+    return cameraSurfaces(picture, display.mesh, scene.surfaces.size());
 }
 
 } // namespace
@@ -394,14 +391,9 @@ void writeOutputs(Outputs& out, const SolveArgs& args, const SolvePlan& plan, co
 
 } // namespace
 
-// The context the hemicube and the display draw in, made before the rows and given back after
-// the images; the image's size checked against what it allocates, before the solve.
-std::unique_ptr<HeadlessContext> drawingContext(const SolvePlan& plan) {
-    auto context = makeHeadlessContext(64, 64);
-    if (const std::string why = renderTargetProblem(plan.size.width, plan.size.height);
-        !why.empty())
-        throw InputError("--size: " + why);
-    return context;
+// The context the hemicube draws in, made before the rows (the images are drawn on the CPU).
+std::unique_ptr<HeadlessContext> drawingContext() {
+    return makeHeadlessContext(64, 64);
 }
 
 namespace {
@@ -417,7 +409,7 @@ void runSolve(const SolveArgs& args) {
     Outputs out;
     checkOutputs(args, out);
 
-    const auto context = drawingContext(plan);
+    const auto context = drawingContext();
     const std::unique_ptr<SolvePipeline> pipeline =
         hemicubePipeline(scene, plan.solve, plan.hemicube, args.scene);
     const Mesh& mesh = pipeline->mesh();

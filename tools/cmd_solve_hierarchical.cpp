@@ -98,9 +98,8 @@ void runHierarchical(const SolveArgs& args) {
     checkView(args, scene, plan);
     Outputs out;
     checkOutputs(args, out);
-    // The hierarchy draws nothing with GL (Lambert's formula and rays): a context only for the
-    // images, made up front so that a --size it cannot draw fails before the solve
-    const auto context = out.image || out.hdr ? drawingContext(plan) : nullptr;
+    // The hierarchy draws nothing with GL (Lambert's formula and rays), nor do the images
+    // (core/display/traced_display.h): no context, no GL provider loaded
 
     progress.note("radiosity solve: " + scene.name + ", " + std::to_string(scene.polygonCount()) +
                   " polygons, hierarchical, epsilon " + shortNumber(ho.epsilon) + ", clustering " +

@@ -132,8 +132,8 @@ void addSolutionTail(nlohmann::json& j, const Scene& scene, const Mesh& mesh,
 std::optional<CameraSurfaces> stageDisplay(Outputs& out, const SolvePlan& plan, const Scene& scene,
                                            const Mesh& mesh, const std::vector<Radiosity>& B,
                                            const std::vector<Radiosity>& vertexB, double exposure);
-// The headless context the hemicube and the display draw in; --size checked against it.
-std::unique_ptr<HeadlessContext> drawingContext(const SolvePlan& plan);
+// The headless context the hemicube draws in (the images need none).
+std::unique_ptr<HeadlessContext> drawingContext();
 // --method hierarchical, from the options to the files (tools/cmd_solve_hierarchical.cpp).
 void runHierarchical(const SolveArgs& args);
 
