@@ -6,13 +6,18 @@
 //  - per surface, the camera-seen mean radiance of each band, and its relative error, counted
 //    in the worst when the reference band is above 5% of the brightest non-emitting band;
 //  - the image RMSE: root-mean-square of the per-pixel, per-band difference over those pixels of
-//    the non-emitting surfaces, relative to the reference's mean over the same pixels.
-// Prints a table, or JSON with --json; --max-error and --max-rmse make it a check (exit 1).
+//    the non-emitting surfaces, relative to the reference's mean over the same pixels;
+//  - the local error: over the --block x --block tiles (default 16) lying inside one flat piece
+//    of one non-emitting surface, the relative error of each tile's mean luminance (worst and
+//    95th percentile printed; every tile in the JSON).
+// Prints a table, or JSON with --json; --max-error, --max-rmse and --max-block-error make it a
+// check (exit 1).
 #include "camera_args.h"
 #include "command_support.h"
 #include "commands.h"
 
 #include "core/base/error.h"
+#include "core/display/tonemap.h"
 #include "core/io/image.h"
 #include "core/io/output_set.h"
 #include "core/io/text_parse.h"
@@ -35,15 +40,16 @@ namespace {
 struct CompareArgs {
     std::string scene, solved, reference;
     CameraArgs camera;
-    std::string maxError, maxRmse;
-    std::string reference2; // a second reference, independent noise: the RMSE less its noise
+    std::string maxError, maxRmse, maxBlockError;
+    std::string block = "16"; // the side of the blocks of the local error, pixels
+    std::string reference2;   // a second reference, independent noise: the RMSE less its noise
     bool json = false;
 };
 
 // --max-error and --max-rmse, checked before any work: none (a negative number) or a fraction
 // >= 0 (0 asks for identical images).
 struct Thresholds {
-    std::optional<double> maxError, maxRmse;
+    std::optional<double> maxError, maxRmse, maxBlockError;
 };
 
 std::optional<double> thresholdOption(const std::string& text, const std::string& option) {
@@ -150,6 +156,75 @@ ImageError imageError(const CompareArgs& a, const CompareImages& im, const Surfa
     return e;
 }
 
+// Local error: the image tiled in blocks of b x b pixels from its top-left corner; a block every
+// pixel of which is interior to one flat piece of one non-emitting surface is measured by the
+// relative error of its mean luminance against the reference's (the mean of both references when
+// there are two, which halves the variance of their noise).
+struct BlockError {
+    int x = 0, y = 0; // top-left pixel
+    int surface = -1;
+    double error = 0; // relative, signed
+};
+
+std::vector<BlockError> blockErrors(const CompareImages& im, const SurfaceMeans& m, int b,
+                                    bool twoReferences) {
+    const int w = im.solved.width, h = im.solved.height;
+    auto lum = [](const float* p) { return luminance(Rgb(p[0], p[1], p[2])); };
+    std::vector<BlockError> out;
+    for (int by = 0; by + b <= h; by += b)
+        for (int bx = 0; bx + b <= w; bx += b) {
+            const int s = m.ids[size_t(by) * size_t(w) + size_t(bx)];
+            if (s < 0 || m.emits[size_t(s)]) continue;
+            double mine = 0, ref = 0;
+            bool inside = true;
+            for (int y = by; y < by + b && inside; ++y)
+                for (int x = bx; x < bx + b && inside; ++x) {
+                    const size_t p = size_t(y) * size_t(w) + size_t(x);
+                    inside = m.ids[p] == s &&
+                             m.pieces[p] == m.pieces[size_t(by) * size_t(w) + size_t(bx)] &&
+                             interiorPixel(m.ids, &m.pieces, w, h, x, y);
+                    mine += lum(im.solved.at(x, y));
+                    ref += twoReferences
+                               ? 0.5 * (lum(im.reference.at(x, y)) + lum(im.second.at(x, y)))
+                               : lum(im.reference.at(x, y));
+                }
+            if (inside && ref > 0) out.push_back({bx, by, s, mine / ref - 1});
+        }
+    return out;
+}
+
+// The blocks' summary (worst, 95th percentile of |error|) and, in JSON, every block.
+void blockSummary(const CompareArgs& a, const Scene& scene, const std::vector<BlockError>& blocks,
+                  int b, nlohmann::json& j) {
+    std::vector<double> magnitude;
+    nlohmann::json list = nlohmann::json::array();
+    const BlockError* worst = nullptr;
+    for (const BlockError& e : blocks) {
+        magnitude.push_back(std::fabs(e.error));
+        if (!worst || std::fabs(e.error) > std::fabs(worst->error)) worst = &e;
+        list.push_back({{"x", e.x},
+                        {"y", e.y},
+                        {"surface", scene.surfaces[size_t(e.surface)].name},
+                        {"error", e.error}});
+    }
+    std::sort(magnitude.begin(), magnitude.end());
+    const double p95 = magnitude.empty()
+                           ? 0
+                           : magnitude[std::min(magnitude.size() - 1, magnitude.size() * 95 / 100)];
+    j["blocks"] = {{"size", b}, {"count", blocks.size()}, {"p95", p95}, {"list", list}};
+    if (worst)
+        j["blocks"]["worst"] = {{"x", worst->x},
+                                {"y", worst->y},
+                                {"surface", scene.surfaces[size_t(worst->surface)].name},
+                                {"error", worst->error}};
+    if (!a.json && worst)
+        std::printf("blocks %dx%d inside one surface: %zu, worst %+.2f%% (%s at %d,%d), 95th "
+                    "percentile %.2f%%\n",
+                    b, b, blocks.size(), 100 * worst->error,
+                    scene.surfaces[size_t(worst->surface)].name.c_str(), worst->x, worst->y,
+                    100 * p95);
+}
+
 // The per-surface table (printed unless --json) and its JSON; the worst error and its surface.
 double surfaceErrors(const CompareArgs& a, const Scene& scene, const SurfaceMeans& m,
                      nlohmann::json& j, std::string& worstName) {
@@ -193,7 +268,9 @@ double surfaceErrors(const CompareArgs& a, const Scene& scene, const SurfaceMean
 
 void runCompare(const CompareArgs& a) {
     const Thresholds limits{thresholdOption(a.maxError, "--max-error"),
-                            thresholdOption(a.maxRmse, "--max-rmse")};
+                            thresholdOption(a.maxRmse, "--max-rmse"),
+                            thresholdOption(a.maxBlockError, "--max-block-error")};
+    const int b = int(parseInteger(a.block, "--block", 2, 4096));
     Scene scene = loadCommandScene(a.scene);
     scene.validate();
     const Camera camera = checkCamera(a.camera, scene);
@@ -207,9 +284,7 @@ void runCompare(const CompareArgs& a) {
     std::string worstName;
     const double worst = surfaceErrors(a, scene, means, j, worstName);
     j["worst"] = {{"surface", worstName}, {"error", worst}};
-    if (a.json)
-        std::cout << j.dump(2) << "\n";
-    else
+    if (!a.json)
         std::printf("worst surface: %s %+.2f%%   image RMSE: %.2f%%%s\n", worstName.c_str(),
                     100 * worst, 100 * e.rmse,
                     a.reference2.empty()
@@ -217,13 +292,19 @@ void runCompare(const CompareArgs& a) {
                         : ("  (less the references' noise, " +
                            std::to_string(100 * e.referenceNoise).substr(0, 4) + "% per pixel)")
                               .c_str());
+    const std::vector<BlockError> blocks = blockErrors(im, means, b, !a.reference2.empty());
+    blockSummary(a, scene, blocks, b, j);
+    if (a.json) std::cout << j.dump(2) << "\n";
+    double blockWorst = 0;
+    for (const BlockError& e : blocks) blockWorst = std::max(blockWorst, std::fabs(e.error));
     // Written so that a NaN fails: it is within no limit
     bool failed = false;
     if (limits.maxError && !(std::fabs(worst) <= *limits.maxError)) failed = true;
     if (limits.maxRmse && !(e.rmse <= *limits.maxRmse)) failed = true;
+    if (limits.maxBlockError && !(blockWorst <= *limits.maxBlockError)) failed = true;
     if (failed)
         throw InputError("the solved image is farther from the reference than --max-error / "
-                         "--max-rmse allow");
+                         "--max-rmse / --max-block-error allow");
 }
 
 } // namespace
@@ -244,6 +325,11 @@ void addCompareCommand(CLI::App& app) {
     cmd->add_option("--max-error", a->maxError,
                     "fail (exit 1) when a surface's worst band error exceeds this fraction");
     cmd->add_option("--max-rmse", a->maxRmse, "fail (exit 1) when the image RMSE exceeds this");
+    cmd->add_option("--block", a->block,
+                    "side of the blocks of the local error, pixels (default 16): blocks inside "
+                    "one surface, their mean luminance against the reference's");
+    cmd->add_option("--max-block-error", a->maxBlockError,
+                    "fail (exit 1) when a block's error exceeds this fraction");
     cmd->add_option("--reference2", a->reference2,
                     "a second reference with independent noise (pathtrace --seed 2): the RMSE "
                     "is then that of the noiseless reference");

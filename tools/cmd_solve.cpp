@@ -398,6 +398,23 @@ std::unique_ptr<HeadlessContext> drawingContext() {
 
 namespace {
 
+// The options only the mesh-based methods read (the mesh, the hemicube, the progressive
+// solve's stop): given without --method, they choose the progressive solve, as before the
+// hierarchy became the default.
+constexpr const char* meshMethodOptions[] = {
+    "--element-size", "--patch-size",    "--hemicube",        "--samples",
+    "--order",        "--adaptive",      "--adaptive-passes", "--min-element-size",
+    "--quality",      "--matrix-memory", "--tolerance",       "--max-iterations"};
+
+// --method as given, or the default: hierarchical (no hemicube, no GL: the fastest to a given
+// error on the Cornell box, docs/BENCHMARKS.md), progressive when a mesh option is given.
+std::string chosenMethod(const CLI::App& cmd, const std::string& given) {
+    if (cmd.count("--method") > 0) return given;
+    for (const char* option : meshMethodOptions)
+        if (cmd.count(option) > 0) return "progressive";
+    return "hierarchical";
+}
+
 void runSolve(const SolveArgs& args) {
     if (args.method == "hierarchical") return runHierarchical(args);
     Stopwatch clock;
@@ -459,7 +476,10 @@ void addSolveCommand(CLI::App& app) {
     auto a = std::make_shared<SolveArgs>();
     cmd->add_option("SCENE", a->scene, "an .obj file, or the name of a built-in scene")->required();
     cmd->add_option("--method", a->method,
-                    "progressive (default), gauss-seidel, jacobi or hierarchical");
+                    "hierarchical (default), progressive, gauss-seidel or jacobi; without it, a "
+                    "mesh option (--element-size, --patch-size, --hemicube, --samples, --order, "
+                    "--adaptive..., --quality, --matrix-memory, --tolerance, --max-iterations) "
+                    "chooses progressive");
     cmd->add_option("--epsilon", a->epsilon,
                     "hierarchical: refine links carrying more than this fraction of the emitted "
                     "power (default 1e-4)");
@@ -518,6 +538,7 @@ void addSolveCommand(CLI::App& app) {
     cmd->add_flag("--quiet", a->quiet, "no progress line");
     cmd->callback([a, cmd] {
         refuseEmptyOutputs(*cmd, {"--image", "--hdr", "--stats", "--export"});
+        a->method = chosenMethod(*cmd, a->method);
         runSolve(*a);
     });
 }

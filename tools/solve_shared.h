@@ -31,7 +31,7 @@ namespace rad::solve {
 // The options as typed; checked and converted by check().
 struct SolveArgs {
     std::string scene;
-    std::string method = "progressive";
+    std::string method; // empty until chosen: hierarchical, or progressive (chosenMethod)
     std::string order = "largest";
     std::string hemicube; // empty: 64 with the final gather, 128 without
     std::string quality = "normal";

@@ -1,5 +1,6 @@
-// The defaults against an independent method: `radiosity solve` with no options, on the built-in
-// Cornell box and on the same box read from scenes/cornell.obj, compared by `radiosity compare`
+// The defaults against an independent method: `radiosity solve` with no options (the hierarchical
+// solve), and `--method progressive`, on the built-in Cornell box and on the same box read from
+// scenes/cornell.obj, compared by `radiosity compare`
 // with the path tracer's image (core/render/path_tracer.h: no mesh, no form factor, no hemicube)
 // of the same camera. Measures: per surface, the camera-seen mean radiance of every band above
 // 5% of the brightest; the image RMSE over the surfaces' interior pixels, relative to the
@@ -12,18 +13,17 @@
 // standard error of about 7.5% / sqrt(700) = 0.3%, and the noise-corrected RMSE an uncertainty of a
 // few tenths of a percent. Everything here is seeded: the same build gives the same numbers.
 //
-// Tolerances: the goals of the defaults, 2% per surface and 5% RMSE (measured: worst surface
-// 1.15% on the built-in box and 1.9% on the OBJ copy, RMSE 2.1% and 2.2%), and of
-// --quality high, 1% and 3.5% (measured on the built-in box: 0.75%, RMSE 0.4%); the final
-// gather's seed alone moves these by 0.2-0.4% (docs/BENCHMARKS.md, "Start-up, and fewer rays in
-// the gather's early pass"). The previous
-// defaults (no contact cuts, elements of diagonal/20) fail them: 4.5% and 5.2%
-// (docs/BENCHMARKS.md, "Accuracy at the defaults").
-//
-// `--method hierarchical` at its defaults (epsilon 1e-4, contact cuts, final gather), against the
-// same goals of 2% per surface and 5% RMSE (measured: worst surface 0.9%, RMSE 2.8%). Without
-// the contact cuts, its floor leaves straddle the blocks' outlines and the short block is 2.2%
-// bright at 2e-4 (docs/BENCHMARKS.md, "Hierarchical radiosity").
+// Tolerances. The defaults (since issue 23 the hierarchical solve: no hemicube, no GL): 1.5%
+// per surface and 4% RMSE, the issue's goal of 1% per surface with the final gather's seed
+// spread of 0.2-0.4% as margin (measured at 128x128: worst surface 0.88% on the built-in box,
+// 0.76% on the OBJ copy, RMSE 2.8% and 3.4%). The progressive solve (`--method progressive`,
+// the default before): 2% and 5% (measured: 1.15% and 1.9%, RMSE 2.1% and 2.2%), and at
+// --quality high 1% and 3.5% (0.75%, RMSE 0.4%); the final gather's seed alone moves these by
+// 0.2-0.4% (docs/BENCHMARKS.md, "Start-up, and fewer rays in the gather's early pass"). The
+// progressive solve's previous defaults (no contact cuts, elements of diagonal/20) fail them:
+// 4.5% and 5.2% (docs/BENCHMARKS.md, "Accuracy at the defaults"). Without the contact cuts the
+// hierarchy's floor leaves straddle the blocks' outlines and the short block is 2.2% bright at
+// 2e-4 (docs/BENCHMARKS.md, "Hierarchical radiosity").
 //
 // The hierarchy against the progressive solver, two methods that share no form factor (links of
 // Lambert's formula and rays against hemicubes) but the scene, the contact cuts and the final
@@ -86,19 +86,24 @@ void expectWithin(const nlohmann::json& j, double perSurface, double rmse) {
 } // namespace
 
 TEST(CliAccuracy, DefaultsMatchThePathTracerOnTheBuiltInBox) {
-    expectWithin(compare("cornell", "", "builtin"), 0.02, 0.05);
+    expectWithin(compare("cornell", "", "builtin"), 0.015, 0.04);
 }
 
 TEST(CliAccuracy, DefaultsMatchThePathTracerOnTheBoxReadFromObj) {
-    expectWithin(compare(objBox, publishedCamera, "obj"), 0.02, 0.05);
+    expectWithin(compare(objBox, publishedCamera, "obj"), 0.015, 0.04);
 }
 
 TEST(CliAccuracy, QualityHighMatchesThePathTracerWithinOnePercent) {
     expectWithin(compare("cornell", " --quality high", "high"), 0.01, 0.035);
 }
 
-TEST(CliAccuracy, HierarchicalDefaultsMatchThePathTracer) {
-    expectWithin(compare("cornell", " --method hierarchical", "hierarchical"), 0.02, 0.05);
+TEST(CliAccuracy, ProgressiveMatchesThePathTracer) {
+    expectWithin(compare("cornell", " --method progressive", "progressive"), 0.02, 0.05);
+}
+
+TEST(CliAccuracy, ProgressiveMatchesThePathTracerOnTheBoxReadFromObj) {
+    expectWithin(compare(objBox, publishedCamera + " --method progressive", "obj_progressive"),
+                 0.02, 0.05);
 }
 
 TEST(CliAccuracy, HierarchicalAgreesWithTheProgressiveSolverWithinOnePercent) {

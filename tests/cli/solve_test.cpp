@@ -216,3 +216,22 @@ TEST(CliSolve, RefusesAFullMatrixAboveTheLimitAndSuggestsProgressive) {
     EXPECT_NE(r.err.find("--matrix-memory"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("progressive"), std::string::npos) << r.err;
 }
+
+// The default method: the hierarchy (no mesh up front, no hemicube); a mesh option given without
+// --method keeps the progressive solve those options belong to; --method always wins.
+TEST(CliSolve, TheDefaultIsHierarchicalAndAMeshOptionChoosesProgressive) {
+    const std::string stats = out + "default_method.json";
+    auto method = [&](const std::string& options) {
+        auto r = runCommand(exe + " solve cornell --quiet --final-gather 0 --size 16x16 " +
+                            options + " --stats " + stats);
+        EXPECT_EQ(r.status, 0) << options << "\n" << r.err;
+        return readJson(stats)["method"].get<std::string>();
+    };
+    EXPECT_EQ(method(""), "hierarchical");
+    EXPECT_EQ(method("--shading flat --contact-cuts off"), "hierarchical");
+    EXPECT_EQ(method("--element-size 100"), "progressive");
+    EXPECT_EQ(method("--hemicube 32 --element-size 100"), "progressive");
+    EXPECT_EQ(method("--tolerance 0.05 --element-size 100"), "progressive");
+    EXPECT_EQ(method("--method gauss-seidel --element-size 100"), "gauss-seidel");
+    EXPECT_EQ(method("--method hierarchical --epsilon 1e-3"), "hierarchical");
+}
