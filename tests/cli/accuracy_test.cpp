@@ -31,10 +31,13 @@
 // other's (measured: 0.67%, left wall).
 #include "support/run_command.h"
 
+#include "core/io/image.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <fstream>
 
 using namespace radtest;
 
@@ -85,12 +88,56 @@ void expectWithin(const nlohmann::json& j, double perSurface, double rmse) {
 }
 } // namespace
 
+// The local error of the defaults: every 16x16 block lying inside one surface (compare's
+// blocks: at 128x128, 8 of them) within 3% of the references' mean luminance there.
+void expectBlocksWithin(const nlohmann::json& j, double limit) {
+    ASSERT_GT(j["blocks"]["count"].get<int>(), 0);
+    for (auto& b : j["blocks"]["list"])
+        EXPECT_LE(std::fabs(b["error"].get<double>()), limit)
+            << b["surface"] << " at " << b["x"] << "," << b["y"];
+}
+
 TEST(CliAccuracy, DefaultsMatchThePathTracerOnTheBuiltInBox) {
-    expectWithin(compare("cornell", "", "builtin"), 0.015, 0.04);
+    const nlohmann::json j = compare("cornell", "", "builtin");
+    expectWithin(j, 0.015, 0.04);
+    expectBlocksWithin(j, 0.03);
 }
 
 TEST(CliAccuracy, DefaultsMatchThePathTracerOnTheBoxReadFromObj) {
-    expectWithin(compare(objBox, publishedCamera, "obj"), 0.015, 0.04);
+    const nlohmann::json j = compare(objBox, publishedCamera, "obj");
+    expectWithin(j, 0.015, 0.04);
+    expectBlocksWithin(j, 0.03);
+}
+
+// The block measure itself: a reference against itself has no error in any block; the same
+// image 3% brighter is 3% off in every block (a block's mean luminance is linear in the pixels),
+// and --max-block-error below that fails the comparison.
+TEST(CliAccuracy, BlockErrorsMeasureTheMeanLuminanceOfEachBlock) {
+    const std::string refs = references();
+    const std::string ref1 = refs.substr(0, refs.find(' '));
+    rad::ImageF brighter = rad::readPfm(ref1);
+    for (float& x : brighter.rgb) x *= 1.03f;
+    const std::string path = out + "brighter.pfm";
+    {
+        std::ofstream f(path, std::ios::binary);
+        const std::string bytes = rad::pfmBytes(brighter);
+        f.write(bytes.data(), std::streamsize(bytes.size()));
+    }
+    auto same = runCommand(exe + " compare cornell " + ref1 + " " + ref1 + " --json");
+    ASSERT_EQ(same.status, 0) << same.err;
+    const auto j0 = nlohmann::json::parse(same.out);
+    ASSERT_GT(j0["blocks"]["count"].get<int>(), 0);
+    EXPECT_EQ(j0["blocks"]["worst"]["error"].get<double>(), 0.0);
+    auto bright = runCommand(exe + " compare cornell " + path + " " + ref1 + " --json");
+    ASSERT_EQ(bright.status, 0) << bright.err;
+    const auto j1 = nlohmann::json::parse(bright.out);
+    EXPECT_EQ(j1["blocks"]["count"], j0["blocks"]["count"]);
+    for (auto& b : j1["blocks"]["list"]) EXPECT_NEAR(b["error"].get<double>(), 0.03, 1e-5);
+    EXPECT_NEAR(j1["blocks"]["p95"].get<double>(), 0.03, 1e-5);
+    auto check =
+        runCommand(exe + " compare cornell " + path + " " + ref1 + " --max-block-error 0.02");
+    EXPECT_EQ(check.status, 1);
+    EXPECT_NE(check.err.find("--max-block-error"), std::string::npos) << check.err;
 }
 
 TEST(CliAccuracy, QualityHighMatchesThePathTracerWithinOnePercent) {
