@@ -296,7 +296,8 @@ void runCompare(const CompareArgs& a) {
     blockSummary(a, scene, blocks, b, j);
     if (a.json) std::cout << j.dump(2) << "\n";
     double blockWorst = 0;
-    for (const BlockError& e : blocks) blockWorst = std::max(blockWorst, std::fabs(e.error));
+    for (const BlockError& block : blocks)
+        blockWorst = std::max(blockWorst, std::fabs(block.error));
     // Written so that a NaN fails: it is within no limit
     bool failed = false;
     if (limits.maxError && !(std::fabs(worst) <= *limits.maxError)) failed = true;
