@@ -490,6 +490,10 @@ void addSolveCommand(CLI::App& app) {
     cmd->add_option(
         "--min-area", a->minArea,
         "hierarchical: smallest element, a fraction of the scene's area (default 2e-5)");
+    cmd->add_option("--refine-display", a->refineDisplay,
+                    "hierarchical: after the final gather, split once the leaves whose gathered "
+                    "corners differ from their neighbours' by more than this fraction, and "
+                    "gather the new corners (e.g. 0.15; default off)");
     cmd->add_option("--clustering", a->clustering,
                     "hierarchical: on or off (default): clusters of polygons above their trees");
     cmd->add_option("--order", a->order,

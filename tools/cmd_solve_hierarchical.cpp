@@ -7,6 +7,7 @@
 #include "core/base/error.h"
 #include "core/geometry/ray_caster.h"
 #include "core/io/text_parse.h"
+#include "core/mesh/adaptive.h"
 #include "core/mesh/vertex_radiosity.h"
 #include "core/scene/builtin_scenes.h"
 #include "core/solvers/hierarchical.h"
@@ -94,6 +95,16 @@ void runHierarchical(const SolveArgs& args) {
         gather = FinalGatherOptions{};
         gather->passes = int(passes);
     }
+    // Step 10's criterion on the gathered picture; leaves no smaller than diagonal/320 split
+    std::optional<AdaptiveOptions> refine;
+    if (!args.refineDisplay.empty()) {
+        if (!gather)
+            throw InputError("--refine-display: needs the final gather (--final-gather 1 or more)");
+        refine = AdaptiveOptions{};
+        refine->threshold = fractionOption(args.refineDisplay, "--refine-display",
+                                           "a fraction in (0, 1) (relative difference)");
+        refine->minSize = scene.bounds().diagonal() / 320;
+    }
     SolvePlan plan;
     checkView(args, scene, plan);
     Outputs out;
@@ -110,14 +121,18 @@ void runHierarchical(const SolveArgs& args) {
     solver.solve([&](const SolverProgress& p) { progress(p); });
     progress.end();
     const HierarchicalStats& st = solver.stats();
-    const Mesh mesh = solver.leafMesh();
-    const std::vector<Radiosity> B = solver.leafRadiosity();
+    Mesh mesh = solver.leafMesh();
+    std::vector<Radiosity> B = solver.leafRadiosity();
     const double exposure = plan.exposure ? *plan.exposure : automaticExposure(mesh, B);
     const double t0 = clock.seconds();
     // The final gather at the leaves' vertices, as after the other methods (default 2 passes)
     FinalGatherStats gathered;
-    const std::vector<Radiosity> vertexB =
+    std::vector<Radiosity> vertexB =
         gather ? gatherAtVertices(scene, mesh, B, *gather, &gathered) : vertexRadiosity(mesh, B);
+    // --refine-display: the leaves whose gathered corners disagree split once, the new corners
+    // gathered (core/solvers/final_gather.h, refineGathered)
+    size_t refined = 0;
+    if (refine) refined = refineGathered(scene, mesh, B, vertexB, *gather, *refine);
     const std::optional<CameraSurfaces> seen =
         stageDisplay(out, plan, scene, mesh, B, vertexB, exposure);
     if (out.stats) {
@@ -127,9 +142,9 @@ void runHierarchical(const SolveArgs& args) {
                                   {"output", clock.seconds() - t0},
                                   {"total", clock.seconds()}};
         if (gather) seconds["final_gather"] = gathered.seconds;
-        out.set.stage(
-            *out.stats,
-            hierarchicalStats(solver, ho, scene, mesh, B, seconds, exposure, seen).dump(2) + "\n");
+        nlohmann::json j = hierarchicalStats(solver, ho, scene, mesh, B, seconds, exposure, seen);
+        if (refine) j["refine_display"] = {{"threshold", refine->threshold}, {"split", refined}};
+        out.set.stage(*out.stats, j.dump(2) + "\n");
     }
     out.set.commit();
     if (!solver.converged())

@@ -51,6 +51,7 @@ struct SolveArgs {
     std::string exposure;
     std::string epsilon, minArea, clustering = "off"; // --method hierarchical
     std::string oracle = "power";                     // --method hierarchical
+    std::string refineDisplay;                        // --method hierarchical; empty: off
     bool quiet = false;
 };
 

@@ -109,6 +109,32 @@ TEST(CliAccuracy, DefaultsMatchThePathTracerOnTheBoxReadFromObj) {
     expectBlocksWithin(j, 0.03);
 }
 
+// --refine-display (the leaves whose gathered corners disagree split after the gather, the new
+// corners gathered) against the defaults, both against the path tracer over 8x8 blocks (the
+// references' own block noise about 7.5% / 8 / sqrt 2 = 0.7%): the worst block and the RMSE
+// smaller (measured: worst block 11.1% -> 6.8%, on the short block's face; RMSE 2.8% -> 2.2%),
+// every surface still within the defaults' 1.5%.
+TEST(CliAccuracy, RefineDisplayReducesTheLocalError) {
+    const std::string refs = references();
+    const std::string ref1 = refs.substr(0, refs.find(' ')), ref2 = refs.substr(refs.find(' ') + 1);
+    auto measure = [&](const std::string& options, const std::string& name) {
+        auto s = runCommand(exe + " solve cornell" + size + options + " --quiet --hdr " + out +
+                            name + ".pfm");
+        EXPECT_EQ(s.status, 0) << s.err;
+        auto c = runCommand(exe + " compare cornell " + out + name + ".pfm " + ref1 +
+                            " --reference2 " + ref2 + " --block 8 --json");
+        EXPECT_EQ(c.status, 0) << c.err;
+        return nlohmann::json::parse(c.out);
+    };
+    const auto plain = measure("", "blocks_plain"),
+               refined = measure(" --refine-display 0.25", "blocks_refined");
+    expectWithin(refined, 0.015, 0.04);
+    const double before = std::fabs(plain["blocks"]["worst"]["error"].get<double>());
+    const double after = std::fabs(refined["blocks"]["worst"]["error"].get<double>());
+    EXPECT_LT(after, 0.8 * before) << before << " -> " << after;
+    EXPECT_LT(refined["rmse"].get<double>(), 0.9 * plain["rmse"].get<double>());
+}
+
 // The block measure itself: a reference against itself has no error in any block; the same
 // image 3% brighter is 3% off in every block (a block's mean luminance is linear in the pixels),
 // and --max-block-error below that fails the comparison.

@@ -90,3 +90,35 @@ TEST(CliHierarchical, FormFactorOracleIsNamedInTheStats) {
     EXPECT_DOUBLE_EQ(j["epsilon"].get<double>(), 0.05);
     EXPECT_TRUE(j["converged"].get<bool>());
 }
+
+// --refine-display: the leaves split after the gather are elements of the outputs (more elements
+// than leaves, the splits counted in the stats, each surface's mean B unchanged); a bad value or
+// no gather to refine is one clear message.
+TEST(CliHierarchical, RefineDisplaySplitsLeavesAfterTheGather) {
+    const std::string plain = out + "refine0.json", refined = out + "refine1.json";
+    const std::string base = exe + " solve cornell --quiet --size 32x32 --stats ";
+    ASSERT_EQ(runCommand(base + plain).status, 0);
+    auto r = runCommand(base + refined + " --refine-display 0.15");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto a = nlohmann::json::parse(slurp(plain)), b = nlohmann::json::parse(slurp(refined));
+    EXPECT_EQ(b["leaves"], a["leaves"]);
+    const size_t split = b["refine_display"]["split"].get<size_t>();
+    EXPECT_GT(split, 0u);
+    EXPECT_EQ(b["elements"].get<size_t>(), a["elements"].get<size_t>() + 3 * split);
+    // Each surface's area-weighted mean of B is unchanged: the children carry their parent's B
+    ASSERT_EQ(b["surfaces"].size(), a["surfaces"].size());
+    for (size_t k = 0; k < a["surfaces"].size(); ++k)
+        for (int c = 0; c < 3; ++c) {
+            const double before = a["surfaces"][k]["mean_radiosity"][c].get<double>();
+            EXPECT_NEAR(b["surfaces"][k]["mean_radiosity"][c].get<double>(), before,
+                        1e-9 * (1 + before))
+                << a["surfaces"][k]["name"];
+        }
+    for (const char* bad :
+         {" --refine-display 0", " --refine-display x", " --refine-display 0.1 --final-gather 0"}) {
+        auto e = runCommand(exe + " solve cornell --quiet" + bad);
+        EXPECT_EQ(e.status, 1) << bad;
+        EXPECT_NE(e.err.find("--refine-display"), std::string::npos) << bad << ": " << e.err;
+        EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1) << e.err;
+    }
+}

@@ -1,7 +1,9 @@
 // The final gather (core/solvers/final_gather.h) on scenes where every vertex is open to the
 // room: none may be taken as buried (a vertex is buried when most of its rays meet back faces,
 // as under a block standing on the floor).
+#include "core/mesh/adaptive.h"
 #include "core/mesh/mesh.h"
+#include "core/mesh/surface_means.h"
 #include "core/scene/builtin_scenes.h"
 #include "core/scene/large_scenes.h"
 #include "core/solvers/final_gather.h"
@@ -152,4 +154,65 @@ TEST(FinalGatherBuried, RepairFillsInwardAndLeavesClosedGroups) {
     EXPECT_EQ(out[4], Radiosity(7));
     EXPECT_EQ(out[5], Radiosity(9));
     EXPECT_EQ(buried, (std::vector<char>{0, 0, 0, 0, 1, 1}));
+}
+
+// The gather of chosen vertices only: in the furnace (every element E = 1, rho = 0.5, B = 2) each
+// regathered vertex is 2 within the gather's noise, and the vertices not chosen keep their value.
+TEST(FinalGather, RegatherChangesOnlyTheChosenVertices) {
+    const Scene s = furnaceCube();
+    const Mesh mesh = meshScene(s, {0.5, 0.125});
+    const std::vector<Radiosity> B(mesh.elements.size(), Radiosity(2.0));
+    std::vector<Radiosity> values(mesh.vertices.size(), Radiosity(-1.0));
+    std::vector<char> todo(mesh.vertices.size(), 0);
+    for (size_t v = 0; v < todo.size(); v += 2) todo[v] = 1;
+    FinalGatherOptions options;
+    options.lightSamples = 16;
+    regatherVertices(s, mesh, B, todo, options, values);
+    double sum = 0;
+    int n = 0;
+    for (size_t v = 0; v < values.size(); ++v) {
+        if (!todo[v]) {
+            EXPECT_EQ(values[v].g, -1.0) << v;
+            continue;
+        }
+        sum += values[v].g, ++n;
+        EXPECT_NEAR(values[v].g, 2.0, 0.1) << v; // 256 rays: a few % of noise at most
+    }
+    EXPECT_NEAR(sum / n, 2.0, 0.02);
+}
+
+// The display refined after the gather: on the Cornell box (the blocks' shadows) some elements
+// split; the vertices that were there keep their gathered values exactly (only the new ones are
+// gathered); each surface keeps its area-weighted mean of B (the children take their parent's);
+// and every new vertex gets a value within the range the box holds.
+TEST(FinalGather, RefineGatheredSplitsAtShadowsAndGathersOnlyTheNewVertices) {
+    const Scene s = cornellBox();
+    Mesh mesh = meshScene(s, {140, 70});
+    std::vector<Radiosity> B(mesh.elements.size(), Radiosity(0.0));
+    for (size_t e = 0; e < B.size(); ++e) B[e] = mesh.emission(mesh.elements[e]);
+    FinalGatherOptions options;
+    options.lightSamples = 16, options.indirectRays = 64, options.passes = 1;
+    std::vector<Radiosity> values = gatherAtVertices(s, mesh, B, options);
+    const std::vector<Radiosity> before = values;
+    const std::vector<Rgb> meansBefore = surfaceMeans(mesh, B);
+    const size_t elementsBefore = mesh.elements.size(), verticesBefore = mesh.vertices.size();
+    AdaptiveOptions adaptive;
+    adaptive.threshold = 0.3;
+    adaptive.minSize = 10;
+    const size_t split = refineGathered(s, mesh, B, values, options, adaptive);
+    EXPECT_GT(split, 0u);
+    EXPECT_EQ(mesh.elements.size(), elementsBefore + 3 * split);
+    ASSERT_GT(mesh.vertices.size(), verticesBefore);
+    ASSERT_EQ(values.size(), mesh.vertices.size());
+    ASSERT_EQ(B.size(), mesh.elements.size());
+    for (size_t v = 0; v < verticesBefore; ++v) EXPECT_EQ(values[v].g, before[v].g) << v;
+    double brightest = 0;
+    for (const Radiosity& b : before) brightest = std::max(brightest, b.g);
+    for (size_t v = verticesBefore; v < values.size(); ++v) {
+        EXPECT_GE(values[v].g, 0.0) << v;
+        EXPECT_LE(values[v].g, brightest * 1.5) << v;
+    }
+    const std::vector<Rgb> meansAfter = surfaceMeans(mesh, B);
+    for (size_t k = 0; k < meansBefore.size(); ++k)
+        EXPECT_NEAR(meansAfter[k].g, meansBefore[k].g, 1e-9 * (1 + meansBefore[k].g)) << k;
 }

@@ -4,6 +4,7 @@
 #include "core/base/random.h"
 #include "core/base/stopwatch.h"
 #include "core/geometry/ray_caster.h"
+#include "core/mesh/adaptive.h"
 
 #include <algorithm>
 #include <cmath>
@@ -200,6 +201,20 @@ struct Gatherer {
         return indirect / double(rows * rows);
     }
 
+    // Vertex v alone, as the last pass gathers it (its direct light and side² indirect rays);
+    // its own stream, apart from the passes' streams.
+    Radiosity single(size_t v, const std::vector<Radiosity>& Bin, char& buried,
+                     double& rays) const {
+        const Element& el = mesh.elements[size_t(places.owner[v])];
+        const point3 x = gatherPoint(v, el);
+        std::uint64_t s = streamSeed(seed + 104729, v);
+        int back = 0;
+        const Rgb d = direct(x, el.normal, s, rays);
+        const Rgb bounce = indirect(x, el.normal, side, Bin, s, rays, back);
+        buried = back * 2 > side * side;
+        return mesh.emission(el) + mesh.rho(el) * (d + bounce);
+    }
+
     // One pass over every vertex: out[v], and buried[v] when most of its rays met back faces.
     // The direct light is the same in every pass: computed in the first, kept in directAt.
     void pass(int pass, const std::vector<Radiosity>& Bin, std::vector<Radiosity>& out,
@@ -249,6 +264,68 @@ size_t repairBuriedVertices(const std::vector<std::vector<int>>& neighbours,
         if (!changed || !left) break;
     }
     return count;
+}
+
+namespace {
+
+// The emitters' pieces and the two casters a gather reads, for one mesh.
+struct GatherScene {
+    std::vector<LightPiece> lights;
+    RayCaster caster, shadows;
+    VertexPlaces places;
+};
+
+GatherScene gatherScene(const Scene& scene, const Mesh& mesh, const FinalGatherOptions& options) {
+    const std::vector<Polygon> polys = elementPolygons(mesh);
+    // Shadow rays end on an emitter: cast against the other elements only, so that a ray
+    // grazing the emitter's own plane is not stopped by it in the kernel's single precision
+    std::vector<Polygon> blockers;
+    for (size_t e = 0; e < mesh.elements.size(); ++e) {
+        const Rgb em = mesh.emission(mesh.elements[e]);
+        if (!(em.r > 0 || em.g > 0 || em.b > 0)) blockers.push_back(polys[e]);
+    }
+    return {lightPieces(scene, options.lightSamples), RayCaster(polys), RayCaster(blockers),
+            vertexPlaces(mesh)};
+}
+
+} // namespace
+
+void regatherVertices(const Scene& scene, const Mesh& mesh,
+                      const std::vector<Radiosity>& elementRadiosity, const std::vector<char>& todo,
+                      const FinalGatherOptions& options, std::vector<Radiosity>& vertexRadiosity) {
+    const GatherScene g = gatherScene(scene, mesh, options);
+    const int side = std::max(1, int(std::lround(std::sqrt(double(options.indirectRays)))));
+    const Gatherer gather{
+        mesh, g.lights, g.caster, g.shadows,   g.places, 1e-5 * scene.bounds().diagonal(),
+        side, side,     1,        options.seed};
+    vertexRadiosity.resize(mesh.vertices.size(), Radiosity(0));
+    std::vector<char> buried(mesh.vertices.size(), 0);
+    parallelFor(mesh.vertices.size(), [&](size_t v) {
+        if (!todo[v] || g.places.owner[v] < 0) return;
+        double rays = 0;
+        vertexRadiosity[v] = gather.single(v, elementRadiosity, buried[v], rays);
+    });
+    repairBuriedVertices(g.places.neighbours, buried, vertexRadiosity);
+}
+
+size_t refineGathered(const Scene& scene, Mesh& mesh, std::vector<Radiosity>& B,
+                      std::vector<Radiosity>& vertexRadiosity, const FinalGatherOptions& options,
+                      const AdaptiveOptions& adaptive) {
+    std::vector<Radiosity> cornerMean(mesh.elements.size(), Radiosity(0));
+    for (size_t e = 0; e < mesh.elements.size(); ++e) {
+        const Element& el = mesh.elements[e];
+        for (int k = 0; k < el.cornerCount; ++k)
+            cornerMean[e] += vertexRadiosity[size_t(el.corners[size_t(k)])];
+        cornerMean[e] /= double(el.cornerCount);
+    }
+    const size_t before = mesh.vertices.size();
+    const Refinement r = subdivide(mesh, cornerMean, adaptive);
+    if (r.split == 0) return 0;
+    B = inheritRadiosity(B, r);
+    std::vector<char> todo(mesh.vertices.size(), 0);
+    std::fill(todo.begin() + std::ptrdiff_t(before), todo.end(), 1);
+    regatherVertices(scene, mesh, inheritRadiosity(cornerMean, r), todo, options, vertexRadiosity);
+    return r.split;
 }
 
 std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,

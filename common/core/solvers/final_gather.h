@@ -16,6 +16,7 @@
 // stream, so the result does not depend on the thread count.
 #pragma once
 
+#include "core/mesh/adaptive.h"
 #include "core/mesh/mesh.h"
 #include "core/scene/scene.h"
 
@@ -50,6 +51,20 @@ std::vector<Radiosity> gatherAtVertices(const Scene& scene, const Mesh& mesh,
                                         const std::vector<Radiosity>& elementRadiosity,
                                         const FinalGatherOptions& options,
                                         FinalGatherStats* stats = nullptr);
+
+// Gathers the vertices marked in `todo` only, as the last pass does (the bounce read from
+// elementRadiosity); the others keep their values. vertexRadiosity grows to the mesh's vertices.
+void regatherVertices(const Scene& scene, const Mesh& mesh,
+                      const std::vector<Radiosity>& elementRadiosity, const std::vector<char>& todo,
+                      const FinalGatherOptions& options, std::vector<Radiosity>& vertexRadiosity);
+
+// After a gather: the display refined where it interpolates across a change the gather found.
+// Each element's value is taken as the mean of its gathered corners; step 10's criterion
+// (core/mesh/adaptive.h, `adaptive`) splits the neighbours that differ, and only the new
+// vertices are gathered. B (per element) is carried to the children. Returns the splits.
+size_t refineGathered(const Scene& scene, Mesh& mesh, std::vector<Radiosity>& B,
+                      std::vector<Radiosity>& vertexRadiosity, const FinalGatherOptions& options,
+                      const AdaptiveOptions& adaptive);
 
 // The buried vertices' repair: each vertex marked in `buried` whose neighbours (along its
 // elements' edges) include unburied ones takes their mean in `out` and is unmarked; sweeps repeat
