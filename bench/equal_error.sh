@@ -51,6 +51,8 @@ for round in $(seq "$ROUNDS"); do
   suite hier_5e-4 "$R" --method hierarchical --epsilon 5e-4
   suite hier_2e-4 "$R" --method hierarchical --epsilon 2e-4
   suite hier_5e-5 "$R" --method hierarchical --epsilon 5e-5
+  suite refine_0.25 "$R" --refine-display 0.25
+  suite refine_0.15 "$R" --refine-display 0.15
   suite prog_40 "$R" --method progressive --element-size 40
   suite prog_def "$R" --method progressive
   if [ -n "${BASE:-}" ]; then
