@@ -31,7 +31,7 @@ namespace rad::solve {
 // The options as typed; checked and converted by check().
 struct SolveArgs {
     std::string scene;
-    std::string method = "progressive";
+    std::string method; // empty until chosen: hierarchical, or progressive (chosenMethod)
     std::string order = "largest";
     std::string hemicube; // empty: 64 with the final gather, 128 without
     std::string quality = "normal";
@@ -51,6 +51,7 @@ struct SolveArgs {
     std::string exposure;
     std::string epsilon, minArea, clustering = "off"; // --method hierarchical
     std::string oracle = "power";                     // --method hierarchical
+    std::string refineDisplay;                        // --method hierarchical; empty: off
     bool quiet = false;
 };
 
@@ -132,8 +133,8 @@ void addSolutionTail(nlohmann::json& j, const Scene& scene, const Mesh& mesh,
 std::optional<CameraSurfaces> stageDisplay(Outputs& out, const SolvePlan& plan, const Scene& scene,
                                            const Mesh& mesh, const std::vector<Radiosity>& B,
                                            const std::vector<Radiosity>& vertexB, double exposure);
-// The headless context the hemicube and the display draw in; --size checked against it.
-std::unique_ptr<HeadlessContext> drawingContext(const SolvePlan& plan);
+// The headless context the hemicube draws in (the images need none).
+std::unique_ptr<HeadlessContext> drawingContext();
 // --method hierarchical, from the options to the files (tools/cmd_solve_hierarchical.cpp).
 void runHierarchical(const SolveArgs& args);
 
