@@ -15,6 +15,7 @@
 //
 // Keys: space one sweep, j Gauss-Seidel / Jacobi (each keeps its own solution and curve),
 // c all bands / red / green / blue; and the shell's keys (h lists them).
+#include "core/display/axis_ticks.h"
 #include "core/display/camera_matrices.h"
 #include "core/display/matrix_image.h"
 #include "core/formfactors/recorded_rows.h"
@@ -24,6 +25,7 @@
 #include "gl/hemicube_renderer.h"
 #include "gl/image_quad.h"
 #include "gl/image_strip.h"
+#include "gl/legend.h"
 #include "gl/plot.h"
 #include "gl/radiosity_display.h"
 #include "shell/common/demo.h"
@@ -96,7 +98,7 @@ class FullSolveDemo : public Demo {
     Bounds subject(const App&) const override { return renderer_->bounds(); } // the box
 
     void panels(App&, std::vector<PanelRequest>& p) override {
-        p.push_back({"matrix", 340, 390}); // F, then its caption
+        p.push_back({"matrix", 420, 400}); // F and its colour scale, then its caption
         p.push_back({"plot", 480, 300});
         p.push_back({"bounces", 480, 200}); // a caption, then three images
     }
@@ -110,15 +112,8 @@ class FullSolveDemo : public Demo {
             for (Radiosity& b : B) b = Rgb(b[band_ - 1]);
         showRadiosity(*renderer_, mesh_, B);
         renderer_->draw(app.clipFromWorld(renderer_->bounds()), style_);
-        // The matrix F, top right: row i (shooter) downwards, column j (receiver) across.
-        const PlacedPanel at = app.panel("matrix");
-        const double s = at.scale, side = at.rect.w, x = at.rect.x, y = at.rect.y;
-        matrix_->draw(x, y, side, side, app.width(), app.height());
+        drawMatrix(app, app.panel("matrix"));
         Painter& paint = app.painter();
-        paint.begin2D(app.width(), app.height());
-        paint.frame(x, y, side, side, Rgba(0.8f, 0.8f, 0.8f), 2 * s);
-        app.text().add(app.tr("Fᵢⱼ : ligne i → colonne j", "Fᵢⱼ: row i → column j"), x,
-                       y + side + 0.6 * (at.rect.h - side), 24 * s, Rgba(0.9f, 0.9f, 0.9f));
         // The residual of each solver against its sweeps.
         Plot plot;
         plot.title = app.tr("résidu relatif", "relative residual");
@@ -165,44 +160,32 @@ class FullSolveDemo : public Demo {
         };
         o.value(app.tr("n = ", "n = ") + app.count(long(n)) +
                 app.tr(" éléments, F : n² = ", " elements, F: n² = ") + app.count(long(n * n)) +
-                app.tr(" facteurs de forme, ", " form factors, ") + kB(matrixBytes(n)));
+                app.tr(" facteurs, ", " factors, ") + kB(matrixBytes(n)) +
+                app.tr(" (4n : ", " (4n: ") + kB(matrixBytes(4 * n)) + ")");
         if (!system_) {
             o.value(app.tr("hémicubes : ligne ", "hemicubes: row ") + std::to_string(rows_.size()) +
                     " / " + std::to_string(n));
         } else {
             o.value(app.tr("Σⱼ Fᵢⱼ moyen = ", "mean Σⱼ Fᵢⱼ = ") +
                     app.number(checks_.meanRowSum, 4) +
-                    app.tr("  (< 1 : la boîte est ouverte devant)",
-                           "  (< 1: the box is open at the front)"));
-            o.value(app.tr("Fᵢᵢ = 0 (un élément plan ne se voit pas) : max Fᵢᵢ = ",
-                           "Fᵢᵢ = 0 (a plane element does not see itself): max Fᵢᵢ = ") +
-                    app.number(checks_.largestSelf, 2) +
-                    app.tr("    réciprocité Aᵢ Fᵢⱼ = Aⱼ Fⱼᵢ : écart médian ",
-                           "    reciprocity Aᵢ Fᵢⱼ = Aⱼ Fⱼᵢ: median gap ") +
-                    app.number(100 * checks_.medianReciprocity, 2) + " %");
-            o.note(app.tr("Fᵢⱼ vient de l’hémicube de i, Fⱼᵢ de celui de j : leur écart à la "
-                          "réciprocité est l’erreur des hémicubes (cellules, centre de i)",
-                          "Fᵢⱼ comes from i's hemicube, Fⱼᵢ from j's: their gap to reciprocity "
-                          "is the hemicubes' error (cells, i's centre only)"));
+                    app.tr(" (< 1 : boîte ouverte devant)", " (< 1: the box is open in front)") +
+                    app.tr(", max Fᵢᵢ = ", ", max Fᵢᵢ = ") + app.number(checks_.largestSelf, 2));
+            // Fᵢⱼ comes from i's hemicube and Fⱼᵢ from j's: their gap is the hemicubes' error
+            o.value(app.tr("réciprocité Aᵢ Fᵢⱼ = Aⱼ Fⱼᵢ : écart médian ",
+                           "reciprocity Aᵢ Fᵢⱼ = Aⱼ Fⱼᵢ: median gap ") +
+                    app.number(100 * checks_.medianReciprocity, 2) +
+                    app.tr(" % (erreur des hémicubes)", " % (the hemicubes' error)"));
             const std::string k = std::to_string(solverShown().iterations());
-            o.value(std::string(useJacobi_ ? "Jacobi" : "Gauss-Seidel") +
-                    app.tr(" : balayage ", ": sweep ") + k + app.tr(", résidu ", ", residual ") +
+            o.value(app.tr("balayage ", "sweep ") + k + app.tr(", résidu ", ", residual ") +
                     app.number(solverShown().residual(), 3) +
-                    (k == "0"     ? app.tr("  (B = E : seule la lumière brille)",
-                                           "  (B = E: only the light shines)")
-                     : useJacobi_ ? app.tr("  : la lumière de ", "  : the light of ") + k +
+                    (k == "0"     ? app.tr(" : seule la lumière brille", ": only the light shines")
+                     : useJacobi_ ? app.tr(" : ", ": ") + k +
                                         app.tr(" rebond(s) au plus", " bounce(s) at most")
-                                  : app.tr("  : au moins ", "  : at least ") + k +
-                                        app.tr(" rebond(s), plus dans le même balayage",
-                                               " bounce(s), more within the sweep")));
+                                  : app.tr(" : ", ": ") + k +
+                                        app.tr(" rebond(s) ou plus", " bounce(s) or more")));
         }
-        o.note(app.tr("coût en n² : 4n = ", "n² cost: 4n = ") + app.count(long(4 * n)) +
-               app.tr(" éléments → ", " elements → ") + app.count(long(16 * n * n)) +
-               app.tr(" facteurs, ", " factors, ") + kB(matrixBytes(4 * n)));
-        o.note(app.tr("bandes affichées : ", "bands shown: ") +
-               app.tr(bandNames[band_][0], bandNames[band_][1]) +
-               app.tr("  (un système par bande : ρ et E diffèrent)",
-                      "  (one system per band: ρ and E differ)"));
+        o.note(app.tr("bandes : ", "bands: ") + app.tr(bandNames[band_][0], bandNames[band_][1]) +
+               app.tr(" (un système par bande)", " (one system per band)"));
     }
 
     std::vector<KeyHelp> keys() const override {
@@ -228,7 +211,7 @@ class FullSolveDemo : public Demo {
             hemicube.computeRow(shooter, rows_.back());
         }
         // F as an n × n image: log colour of F_ij, black where F_ij = 0 or not yet built.
-        matrix_->set(matrixImage(rows_, int(n), {1e-4, 0.1, true}));
+        matrix_->set(matrixImage(rows_, int(n), matrixScale));
         if (rows_.size() < n) return;
         RecordedRows recorded(rows_, n, "hemicube");
         system_ = std::make_unique<RadiositySystem>(mesh_, recorded);
@@ -236,6 +219,33 @@ class FullSolveDemo : public Demo {
         jacobi_ = std::make_unique<Jacobi>(*system_);
         startResidual_ = gaussSeidel_->residual(); // both start from B = E
         checks_ = checkFormFactors(*system_);
+    }
+
+    // The matrix F in its panel: row i (shooter) downwards, column j (receiver) across, its
+    // colour scale at the right (a value per decade), the caption below, wrapped to the panel.
+    void drawMatrix(App& app, const PlacedPanel& at) {
+        TextRenderer& text = app.text();
+        Painter& paint = app.painter();
+        const double s = at.scale, ts = std::max(24 * s, text.minimumSize()), x = at.rect.x,
+                     y = at.rect.y;
+        const auto format = [&](double v) { return app.number(v, 1); };
+        double labelW = 0;
+        for (double v : scaleTicks(matrixScale, 5)) labelW = std::max(labelW, text.width(format(v), ts));
+        const double barW = 0.5 * ts, legendW = 0.5 * ts + barW + 12 + labelW;
+        const std::vector<std::string> caption =
+            wrapText(text, app.tr("Fᵢⱼ : ligne i → colonne j (noir : 0)",
+                                  "Fᵢⱼ: row i → column j (black: 0)"),
+                     ts, Weight::regular, at.rect.w);
+        const double lh = text.lineHeight(ts), captionH = double(caption.size()) * lh;
+        const double side = std::max(1.0, std::min(at.rect.w - legendW, at.rect.h - captionH - 0.3 * ts));
+        matrix_->draw(x, y, side, side, app.width(), app.height());
+        paint.begin2D(app.width(), app.height());
+        paint.frame(x, y, side, side, Rgba(0.8f, 0.8f, 0.8f), 2 * s);
+        LegendStyle legend{x + side + 0.5 * ts, y + 0.5 * ts, barW, side - ts, ts};
+        drawLegend(paint, text, matrixScale, "", legend, format);
+        for (size_t k = 0; k < caption.size(); ++k)
+            text.add(caption[k], x, y + side + 0.3 * ts + text.ascent(ts) + double(k) * lh, ts,
+                     Rgba(0.9f, 0.9f, 0.9f));
     }
 
     IterativeSolver& solverShown() {
@@ -248,6 +258,7 @@ class FullSolveDemo : public Demo {
         return E;
     }
 
+    const ColourScale matrixScale{1e-4, 0.1, true}; // F's colours: log, from 10⁻⁴ to 10⁻¹
     Scene scene_ = cornellBox();
     Mesh mesh_;
     std::unique_ptr<SceneRenderer> renderer_;

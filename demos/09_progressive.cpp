@@ -86,7 +86,7 @@ class ProgressiveDemo : public Demo {
     Bounds subject(const App&) const override { return renderer_->bounds(); } // the box
     void panels(App&, std::vector<PanelRequest>& p) override { // inset: the hemicube, caption
         if (shooter_ >= 0) p.push_back({"inset", 330, 380});
-        p.insert(p.end(), {{"bars", 760, 170}, {"plot", 560, 340}});
+        p.insert(p.end(), {{"bars", 760, 190}, {"plot", 560, 340}});
     }
 
     void draw(App& app) override {
@@ -219,18 +219,19 @@ class ProgressiveDemo : public Demo {
                 rows[1].push_back(solver_->patchUnshotPower(int(p)));
         const int next = solver_->nextShooter();
         const double pad = 10 * s, barW = (w - 2 * pad) / double(n), rowH = (h - 2 * pad) / 2;
-        const char* names[2][2] = {
-            {"(B − E)·A : reçu, par patch", "(B − E)·A: received, per patch"},
-            {"ΔB·A : pas encore émis", "ΔB·A: not shot yet"}};
-        // Each row: its caption (at the size the text layer draws, never under the smallest
-        // text), then the bars below it, never reaching up into it
+        const char* names[2][2] = {{"(B − E)·A reçu", "(B − E)·A received"},
+                                   {"ΔB·A pas encore émis", "ΔB·A not shot yet"}};
+        // Each row: its caption with its scale (the value of a full bar, in watts), then the
+        // bars below it, never reaching up into it; a faint line marks the full height
         TextRenderer& text = app.text();
         const double ts = std::max(22 * s, app.minTextSize()), captionH = text.lineHeight(ts);
+        const double watts = scene_.metresPerUnit * scene_.metresPerUnit; // (W/m²)·unit² -> W
         for (int r = 0; r < 2; ++r) {
             const double largest = *std::max_element(rows[r].begin(), rows[r].end()),
-                         base = y + pad + rowH * (r + 1) - 2 * s;
+                         base = y + pad + rowH * (r + 1) - 2 * s,
+                         full = std::max(0.0, rowH - captionH - 6 * s);
             for (size_t p = 0; p < n && largest > 0; ++p) {
-                double bh = std::max(0.0, rowH - captionH - 6 * s) * rows[r][p] / largest;
+                double bh = full * rows[r][p] / largest;
                 Rgb rho = mesh_.surfaceRho[size_t(mesh_.patches[p].surface)];
                 Rgba colour = r == 1 && int(p) == next
                                   ? pink
@@ -238,7 +239,13 @@ class ProgressiveDemo : public Demo {
                 paint.rect(x + pad + barW * double(p), base - bh, std::max(barW - 1, 1.0), bh,
                            colour);
             }
-            text.add(app.tr(names[r][0], names[r][1]), x + pad,
+            paint.rect(x + pad, base - full - s, w - 2 * pad, std::max(1.0, s),
+                       Rgba(0.7f, 0.7f, 0.7f, 0.5f));
+            const std::string scale =
+                largest > 0 ? app.tr(" — barre pleine : ", " — full bar: ") +
+                                  app.number(largest * watts, 2) + " W"
+                            : app.tr(" — tout à 0", " — all 0");
+            text.add(app.tr(names[r][0], names[r][1]) + scale, x + pad,
                      y + pad + rowH * r + text.ascent(ts), ts, Rgba(0.9f, 0.9f, 0.9f));
         }
     }

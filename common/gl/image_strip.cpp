@@ -25,16 +25,22 @@ void ImageStrip::draw(Painter& paint, TextRenderer& text, const std::string& cap
                       int viewHeight) const {
     const size_t n = set_.size();
     if (n == 0) return;
-    const double top = y + 1.4 * textSize, gap = 0.4 * textSize, border = 0.08 * textSize;
+    // The caption wrapped to the strip's width, at the size the text layer draws
+    const double ts = std::max(textSize, text.minimumSize());
+    const std::vector<std::string> lines = wrapText(text, caption, ts, Weight::regular, w);
+    const double lh = text.lineHeight(ts);
+    const double top = y + double(lines.size()) * lh + 0.2 * ts, gap = 0.4 * ts,
+                 border = 0.08 * ts;
     const double side = std::min((w - gap * double(n - 1)) / double(n), y + h - top);
     const Rgba ink(0.9f, 0.9f, 0.9f);
-    text.add(caption, x, y + textSize, textSize, ink);
+    for (size_t k = 0; k < lines.size(); ++k)
+        text.add(lines[k], x, y + text.ascent(ts) + double(k) * lh, ts, ink);
     paint.begin2D(viewWidth, viewHeight);
     for (size_t k = 0; k < n; ++k) {
         const double at = x + double(k) * (side + gap);
         paint.rect(at, top, side, side, Rgba(0, 0, 0));
         paint.frame(at, top, side, side, Rgba(0.8f, 0.8f, 0.8f), border);
-        text.add(std::to_string(k + 1), at + 0.3 * textSize, top + 1.2 * textSize, textSize, ink);
+        text.add(std::to_string(k + 1), at + 0.3 * ts, top + 0.2 * ts + text.ascent(ts), ts, ink);
     }
     paint.flush({false, false});
     for (size_t k = 0; k < n; ++k)

@@ -6,6 +6,32 @@
 
 namespace rad {
 
+namespace {
+
+// The key: a short line in each named series' colour and its name, in rows under the title and
+// above the drawing area (never over a curve), as many entries a row as the width allows.
+// Returns the height it takes (0: no named series).
+double drawKey(Painter& p, TextRenderer& t, const Plot& plot, double x, double y, double width,
+               double ts, bool draw) {
+    const double ks = ts * 0.85, row = t.lineHeight(ks), swatch = 1.6 * ks, gap = 0.4 * ks;
+    double cx = x, cy = y;
+    int entries = 0;
+    for (const auto& s : plot.series) {
+        if (s.name.empty() || s.points.empty()) continue;
+        const double w = swatch + gap + t.width(s.name, ks) + 2 * gap;
+        if (entries > 0 && cx + w > x + width) cx = x, cy += row;
+        if (draw) {
+            const double mid = cy + 0.5 * row;
+            p.line({cx, mid, 0}, {cx + swatch, mid, 0}, s.colour, 3);
+            t.add(s.name, cx + swatch + gap, mid + t.ascent(ks) * 0.4, ks, Rgba(0.9f, 0.9f, 0.9f));
+        }
+        cx += w, ++entries;
+    }
+    return entries == 0 ? 0 : cy + row - y;
+}
+
+} // namespace
+
 void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
               const std::function<std::string(double)>& format) {
     const Rgba ink{0.9f, 0.9f, 0.9f}, faint{0.5f, 0.5f, 0.55f, 0.6f};
@@ -34,7 +60,9 @@ void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
     if (!plot.logY && y0 > 0 && y0 < 0.5 * y1) y0 = 0; // start linear y at zero when it is close
     // The drawing area inside the panel: room for the title above, labels left and below.
     double left = f.x + pad + t.width("0,0000", ts), right = f.x + f.width - pad;
-    double top = f.y + pad + t.lineHeight(ts) * 1.2,
+    const double keyTop = f.y + pad + t.lineHeight(ts) * 1.05,
+                 keyH = drawKey(p, t, plot, left, keyTop, right - left, ts, false);
+    double top = keyTop + keyH + t.lineHeight(ts) * 0.15,
            bottom = f.y + f.height - pad - t.lineHeight(ts) * 1.6;
     auto px = [&](const vec2& q) {
         return point3(left + (ax(q.x, plot.logX) - x0) / (x1 - x0) * (right - left),
@@ -79,26 +107,7 @@ void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
     }
     for (const vec2& q : plot.marks)
         if ((!plot.logX || q.x > 0) && (!plot.logY || q.y > 0)) p.point(px(q), Rgba(1, 1, 1), 12);
-    // The key: a short line in each named series' colour and its name, right-aligned at the top
-    // right of the drawing area, on a dark backing so a curve passing beneath does not hide it.
-    const double ks = ts * 0.85, row = t.lineHeight(ks), swatch = 1.6 * ks, gap = 0.4 * ks;
-    double keyWidth = 0;
-    int entries = 0;
-    for (const auto& s : plot.series)
-        if (!s.name.empty() && !s.points.empty())
-            keyWidth = std::max(keyWidth, t.width(s.name, ks)), ++entries;
-    if (entries == 0) return;
-    const double kx = right - gap - keyWidth - gap - swatch, ky = top + gap;
-    p.rect(kx - gap, ky - gap * 0.5, right - kx + gap * 0.5, entries * row + gap,
-           Rgba(0, 0, 0, 0.7f));
-    double y = ky;
-    for (const auto& s : plot.series) {
-        if (s.name.empty() || s.points.empty()) continue;
-        const double mid = y + 0.5 * row;
-        p.line({kx, mid, 0}, {kx + swatch, mid, 0}, s.colour, 3);
-        t.add(s.name, kx + swatch + gap, mid + t.ascent(ks) * 0.4, ks, ink);
-        y += row;
-    }
+    drawKey(p, t, plot, left, keyTop, right - left, ts, true);
 }
 
 } // namespace rad

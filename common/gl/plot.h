@@ -1,5 +1,6 @@
 // A small 2D plot for the overlay: series of (x, y) points as polylines with dots, axes with a
-// few labelled ticks (core/display/axis_ticks.h), optional log axes, a key naming the series.
+// few labelled ticks (core/display/axis_ticks.h), optional log axes, a key naming the series
+// (under the title, above the curves).
 // Coordinates of the frame are pixels (2D layer).
 #pragma once
 

@@ -256,4 +256,27 @@ void TextRenderer::flush(int width, int height) {
     glDisable(GL_BLEND);
 }
 
+std::vector<std::string> wrapText(const TextRenderer& t, const std::string& text, double size,
+                              Weight weight, double maxWidth) {
+    if (t.width(text, size, weight) <= maxWidth) return {text};
+    std::vector<std::string> lines;
+    std::string line;
+    size_t at = 0;
+    while (at <= text.size()) {
+        size_t space = text.find(' ', at);
+        if (space == std::string::npos) space = text.size();
+        const std::string word = text.substr(at, space - at);
+        const std::string longer = line.empty() ? word : line + " " + word;
+        if (!line.empty() && t.width(longer, size, weight) > maxWidth) {
+            lines.push_back(line);
+            line = "  " + word; // a continued line is indented
+        } else {
+            line = longer;
+        }
+        at = space + 1;
+    }
+    if (!line.empty()) lines.push_back(line);
+    return lines;
+}
+
 } // namespace rad

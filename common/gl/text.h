@@ -63,4 +63,9 @@ class TextRenderer {
     std::u32string missingDrawn_;
 };
 
+// Greedy word wrap: the words of `text` in lines no wider than `maxWidth` pixels at `sizePx` (a
+// longer word alone on its line); a continued line is indented by two spaces.
+std::vector<std::string> wrapText(const TextRenderer& text, const std::string& utf8, double sizePx,
+                                  Weight weight, double maxWidth);
+
 } // namespace rad

@@ -10,8 +10,13 @@
 //  - every overlay lies on the screen (to 0.01 px, the printed precision);
 //  - the framing keeps the subject at least half its size (else an empty corner would pass), and
 //    inside the projectors' safe area, 3 % of the screen from each edge;
-//  - every text is at least 24 px high at 1080 pixels high and 20 px at 768 (the font's pixel
-//    height, ascent - descent, as the text layer is asked to draw it);
+//  - every text is large enough for its capitals to be 2.2 % of the screen's height, read from
+//    the back row (times the text scale of `*`): the size asked of the text layer is the font's
+//    pixel height (ascent - descent), and a DejaVu Sans capital is 1493 of its 2384 units (the
+//    font's cap height against hhea's ascent - descent); tests/gl/text_test.cpp measures the
+//    capital in pixels as drawn at that size;
+//  - with the text at ×2 (`*` pressed four times: ×1.25, ×1.5625, ×1.95, ×2), the first state of
+//    each program at 1024x768 and 1920x1080 keeps every rule above;
 //  - the overlay font has a glyph for every character drawn and every character the step
 //    declares in either language (title, keys, hint, overlay lines): none shows as a box or a gap.
 #include "support/run_command.h"
@@ -28,9 +33,10 @@ namespace {
 struct Case {
     std::string program, keys;
     int index = 0, width = 0, height = 0;
+    double textScale = 1; // `*` pressed four times before the state's keys: 2
     std::string name() const {
         return program + "-" + std::to_string(index) + "-" + std::to_string(width) + "x" +
-               std::to_string(height);
+               std::to_string(height) + (textScale == 1 ? "" : "-text2");
     }
 };
 
@@ -47,6 +53,12 @@ std::vector<Case> cases() {
             c.width = w, c.height = h;
             out.push_back(c);
         }
+        if (c.index == 1)
+            for (auto [w, h] : {std::pair{1024, 768}, {1920, 1080}}) {
+                Case big = c;
+                big.width = w, big.height = h, big.textScale = 2, big.keys = "****" + c.keys;
+                out.push_back(big);
+            }
     }
     return out;
 }
@@ -152,9 +164,10 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
     }
     EXPECT_TRUE(glyphReport) << "no glyphs-missing line in " << base << ".txt";
     EXPECT_EQ(glyphsMissing, "") << "the overlay font lacks these characters";
-    const double wanted = c.height >= 1080 ? 24 : 20;
-    EXPECT_GE(textMin, wanted) << "smallest text " << textMin << " px at " << c.width << "x"
-                               << c.height;
+    const double capitalOfSize = 1493.0 / 2384.0;
+    EXPECT_GE(textMin * capitalOfSize, 0.022 * c.height * c.textScale)
+        << "smallest text " << textMin << " px at " << c.width << "x" << c.height << ", text ×"
+        << c.textScale << ": its capitals are " << textMin * capitalOfSize << " px";
 }
 
 INSTANTIATE_TEST_SUITE_P(States, DemoLayout, testing::ValuesIn(cases()),

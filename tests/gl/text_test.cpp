@@ -3,6 +3,7 @@
 // size, and malformed UTF-8 does not crash.
 #include "core/io/utf8.h"
 #include "gl/text.h"
+#include "shell/common/demo.h"
 #include "shell/common/headless.h"
 
 #include <gtest/gtest.h>
@@ -93,4 +94,38 @@ TEST(Text, CharactersWithoutAGlyphAreRecordedWhenDrawn) {
     EXPECT_EQ(t.missingDrawn(), U"中");
     t.resetSmallestDrawn();
     EXPECT_EQ(t.missingDrawn(), U"");
+}
+
+// Read from the back row (issue 24, item 10): at the smallest size the shell lets the text layer
+// draw, a capital is at least 2.2 % of the screen's height, measured in pixels as drawn (rows
+// with more than half the ink), at 1024x768 and 1920x1080 and at the text scales of `*`.
+namespace {
+struct Screen : App {
+    Screen(int w, int h, double scale) { width_ = w, height_ = h, textScale_ = scale; }
+};
+} // namespace
+
+TEST(TextOnScreen, CapitalsAreReadableFromTheBackRow) {
+    const int w = 400, h = 200;
+    const auto ctx = makeHeadlessContext(w, h);
+    TextRenderer t;
+    for (auto [sw, sh] : {std::pair{1024, 768}, {1920, 1080}})
+        for (double scale : {1.0, 1.25, 2.0}) {
+            const double size = Screen(sw, sh, scale).minTextSize();
+            glClearColor(0, 0, 0, 1);
+            glClear(GL_COLOR_BUFFER_BIT);
+            t.add("HEIT", 10, 180, size, Rgba(1, 1, 1)); // flat-topped capitals, no overshoot
+            t.flush(w, h);
+            Image8 img = ctx->readPixels();
+            int top = h, bottom = -1;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x)
+                    if (img.at(x, y)[0] > 128) top = std::min(top, y), bottom = std::max(bottom, y);
+            ASSERT_GE(bottom, 0) << "nothing was drawn";
+            const int capital = bottom - top + 1;
+            EXPECT_GE(capital, 0.022 * sh * scale)
+                << sw << "x" << sh << " ×" << scale << ": capitals " << capital << " px at size "
+                << size;
+            EXPECT_LE(capital, 0.03 * sh * scale) << "far larger than asked: not the capital";
+        }
 }

@@ -145,11 +145,13 @@ std::string App::surfaceName(const std::string& name) const {
 }
 
 double App::minTextSize() const {
-    // 20 px at 768 pixels high (a 4:3 projector), 24 px from 1080 up, in proportion below 768;
-    // times the viewer's text scale
-    const double h = height_;
-    return textScale_ *
-           (h <= 768 ? 20 * h / 768 : std::min(24.0, 20 + 4 * (h - 768) / (1080 - 768)));
+    // Read from the back row: a capital at least 2.2 % of the screen's height (17 px at 768
+    // pixels high, 24 px at 1080), times the viewer's text scale. The size asked of the text
+    // layer is the font's pixel height (ascent - descent); a DejaVu Sans capital is 1493 of its
+    // 2384 units (0.626), and the floor aims at 2.25 % so that the rasterised capital, measured
+    // in pixels (TextOnScreen.CapitalsAreReadableFromTheBackRow), clears 2.2 %.
+    constexpr double capitalShare = 0.0225, capitalOfSize = 1493.0 / 2384.0;
+    return textScale_ * capitalShare * height_ / capitalOfSize;
 }
 
 PlacedPanel App::panel(const std::string& name) const {
@@ -185,15 +187,15 @@ void App::label(const point3& at, const std::string& utf8, const Rgba& colour, d
     const std::string t = sanitizeUtf8(utf8);
     vec2 px;
     if (!painter_->toPixels(at, px)) return;
-    // Read from the back row: never under 1.3 times the smallest text (26 px at 768 pixels high)
-    const double s = std::max(size * uiScale(), 1.3 * minTextSize());
+    // Read from the back row: never under the smallest text (capitals 2.2 % of the height)
+    const double s = std::max(size * uiScale(), minTextSize());
     const double baseline = rise > 0 ? px.y - rise * uiScale() : px.y + text_->ascent(s) / 2;
     const double w = text_->width(t, s), x = px.x - w / 2;
     // On a dark plate (drawn by the shell under the labels, after Demo::draw): the label reads
     // over a light or a coloured wall too
     const double pad = std::round(0.18 * s), top = baseline - text_->ascent(s);
     plates_.push_back({x - pad, top - pad / 2, w + 2 * pad, text_->lineHeight(s) + pad,
-                       Rgba(0, 0, 0, 0.62f * colour.a)});
+                       Rgba(0, 0, 0, 0.78f * colour.a)});
     text_->add(t, x, baseline, s, colour);
 }
 
@@ -358,39 +360,33 @@ ScreenRect Shell::subjectOnScreen() const {
     return ScreenRect{x0, y0, x1 - x0, y1 - y0};
 }
 
-namespace {
-
-// Greedy word wrap: the words of `text` in lines no wider than `maxWidth` (a longer word alone).
-std::vector<std::string> wrap(const TextRenderer& t, const std::string& text, double size,
-                              Weight weight, double maxWidth) {
-    if (t.width(text, size, weight) <= maxWidth) return {text};
-    std::vector<std::string> lines;
-    std::string line;
-    size_t at = 0;
-    while (at <= text.size()) {
-        size_t space = text.find(' ', at);
-        if (space == std::string::npos) space = text.size();
-        const std::string word = text.substr(at, space - at);
-        const std::string longer = line.empty() ? word : line + " " + word;
-        if (!line.empty() && t.width(longer, size, weight) > maxWidth) {
-            lines.push_back(line);
-            line = "  " + word; // a continued line is indented
-        } else {
-            line = longer;
+// The text panel: the step's title, then the demo's lines, each wrapped to `maxText` pixels of
+// text; lines past 62 % of the height are left out. Sets panelText_ and the panel's size,
+// textPanelW_ and textPanelH_; returns false when lines were left out.
+bool Shell::fillTextPanel(const std::vector<TextItem>& items, double maxText, double pad) {
+    TextRenderer& t = *text_;
+    panelText_.clear();
+    double panelW = 0, panelH = 0;
+    bool full = false;
+    for (const TextItem& it : items) {
+        for (const std::string& l : wrapText(t, it.text, it.size, it.weight, maxText)) {
+            const double lh = t.lineHeight(it.size);
+            if (!panelText_.empty() && panelH + lh + 2 * pad > 0.62 * height_) {
+                full = true;
+                break;
+            }
+            panelText_.push_back({l, it.size, it.colour, it.weight});
+            panelW = std::max(panelW, t.width(l, it.size, it.weight));
+            panelH += lh;
         }
-        at = space + 1;
+        if (full) break;
     }
-    if (!line.empty()) lines.push_back(line);
-    return lines;
+    textPanelW_ = panelW + 2 * pad, textPanelH_ = panelH + 2 * pad;
+    return !full;
 }
 
-} // namespace
-
-// The text panel: the step's title, then the demo's lines, each wrapped to the panel's width (at
-// most 60 % of a wide screen); lines past 62 % of the height are left out. Sets panelText_ and
-// the panel's size, textPanelW_ and textPanelH_.
-void Shell::fillTextPanel(double s, double margin, double pad) {
-    TextRenderer& t = *text_;
+std::vector<Shell::TextItem> Shell::panelItems() {
+    const double s = uiScale();
     std::vector<TextItem> items;
     if (step_) {
         std::string title = tr("Étape ", "Step ") + std::to_string(step_->number) + " — " +
@@ -407,61 +403,42 @@ void Shell::fillTextPanel(double s, double margin, double pad) {
         if (line.style == Overlay::Style::note)
             items.push_back({line.text, 26 * s, noteColour, Weight::regular});
     }
-    const double wide = double(width_) / height_ >= 1.5 ? 0.6 * width_ : width_ - 2 * margin;
-    const double maxText = std::min(wide, width_ - 2 * margin) - 2 * pad;
-    panelText_.clear();
-    double panelW = 0, panelH = 0;
-    for (const TextItem& it : items) {
-        bool full = false;
-        for (const std::string& l : wrap(t, it.text, it.size, it.weight, maxText)) {
-            const double lh = t.lineHeight(it.size);
-            if (!panelText_.empty() && panelH + lh + 2 * pad > 0.62 * height_) {
-                full = true;
-                break;
-            }
-            panelText_.push_back({l, it.size, it.colour, it.weight});
-            panelW = std::max(panelW, t.width(l, it.size, it.weight));
-            panelH += lh;
-        }
-        if (full) break;
-    }
-    textPanelW_ = panelW + 2 * pad, textPanelH_ = panelH + 2 * pad;
+    return items;
 }
+
+// The text panel's widths tried, as fractions of the screen's width: wide and short, or narrow
+// and tall beside the subject; each keeps the largest place it took on this screen.
+constexpr double textPanelWidths[Shell::textPanelShapes] = {0.6, 1.0, 0.45, 0.34};
 
 void Shell::layOutFrame(bool capture) {
     const double s = uiScale(), margin = 24 * s, pad = 16 * s, gap = 12 * s;
-    panelScale_ = std::max(s, minTextSize() / 24);
+    // The demos' panels (plots, legends, insets) grow with the text, a little less than it: their
+    // text never draws under minTextSize, and they leave the subject its room
+    panelScale_ = std::max(s, minTextSize() / 33);
     TextRenderer& t = *text_;
-    fillTextPanel(s, margin, pad);
-    // The text panel keeps the largest place it took on this screen (size and text scale): the
+    // Each place keeps the largest size it took on this screen (size and text scale): the
     // picture is framed once around it and does not jump when a stage or a language has fewer
     // lines (it moved by ~120 px between demo 2's stages)
     const std::array<double, 3> screen{double(width_), double(height_), textScale_};
-    if (screen != reservedFor_) reservedFor_ = screen, reservedW_ = reservedH_ = reservedHintW_ = 0;
-    if (!panelText_.empty())
-        reservedW_ = std::max(reservedW_, textPanelW_),
-        reservedH_ = std::max(reservedH_, textPanelH_);
+    if (screen != reservedFor_) reservedFor_ = screen, reserved_ = {}, reservedHintW_ = 0;
     std::vector<PanelRequest> requests;
-    if (!panelText_.empty())
-        requests.push_back({"text", reservedW_, reservedH_, {Corner::topLeft}, 1});
     // The hint at the bottom left, a message at the bottom right
     const double hintSize = 26 * s;
     hintW_ = t.width(hintText(), hintSize) + 2 * pad; // (its width kept too: it has a language)
     reservedHintW_ = std::max(reservedHintW_, hintW_);
     requests.push_back(
         {"hint", reservedHintW_, t.lineHeight(hintSize) + pad, {Corner::bottomLeft}, 1});
-    if (!capture && !message_.empty() && (messageUntil_ > now() || offscreen_))
-        requests.push_back({"message",
-                            t.width(message_, hintSize) + 2 * pad,
-                            t.lineHeight(hintSize) + pad,
-                            {Corner::bottomRight, Corner::topRight, Corner::bottomLeft},
-                            1});
-    if (!progress_.empty())
-        requests.push_back({"progress",
-                            t.width(progress_, hintSize) + 2 * pad,
-                            t.lineHeight(hintSize) + pad,
-                            {Corner::bottomRight, Corner::topRight, Corner::bottomLeft},
-                            1});
+    for (const std::string* line : {&message_, &progress_}) {
+        const bool shown = line == &progress_ ? !progress_.empty()
+                                              : !capture && !message_.empty() &&
+                                                    (messageUntil_ > now() || offscreen_);
+        if (shown)
+            requests.push_back({line == &progress_ ? "progress" : "message",
+                                t.width(*line, hintSize) + 2 * pad,
+                                t.lineHeight(hintSize) + pad,
+                                {Corner::bottomRight, Corner::topRight, Corner::bottomLeft},
+                                1});
+    }
     // The demo's own panels, in 1080p pixels
     std::vector<PanelRequest> own;
     demo_->panels(*this, own);
@@ -474,16 +451,46 @@ void Shell::layOutFrame(bool capture) {
     const ScreenRect subject = subjectOnScreen();
     subjectWhole_ = subject.x == 0 && subject.y == 0 && subject.w == width_ && subject.h == height_;
     const ScreenRect before = layout_.subject;
-    layout_ =
-        layOut(width_, height_, margin, gap, subject, requests, subjectWhole_ ? 0 : safeMargin);
+    layout_ = reflowTextPanel(requests, subject, margin, pad, gap);
     const ScreenRect& now = layout_.subject;
     if (before.x != now.x || before.y != now.y || before.w != now.w || before.h != now.h)
         ++framingChanges_;
 }
 
+// The text panel goes first, at the top left, in the shape (textPanelWidths) that leaves the
+// subject largest: a long panel over a wide screen, a column beside a tall subject. Leaves the
+// chosen shape's lines in panelText_.
+Layout Shell::reflowTextPanel(const std::vector<PanelRequest>& others, const ScreenRect& subject,
+                              double margin, double pad, double gap) {
+    const std::vector<TextItem> items = panelItems();
+    const double safe = subjectWhole_ ? 0 : safeMargin, full = width_ - 2 * margin - 2 * pad;
+    Layout best;
+    int chosen = -1;
+    bool bestWhole = false;
+    for (int k = 0; k < textPanelShapes; ++k) {
+        const bool whole =
+            fillTextPanel(items, std::min(full, textPanelWidths[k] * width_ - 2 * pad), pad);
+        std::vector<PanelRequest> requests;
+        if (!panelText_.empty()) {
+            reserved_[k][0] = std::max(reserved_[k][0], textPanelW_);
+            reserved_[k][1] = std::max(reserved_[k][1], textPanelH_);
+            requests.push_back({"text", reserved_[k][0], reserved_[k][1], {Corner::topLeft}, 1});
+        }
+        requests.insert(requests.end(), others.begin(), others.end());
+        Layout l = layOut(width_, height_, margin, gap, subject, requests, safe);
+        // A shape that shows every line first; then a narrower one only where it leaves the
+        // subject larger by a pixel's worth or more
+        const double gain = (l.framing.scale - best.framing.scale) * std::max(subject.w, 1.0);
+        if (chosen < 0 || (whole && !bestWhole) || (whole == bestWhole && gain > 1))
+            best = std::move(l), chosen = k, bestWhole = whole;
+        if (panelText_.empty()) break; // no text panel: one shape is every shape
+    }
+    fillTextPanel(items, std::min(full, textPanelWidths[chosen] * width_ - 2 * pad), pad);
+    return best;
+}
+
 std::string Shell::hintText() const {
-    return tr("h : aide   n / p : étape suivante / précédente   l : English",
-              "h: help   n / p: next / previous step   l: français");
+    return tr("h : aide   n / p : étapes   l : English", "h: help   n / p: steps   l: français");
 }
 
 std::string Shell::layoutReport() const {

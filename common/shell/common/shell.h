@@ -83,6 +83,8 @@ class Shell : public App {
     // The screenshot's file name for the next `s` (program-NNN.png, not yet on disk).
     std::string nextScreenshotName() const;
 
+    static constexpr int textPanelShapes = 4; // the text panel's widths tried (reflowTextPanel)
+
   private:
     struct TextItem {
         std::string text;
@@ -91,7 +93,10 @@ class Shell : public App {
         Weight weight;
     };
     void layOutFrame(bool capture);
-    void fillTextPanel(double s, double margin, double pad);
+    std::vector<TextItem> panelItems();
+    bool fillTextPanel(const std::vector<TextItem>& items, double maxText, double pad);
+    Layout reflowTextPanel(const std::vector<PanelRequest>& others, const ScreenRect& subject,
+                           double margin, double pad, double gap);
     ScreenRect subjectOnScreen() const;
     void drawOverlay(bool capture);
     std::string hintText() const;
@@ -114,7 +119,8 @@ class Shell : public App {
     // The text panel's and the hint's places: the largest they took on this screen (width,
     // height, text scale)
     std::array<double, 3> reservedFor_{0, 0, 0};
-    double reservedW_ = 0, reservedH_ = 0, textPanelW_ = 0, textPanelH_ = 0;
+    std::array<std::array<double, 2>, textPanelShapes> reserved_{}; // per shape: width, height
+    double textPanelW_ = 0, textPanelH_ = 0;
     double reservedHintW_ = 0, hintW_ = 0; // the hint's width kept, and this frame's
     int framingChanges_ = 0; // frames whose subject rectangle moved from the frame before
     double smallestText_ = 0;
