@@ -89,6 +89,7 @@ class HemicubeCellsDemo : public Demo {
         app.label(frame_.toWorld({0.15, 0.15, unfolded_ ? 0.9 : 1.6}), "n", Rgba(1, 1, 1), 32);
         // The legend, where the layout put it.
         const PlacedPanel at = app.panel("legend");
+        if (!at.shown()) return;
         const double s = at.scale;
         paint.begin2D(app.width(), app.height());
         LegendStyle legend;

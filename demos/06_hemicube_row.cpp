@@ -119,6 +119,7 @@ class HemicubeRowDemo : public Demo {
         paint.flush({false, false});
         // The item buffer, unfolded: one colour per element id.
         const PlacedPanel at = app.panel("inset");
+        if (!at.shown()) return;
         double s = at.scale, side = 360 * s, x0 = at.rect.x + 6 * s, y0 = at.rect.y + 46 * s;
         paint.begin2D(app.width(), app.height());
         paint.rect(x0 - 6 * s, y0 - 6 * s, side + 12 * s, side + 12 * s, Rgba(0, 0, 0, 0.7f));

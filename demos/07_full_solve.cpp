@@ -224,20 +224,23 @@ class FullSolveDemo : public Demo {
     // The matrix F in its panel: row i (shooter) downwards, column j (receiver) across, its
     // colour scale at the right (a value per decade), the caption below, wrapped to the panel.
     void drawMatrix(App& app, const PlacedPanel& at) {
+        if (!at.shown()) return;
         TextRenderer& text = app.text();
         Painter& paint = app.painter();
         const double s = at.scale, ts = std::max(24 * s, text.minimumSize()), x = at.rect.x,
                      y = at.rect.y;
         const auto format = [&](double v) { return app.number(v, 1); };
         double labelW = 0;
-        for (double v : scaleTicks(matrixScale, 5)) labelW = std::max(labelW, text.width(format(v), ts));
+        for (double v : scaleTicks(matrixScale, 5))
+            labelW = std::max(labelW, text.width(format(v), ts));
         const double barW = 0.5 * ts, legendW = 0.5 * ts + barW + 12 + labelW;
-        const std::vector<std::string> caption =
-            wrapText(text, app.tr("Fᵢⱼ : ligne i → colonne j (noir : 0)",
-                                  "Fᵢⱼ: row i → column j (black: 0)"),
-                     ts, Weight::regular, at.rect.w);
+        const std::vector<std::string> caption = wrapText(
+            text,
+            app.tr("Fᵢⱼ : ligne i → colonne j (noir : 0)", "Fᵢⱼ: row i → column j (black: 0)"), ts,
+            Weight::regular, at.rect.w);
         const double lh = text.lineHeight(ts), captionH = double(caption.size()) * lh;
-        const double side = std::max(1.0, std::min(at.rect.w - legendW, at.rect.h - captionH - 0.3 * ts));
+        const double side =
+            std::max(1.0, std::min(at.rect.w - legendW, at.rect.h - captionH - 0.3 * ts));
         matrix_->draw(x, y, side, side, app.width(), app.height());
         paint.begin2D(app.width(), app.height());
         paint.frame(x, y, side, side, Rgba(0.8f, 0.8f, 0.8f), 2 * s);

@@ -116,17 +116,18 @@ class ProgressiveDemo : public Demo {
         paint.flush({false, false});
         const PlacedPanel at = app.panel("inset");
         const double s = at.scale, side = 330 * s, x = at.rect.x, y = at.rect.y;
-        if (shooter_ >= 0) { // what the shooter's hemicube saw, as the unfolded cross
+        if (shooter_ >= 0 && at.shown()) { // what the shooter's hemicube saw, the unfolded cross
             items_->draw(x, y, side, side, app.width(), app.height());
         }
         paint.begin2D(app.width(), app.height());
-        if (shooter_ >= 0) {
+        if (shooter_ >= 0 && at.shown()) {
             paint.frame(x, y, side, side, yellow, 2 * s);
             app.text().add(app.tr("l’hémicube de l’émetteur", "the shooter’s hemicube"), x,
                            y + side + 32 * s, 24 * s, Rgba(0.9f, 0.9f, 0.9f));
         }
         const PlacedPanel bars = app.panel("bars");
-        drawBars(app, bars.rect.x, bars.rect.y, bars.rect.w, bars.rect.h, bars.scale);
+        if (bars.shown())
+            drawBars(app, bars.rect.x, bars.rect.y, bars.rect.w, bars.rect.h, bars.scale);
         Plot plot;
         plot.title = app.tr("énergie non émise / émise", "unshot / emitted energy");
         plot.xLabel = app.tr("tirs", "shots");
@@ -224,7 +225,7 @@ class ProgressiveDemo : public Demo {
         // Each row: its caption with its scale (the value of a full bar, in watts), then the
         // bars below it, never reaching up into it; a faint line marks the full height
         TextRenderer& text = app.text();
-        const double ts = std::max(22 * s, app.minTextSize()), captionH = text.lineHeight(ts);
+        const double ts = std::max(22 * s, text.minimumSize()), captionH = text.lineHeight(ts);
         const double watts = scene_.metresPerUnit * scene_.metresPerUnit; // (W/m²)·unit² -> W
         for (int r = 0; r < 2; ++r) {
             const double largest = *std::max_element(rows[r].begin(), rows[r].end()),
@@ -241,10 +242,9 @@ class ProgressiveDemo : public Demo {
             }
             paint.rect(x + pad, base - full - s, w - 2 * pad, std::max(1.0, s),
                        Rgba(0.7f, 0.7f, 0.7f, 0.5f));
-            const std::string scale =
-                largest > 0 ? app.tr(" — barre pleine : ", " — full bar: ") +
-                                  app.number(largest * watts, 2) + " W"
-                            : app.tr(" — tout à 0", " — all 0");
+            const std::string scale = largest > 0 ? app.tr(" — barre pleine : ", " — full bar: ") +
+                                                        app.number(largest * watts, 2) + " W"
+                                                  : app.tr(" — tout à 0", " — all 0");
             text.add(app.tr(names[r][0], names[r][1]) + scale, x + pad,
                      y + pad + rowH * r + text.ascent(ts), ts, Rgba(0.9f, 0.9f, 0.9f));
         }

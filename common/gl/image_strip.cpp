@@ -24,13 +24,12 @@ void ImageStrip::draw(Painter& paint, TextRenderer& text, const std::string& cap
                       double y, double w, double h, double textSize, int viewWidth,
                       int viewHeight) const {
     const size_t n = set_.size();
-    if (n == 0) return;
+    if (n == 0 || !(w > 0 && h > 0)) return; // nothing to show, or a panel left out
     // The caption wrapped to the strip's width, at the size the text layer draws
     const double ts = std::max(textSize, text.minimumSize());
     const std::vector<std::string> lines = wrapText(text, caption, ts, Weight::regular, w);
     const double lh = text.lineHeight(ts);
-    const double top = y + double(lines.size()) * lh + 0.2 * ts, gap = 0.4 * ts,
-                 border = 0.08 * ts;
+    const double top = y + double(lines.size()) * lh + 0.2 * ts, gap = 0.4 * ts, border = 0.08 * ts;
     const double side = std::min((w - gap * double(n - 1)) / double(n), y + h - top);
     const Rgba ink(0.9f, 0.9f, 0.9f);
     for (size_t k = 0; k < lines.size(); ++k)

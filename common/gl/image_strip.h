@@ -22,9 +22,9 @@ class ImageStrip {
     // The picture of slot k (from 0); throws std::out_of_range for a slot the strip has not.
     void set(int slot, const Image8& image);
 
-    // Draws the caption (text of `textSize` pixels, wrapped to w) at the top of the rectangle (x, y, w, h) of
-    // a viewWidth x viewHeight viewport, origin top left, then the slots, square and side by
-    // side, as large as the rectangle allows. Flushes the painter; the text is queued.
+    // Draws the caption (text of `textSize` pixels, wrapped to w) at the top of the rectangle (x,
+    // y, w, h) of a viewWidth x viewHeight viewport, origin top left, then the slots, square and
+    // side by side, as large as the rectangle allows. Flushes the painter; the text is queued.
     void draw(Painter& paint, TextRenderer& text, const std::string& caption, double x, double y,
               double w, double h, double textSize, int viewWidth, int viewHeight) const;
 

@@ -8,6 +8,7 @@ namespace rad {
 
 void drawLegend(Painter& p, TextRenderer& t, const ColourScale& scale, const std::string& title,
                 const LegendStyle& s, const std::function<std::string(double)>& format) {
+    if (!(s.width > 0 && s.height > 0)) return; // a panel left out
     const int bands = 64;
     // The bar, bottom (lo) to top (hi).
     for (int k = 0; k < bands; ++k) {

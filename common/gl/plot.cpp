@@ -34,6 +34,7 @@ double drawKey(Painter& p, TextRenderer& t, const Plot& plot, double x, double y
 
 void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
               const std::function<std::string(double)>& format) {
+    if (!(f.width > 0 && f.height > 0)) return; // a panel left out
     const Rgba ink{0.9f, 0.9f, 0.9f}, faint{0.5f, 0.5f, 0.55f, 0.6f};
     p.rect(f.x, f.y, f.width, f.height, Rgba(0, 0, 0, 0.65f));
     double ts = f.textSize, pad = ts * 0.6;

@@ -257,7 +257,7 @@ void TextRenderer::flush(int width, int height) {
 }
 
 std::vector<std::string> wrapText(const TextRenderer& t, const std::string& text, double size,
-                              Weight weight, double maxWidth) {
+                                  Weight weight, double maxWidth) {
     if (t.width(text, size, weight) <= maxWidth) return {text};
     std::vector<std::string> lines;
     std::string line;

@@ -39,4 +39,15 @@ const CourseStep* findCourseStep(const std::string& program) {
     return nullptr;
 }
 
+const CourseStep* nextCourseStep(const CourseStep* here, int delta,
+                                 const std::function<bool(const std::string&)>& available) {
+    const auto& steps = courseSteps();
+    int at = 0;
+    for (size_t i = 0; i < steps.size(); ++i)
+        if (here && steps[i].number == here->number) at = int(i);
+    for (int i = at + delta; i >= 0 && i < int(steps.size()); i += delta)
+        if (available(steps[size_t(i)].program)) return &steps[size_t(i)];
+    return nullptr;
+}
+
 } // namespace rad

@@ -80,12 +80,15 @@ class App {
     // text scale the viewer chose with `*`: 1, 1.25, 1.5625, 1.95, 2).
     double uiScale() const;
     double textScale() const { return textScale_; }
-    // The smallest text size of this screen, pixels: 24 from 1080 pixels high, 20 at 768, in
-    // proportion below (the text layer never draws smaller).
+    // The smallest size of the shell's text on this screen, pixels: capitals 2.2 % of the height
+    // (27.6 px at 768 pixels high, 38.8 at 1080), times the text scale of `*`. The text layer
+    // never draws under it divided by that scale (TextRenderer::minimumSize: the demos' panels
+    // keep the size of text ×1).
     double minTextSize() const;
     // Where the layout put a panel the demo asked for in Demo::panels: its rectangle (pixels)
     // and `scale`, what a size given for 1080p is multiplied by inside it (in place of uiScale).
-    // A name not asked for: an empty rectangle at the origin.
+    // A name not asked for, or a panel left out (no room even shrunk, text ×2 on a small screen:
+    // PlacedPanel::shown() false): an empty rectangle at the origin, scale 0.
     PlacedPanel panel(const std::string& name) const;
     Language language() const { return language_; }
     // The French or the English text, by the current language. A copy: either may be a

@@ -141,16 +141,8 @@ Layout layOut(double width, double height, double margin, double gap, const Scre
                     if (cost < bestCost - 1e-12) bestCost = cost, best = {req.name, r, s};
                 }
         }
-        if (bestCost == 1e300) { // nowhere on the screen: the preferred corner, shrunk
-            const double s = req.minScale;
-            const Corner c = req.corners.empty() ? Corner::topRight : req.corners[0];
-            const bool left = c == Corner::topLeft || c == Corner::bottomLeft;
-            const bool top = c == Corner::topLeft || c == Corner::topRight;
-            best.scale = s;
-            best.rect = {left ? margin : width - margin - req.width * s,
-                         top ? margin : height - margin - req.height * s, req.width * s,
-                         req.height * s};
-        }
+        if (bestCost == 1e300) // nowhere on the screen, even shrunk: left out (scale 0)
+            best.scale = 0, best.rect = {};
         placed.push_back(best.rect);
         out.panels.push_back(best);
     }

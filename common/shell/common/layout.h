@@ -40,8 +40,9 @@ struct PanelRequest {
 
 struct PlacedPanel {
     std::string name;
-    ScreenRect rect; // where it goes, already scaled
-    double scale = 1;
+    ScreenRect rect;  // where it goes, already scaled
+    double scale = 1; // 0: left out, no room on the screen even shrunk (rect empty)
+    bool shown() const { return scale > 0; }
 };
 
 // The view's framing: a pixel p of the camera's image is drawn at centre + scale * (p - from).

@@ -19,46 +19,6 @@ namespace rad {
 
 namespace {
 
-// The shell's keys, declared once: the dispatch (Shell::key), the help and the collision check
-// with a demo's keys (the Shell's constructor) all read this table.
-enum class SharedKey {
-    help,
-    reset,
-    screenshot,
-    fullScreen,
-    courseStep,
-    language,
-    textSize,
-    stop,
-    quit,
-    mouse
-};
-struct SharedKeyEntry {
-    const char* keys; // shell/common/key_string.h: declaredKeyCodes
-    SharedKey what;
-    const char *fr, *en;
-};
-const SharedKeyEntry sharedKeyTable[] = {
-    {"r", SharedKey::reset, "revenir au début", "reset"},
-    {"n p", SharedKey::courseStep, "étape suivante / précédente du cours",
-     "next / previous course step"},
-    {"s", SharedKey::screenshot, "capture d’écran (PNG)", "screenshot (PNG)"},
-    {"f", SharedKey::fullScreen, "plein écran", "full screen"},
-    {"l", SharedKey::language, "English", "français"},
-    {"*", SharedKey::textSize, "texte plus grand (×1,25 jusqu’à ×2, puis ×1)",
-     "larger text (×1.25 up to ×2, then ×1)"},
-    {"h", SharedKey::help, "afficher / masquer l’aide", "show / hide this help"},
-    {"<esc>", SharedKey::stop, "arrêter le calcul en cours (sans calcul : quitter)",
-     "stop the work under way (none: quit)"},
-    {"q", SharedKey::quit, "quitter", "quit"},
-    {"<drag>", SharedKey::mouse, "tourner autour de la scène", "orbit the scene"},
-    {"<wheel>", SharedKey::mouse, "rapprocher / éloigner", "zoom in / out"},
-};
-
-// Esc after the work ended stops nothing and does not quit for this long (seconds): a stop
-// pressed as the work ends is not taken for a quit.
-constexpr double stopGrace = 2;
-
 // The subject's safe margin, a fraction of the screen's width and height on each side
 constexpr double safeMargin = 0.03;
 
@@ -157,7 +117,7 @@ double App::minTextSize() const {
 PlacedPanel App::panel(const std::string& name) const {
     if (const PlacedPanel* p = layout_.find(name))
         return {p->name, p->rect, p->scale * panelScale_};
-    return {name, {}, panelScale_};
+    return {name, {}, 0};
 }
 
 glm::dmat4 App::clipFromWorld(const Bounds& scene) const {
@@ -204,17 +164,7 @@ Shell::Shell(std::unique_ptr<Demo> demo, std::string program, Language language,
     language_ = language;
     offscreen_ = offscreen;
     step_ = findCourseStep(demo_->courseStep());
-    // The demo's keys, and none of them the shell's
-    for (const KeyHelp& k : demo_->keys())
-        for (int code : declaredKeyCodes(k.keys)) {
-            for (const SharedKeyEntry& e : sharedKeyTable)
-                for (int taken : declaredKeyCodes(e.keys))
-                    if (taken == code)
-                        throw std::logic_error(
-                            program_ + ": the demo declares '" + keyName(code, false) + "' (" +
-                            k.en + "), a key of the shell (" + e.en + "): choose another key");
-            demoKeys_.push_back(code);
-        }
+    declareDemoKeys();
 }
 
 Shell::~Shell() = default;
@@ -293,7 +243,9 @@ void Shell::render(bool capture) {
     if (pending_) pendingShown_ = true; // this frame announces it
     const bool working = animate_ || !progress_.empty();
     if (working) lastWork_ = now();
-    text_->setMinimumSize(minTextSize());
+    // The floor of every text drawn, the demos' panels' included: capitals 2.2 % of the height.
+    // The text scale of `*` enlarges the shell's text (panel, hint, help) and the 3D labels.
+    text_->setMinimumSize(minTextSize() / textScale_);
     text_->resetSmallestDrawn();
     layOutFrame(capture);
     glViewport(0, 0, width_, height_);
@@ -361,17 +313,19 @@ ScreenRect Shell::subjectOnScreen() const {
 }
 
 // The text panel: the step's title, then the demo's lines, each wrapped to `maxText` pixels of
-// text; lines past 62 % of the height are left out. Sets panelText_ and the panel's size,
-// textPanelW_ and textPanelH_; returns false when lines were left out.
-bool Shell::fillTextPanel(const std::vector<TextItem>& items, double maxText, double pad) {
+// text; lines past `maxHeight` pixels are left out. Sets panelText_ and the panel's size,
+// textPanelW_ and textPanelH_; returns how many of the items it shows whole.
+int Shell::fillTextPanel(const std::vector<TextItem>& items, double maxText, double maxHeight,
+                         double pad) {
     TextRenderer& t = *text_;
     panelText_.clear();
     double panelW = 0, panelH = 0;
     bool full = false;
+    int shown = 0;
     for (const TextItem& it : items) {
         for (const std::string& l : wrapText(t, it.text, it.size, it.weight, maxText)) {
             const double lh = t.lineHeight(it.size);
-            if (!panelText_.empty() && panelH + lh + 2 * pad > 0.62 * height_) {
+            if (!panelText_.empty() && panelH + lh + 2 * pad > maxHeight) {
                 full = true;
                 break;
             }
@@ -380,41 +334,43 @@ bool Shell::fillTextPanel(const std::vector<TextItem>& items, double maxText, do
             panelH += lh;
         }
         if (full) break;
+        ++shown;
     }
     textPanelW_ = panelW + 2 * pad, textPanelH_ = panelH + 2 * pad;
-    return !full;
+    return shown;
 }
 
 std::vector<Shell::TextItem> Shell::panelItems() {
-    const double s = uiScale();
+    const double s = uiScale(), least = minTextSize(); // (the text scale of `*` in both)
     std::vector<TextItem> items;
     if (step_) {
         std::string title = tr("Étape ", "Step ") + std::to_string(step_->number) + " — " +
                             tr(step_->titleFr, step_->titleEn);
-        items.push_back({title, 40 * s, titleColour, Weight::bold});
+        items.push_back({title, std::max(40 * s, least), titleColour, Weight::bold});
     }
     Overlay o;
     demo_->overlay(*this, o);
     for (const auto& line : o.lines) {
         if (line.style == Overlay::Style::formula)
-            items.push_back({line.text, 32 * s, formulaColour, Weight::regular});
+            items.push_back({line.text, std::max(32 * s, least), formulaColour, Weight::regular});
         if (line.style == Overlay::Style::value)
-            items.push_back({line.text, 30 * s, valueColour, Weight::regular});
+            items.push_back({line.text, std::max(30 * s, least), valueColour, Weight::regular});
         if (line.style == Overlay::Style::note)
-            items.push_back({line.text, 26 * s, noteColour, Weight::regular});
+            items.push_back({line.text, std::max(26 * s, least), noteColour, Weight::regular});
     }
     return items;
 }
 
-// The text panel's widths tried, as fractions of the screen's width: wide and short, or narrow
-// and tall beside the subject; each keeps the largest place it took on this screen.
+// The text panel's widths tried, as fractions of the screen's width: wide and short (at most
+// 62 % of the height), or a column beside the subject as tall as the hint below it allows; each
+// keeps the largest place it took on this screen.
 constexpr double textPanelWidths[Shell::textPanelShapes] = {0.6, 1.0, 0.45, 0.34};
 
 void Shell::layOutFrame(bool capture) {
     const double s = uiScale(), margin = 24 * s, pad = 16 * s, gap = 12 * s;
-    // The demos' panels (plots, legends, insets) grow with the text, a little less than it: their
-    // text never draws under minTextSize, and they leave the subject its room
-    panelScale_ = std::max(s, minTextSize() / 33);
+    // The demos' panels (plots, legends, insets) grow with the smallest text, a little less than
+    // it (their text never draws under it), but not with `*`: they leave the subject its room
+    panelScale_ = std::max(s, minTextSize() / 33) / textScale_;
     TextRenderer& t = *text_;
     // Each place keeps the largest size it took on this screen (size and text scale): the
     // picture is framed once around it and does not jump when a stage or a language has fewer
@@ -423,7 +379,7 @@ void Shell::layOutFrame(bool capture) {
     if (screen != reservedFor_) reservedFor_ = screen, reserved_ = {}, reservedHintW_ = 0;
     std::vector<PanelRequest> requests;
     // The hint at the bottom left, a message at the bottom right
-    const double hintSize = 26 * s;
+    const double hintSize = std::max(26 * s, minTextSize());
     hintW_ = t.width(hintText(), hintSize) + 2 * pad; // (its width kept too: it has a language)
     reservedHintW_ = std::max(reservedHintW_, hintW_);
     requests.push_back(
@@ -464,12 +420,19 @@ Layout Shell::reflowTextPanel(const std::vector<PanelRequest>& others, const Scr
                               double margin, double pad, double gap) {
     const std::vector<TextItem> items = panelItems();
     const double safe = subjectWhole_ ? 0 : safeMargin, full = width_ - 2 * margin - 2 * pad;
+    double hintH = 0;
+    for (const PanelRequest& r : others)
+        if (r.name == "hint") hintH = r.height + gap;
+    const auto shape = [&](int k) {
+        const double w = std::min(full, textPanelWidths[k] * width_ - 2 * pad);
+        const double h = textPanelWidths[k] >= 0.6 ? 0.62 * height_ : height_ - 2 * margin - hintH;
+        return fillTextPanel(items, w, h, pad);
+    };
     Layout best;
     int chosen = -1;
-    bool bestWhole = false;
+    int bestShown = -1;
     for (int k = 0; k < textPanelShapes; ++k) {
-        const bool whole =
-            fillTextPanel(items, std::min(full, textPanelWidths[k] * width_ - 2 * pad), pad);
+        const int shown = shape(k);
         std::vector<PanelRequest> requests;
         if (!panelText_.empty()) {
             reserved_[k][0] = std::max(reserved_[k][0], textPanelW_);
@@ -478,14 +441,15 @@ Layout Shell::reflowTextPanel(const std::vector<PanelRequest>& others, const Scr
         }
         requests.insert(requests.end(), others.begin(), others.end());
         Layout l = layOut(width_, height_, margin, gap, subject, requests, safe);
-        // A shape that shows every line first; then a narrower one only where it leaves the
-        // subject larger by a pixel's worth or more
+        // The shape that shows the most lines first (every line, but for a text scale that does
+        // not fit); then a narrower one only where it leaves the subject larger by a pixel's
+        // worth or more
         const double gain = (l.framing.scale - best.framing.scale) * std::max(subject.w, 1.0);
-        if (chosen < 0 || (whole && !bestWhole) || (whole == bestWhole && gain > 1))
-            best = std::move(l), chosen = k, bestWhole = whole;
+        if (shown > bestShown || (shown == bestShown && gain > 1))
+            best = std::move(l), chosen = k, bestShown = shown;
         if (panelText_.empty()) break; // no text panel: one shape is every shape
     }
-    fillTextPanel(items, std::min(full, textPanelWidths[chosen] * width_ - 2 * pad), pad);
+    shape(chosen);
     return best;
 }
 
@@ -513,11 +477,21 @@ std::string Shell::layoutReport() const {
         out += buf;
     }
     for (const PlacedPanel& p : layout_.panels) {
+        if (!p.shown()) {
+            out += "overlay-left-out " + p.name + "\n"; // no room (text ×2 on a small screen)
+            continue;
+        }
         std::snprintf(buf, sizeof buf, "overlay %s %.2f %.2f %.2f %.2f\n", p.name.c_str(), p.rect.x,
                       p.rect.y, p.rect.w, p.rect.h);
         out += buf;
     }
     std::snprintf(buf, sizeof buf, "text-min %.3f\n", smallestText_);
+    out += buf;
+    double shellText = 1e300; // the smallest of the shell's own text: the panel's and the hint's
+    for (const TextItem& it : panelText_) shellText = std::min(shellText, it.size);
+    if (layout_.find("hint"))
+        shellText = std::min(shellText, std::max(26 * uiScale(), minTextSize()));
+    std::snprintf(buf, sizeof buf, "text-scaled-min %.3f\n", shellText);
     out += buf;
     out += "framing-changes " + std::to_string(framingChanges_) + "\n";
     for (const std::string& line : textShown()) out += "line " + line + "\n";
@@ -553,63 +527,12 @@ std::string Shell::glyphReport() {
     return out + "\n";
 }
 
-std::vector<KeyHelp> Shell::sharedKeys() const {
-    std::vector<KeyHelp> out;
-    for (const SharedKeyEntry& e : sharedKeyTable) out.push_back({e.keys, e.fr, e.en});
-    return out;
-}
-
 std::vector<std::string> Shell::textShown() const {
     std::vector<std::string> out;
     for (const TextItem& it : panelText_) out.push_back(it.text);
     if (layout_.find("message")) out.push_back(message_);
     if (layout_.find("progress")) out.push_back(progress_);
     return out;
-}
-
-std::string Shell::checkKeys() {
-    std::string out;
-    int checked = 0;
-    const auto scan = [&](const std::string& what) {
-        const Language shown = language_;
-        for (Language l : {Language::fr, Language::en}) {
-            language_ = l;
-            Overlay o;
-            demo_->overlay(*this, o);
-            for (const Overlay::Line& line : o.lines)
-                for (const char* bad : {"NaN", "∞"}) // as App::number writes them
-                    if (line.text.find(bad) != std::string::npos) {
-                        out += "nan " + what + ": " + line.text + "\n";
-                        break;
-                    }
-        }
-        language_ = shown;
-    };
-    for (const KeyHelp& k : demo_->keys())
-        for (int code : declaredKeyCodes(k.keys)) {
-            const std::string name =
-                declaredKeyNames(k.keys, false) + " (" + keyName(code, false) + ")";
-            demo_->reset(*this);
-            const int presses = code == ' ' ? 3 : 10;
-            for (int n = 1; n <= presses; ++n) {
-                key(code);
-                ++checked;
-                if (keyUnused_) {
-                    out += "dead " + name + " at press " + std::to_string(n) + "\n";
-                    break;
-                }
-                scan(name + " ×" + std::to_string(n));
-            }
-        }
-    demo_->reset(*this);
-    // The help as it shows in each language: one line per entry, its keys' names then its text
-    std::vector<KeyHelp> all = demo_->keys(), shared = sharedKeys();
-    all.insert(all.end(), shared.begin(), shared.end());
-    for (const KeyHelp& k : all) {
-        out += "help-fr " + declaredKeyNames(k.keys, true) + " — " + k.fr + "\n";
-        out += "help-en " + declaredKeyNames(k.keys, false) + " — " + k.en + "\n";
-    }
-    return out + "keys-checked " + std::to_string(checked) + "\n";
 }
 
 void Shell::drawOverlay(bool capture) {
@@ -630,7 +553,7 @@ void Shell::drawOverlay(bool capture) {
         }
     }
     // The hint, and a message.
-    const double hintSize = 26 * s;
+    const double hintSize = std::max(26 * s, minTextSize());
     if (const PlacedPanel* panel = layout_.find("hint")) {
         const ScreenRect& r = panel->rect;
         p.rect(r.x, r.y, std::min(r.w, hintW_), r.h, plate);
@@ -686,128 +609,6 @@ void Shell::drawOverlay(bool capture) {
     }
     p.flush({false, false});
     t.flush(width_, height_);
-}
-
-ShellAction Shell::key(int k) {
-    keyUnused_ = false;
-    for (size_t e = 0; e < std::size(sharedKeyTable); ++e)
-        for (int code : declaredKeyCodes(sharedKeyTable[e].keys))
-            if (code == k) return shared(int(e), k);
-    // The demo sees only the keys it declares; space is its step()
-    if (std::find(demoKeys_.begin(), demoKeys_.end(), k) == demoKeys_.end())
-        keyUnused_ = true;
-    else if (k == ' ')
-        demo_->step(*this);
-    else
-        keyUnused_ = !demo_->key(*this, k);
-    return ShellAction::none;
-}
-
-ShellAction Shell::shared(int index, int k) {
-    switch (sharedKeyTable[size_t(index)].what) {
-    case SharedKey::help:
-        help_ = !help_;
-        break;
-    case SharedKey::reset:
-        demo_->reset(*this);
-        break;
-    case SharedKey::screenshot:
-        return ShellAction::screenshot;
-    case SharedKey::fullScreen:
-        return ShellAction::fullScreen;
-    case SharedKey::courseStep:
-        return k == 'n' ? ShellAction::nextStep : ShellAction::previousStep;
-    case SharedKey::language:
-        language_ = language_ == Language::fr ? Language::en : Language::fr;
-        break;
-    case SharedKey::textSize:
-        textScale_ = textScale_ >= 2 ? 1 : std::min(2.0, textScale_ * 1.25);
-        break;
-    case SharedKey::stop:
-        if (demo_->cancel(*this)) break; // long work stopped, not the program
-        // Pressed as the work ended (a stop meant): say so rather than quit
-        if (now() - lastWork_ < stopGrace) {
-            message(tr("Le calcul était déjà fini : Échap n’a rien arrêté (q pour quitter).",
-                       "The work had already ended: Esc stopped nothing (q quits)."));
-            break;
-        }
-        return ShellAction::quit;
-    case SharedKey::quit:
-        return ShellAction::quit;
-    case SharedKey::mouse:
-        keyUnused_ = true;
-        break;
-    }
-    return ShellAction::none;
-}
-
-void Shell::mouseDown(int button, int x, int y) {
-    dragButton_ = button;
-    pressX_ = lastX_ = x;
-    pressY_ = lastY_ = y;
-    dragged_ = false;
-}
-
-void Shell::mouseUp(int button, int x, int y) {
-    if (button == 0 && dragButton_ == 0 && !dragged_) demo_->click(*this, x, y);
-    dragButton_ = -1;
-}
-
-void Shell::mouseMove(int x, int y) {
-    if (dragButton_ < 0) return;
-    int dx = x - lastX_, dy = y - lastY_;
-    if (std::abs(x - pressX_) + std::abs(y - pressY_) > 3) dragged_ = true;
-    lastX_ = x, lastY_ = y;
-    if (!dragged_) return;
-    if (dragButton_ == 0) orbit(camera_, -dx * 0.008, dy * 0.008);
-    if (dragButton_ == 2) zoom(camera_, std::exp(dy * 0.005));
-}
-
-void Shell::wheel(int clicks) {
-    zoom(camera_, std::pow(0.9, clicks));
-}
-
-std::vector<ShellAction> Shell::replay(const std::string& keys,
-                                       const std::function<void()>& between) {
-    // Every token is read and checked before the first one runs
-    const std::vector<KeyEvent> events = parseKeyString(keys);
-    const auto fail = [&](const KeyEvent& e, const std::string& why) {
-        throw InputError(keyStringError(keys, e.at, why));
-    };
-    // A quit ends the replay: a key after it would never run
-    for (size_t e = 0; e + 1 < events.size(); ++e)
-        if (events[e].kind == KeyEvent::Kind::key &&
-            (events[e].key == 'q' || events[e].key == key::escape))
-            fail(events[e + 1], "'" + events[e + 1].shown + "' comes after the quit key '" +
-                                    events[e].shown + "': it would never run");
-    std::vector<ShellAction> actions;
-    for (const KeyEvent& e : events) {
-        switch (e.kind) {
-        case KeyEvent::Kind::orbit:
-            mouseDown(0, 0, 0);
-            mouseMove(e.x, e.y);
-            mouseUp(0, e.x, e.y);
-            break;
-        case KeyEvent::Kind::click:
-            // The pixel as a window would show it: laid out as the frame drawn before the click
-            if (text_) layOutFrame(false);
-            mouseDown(0, e.x, e.y);
-            mouseUp(0, e.x, e.y);
-            break;
-        case KeyEvent::Kind::zoom:
-            wheel(e.x);
-            break;
-        case KeyEvent::Kind::key: {
-            const ShellAction a = e.key < 0 ? ShellAction::none : key(e.key);
-            if (e.key < 0 || keyUnused_)
-                fail(e, "key '" + e.shown + "' does nothing in this demo (h lists its keys)");
-            if (a != ShellAction::none) actions.push_back(a);
-            break;
-        }
-        }
-        if (between) between();
-    }
-    return actions;
 }
 
 std::vector<std::pair<std::string, double>> Shell::values() const {

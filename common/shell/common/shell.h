@@ -92,9 +92,11 @@ class Shell : public App {
         Rgba colour;
         Weight weight;
     };
+    void declareDemoKeys(); // fills demoKeys_; throws std::logic_error on a shell's key
     void layOutFrame(bool capture);
     std::vector<TextItem> panelItems();
-    bool fillTextPanel(const std::vector<TextItem>& items, double maxText, double pad);
+    int fillTextPanel(const std::vector<TextItem>& items, double maxText, double maxHeight,
+                      double pad);
     Layout reflowTextPanel(const std::vector<PanelRequest>& others, const ScreenRect& subject,
                            double margin, double pad, double gap);
     ScreenRect subjectOnScreen() const;

@@ -7,40 +7,17 @@
 #include "core/base/error.h"
 #include "core/io/image.h"
 #include "core/io/output_set.h"
+#include "shell/common/failure.h"
 #include "shell/common/headless.h"
 #include "shell/common/options.h"
 #include "shell/common/shell.h"
 
 #include <cstdio>
-#include <cstdlib>
-#include <exception>
 #include <functional>
-#include <new>
-#include <stdexcept>
 
 namespace rad {
 
 namespace {
-
-std::string demoProgram = "demo"; // for the terminate handler's line
-
-// Out of memory where no handler catches it (a worker thread, a destructor): the same line and
-// status as the handler below.
-[[noreturn]] void onTerminate() {
-    if (const std::exception_ptr e = std::current_exception()) {
-        try {
-            std::rethrow_exception(e);
-        } catch (const std::bad_alloc&) {
-            std::fprintf(stderr, "%s-offscreen: out of memory\n", demoProgram.c_str());
-            std::_Exit(4);
-        } catch (const std::length_error&) {
-            std::fprintf(stderr, "%s-offscreen: out of memory\n", demoProgram.c_str());
-            std::_Exit(4);
-        } catch (...) {
-        }
-    }
-    std::abort();
-}
 
 // The frame of the replayed keys, written with its reports; its own key errors exit 2 here, and
 // the rest throw to runDemo's handlers.
@@ -109,9 +86,8 @@ int drawDemo(const ShellOptions& options, const std::string& program, DemoFactor
 } // namespace
 
 int runDemo(int argc, char** argv, DemoFactory make) {
-    std::set_terminate(onTerminate);
     std::string program = programName(argc > 0 ? argv[0] : nullptr);
-    demoProgram = program;
+    installOutOfMemoryHandler(program + "-offscreen");
     ShellOptions options;
     try {
         options = parseShellOptions(argc, argv, true);
@@ -127,24 +103,9 @@ int runDemo(int argc, char** argv, DemoFactory make) {
             std::printf("code: %s\n", code.c_str());
         return 0;
     }
-    try {
-        return drawDemo(options, program, make);
-    } catch (const GlContextError& e) {
-        std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
-        return 3;
-    } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "%s-offscreen: out of memory\n", program.c_str());
-        return 4;
-    } catch (const std::length_error&) { // a size beyond what a container holds (a logic_error)
-        std::fprintf(stderr, "%s-offscreen: out of memory\n", program.c_str());
-        return 4;
-    } catch (const std::logic_error& e) {
-        std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
-        return 4;
-    } catch (const InputError& e) {
-        std::fprintf(stderr, "%s-offscreen: %s\n", program.c_str(), e.what());
-        return 1;
-    }
+    // An output that cannot be written: 1 (shell/common/failure.h)
+    return runReportingFailures(program + "-offscreen", 1,
+                                [&] { return drawDemo(options, program, make); });
 }
 
 } // namespace rad

@@ -98,15 +98,11 @@ void startStep(const std::string& program, Language language) {
 }
 
 void switchStep(int delta) {
-    const CourseStep* here = web.shell->courseStep();
-    const auto& steps = courseSteps();
-    int at = 0;
-    for (size_t i = 0; i < steps.size(); ++i)
-        if (here && steps[i].number == here->number) at = int(i);
-    for (int i = at + delta; i >= 0 && i < int(steps.size()); i += delta) {
-        const std::string& next = steps[size_t(i)].program;
-        if (registry().count(next) == 0) continue;
-        startStep(next, web.shell->language());
+    const CourseStep* next =
+        nextCourseStep(web.shell->courseStep(), delta,
+                       [](const std::string& p) { return registry().count(p) > 0; });
+    if (next) {
+        startStep(next->program, web.shell->language());
         return;
     }
     web.shell->message(web.shell->tr(

@@ -11,6 +11,7 @@
 // RAD_HANDOVER="FD X Y" (X, Y: where the window's frame was; -1 -1 in full screen). If the new
 // program ends without a frame (it cannot start, a bad option), this one stays and says so.
 #include "core/base/error.h"
+#include "shell/common/failure.h"
 #include "shell/common/options.h"
 #include "shell/common/shell.h"
 #include "shell/window/window_context.h"
@@ -33,14 +34,6 @@ namespace rad {
 
 namespace {
 
-std::unique_ptr<Shell> shell;
-ShellOptions options;
-int frames = 0;
-bool fullscreen = false;
-bool started = false; // the demo's setup is done (before: the "computing" frame only)
-bool waitingShown = false;
-int windowedWidth = 1280, windowedHeight = 720; // the size to return to from full screen
-
 // The hand-over to another course step (see the top of this file)
 struct Handover {
     pid_t child = -1;   // the next step's program, started by n / p
@@ -48,53 +41,69 @@ struct Handover {
     int toParent = -1;  // in a program started by a hand-over: the write end, until that frame
     bool waiting() const { return fromChild >= 0; }
 };
-Handover handover;
+
+// What the window's callbacks share (freeglut's callbacks take no argument to carry it): one
+// object for the program's life.
+struct WindowState {
+    std::unique_ptr<Shell> shell;
+    ShellOptions options;
+    int frames = 0;
+    bool fullscreen = false;
+    bool started = false; // the demo's setup is done (before: the "computing" frame only)
+    bool waitingShown = false;
+    int windowedWidth = 1280, windowedHeight = 720; // the size to return to from full screen
+    Handover handover;
+};
+WindowState window;
 
 void quit() {
-    shell.reset(); // GL objects go while the context is current
+    window.shell.reset(); // GL objects go while the context is current
     glutLeaveMainLoop();
 }
 
 // Polls the pipe of the hand-over, every 10 ms while it lasts: a byte, the next step is on screen
 // and this program ends; end of file, the next program ended without a frame and this one stays.
 void pollHandover(int) {
-    if (!handover.waiting()) return;
-    pollfd p{handover.fromChild, POLLIN, 0};
+    if (!window.handover.waiting()) return;
+    pollfd p{window.handover.fromChild, POLLIN, 0};
     if (poll(&p, 1, 0) == 0) {
         glutTimerFunc(10, pollHandover, 0);
         return;
     }
     char byte = 0;
-    const ssize_t got = read(handover.fromChild, &byte, 1);
-    close(handover.fromChild);
-    handover.fromChild = -1;
+    const ssize_t got = read(window.handover.fromChild, &byte, 1);
+    close(window.handover.fromChild);
+    window.handover.fromChild = -1;
     if (got == 1) {
         quit();
         return;
     }
     int status = 0;
-    waitpid(handover.child, &status, 0);
-    shell->progress("");
-    shell->message(shell->tr("L’étape n’a pas pu démarrer (voir le terminal).",
-                             "The step could not start (see the terminal)."));
+    waitpid(window.handover.child, &status, 0);
+    window.shell->progress("");
+    window.shell->message(window.shell->tr("L’étape n’a pas pu démarrer (voir le terminal).",
+                                           "The step could not start (see the terminal)."));
     glutPostRedisplay();
 }
 
 // Starts `next` for the hand-over; false when it could not be started.
 bool startHandover(const std::filesystem::path& next, const CourseStep& step) {
-    const std::string lang = shell->language() == Language::fr ? "fr" : "en";
+    const std::string lang = window.shell->language() == Language::fr ? "fr" : "en";
     // The windowed size, not the full screen's: leaving full screen in the next program gives a
     // window that fits the screen
-    const std::string size = std::to_string(windowedWidth) + "x" + std::to_string(windowedHeight);
+    const std::string size =
+        std::to_string(window.windowedWidth) + "x" + std::to_string(window.windowedHeight);
     const std::string path = next.string();
     std::vector<const char*> args{path.c_str(), "--lang", lang.c_str(), "--size", size.c_str()};
-    if (fullscreen) args.push_back("--fullscreen");
+    if (window.fullscreen) args.push_back("--fullscreen");
     args.push_back(nullptr);
     int fds[2];
     if (pipe2(fds, O_CLOEXEC) != 0) return false;
     // The window's frame where it is now (the client's corner less the decorations)
-    const int x = fullscreen ? -1 : glutGet(GLUT_WINDOW_X) - glutGet(GLUT_WINDOW_BORDER_WIDTH),
-              y = fullscreen ? -1 : glutGet(GLUT_WINDOW_Y) - glutGet(GLUT_WINDOW_HEADER_HEIGHT);
+    const int x = window.fullscreen ? -1
+                                    : glutGet(GLUT_WINDOW_X) - glutGet(GLUT_WINDOW_BORDER_WIDTH),
+              y = window.fullscreen ? -1
+                                    : glutGet(GLUT_WINDOW_Y) - glutGet(GLUT_WINDOW_HEADER_HEIGHT);
     const std::string variable = "RAD_HANDOVER=" + std::to_string(fds[1]) + " " +
                                  std::to_string(std::max(x, -1)) + " " +
                                  std::to_string(std::max(y, -1));
@@ -116,44 +125,43 @@ bool startHandover(const std::filesystem::path& next, const CourseStep& step) {
         close(fds[0]);
         return false;
     }
-    handover.child = pid;
-    handover.fromChild = fds[0];
-    shell->progress(shell->tr("calcul en cours… étape ", "computing… step ") +
-                    std::to_string(step.number) + " — " + shell->tr(step.titleFr, step.titleEn));
+    window.handover.child = pid;
+    window.handover.fromChild = fds[0];
+    window.shell->progress(window.shell->tr("calcul en cours… étape ", "computing… step ") +
+                           std::to_string(step.number) + " — " +
+                           window.shell->tr(step.titleFr, step.titleEn));
     glutTimerFunc(10, pollHandover, 0);
     return true;
 }
 
 // Hands the screen over to the course step next to this one (delta = +1 or -1).
 void switchStep(int delta) {
-    if (handover.waiting()) return; // one hand-over at a time
-    const CourseStep* here = shell->courseStep();
-    std::filesystem::path dir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
-    const auto& steps = courseSteps();
-    int at = 0;
-    for (size_t i = 0; i < steps.size(); ++i)
-        if (here && steps[i].number == here->number) at = int(i);
-    for (int i = at + delta; i >= 0 && i < int(steps.size()); i += delta) {
-        const std::filesystem::path next = dir / steps[size_t(i)].program;
-        if (!std::filesystem::exists(next)) continue;
-        if (!startHandover(next, steps[size_t(i)]))
-            shell->message(shell->tr("Impossible de lancer ", "Cannot start ") + next.string());
+    if (window.handover.waiting()) return; // one hand-over at a time
+    const std::filesystem::path dir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
+    const CourseStep* next =
+        nextCourseStep(window.shell->courseStep(), delta, [&](const std::string& program) {
+            return std::filesystem::exists(dir / program);
+        });
+    if (next) {
+        if (!startHandover(dir / next->program, *next))
+            window.shell->message(window.shell->tr("Impossible de lancer ", "Cannot start ") +
+                                  (dir / next->program).string());
         return;
     }
-    shell->message(
-        shell->tr(delta > 0 ? "C’est la dernière étape construite." : "C’est la première étape.",
-                  delta > 0 ? "This is the last step built." : "This is the first step."));
+    window.shell->message(window.shell->tr(
+        delta > 0 ? "C’est la dernière étape construite." : "C’est la première étape.",
+        delta > 0 ? "This is the last step built." : "This is the first step."));
 }
 
 // In a program started by a hand-over: its first frame is on screen, the previous step's
 // program may end.
 void signalHandedOver() {
-    if (handover.toParent < 0) return;
+    if (window.handover.toParent < 0) return;
     glFinish();
     const char byte = 'R';
-    if (write(handover.toParent, &byte, 1) != 1) std::perror("RAD_HANDOVER");
-    close(handover.toParent);
-    handover.toParent = -1;
+    if (write(window.handover.toParent, &byte, 1) != 1) std::perror("RAD_HANDOVER");
+    close(window.handover.toParent);
+    window.handover.toParent = -1;
 }
 
 // RAD_HANDOVER="FD X Y" (see the top of this file): the pipe to signal and the window's place.
@@ -164,7 +172,7 @@ void readHandover(WindowOptions& w) {
     int fd = -1, x = -1, y = -1;
     if (std::sscanf(v, "%d %d %d", &fd, &x, &y) == 3 && fd > 2 && fcntl(fd, F_GETFD) != -1) {
         fcntl(fd, F_SETFD, FD_CLOEXEC);
-        handover.toParent = fd;
+        window.handover.toParent = fd;
         w.x = x, w.y = y;
         w.keepScreen = true;
     }
@@ -179,29 +187,30 @@ void act(ShellAction a) {
         quit();
         return;
     case ShellAction::fullScreen:
-        if (fullscreen) {
+        if (window.fullscreen) {
             setFullScreen(false);
             // freeglut returns to the size the window had when it went full screen, which is
             // the screen's when it opened full screen: ask for the windowed size, centred
-            glutReshapeWindow(windowedWidth, windowedHeight);
-            glutPositionWindow((screenWidth() - windowedWidth) / 2,
-                               (screenHeight() - windowedHeight) / 2);
+            glutReshapeWindow(window.windowedWidth, window.windowedHeight);
+            glutPositionWindow((screenWidth() - window.windowedWidth) / 2,
+                               (screenHeight() - window.windowedHeight) / 2);
         } else {
             setFullScreen(true);
         }
-        fullscreen = !fullscreen;
+        window.fullscreen = !window.fullscreen;
         break;
     case ShellAction::screenshot: {
-        std::string name = shell->nextScreenshotName();
+        std::string name = window.shell->nextScreenshotName();
         try {
-            shell->render(true); // the picture without the message of the last screenshot
-            writePng(name, readWindowPixels(shell->width(), shell->height()));
+            window.shell->render(true); // the picture without the message of the last screenshot
+            writePng(name, readWindowPixels(window.shell->width(), window.shell->height()));
             const std::filesystem::path where = std::filesystem::absolute(name);
-            shell->message(shell->tr("Capture enregistrée : ", "Screenshot saved: ") +
-                           where.filename().string() + shell->tr(" dans ", " in ") +
-                           where.parent_path().string());
+            window.shell->message(window.shell->tr("Capture enregistrée : ", "Screenshot saved: ") +
+                                  where.filename().string() + window.shell->tr(" dans ", " in ") +
+                                  where.parent_path().string());
         } catch (const InputError& e) {
-            shell->message(shell->tr("Capture impossible : ", "Screenshot failed: ") + e.what());
+            window.shell->message(window.shell->tr("Capture impossible : ", "Screenshot failed: ") +
+                                  e.what());
         }
         break;
     }
@@ -216,36 +225,37 @@ void act(ShellAction a) {
 }
 
 void display() {
-    if (!shell) return;
-    if (!started) { // the window is up before the demo's setup: say it is computing
-        if (handover.toParent < 0) { // (after a hand-over, the last step's frame stays)
-            shell->renderWaiting();
+    if (!window.shell) return;
+    if (!window.started) { // the window is up before the demo's setup: say it is computing
+        if (window.handover.toParent < 0) { // (after a hand-over, the last step's frame stays)
+            window.shell->renderWaiting();
             glutSwapBuffers();
         }
-        waitingShown = true;
+        window.waitingShown = true;
         return;
     }
-    shell->render();
+    window.shell->render();
     glutSwapBuffers();
     signalHandedOver();
-    ++frames;
-    if (options.quitAfterFrames && frames >= options.quitAfterFrames) {
-        act(shell->key('q'));
+    ++window.frames;
+    if (window.options.quitAfterFrames && window.frames >= window.options.quitAfterFrames) {
+        act(window.shell->key('q'));
         return;
     }
     // While handing over, the last frame stays as drawn (with "computing…")
-    if (!handover.waiting() && (shell->animating() || options.quitAfterFrames)) glutPostRedisplay();
+    if (!window.handover.waiting() && (window.shell->animating() || window.options.quitAfterFrames))
+        glutPostRedisplay();
 }
 
 void reshape(int w, int h) {
-    if (!fullscreen && w < screenWidth() && h < screenHeight())
-        windowedWidth = w, windowedHeight = h;
-    if (shell) shell->resize(w, h);
+    if (!window.fullscreen && w < screenWidth() && h < screenHeight())
+        window.windowedWidth = w, window.windowedHeight = h;
+    if (window.shell) window.shell->resize(w, h);
     glutPostRedisplay();
 }
 
 void keyboard(unsigned char k, int, int) {
-    if (shell && started && !handover.waiting()) act(shell->key(k));
+    if (window.shell && window.started && !window.handover.waiting()) act(window.shell->key(k));
 }
 
 void special(int k, int, int) {
@@ -256,26 +266,27 @@ void special(int k, int, int) {
                : k == GLUT_KEY_PAGE_UP   ? key::pageUp
                : k == GLUT_KEY_PAGE_DOWN ? key::pageDown
                                          : 0;
-    if (shell && started && !handover.waiting() && code) act(shell->key(code));
+    if (window.shell && window.started && !window.handover.waiting() && code)
+        act(window.shell->key(code));
 }
 
 void mouse(int button, int state, int x, int y) {
-    if (!shell || !started || handover.waiting()) return;
+    if (!window.shell || !window.started || window.handover.waiting()) return;
     if (button == 3 || button == 4) { // the wheel, as freeglut reports it
-        if (state == GLUT_DOWN) shell->wheel(button == 3 ? 1 : -1);
+        if (state == GLUT_DOWN) window.shell->wheel(button == 3 ? 1 : -1);
     } else {
         int b = button == GLUT_LEFT_BUTTON ? 0 : button == GLUT_RIGHT_BUTTON ? 2 : 1;
         if (state == GLUT_DOWN)
-            shell->mouseDown(b, x, y);
+            window.shell->mouseDown(b, x, y);
         else
-            shell->mouseUp(b, x, y);
+            window.shell->mouseUp(b, x, y);
     }
     glutPostRedisplay();
 }
 
 void motion(int x, int y) {
-    if (!shell || !started) return;
-    shell->mouseMove(x, y);
+    if (!window.shell || !window.started) return;
+    window.shell->mouseMove(x, y);
     glutPostRedisplay();
 }
 
@@ -283,21 +294,21 @@ void motion(int x, int y) {
 // and registers the callbacks.
 void openDemoWindow(char** argv, const std::string& program) {
     WindowOptions w;
-    const CourseStep* step = shell->courseStep();
+    const CourseStep* step = window.shell->courseStep();
     w.title = step ? std::to_string(step->number) + ". " + step->titleFr + " — " + step->titleEn
                    : program;
-    w.width = options.width;
-    w.height = options.height;
+    w.width = window.options.width;
+    w.height = window.options.height;
     w.program = program;
     w.offscreenTwin = program + "-offscreen";
-    w.fullscreen = options.fullscreen;
+    w.fullscreen = window.options.fullscreen;
     readHandover(w);
     int glutArgc = 1;
     openWindow(glutArgc, argv, w);
     // The windowed size fits the screen (a full screen's size passed on is not a window's)
-    windowedWidth = std::min(options.width, screenWidth() * 9 / 10);
-    windowedHeight = std::min(options.height, screenHeight() * 9 / 10);
-    fullscreen = options.fullscreen;
+    window.windowedWidth = std::min(window.options.width, screenWidth() * 9 / 10);
+    window.windowedHeight = std::min(window.options.height, screenHeight() * 9 / 10);
+    window.fullscreen = window.options.fullscreen;
     glutDisplayFunc(display);
     glutReshapeFunc(reshape);
     glutKeyboardFunc(keyboard);
@@ -311,15 +322,15 @@ bool startDemo() {
     // A first frame at once, before the demo's setup (which may take seconds): the title and
     // "computing" (after a hand-over, the previous step's last frame stays instead); up to a
     // second for the window manager to show the window
-    shell->prepare(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
-    for (int k = 0; k < 100 && !waitingShown; ++k) {
+    window.shell->prepare(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
+    for (int k = 0; k < 100 && !window.waitingShown; ++k) {
         glutPostRedisplay();
         glutMainLoopEvent();
-        if (!waitingShown) usleep(10000);
+        if (!window.waitingShown) usleep(10000);
     }
-    shell->start(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
-    started = true;
-    for (ShellAction a : shell->replay(options.keys)) {
+    window.shell->start(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
+    window.started = true;
+    for (ShellAction a : window.shell->replay(window.options.keys)) {
         if (a == ShellAction::quit) return false;
         // A scripted n / p hands over as the keys would (the hand-over's test)
         if (a == ShellAction::nextStep || a == ShellAction::previousStep) act(a);
@@ -331,38 +342,32 @@ bool startDemo() {
 
 int runDemo(int argc, char** argv, DemoFactory make) {
     std::string program = programName(argc > 0 ? argv[0] : nullptr);
+    installOutOfMemoryHandler(program);
     try {
-        options = parseShellOptions(argc, argv, false);
+        window.options = parseShellOptions(argc, argv, false);
     } catch (const InputError& e) {
         std::fprintf(stderr, "%s: %s\n%s\n", program.c_str(), e.what(),
                      shellUsage(program, false).c_str());
         return 2;
     }
-    if (options.help) {
+    if (window.options.help) {
         std::printf("%s\n", shellUsage(program, false).c_str());
         // Where the step lives in the library
         if (const std::string code = make()->code(); !code.empty())
             std::printf("code: %s\n", code.c_str());
         return 0;
     }
-    shell = std::make_unique<Shell>(make(), program, options.language, false);
-    openDemoWindow(argv, program);
-    try {
-        if (!startDemo()) {
-            shell.reset();
-            return 0;
+    // Bad --keys: 2; the rest as every runner ends (shell/common/failure.h)
+    return runReportingFailures(program, 2, [&] {
+        window.shell = std::make_unique<Shell>(make(), program, window.options.language, false);
+        openDemoWindow(argv, program);
+        if (startDemo()) {
+            glutPostRedisplay();
+            glutMainLoop();
         }
-    } catch (const InputError& e) {
-        std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
-        return 2;
-    } catch (const GlContextError& e) {
-        std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
-        return 3;
-    }
-    glutPostRedisplay();
-    glutMainLoop();
-    shell.reset();
-    return 0;
+        window.shell.reset();
+        return 0;
+    });
 }
 
 } // namespace rad
