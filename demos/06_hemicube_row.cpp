@@ -120,7 +120,16 @@ class HemicubeRowDemo : public Demo {
         // The item buffer, unfolded: one colour per element id.
         const PlacedPanel at = app.panel("inset");
         if (!at.shown()) return;
-        double s = at.scale, side = 360 * s, x0 = at.rect.x + 6 * s, y0 = at.rect.y + 46 * s;
+        // The caption wrapped to the panel's width, the buffer below it in what is left
+        TextRenderer& text = app.text();
+        const double s = at.scale, ts = std::max(26 * s, text.minimumSize()),
+                     lh = text.lineHeight(ts);
+        const std::vector<std::string> caption =
+            wrapText(text, app.tr("tampon d’identifiants (déplié)", "item buffer (unfolded)"), ts,
+                     Weight::regular, at.rect.w);
+        const double captionH = double(caption.size()) * lh + 8 * s;
+        const double side = std::max(1.0, std::min(360 * s, at.rect.h - captionH - 12 * s)),
+                     x0 = at.rect.x + 6 * s, y0 = at.rect.y + captionH + 6 * s;
         paint.begin2D(app.width(), app.height());
         paint.rect(x0 - 6 * s, y0 - 6 * s, side + 12 * s, side + 12 * s, Rgba(0, 0, 0, 0.7f));
         paint.flush({false, false});
@@ -134,8 +143,9 @@ class HemicubeRowDemo : public Demo {
         drawLegend(paint, app.text(), scale_, "Fᵢⱼ", legend,
                    [&](double v) { return app.number(v, 2); });
         paint.flush({false, false});
-        app.text().add(app.tr("tampon d’identifiants (déplié)", "item buffer (unfolded)"), x0,
-                       at.rect.y + 30 * s, 26 * s, Rgba(0.9f, 0.9f, 0.9f));
+        for (size_t k = 0; k < caption.size(); ++k)
+            text.add(caption[k], at.rect.x, at.rect.y + text.ascent(ts) + double(k) * lh, ts,
+                     Rgba(0.9f, 0.9f, 0.9f));
     }
 
     void values(const App&, std::vector<std::pair<std::string, double>>& v) const override {

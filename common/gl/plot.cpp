@@ -83,8 +83,11 @@ void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
               ink);
     }
     const std::vector<double> yt = axisTicks(y0, y1, plot.logY);
+    double lastLabel = 1e300; // a tick's label too close to the one below it is left out
     for (size_t k = 0; k < yt.size(); ++k) {
         const point3 yp = px({xEnd, yt[k]});
+        if (k > 0 && lastLabel - yp.y < 0.9 * t.lineHeight(ts * 0.85)) continue;
+        lastLabel = yp.y;
         const std::string ys = format(yt[k]);
         t.add(ys, left - t.width(ys, ts * 0.85) - 6, yp.y + t.ascent(ts * 0.85) * 0.4, ts * 0.85,
               ink);
