@@ -54,8 +54,16 @@ std::vector<std::string> shownText(const std::string& demo, const std::string& k
     return out;
 }
 
+// Whether a shown line holds `what`, a line wrapped by the panel read whole again (its continued
+// lines start with two spaces).
 bool contains(const std::vector<std::string>& text, const std::string& what) {
+    std::vector<std::string> whole;
     for (const std::string& l : text)
+        if (!whole.empty() && l.rfind("  ", 0) == 0)
+            whole.back().append(" ").append(l, 2, std::string::npos);
+        else
+            whole.push_back(l);
+    for (const std::string& l : whole)
         if (l.find(what) != std::string::npos) return true;
     return false;
 }
@@ -171,9 +179,10 @@ TEST(DemoLive, ALongRecomputeIsAnnouncedByAFrameFirst) {
 
 // Step 13: a click near the mirror's centre sends the ray back to the camera, out through the
 // box's opening, drawn as a short stroke cut at the view's edge; a note says so (before: a stub
-// with no word, issue 24 item 12). The click is placed as a window shows the frame.
+// with no word, issue 24 item 12). The click is placed as a window shows the frame (the mirror's
+// centre at 960x540 with the back-row text sizes).
 TEST(DemoKeys, AClickOnTheMirrorsCentreIsExplained) {
-    const std::vector<std::string> text = shownText("13_two_pass", "<click:432,404>");
+    const std::vector<std::string> text = shownText("13_two_pass", "<click:532,386>");
     EXPECT_TRUE(contains(text, "sends it back towards the camera"));
     EXPECT_FALSE(contains(shownText("13_two_pass", ""), "chosen ray")) << "no note before a click";
 }
@@ -182,12 +191,14 @@ TEST(DemoKeys, AClickOnTheMirrorsCentreIsExplained) {
 // framed once and does not jump when a stage, a note or a language has a shorter text (issue 24
 // item 9: demo 6's picture moved by 143 px at 1024x768 on each `l`, demo 12's by 20 px on `c`).
 // Run as a window: "framing-changes" counts the frames whose subject moved from the one before
-// (the first frame is one).
+// (the first frame is one). Demo 12's `c` moves it twice more, once: its first solve's progress
+// line takes its place (kept from then on), and the first `c`'s longer text; the second `c`,
+// whose text is shorter, none.
 TEST(DemoLive, ThePictureDoesNotJumpWhenAPanelShrinks) {
     struct Case {
         std::string demo, keys;
         int changes;
-    } cases[] = {{"06_hemicube_row", "lll", 1}, {"12_hierarchical", "cc", 2}};
+    } cases[] = {{"06_hemicube_row", "lll", 1}, {"12_hierarchical", "cc", 3}};
     for (const Case& c : cases) {
         const std::string layout = std::string(RAD_TEST_OUT) + "/jump-" + c.demo + ".txt";
         const auto r =

@@ -376,7 +376,9 @@ void Shell::layOutFrame(bool capture) {
     // picture is framed once around it and does not jump when a stage or a language has fewer
     // lines (it moved by ~120 px between demo 2's stages)
     const std::array<double, 3> screen{double(width_), double(height_), textScale_};
-    if (screen != reservedFor_) reservedFor_ = screen, reserved_ = {}, reservedHintW_ = 0;
+    if (screen != reservedFor_)
+        reservedFor_ = screen, reserved_ = {}, reservedHintW_ = reservedProgressW_ = 0,
+        shapeKept_ = -1;
     std::vector<PanelRequest> requests;
     // The hint at the bottom left, a message at the bottom right
     const double hintSize = std::max(26 * s, minTextSize());
@@ -384,17 +386,18 @@ void Shell::layOutFrame(bool capture) {
     reservedHintW_ = std::max(reservedHintW_, hintW_);
     requests.push_back(
         {"hint", reservedHintW_, t.lineHeight(hintSize) + pad, {Corner::bottomLeft}, 1});
-    for (const std::string* line : {&message_, &progress_}) {
-        const bool shown = line == &progress_ ? !progress_.empty()
-                                              : !capture && !message_.empty() &&
-                                                    (messageUntil_ > now() || offscreen_);
-        if (shown)
-            requests.push_back({line == &progress_ ? "progress" : "message",
-                                t.width(*line, hintSize) + 2 * pad,
-                                t.lineHeight(hintSize) + pad,
-                                {Corner::bottomRight, Corner::topRight, Corner::bottomLeft},
-                                1});
-    }
+    const std::vector<Corner> lineCorners{Corner::bottomRight, Corner::topRight,
+                                          Corner::bottomLeft};
+    if (!capture && !message_.empty() && (messageUntil_ > now() || offscreen_))
+        requests.push_back({"message", t.width(message_, hintSize) + 2 * pad,
+                            t.lineHeight(hintSize) + pad, lineCorners, 1});
+    // The progress line's place, once it showed, is kept on this screen (empty between two
+    // pieces of work): the picture does not move each time work starts and ends
+    if (!progress_.empty())
+        reservedProgressW_ = std::max(reservedProgressW_, t.width(progress_, hintSize) + 2 * pad);
+    if (reservedProgressW_ > 0)
+        requests.push_back(
+            {"progress", reservedProgressW_, t.lineHeight(hintSize) + pad, lineCorners, 1});
     // The demo's own panels, in 1080p pixels
     std::vector<PanelRequest> own;
     demo_->panels(*this, own);
@@ -428,11 +431,15 @@ Layout Shell::reflowTextPanel(const std::vector<PanelRequest>& others, const Scr
         const double h = textPanelWidths[k] >= 0.6 ? 0.62 * height_ : height_ - 2 * margin - hintH;
         return fillTextPanel(items, w, h, pad);
     };
-    Layout best;
+    // The shape that shows the most lines (every line, but for a text scale that does not fit);
+    // then, on this screen's first frame, a narrower one only where it leaves the subject larger
+    // by a pixel's worth or more. Later frames keep the shape chosen unless another shows more
+    // lines: the picture is framed once, and does not move as the places kept grow.
+    std::vector<Layout> layouts(textPanelShapes);
+    std::array<int, textPanelShapes> shown{};
     int chosen = -1;
-    int bestShown = -1;
     for (int k = 0; k < textPanelShapes; ++k) {
-        const int shown = shape(k);
+        shown[size_t(k)] = shape(k);
         std::vector<PanelRequest> requests;
         if (!panelText_.empty()) {
             reserved_[k][0] = std::max(reserved_[k][0], textPanelW_);
@@ -440,15 +447,22 @@ Layout Shell::reflowTextPanel(const std::vector<PanelRequest>& others, const Scr
             requests.push_back({"text", reserved_[k][0], reserved_[k][1], {Corner::topLeft}, 1});
         }
         requests.insert(requests.end(), others.begin(), others.end());
-        Layout l = layOut(width_, height_, margin, gap, subject, requests, safe);
-        // The shape that shows the most lines first (every line, but for a text scale that does
-        // not fit); then a narrower one only where it leaves the subject larger by a pixel's
-        // worth or more
-        const double gain = (l.framing.scale - best.framing.scale) * std::max(subject.w, 1.0);
-        if (shown > bestShown || (shown == bestShown && gain > 1))
-            best = std::move(l), chosen = k, bestShown = shown;
+        layouts[size_t(k)] = layOut(width_, height_, margin, gap, subject, requests, safe);
+        const double gain =
+            chosen < 0
+                ? 0
+                : (layouts[size_t(k)].framing.scale - layouts[size_t(chosen)].framing.scale) *
+                      std::max(subject.w, 1.0);
+        if (chosen < 0 || shown[size_t(k)] > shown[size_t(chosen)] ||
+            (shown[size_t(k)] == shown[size_t(chosen)] && gain > 1))
+            chosen = k;
         if (panelText_.empty()) break; // no text panel: one shape is every shape
     }
+    if (shapeKept_ >= 0 && shapeKept_ < textPanelShapes && !panelText_.empty() &&
+        shown[size_t(shapeKept_)] >= shown[size_t(chosen)])
+        chosen = shapeKept_;
+    shapeKept_ = chosen;
+    Layout best = std::move(layouts[size_t(chosen)]);
     shape(chosen);
     return best;
 }
@@ -531,7 +545,7 @@ std::vector<std::string> Shell::textShown() const {
     std::vector<std::string> out;
     for (const TextItem& it : panelText_) out.push_back(it.text);
     if (layout_.find("message")) out.push_back(message_);
-    if (layout_.find("progress")) out.push_back(progress_);
+    if (layout_.find("progress") && !progress_.empty()) out.push_back(progress_);
     return out;
 }
 
@@ -565,7 +579,7 @@ void Shell::drawOverlay(bool capture) {
         t.add(message_, r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, valueColour);
     }
 
-    if (const PlacedPanel* panel = layout_.find("progress")) {
+    if (const PlacedPanel* panel = layout_.find("progress"); panel && !progress_.empty()) {
         const ScreenRect& r = panel->rect;
         p.rect(r.x, r.y, r.w, r.h, plate);
         t.add(progress_, r.x + pad, r.y + pad / 2 + t.ascent(hintSize), hintSize, formulaColour);

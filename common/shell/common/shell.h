@@ -123,8 +123,10 @@ class Shell : public App {
     std::array<double, 3> reservedFor_{0, 0, 0};
     std::array<std::array<double, 2>, textPanelShapes> reserved_{}; // per shape: width, height
     double textPanelW_ = 0, textPanelH_ = 0;
-    double reservedHintW_ = 0, hintW_ = 0; // the hint's width kept, and this frame's
-    int framingChanges_ = 0; // frames whose subject rectangle moved from the frame before
+    int shapeKept_ = -1; // the text panel's shape chosen on this screen (reflowTextPanel)
+    double reservedHintW_ = 0, hintW_ = 0,
+           reservedProgressW_ = 0; // the hint's width kept, and this frame's
+    int framingChanges_ = 0;       // frames whose subject rectangle moved from the frame before
     double smallestText_ = 0;
     bool subjectWhole_ = false; // the subject is the whole view (seen from inside)
     glm::dvec4 drawn_{1e300, 1e300, -1e300, -1e300}; // Painter::drawn of the last frame
