@@ -25,6 +25,22 @@ TEST(ShellLayout, APanelWithRoomGoesToItsCornerAndTheViewStaysAsItIs) {
     EXPECT_DOUBLE_EQ(l.subject.w, 400);
 }
 
+// A panel with no room left even at its smallest scale (text ×2 on a small screen) is left out:
+// scale 0, no rectangle, never drawn over the panels placed before it.
+TEST(ShellLayout, APanelWithNoRoomLeftIsLeftOutNotStacked) {
+    const ScreenRect subject{300, 300, 400, 200};
+    // A text panel across the whole top: 960 x 260 between the 20 px margins; a 900 x 900 plot
+    // fits nowhere else, even at 0.6 (540 x 540, under the text 800 - 20 - 290 = 490 px are left)
+    const PanelRequest text{"text", 960, 260, {Corner::topLeft}, 1};
+    const rad::Layout l = rad::layOut(1000, 800, 20, 10, subject, {text, {"plot", 900, 900}});
+    ASSERT_EQ(l.panels.size(), 2u);
+    EXPECT_TRUE(l.panels[0].shown());
+    EXPECT_FALSE(l.panels[1].shown());
+    EXPECT_TRUE(l.panels[1].rect.empty());
+    EXPECT_FALSE(l.panels[1].rect.intersects(l.panels[0].rect));
+    EXPECT_FALSE(l.subject.intersects(l.panels[0].rect));
+}
+
 TEST(ShellLayout, ASubjectUnderAFixedPanelIsMovedOrShrunkClearOfIt) {
     // The subject fills the screen's left half; a text panel pinned to the top left covers it.
     const ScreenRect subject{0, 0, 500, 800};
