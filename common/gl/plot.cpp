@@ -1,6 +1,7 @@
 #include "gl/plot.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -30,15 +31,8 @@ double drawKey(Painter& p, TextRenderer& t, const Plot& plot, double x, double y
     return entries == 0 ? 0 : cy + row - y;
 }
 
-} // namespace
-
-void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
-              const std::function<std::string(double)>& format) {
-    if (!(f.width > 0 && f.height > 0)) return; // a panel left out
-    const Rgba ink{0.9f, 0.9f, 0.9f}, faint{0.5f, 0.5f, 0.55f, 0.6f};
-    p.rect(f.x, f.y, f.width, f.height, Rgba(0, 0, 0, 0.65f));
-    double ts = f.textSize, pad = ts * 0.6;
-    // The data's range, in axis units (log10 where the axis is logarithmic).
+// The data's range, in axis units (log10 where the axis is logarithmic): x0, x1, y0, y1.
+std::array<double, 4> dataRange(const Plot& plot) {
     auto ax = [&](double v, bool log) { return log ? std::log10(v) : v; };
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     auto include = [&](const vec2& q) {
@@ -59,6 +53,19 @@ void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
     }
     if (y1 - y0 < 1e-12) y0 -= 0.5, y1 += 0.5;
     if (!plot.logY && y0 > 0 && y0 < 0.5 * y1) y0 = 0; // start linear y at zero when it is close
+    return {x0, x1, y0, y1};
+}
+
+} // namespace
+
+void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
+              const std::function<std::string(double)>& format) {
+    if (!(f.width > 0 && f.height > 0)) return; // a panel left out
+    const Rgba ink{0.9f, 0.9f, 0.9f}, faint{0.5f, 0.5f, 0.55f, 0.6f};
+    p.rect(f.x, f.y, f.width, f.height, Rgba(0, 0, 0, 0.65f));
+    double ts = f.textSize, pad = ts * 0.6;
+    const auto ax = [](double v, bool log) { return log ? std::log10(v) : v; };
+    const auto [x0, x1, y0, y1] = dataRange(plot);
     // The drawing area inside the panel: room for the title above, labels left and below.
     double left = f.x + pad + t.width("0,0000", ts), right = f.x + f.width - pad;
     const double keyTop = f.y + pad + t.lineHeight(ts) * 1.05,
