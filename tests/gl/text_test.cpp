@@ -123,6 +123,9 @@ TEST(TextOnScreen, CapitalsAreReadableFromTheBackRow) {
                     if (img.at(x, y)[0] > 128) top = std::min(top, y), bottom = std::max(bottom, y);
             ASSERT_GE(bottom, 0) << "nothing was drawn";
             const int capital = bottom - top + 1;
+            RecordProperty("capital_px_" + std::to_string(sh) + "_scale" +
+                               std::to_string(int(100 * scale)),
+                           capital); // in the XML report (--gtest_output=xml)
             EXPECT_GE(capital, 0.022 * sh * scale)
                 << sw << "x" << sh << " ×" << scale << ": capitals " << capital << " px at size "
                 << size;
