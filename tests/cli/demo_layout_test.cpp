@@ -10,8 +10,16 @@
 //  - every overlay lies on the screen (to 0.01 px, the printed precision);
 //  - the framing keeps the subject at least half its size (else an empty corner would pass), and
 //    inside the projectors' safe area, 3 % of the screen from each edge;
-//  - every text is at least 24 px high at 1080 pixels high and 20 px at 768 (the font's pixel
-//    height, ascent - descent, as the text layer is asked to draw it);
+//  - every text is large enough for its capitals to be 2.2 % of the screen's height, read from
+//    the back row (times the text scale of `*`): the size asked of the text layer is the font's
+//    pixel height (ascent - descent), and a DejaVu Sans capital is 1493 of its 2384 units (the
+//    font's cap height against hhea's ascent - descent); tests/gl/text_test.cpp measures the
+//    capital in pixels as drawn at that size;
+//  - with the text at ×2 (`*` pressed four times: ×1.25, ×1.5625, ×1.95, ×2), the first state of
+//    each program at 1024x768 and 1920x1080 keeps every rule above, the shell's own text (the
+//    step's panel, the hint: "text-scaled-min") twice as large (the demos' plots and legends
+//    keep their size), the subject at 0.15 of its size at least (the text takes four times
+//    the area);
 //  - the overlay font has a glyph for every character drawn and every character the step
 //    declares in either language (title, keys, hint, overlay lines): none shows as a box or a gap.
 #include "support/run_command.h"
@@ -28,9 +36,10 @@ namespace {
 struct Case {
     std::string program, keys;
     int index = 0, width = 0, height = 0;
+    double textScale = 1; // `*` pressed four times before the state's keys: 2
     std::string name() const {
         return program + "-" + std::to_string(index) + "-" + std::to_string(width) + "x" +
-               std::to_string(height);
+               std::to_string(height) + (textScale == 1 ? "" : "-text2");
     }
 };
 
@@ -47,6 +56,12 @@ std::vector<Case> cases() {
             c.width = w, c.height = h;
             out.push_back(c);
         }
+        if (c.index == 1)
+            for (auto [w, h] : {std::pair{1024, 768}, {1920, 1080}}) {
+                Case big = c;
+                big.width = w, big.height = h, big.textScale = 2, big.keys = "****" + c.keys;
+                out.push_back(big);
+            }
     }
     return out;
 }
@@ -84,7 +99,7 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
     Rect subject, drawn;
     bool hasDrawn = false, whole = false;
     std::vector<Rect> overlays;
-    double framing = 0, textMin = -1;
+    double framing = 0, textMin = -1, textScaledMin = -1;
     bool glyphReport = false;
     std::string glyphsMissing;
     int width = 0, height = 0;
@@ -95,6 +110,7 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
         if (kind == "size") in >> width >> height;
         if (kind == "framing") in >> framing;
         if (kind == "text-min") in >> textMin;
+        if (kind == "text-scaled-min") in >> textScaledMin;
         if (kind == "glyphs-missing") glyphReport = true, std::getline(in, glyphsMissing);
         if (kind == "subject") {
             std::string first;
@@ -140,7 +156,11 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
         EXPECT_LE(o.y + o.h, c.height + 0.01) << o.name;
     }
     if (hasSubject) {
-        EXPECT_GE(framing, 0.5) << "the subject was shrunk to " << framing;
+        // At text ×2 the text takes four times the area: on a 4:3 screen a step's lines leave
+        // its subject less than a fifth of its size (demo 12 at 1024x768: 0.19), never under
+        // 0.15 (a quarter of the ×1 floor's area)
+        const double least = c.textScale == 1 ? 0.5 : 0.15;
+        EXPECT_GE(framing, least) << "the subject was shrunk to " << framing;
         // Inside the projectors' safe area, 3 % of the screen on each side (0.01 px: the printed
         // precision), unless it is the whole view (seen from inside)
         if (!whole) {
@@ -152,9 +172,14 @@ TEST_P(DemoLayout, NoOverlayCoversTheSubjectAndTextIsLargeEnough) {
     }
     EXPECT_TRUE(glyphReport) << "no glyphs-missing line in " << base << ".txt";
     EXPECT_EQ(glyphsMissing, "") << "the overlay font lacks these characters";
-    const double wanted = c.height >= 1080 ? 24 : 20;
-    EXPECT_GE(textMin, wanted) << "smallest text " << textMin << " px at " << c.width << "x"
-                               << c.height;
+    const double capitalOfSize = 1493.0 / 2384.0;
+    EXPECT_GE(textMin * capitalOfSize, 0.022 * c.height)
+        << "smallest text " << textMin << " px at " << c.width << "x" << c.height
+        << ": its capitals are " << textMin * capitalOfSize << " px";
+    // The shell's own text (the step's panel, the hint) grows with `*`
+    EXPECT_GE(textScaledMin * capitalOfSize, 0.022 * c.height * c.textScale)
+        << "the panel's smallest text " << textScaledMin << " px at " << c.width << "x" << c.height
+        << ", text ×" << c.textScale;
 }
 
 INSTANTIATE_TEST_SUITE_P(States, DemoLayout, testing::ValuesIn(cases()),
