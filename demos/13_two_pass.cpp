@@ -1,5 +1,6 @@
 // Step 13 — the two-pass method: radiosity first, then ray tracing for what radiosity cannot do.
-// In the library: core/render/two_pass.h, core/solvers/progressive.h, gl/image_quad.h.
+// In the library: core/render/two_pass.h, core/render/two_pass_picture.h (the picture filled in
+// between frames, the clicked pixel's ray tree), core/solvers/progressive.h, gl/image_quad.h.
 //
 // A Cornell box with a mirror sphere and a glass sphere. The first pass solves the diffuse light
 // once, for every viewer; the spheres are black occluders to it. The second pass traces the view:
@@ -18,6 +19,7 @@
 #include "core/display/tonemap.h"
 #include "core/render/specular_paths.h"
 #include "core/render/two_pass.h"
+#include "core/render/two_pass_picture.h"
 #include "core/scene/builtin_scenes.h"
 #include "core/solvers/progressive.h"
 #include "gl/hemicube_renderer.h"
@@ -72,9 +74,9 @@ class TwoPassDemo : public Demo {
         clicked_ = false;
     }
 
-    bool cancel(App& app) override { // Esc: keep the solution as far as it went
+    bool cancel(App&) override { // Esc: keep the solution as far as it went
         if (!live_) return false;
-        finish(app);
+        finish();
         return true;
     }
 
@@ -109,40 +111,37 @@ class TwoPassDemo : public Demo {
         Painter& paint = app.painter();
         paint.begin3D(clip, app.width(), app.height());
         vec2 lo, hi;
-        const double W = options_.width, H = options_.height;
+        const int w = picture_.options().width, h = picture_.options().height,
+                  rows = picture_.rows();
         auto corner = [&](double px, double py, vec2& at) {
-            return paint.toPixels(
-                c.eye + TwoPassRenderer::pixelDirection(c, options_.width, options_.height, px, py),
-                at);
+            return paint.toPixels(c.eye + TwoPassRenderer::pixelDirection(c, w, h, px, py), at);
         };
-        if (mode_ != radiosityOnly && rows_ > 0 && corner(0, 0, lo) && corner(W, H, hi)) {
-            const int x0 = mode_ == split ? options_.width / 2 : 0;
-            Image8 part(options_.width - x0, rows_);
-            for (int y = 0; y < rows_; ++y)
-                std::copy_n(shown_.at(x0, y), 4 * part.width, part.at(0, y));
+        if (mode_ != radiosityOnly && rows > 0 && corner(0, 0, lo) && corner(w, h, hi)) {
+            const int x0 = mode_ == split ? w / 2 : 0;
+            Image8 part(w - x0, rows);
+            for (int y = 0; y < rows; ++y)
+                std::copy_n(picture_.bytes().at(x0, y), 4 * part.width, part.at(0, y));
             float clear[4]; // where the rays met nothing: the window's background
             glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
             for (size_t i = 0; i < part.rgba.size(); i += 4)
                 if (part.rgba[i + 3] == 0)
                     for (int band = 0; band < 4; ++band)
                         part.rgba[i + size_t(band)] = std::uint8_t(255 * clear[band] + 0.5f);
-            const double sx = (hi.x - lo.x) / W, sy = (hi.y - lo.y) / H;
+            const double sx = (hi.x - lo.x) / w, sy = (hi.y - lo.y) / h;
             quad_->set(part);
-            quad_->draw(lo.x + sx * x0, lo.y, sx * part.width, sy * rows_, app.width(),
+            quad_->draw(lo.x + sx * x0, lo.y, sx * part.width, sy * rows, app.width(),
                         app.height());
         }
         // The ray tree of the chosen pixel, over everything
         const Rgba colours[3] = {{1, 1, 1}, {1, 0.85f, 0.2f}, {0.3f, 0.9f, 1}};
-        for (const RaySegment& s : tree_) {
+        for (const RaySegment& s : tree_.segments) {
             paint.line(s.from, s.to, colours[s.kind].withAlpha(float(0.4 + 0.6 * s.weight)), 2.5);
             if (s.diffuse) paint.point(s.to, Rgba(1, 0.45f, 0.1f), 12);
         }
         paint.flush({false, false});
-        for (const RaySegment& s : tree_) // the first place the solution was read
-            if (s.diffuse) {
-                app.label(s.to, app.tr("B/π lu ici", "B/π read here"), Rgba(1, 0.6f, 0.3f), 26, 14);
-                break;
-            }
+        if (tree_.firstDiffuse >= 0) // the first place the solution was read
+            app.label(tree_.segments[size_t(tree_.firstDiffuse)].to,
+                      app.tr("B/π lu ici", "B/π read here"), Rgba(1, 0.6f, 0.3f), 26, 14);
     }
 
     void overlay(App& app, Overlay& o) override {
@@ -160,11 +159,12 @@ class TwoPassDemo : public Demo {
                     app.count(long(live_->solver.shots())) +
                     app.tr(" tirs, non émis ", " shots, unshot ") +
                     app.number(100 * live_->solver.unshotFraction(), 3) + " %";
-        else if (rows_ < options_.height)
-            line += app.tr(" — 2e passe : ligne ", " — pass 2: row ") + std::to_string(rows_) +
-                    " / " + std::to_string(options_.height);
+        else if (!picture_.done())
+            line += app.tr(" — 2e passe : ligne ", " — pass 2: row ") +
+                    std::to_string(picture_.rows()) + " / " +
+                    std::to_string(picture_.options().height);
         else
-            line += app.tr(" — 2e passe : ", " — pass 2: ") + app.number(rays_, 3) +
+            line += app.tr(" — 2e passe : ", " — pass 2: ") + app.number(picture_.rays(), 3) +
                     app.tr(" rayons", " rays");
         o.value(line);
         if (mode_ == specularPaths)
@@ -180,26 +180,17 @@ class TwoPassDemo : public Demo {
         treeNote(app, o);
     }
 
-    // A word on the clicked pixel's ray tree where the drawing alone would puzzle: near the
-    // mirror's centre the reflected ray heads back to the camera and leaves through the box's
-    // opening, drawn as a short stroke cut at the view's edge; a ray that leaves the box meets
-    // nothing.
+    // A word on the clicked pixel's ray tree where the drawing alone would puzzle (its cases:
+    // core/render/two_pass_picture.h).
     void treeNote(App& app, Overlay& o) const {
-        if (!clicked_ || tree_.size() < 2) return;
-        const vec3 in = tree_[0].to - tree_[0].from;
-        bool back = false, escaped = false;
-        for (const RaySegment& s : tree_) {
-            if (!s.escaped || s.kind == RaySegment::eye) continue;
-            escaped = true;
-            back = back || (s.kind == RaySegment::reflected && glm::dot(s.to - s.from, in) < 0);
-        }
-        if (back)
+        if (!clicked_) return;
+        if (tree_.note == PixelRayTree::backOut)
             o.note(app.tr("rayon choisi : un reflet le renvoie vers la caméra ; il sort par "
                           "l’ouverture de la boîte sans rien rencontrer (trait coupé au bord)",
                           "chosen ray: a reflection sends it back towards the camera; it leaves "
                           "through the box's opening and meets nothing (the stroke is cut at the "
                           "edge)"));
-        else if (escaped)
+        else if (tree_.note == PixelRayTree::escaped)
             o.note(app.tr("rayon choisi : une branche sort de la boîte, ne rencontre rien et "
                           "n’apporte rien",
                           "chosen ray: a branch leaves the box, meets nothing and adds nothing"));
@@ -226,11 +217,11 @@ class TwoPassDemo : public Demo {
 
     void solve(App& app, double seconds) {
         showRadiosity(*renderer_, mesh_, live_->solver.radiosity()); // as far as it went
-        if (live_->run(seconds)) finish(app);
+        if (live_->run(seconds)) finish();
         app.animate(true); // and the second pass follows
     }
 
-    void finish(App& app) {
+    void finish() {
         const bool first = !tracer_;
         (first ? B_ : Bextended_) = live_->solver.radiosity();
         live_.reset();
@@ -241,54 +232,21 @@ class TwoPassDemo : public Demo {
             extended_ = std::make_unique<TwoPassRenderer>(scene_, mesh_, Bextended_);
         }
         showRadiosity(*renderer_, mesh_, shownRadiosity());
-        if (!tree_.empty()) pick(tree_[0].from, tree_[0].to - tree_[0].from);
-        restart(app);
+        if (!tree_.segments.empty())
+            pick(tree_.segments[0].from, tree_.segments[0].to - tree_.segments[0].from);
     }
 
-    void restart(App& app) {
-        shot_ = app.camera();
-        tracedBy_ = current();
-        options_.width = app.width(), options_.height = app.height();
-        image_ = ImageF(options_.width, options_.height);
-        shown_ = Image8(options_.width, options_.height);
-        rows_ = 0, rays_ = 0;
-    }
-
-    // A new picture when the camera or the window changed; then this frame's rows
+    // This frame's rows of the picture (all of them offscreen), started again when the camera,
+    // the window or the view's first pass changed
     void update(App& app) {
         if (!current()) return;
-        const Camera& c = app.camera();
-        if (c.eye != shot_.eye || c.target != shot_.target || c.up != shot_.up ||
-            c.fovYDegrees != shot_.fovYDegrees || app.width() != options_.width ||
-            app.height() != options_.height || current() != tracedBy_)
-            restart(app);
-        trace(app);
-    }
-
-    // Rows in slices of 16 until this frame's 60 ms are spent (all of them offscreen)
-    void trace(App& app) {
-        const Stopwatch clock;
-        const int begin = rows_;
-        while (rows_ < options_.height && (app.offscreen() || clock.seconds() < 0.06)) {
-            const int end = std::min(rows_ + 16, options_.height);
-            rays_ += tracedBy_->renderRows(shot_, options_, image_, rows_, end);
-            rows_ = end;
-        }
-        const Tonemap tm{style_.tonemap.exposure};
-        for (int y = begin; y < rows_; ++y)
-            for (int x = 0; x < options_.width; ++x) {
-                const float* L = image_.at(x, y);
-                std::uint8_t* p = shown_.at(x, y);
-                for (int band = 0; band < 3; ++band) p[band] = toByte(L[band], tm);
-                p[3] = L[0] + L[1] + L[2] > 0 ? 255 : 0; // 0: nothing met
-            }
-        app.animate(rows_ < options_.height);
+        picture_.follow(current(), app.camera(), app.width(), app.height());
+        picture_.trace(app.offscreen() ? 1e300 : 0.06, Tonemap{style_.tonemap.exposure});
+        app.animate(!picture_.done());
     }
 
     bool pick(const point3& eye, const vec3& d) {
-        tree_ = {{RaySegment::eye, eye, eye + d}}; // kept until the solution can trace it
-        if (!current()) return true;
-        tree_ = current()->rayTree(eye, glm::normalize(d), options_);
+        tree_ = pixelRayTree(current(), eye, d, picture_.options());
         return true;
     }
 
@@ -298,16 +256,10 @@ class TwoPassDemo : public Demo {
     std::unique_ptr<LiveSolve> live_;      // the first pass under way, if any
     std::unique_ptr<SceneRenderer> renderer_;
     std::unique_ptr<TwoPassRenderer> tracer_, extended_; // over B_, over Bextended_
-    const TwoPassRenderer* tracedBy_ = nullptr;          // the one image_ is being traced by
     std::unique_ptr<ImageQuad> quad_;
     SceneStyle style_;
-    TwoPassOptions options_;
-    Camera shot_; // the camera the traced image is for
-    ImageF image_;
-    Image8 shown_;
-    int rows_ = 0;
-    double rays_ = 0;
-    std::vector<RaySegment> tree_;
+    TwoPassPicture picture_; // the second pass of the view shown, filled in between frames
+    PixelRayTree tree_;
     bool clicked_ = false; // tree_ is a pixel the user clicked (not the opening's example)
     Mode mode_ = twoPass;
 };

@@ -95,6 +95,7 @@ RenderPlan checkRender(const RenderArgs& a, const Scene& scene) {
     to.samplesPerPixel = int(parseInteger(a.spp, "--spp", 1, 1024));
     to.maxDepth = int(parseInteger(a.depth, "--depth", 0, 64));
     to.seed = std::uint64_t(parseInteger(a.seed, "--seed", 0, 2147483647));
+    to.surfaceIds = false; // nothing here reads them
     p.camera = checkViewCamera(a.view, scene);
     p.camera.up = glm::normalize(p.camera.up);
     p.exposure = exposureOption(a.exposure);
@@ -150,11 +151,13 @@ void runRender(const RenderArgs& a) {
     // Declared before the pipeline, so destroyed after it: the hemicube's GL objects are deleted
     // while their context is still current (issue 28).
     const std::unique_ptr<HeadlessContext> context = makeHeadlessContext(64, 64);
+    const double contextEnd = clock.seconds();
     const std::unique_ptr<SolvePipeline> pipeline = solveDiffuse(a, plan, scene, clock);
     const Mesh& mesh = pipeline->mesh();
     const std::vector<Radiosity>& B = pipeline->solver().radiosity();
 
     // Second pass: the view.
+    const double solveEnd = clock.seconds();
     const TwoPassRenderer renderer(scene, mesh, B);
     const double traceStart = clock.seconds();
     const TwoPassImage traced = renderer.render(plan.camera, plan.trace, [&](double f) {
@@ -171,10 +174,16 @@ void runRender(const RenderArgs& a) {
         out.set.stage(*out.radiosity, pngBytes(tonemapImage(view, tm)));
     }
     out.set.commit();
+    // Where the time went: the start (scene, checks, GL context), the first pass (mesh and
+    // shots), the second, and the images written.
     if (!a.quiet)
-        std::fprintf(stderr, "done in %.2f s: ray trace %.2f s, %.3g rays (%.3g rays/s)\n",
-                     clock.seconds(), traced.seconds, traced.raysCast,
-                     traced.raysCast / std::max(traced.seconds, 1e-9));
+        std::fprintf(stderr,
+                     "done in %.2f s: start %.2f s, radiosity pass %.2f s (mesh %.2f s, %d shots), "
+                     "ray trace %.2f s (%.3g rays, %.3g rays/s), output %.2f s\n",
+                     clock.seconds(), contextEnd, solveEnd - contextEnd,
+                     pipeline->stats().meshSeconds, pipeline->solver().iterations(), traced.seconds,
+                     traced.raysCast, traced.raysCast / std::max(traced.seconds, 1e-9),
+                     clock.seconds() - traceStart - traced.seconds);
 }
 
 } // namespace

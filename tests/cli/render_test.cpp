@@ -6,8 +6,10 @@
 #include "core/io/image.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <regex>
 
 using namespace radtest;
 
@@ -111,4 +113,25 @@ TEST(CliRender, BadOptionsAreOneClearMessage) {
     EXPECT_EQ(glass.status, 1);
     EXPECT_NE(glass.err.find("render_glass.mtl:3"), std::string::npos) << glass.err;
     EXPECT_NE(glass.err.find("needs Ni"), std::string::npos) << glass.err;
+}
+
+// The radiosity pass is solve's, with solve's defaults (tools/command_support.h, firstPass: one
+// place defines them): the same mesh and the same shots as `solve --final-gather 0` (the gather
+// is solve's display, not its solution), which draws the elements' own solution as render reads
+// it.
+TEST(CliRender, TheRadiosityPassIsSolvesAtItsDefaults) {
+    auto r = runCommand(exe + " render cornell-specular --size 16x12 --spp 1 --image " + out +
+                        "defaults.png");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::smatch elements, shots;
+    ASSERT_TRUE(std::regex_search(r.err, elements, std::regex("([0-9]+) elements"))) << r.err;
+    ASSERT_TRUE(std::regex_search(r.err, shots, std::regex("([0-9]+) shots"))) << r.err;
+    auto s = runCommand(exe + " solve cornell-specular --final-gather 0 --quiet --stats " + out +
+                        "defaults.json");
+    ASSERT_EQ(s.status, 0) << s.err;
+    std::ifstream f(out + "defaults.json");
+    const nlohmann::json j = nlohmann::json::parse(f);
+    EXPECT_EQ(j["elements"].get<long>(), std::stol(elements[1].str()));
+    EXPECT_EQ(j["iterations"].get<long>(), std::stol(shots[1].str()));
+    EXPECT_EQ(j["hemicube"].get<int>(), 128);
 }

@@ -11,7 +11,9 @@
 //  - the normalized Phong lobe: its albedo is Ks at normal incidence (closed form) and at most
 //    Ks at every angle (quadrature, independent of the sampler); the sampler's mean cos(alpha)
 //    is (n + 1) / (n + 2) and its estimate of the albedo matches the quadrature;
-//  - a glossy wall in a room of uniform radiance L seen head-on shows B/pi + Ks L.
+//  - a glossy wall in a room of uniform radiance L seen head-on shows B/pi + Ks L;
+//  - the path tracer draws the same lobe: a glossy floor under walls that only emit shows, at
+//    0, 45 and 70 degrees, its diffuse part plus Ks times the lobe's albedo times their radiance.
 #include "core/base/random.h"
 #include "core/geometry/ray_caster.h"
 #include "core/geometry/shading_normal.h"
@@ -329,6 +331,49 @@ TEST(GlossyLobe, AGlossyWallInAUniformRoomAddsKsTimesTheRadiance) {
     EXPECT_NEAR(sum / count, expected, 0.005 * expected);
     // Without the lobe the wall would show its diffuse part only.
     EXPECT_GT(sum / count, 1.4 / pi);
+}
+
+// The path tracer draws a glossy surface with the same lobe (the reference stays a reference): a
+// glossy floor (Kd 0.3, Ks 0.5, Ns 20) in a unit cube whose other faces only emit (E = 2, rho =
+// 0: radiance 2/pi everywhere, exactly) is seen, along a direction at theta from its normal, at
+// rho 2/pi + Ks albedo(theta) 2/pi: the diffuse part sees the walls' irradiance 2, the lobe their
+// radiance. Head-on the albedo is 1 (closed form); at 45 and 70 degrees, the quadrature above.
+TEST(GlossyLobe, ThePathTracerSeesAGlossyFloorAsTheClosedForm) {
+    Scene scene;
+    const int wall = scene.addMaterial({"wall", Rgb(0), Rgb(2)});
+    Material glossy{"glossy", Rgb(0.3), Rgb(0)};
+    glossy.specular.kind = SpecularKind::glossy;
+    glossy.specular.ks = Rgb(0.5);
+    glossy.specular.ns = 20;
+    const int floor = scene.addMaterial(glossy);
+    const point3 c[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                         {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+    const int faces[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1},
+                             {3, 2, 6, 7}, {0, 3, 7, 4}, {1, 5, 6, 2}};
+    for (int f = 0; f < 6; ++f) {
+        std::vector<point3> loop;
+        for (int k = 0; k < 4; ++k) loop.push_back(c[faces[f][k]]);
+        scene.addSurface("face" + std::to_string(f), f == 0 ? floor : wall, {loop});
+    }
+    ASSERT_GT(scene.surfaces[0].polygons[0].normal.z, 0.5); // the floor z = 0 faces the room
+    const PathTracer tracer(scene);
+    for (double deg : {0.0, 45.0, 70.0}) {
+        const double theta = deg * pi / 180;
+        const vec3 d(std::sin(theta), 0, -std::cos(theta));
+        const point3 o = point3(0.5, 0.5, 0) - 0.4 * d; // meets the floor at its centre
+        const double expected = (0.3 * 2 + 0.5 * lobeAlbedo(20, theta) * 2) / pi;
+        std::uint64_t state = 11;
+        const int count = 40000;
+        double sum = 0, sq = 0, rays = 0;
+        for (int k = 0; k < count; ++k) {
+            const double v = tracer.radiance(o, d, state, 1000, rays).g;
+            sum += v, sq += v * v;
+        }
+        const double mean = sum / count, se = std::sqrt((sq / count - mean * mean) / count);
+        EXPECT_NEAR(mean, expected, 4 * se) << deg << " degrees";
+        // Drawn by its diffuse part only, it would show 0.6/pi: the lobe adds Ks albedo 2/pi.
+        EXPECT_GT(mean, 0.6 / pi + 0.5 * (0.5 * lobeAlbedo(20, theta) * 2 / pi)) << deg;
+    }
 }
 
 // The built-in glass sphere (64 x 32 faces with their exact normals) refracts as the exact sphere

@@ -8,12 +8,16 @@
 //    split conserves energy, the n² radiance law cancels on the way out), so every pixel still
 //    sees L, through the mirror and the glass as well. A lost or double-counted branch, a wrong
 //    Fresnel weight or a wrong refraction moves the image off that value;
-//  - the built-in cornell-specular scene: closed spheres with outward normals, in the box.
+//  - the built-in cornell-specular scene: closed spheres with outward normals, in the box;
+//  - what a window shows (core/render/two_pass_picture.h): the picture filled in slices is the
+//    whole image, and starts over when the camera moves; a clicked pixel's ray tree says when a
+//    reflection leaves the room towards the eye.
 #include "core/geometry/ray_caster.h"
 #include "core/mesh/mesh.h"
 #include "core/render/path_tracer.h"
 #include "core/render/specular_bounce.h"
 #include "core/render/two_pass.h"
+#include "core/render/two_pass_picture.h"
 #include "core/scene/builtin_scenes.h"
 
 #include <gtest/gtest.h>
@@ -210,4 +214,49 @@ TEST(CornellSpecular, ClosedOutwardSpheresInTheBox) {
             EXPECT_NEAR(hit->t, 100, 1.0); // the facets are within 0.5% of the radius
             EXPECT_GT(glm::dot(polys.polygons[size_t(hit->polygon)].normal, d), 0);
         }
+}
+
+TEST(TwoPassPicture, SlicesMakeTheWholeImageAndACameraMoveStartsOver) {
+    const Scene scene = specularFurnace();
+    const Mesh mesh = meshScene(scene, {0.5, 0.25});
+    const TwoPassRenderer renderer(scene, mesh,
+                                   std::vector<Radiosity>(mesh.elements.size(), Rgb(1)));
+    TwoPassPicture picture;
+    Camera cam = furnaceCamera();
+    EXPECT_TRUE(picture.follow(&renderer, cam, 40, 50));
+    EXPECT_FALSE(picture.follow(&renderer, cam, 40, 50));
+    const Tonemap tm{3};
+    int slices = 0;
+    while (!picture.done()) EXPECT_EQ(picture.trace(0, tm), std::min(16, 50 - 16 * slices++));
+    EXPECT_EQ(slices, 4);
+    TwoPassOptions o = picture.options();
+    const TwoPassImage whole = renderer.render(cam, o);
+    for (int y = 0; y < 50; ++y)
+        for (int x = 0; x < 40; ++x)
+            for (int band = 0; band < 3; ++band)
+                ASSERT_EQ(picture.bytes().at(x, y)[band],
+                          toByte(whole.radiance.at(x, y)[band], tm));
+    EXPECT_DOUBLE_EQ(picture.rays(), whole.raysCast);
+    cam.eye.x += 0.01;
+    EXPECT_TRUE(picture.follow(&renderer, cam, 40, 50));
+    EXPECT_EQ(picture.rows(), 0);
+}
+
+TEST(TwoPassPicture, ARayBackFromTheMirrorSphereLeavesThroughTheOpening) {
+    const Scene scene = cornellSpecular();
+    const Mesh mesh = meshScene(scene, {200, 100});
+    const TwoPassRenderer renderer(scene, mesh, std::vector<Radiosity>(mesh.elements.size()));
+    const point3 eye = scene.viewCamera().eye;
+    // At the mirror sphere's centre as the eye sees it: reflected straight back, out of the box.
+    const PixelRayTree back = pixelRayTree(&renderer, eye, point3(390, 100, 370) - eye, {});
+    ASSERT_GE(back.segments.size(), 2u);
+    EXPECT_EQ(back.note, PixelRayTree::backOut);
+    // At the back wall: read there, nothing to say.
+    const PixelRayTree wall = pixelRayTree(&renderer, eye, point3(278, 400, 559.2) - eye, {});
+    EXPECT_EQ(wall.note, PixelRayTree::none);
+    EXPECT_EQ(wall.firstDiffuse, 0);
+    // No solution yet: the eye ray alone, to be drawn.
+    const PixelRayTree none = pixelRayTree(nullptr, eye, {0, 0, 1}, {});
+    ASSERT_EQ(none.segments.size(), 1u);
+    EXPECT_EQ(none.segments[0].to, eye + vec3(0, 0, 1));
 }

@@ -27,7 +27,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -152,54 +155,197 @@ TEST(TwoPassReference, CornellSpecularMatchesThePathTracerAwayFromTheCaustic) {
 
 // Step 13 with specular paths in the radiosity pass (core/render/specular_paths.h: extended form
 // factors by rays that continue at mirrors and glass): the same solve and second pass, against
-// the full-transport reference, which now holds the paths the radiosity pass computes.
+// the full-transport reference, which now holds the paths the radiosity pass computes. Solved
+// once for the two views below.
+namespace {
+
+struct ExtendedSolve {
+    Scene scene = cornellSpecular();
+    Mesh mesh;
+    std::vector<Radiosity> B;
+};
+
+const ExtendedSolve& extendedSolve() {
+    static const ExtendedSolve solved = [] {
+        ExtendedSolve r;
+        const auto ctx = makeHeadlessContext(16, 16);
+        r.mesh = meshScene(r.scene, {100, 25});
+        HemicubeSettings hs;
+        hs.resolution = 128;
+        SpecularPathOptions so;
+        so.rays = 65536;
+        SpecularPathRow rows(r.scene, r.mesh, std::make_unique<HemicubeRow>(r.mesh, hs), so);
+        ProgressiveOptions po;
+        po.stopFraction = 1e-3;
+        ProgressiveSolver solver(r.mesh, rows, po);
+        solver.solve();
+        r.B = solver.radiosity();
+        return r;
+    }();
+    return solved;
+}
+
+// The full-transport reference in four batches of independent seeds: per surface the mean of
+// the four and its own noise, the standard error of that mean from the batches' spread (three
+// degrees of freedom: a rough figure, printed beside each comparison); and the two halves (batches
+// 0 + 1, 2 + 3) for the image RMSE less the reference's noise.
+struct Reference {
+    ImageF half[2];
+    std::vector<int> ids;
+    std::vector<Rgb> mean, noise;
+    std::vector<int> count;
+};
+
+Reference fullReference(const Scene& scene, const Camera& camera, int w, int h, int spp,
+                        int surfaces, const std::function<void(std::vector<int>&)>& mark = {}) {
+    constexpr int batches = 4;
+    Reference r;
+    const PathTracer tracer(scene);
+    PathTraceOptions pt;
+    pt.width = w, pt.height = h, pt.samplesPerPixel = spp / batches;
+    std::vector<Rgb> m[batches];
+    for (int k = 0; k < batches; ++k) {
+        pt.seed = 8 + std::uint64_t(k);
+        const PathTraceImage batch = tracer.render(camera, pt);
+        if (k == 0) {
+            r.ids = batch.surface;
+            if (mark) mark(r.ids);
+            r.half[0] = r.half[1] = ImageF(w, h);
+        }
+        surfacePixelMeans(batch.radiance, r.ids, surfaces, m[k], r.count);
+        std::vector<float>& half = r.half[k / 2].rgb;
+        for (size_t i = 0; i < half.size(); ++i) half[i] += batch.radiance.rgb[i] / 2;
+    }
+    r.mean.assign(size_t(surfaces), Rgb(0)), r.noise.assign(size_t(surfaces), Rgb(0));
+    for (size_t s = 0; s < size_t(surfaces); ++s)
+        for (int c = 0; c < 3; ++c) {
+            double sum = 0, sq = 0;
+            for (const auto& b : m) sum += b[s][c];
+            const double mean = sum / batches;
+            for (const auto& b : m) sq += (b[s][c] - mean) * (b[s][c] - mean);
+            r.mean[s][c] = mean;
+            r.noise[s][c] = std::sqrt(sq / (batches - 1) / batches);
+        }
+    return r;
+}
+
+} // namespace
+
+// The room from the scene's camera. Measured (the reference's own noise, printed beside each
+// mean, in brackets): the walls and the floor within 0.7% (0.3-0.6%), the caustic region -2.2 to
+// -2.4% (2-2.5%), the spheres' pixels within 2.3% (0.5-0.9%), the ceiling +1.5 to +2.2%
+// (1.3-2.4%: it sees the lamp in the mirror sphere, found by chance, so its 2% is checked in the
+// view below; here it is held to 4%). The ceiling was -6 to -8% while each shot's specular rays
+// left its patch uniformly: the floor patch under the glass sphere, whose light is in its
+// caustic right under the sphere, sent it from all over the patch, and far less of it went up
+// through the glass and back to the ceiling around the lamp; they now leave each element in
+// proportion to its unshot power (Shooter::elementPower), as the solver shoots. The floor was
+// -1.5%: the light a patch sends back to itself by way of a sphere resting on it was skipped; it
+// now counts. Image RMSE (the reference's noise taken out, as `radiosity compare --reference2`):
+// 37% over the whole image, 27 points of it in the caustic region, where the glass focuses the
+// lamp into a spot of about 40 mm that 25 mm elements with Gouraud shading draw as a smooth glow
+// (its mean is right, its shape is not: a caustic photon map in the second pass would draw it),
+// 10 in the mirror sphere's pixels; 7.7% over the diffuse surfaces away from the caustic (the
+// reference's per-pixel noise, 58% at 32 paths, leaves that figure a few points uncertain: 4.4%
+// against 256-path halves). Held: 45% and 10%.
 TEST(TwoPassReference, SpecularPathsBringTheRoomToFullTransport) {
-    const Scene scene = cornellSpecular();
+    const ExtendedSolve& solved = extendedSolve();
+    const Scene& scene = solved.scene;
     const Camera camera = scene.viewCamera();
     const int w = 160, h = 160;
-    const auto ctx = makeHeadlessContext(16, 16);
-    const Mesh mesh = meshScene(scene, {100, 25});
-    HemicubeSettings hs;
-    hs.resolution = 128;
-    SpecularPathOptions so;
-    so.rays = 65536;
-    SpecularPathRow rows(scene, mesh, std::make_unique<HemicubeRow>(mesh, hs), so);
-    ProgressiveOptions po;
-    po.stopFraction = 1e-3;
-    ProgressiveSolver solver(mesh, rows, po);
-    solver.solve();
-    const TwoPassRenderer twoPass(scene, mesh, solver.radiosity());
+    const TwoPassRenderer twoPass(scene, solved.mesh, solved.B);
     TwoPassOptions to;
     to.width = w, to.height = h, to.samplesPerPixel = 16;
     const TwoPassImage extended = twoPass.render(camera, to);
-    const PathTracer tracer(scene);
-    PathTraceOptions pt;
-    pt.width = w, pt.height = h, pt.samplesPerPixel = 64, pt.seed = 8;
-    const PathTraceImage full = tracer.render(camera, pt);
     const int surfaces = int(scene.surfaces.size()), caustic = surfaces;
-    std::vector<int> ids = full.surface;
-    ASSERT_GT(markCaustic(ids, surfaceNamed(scene, "floor"), caustic, camera, w, h), 300);
-    std::vector<Rgb> meanA, meanFull;
-    std::vector<int> countA, countFull;
-    surfacePixelMeans(extended.radiance, ids, surfaces + 1, meanA, countA);
-    surfacePixelMeans(full.radiance, ids, surfaces + 1, meanFull, countFull);
+    int causticPixels = 0;
+    const Reference ref = fullReference(scene, camera, w, h, 64, surfaces + 1, [&](auto& ids) {
+        causticPixels = markCaustic(ids, surfaceNamed(scene, "floor"), caustic, camera, w, h);
+    });
+    ASSERT_GT(causticPixels, 300);
+    std::vector<Rgb> meanA;
+    std::vector<int> countA;
+    surfacePixelMeans(extended.radiance, ref.ids, surfaces + 1, meanA, countA);
     for (int s = 0; s <= surfaces; ++s) {
         const std::string name = s == caustic ? "caustic" : scene.surfaces[size_t(s)].name;
         if (countA[size_t(s)] < 50) continue;
         for (int c = 0; c < 3; ++c) {
-            const double ref = meanFull[size_t(s)][c], got = meanA[size_t(s)][c];
-            std::printf("%-14s band %d: extended two-pass %8.4f  full %8.4f (%+.2f%%), %d px\n",
-                        name.c_str(), c, got, ref, 100 * (got - ref) / ref, countA[size_t(s)]);
-            // Measured: the walls within 1.4%, the caustic region within 1.7% (it was -50%
-            // without the specular paths), the spheres' pixels within 2.1%, the ceiling -5.6 to
-            // -7.7% (it was -30 to -36%; what it still lacks is not yet explained). Held: 3% for
-            // the walls, 5% for the caustic and the spheres, 10% for the ceiling; the full
-            // reference's own noise is about 1% on these means (64 paths in each of more than
-            // 1000 pixels), the specular rows' noise is what the element means average out.
+            const double want = ref.mean[size_t(s)][c], got = meanA[size_t(s)][c];
+            std::printf("%-14s band %d: extended two-pass %8.4f  full %8.4f +- %.2f%% (%+.2f%%), "
+                        "%d px\n",
+                        name.c_str(), c, got, want, 100 * ref.noise[size_t(s)][c] / want,
+                        100 * (got - want) / want, countA[size_t(s)]);
+            // The goals of step 13: every diffuse surface within 2% (the ceiling: below), the
+            // caustic within 10% (held to 5%); the spheres' pixels 5%.
             const bool ceiling = name == "ceiling";
             const bool loose = s == caustic || name == "mirror_sphere" || name == "glass_sphere";
-            const double tol = ceiling ? 0.10 : loose ? 0.05 : 0.03;
-            EXPECT_NEAR(got, ref, tol * ref) << name << " band " << c;
+            const double tol = ceiling ? 0.04 : loose ? 0.05 : 0.02;
+            EXPECT_NEAR(got, want, tol * want) << name << " band " << c;
         }
+    }
+    // The image RMSE over the interior pixels of the non-emitting surfaces, relative to the
+    // reference's mean there, less the reference's noise (the mean of (a - r1)(a - r2) over two
+    // references of independent noise is the squared error against the noiseless image); the
+    // whole image, and the diffuse surfaces away from the caustic region.
+    const int light = surfaceNamed(scene, "light");
+    const int mirror = surfaceNamed(scene, "mirror_sphere"),
+              glass = surfaceNamed(scene, "glass_sphere");
+    struct Sums {
+        double cross = 0, noise = 0, sum = 0, n = 0;
+        double rmse() const { return std::sqrt(std::max(0.0, cross / n)) / (sum / n); }
+    } all, diffuse;
+    for (int y = 1; y + 1 < h; ++y)
+        for (int x = 1; x + 1 < w; ++x) {
+            const int s = ref.ids[size_t(y * w + x)];
+            if (s < 0 || s == light || !interiorPixel(ref.ids, nullptr, w, h, x, y)) continue;
+            const float *a = extended.radiance.at(x, y), *r1 = ref.half[0].at(x, y),
+                        *r2 = ref.half[1].at(x, y);
+            for (Sums* t : {&all, &diffuse}) {
+                if (t == &diffuse && (s == caustic || s == mirror || s == glass)) continue;
+                for (int c = 0; c < 3; ++c) {
+                    t->cross += double(a[c] - r1[c]) * (a[c] - r2[c]);
+                    t->noise += 0.5 * double(r1[c] - r2[c]) * (r1[c] - r2[c]);
+                    t->sum += 0.5 * (r1[c] + r2[c]), t->n += 1;
+                }
+            }
+        }
+    std::printf("image RMSE %.2f%%, the diffuse surfaces away from the caustic %.2f%% (the "
+                "reference's per-pixel noise, one half: %.1f%%)\n",
+                100 * all.rmse(), 100 * diffuse.rmse(),
+                100 * std::sqrt(all.noise / all.n) / (all.sum / all.n));
+    EXPECT_LE(all.rmse(), 0.45);
+    EXPECT_LE(diffuse.rmse(), 0.10);
+}
+
+// The ceiling alone, seen from the floor below the lamp (50 degrees: the ceiling fills the view,
+// the lamp in its middle), so that nearly every path of the reference lands on it: 64 x 64 pixels
+// of 256 paths, a million paths, bring the reference's noise on its mean to 0.2-0.4%. Measured:
+// -0.3 to -0.9%, held to the goal's 2%.
+TEST(TwoPassReference, SpecularPathsLightTheCeilingAsFullTransport) {
+    const ExtendedSolve& solved = extendedSolve();
+    const Scene& scene = solved.scene;
+    Camera camera;
+    camera.eye = {278, 1, 279.5};
+    camera.target = {278, 548.8, 279.5};
+    camera.up = {0, 0, 1};
+    camera.fovYDegrees = 50;
+    const int w = 64, h = 64;
+    const TwoPassRenderer twoPass(scene, solved.mesh, solved.B);
+    TwoPassOptions to;
+    to.width = w, to.height = h, to.samplesPerPixel = 4;
+    const TwoPassImage extended = twoPass.render(camera, to);
+    const int surfaces = int(scene.surfaces.size()), ceiling = surfaceNamed(scene, "ceiling");
+    const Reference ref = fullReference(scene, camera, w, h, 256, surfaces);
+    std::vector<Rgb> meanA;
+    std::vector<int> countA;
+    surfacePixelMeans(extended.radiance, ref.ids, surfaces, meanA, countA);
+    ASSERT_GT(countA[size_t(ceiling)], 2500);
+    for (int c = 0; c < 3; ++c) {
+        const double want = ref.mean[size_t(ceiling)][c], got = meanA[size_t(ceiling)][c];
+        std::printf("ceiling band %d: extended two-pass %8.5f  full %8.5f +- %.2f%% (%+.2f%%), "
+                    "%d px\n",
+                    c, got, want, 100 * ref.noise[size_t(ceiling)][c] / want,
+                    100 * (got - want) / want, countA[size_t(ceiling)]);
+        EXPECT_NEAR(got, want, 0.02 * want) << "band " << c;
     }
 }

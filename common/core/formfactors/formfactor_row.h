@@ -25,6 +25,10 @@ struct Shooter {
     // When not empty: shoot from these points (weights summing to 1) instead of the k x k grid,
     // e.g. where a patch's unshot energy actually is.
     std::vector<SamplePoint> points = {};
+    // When not empty: the unshot power (dB A, bands summed) of each of skipReceivers, the
+    // patch's elements, for a row that starts its rays where the energy is
+    // (core/render/specular_paths.h); empty: the patch shoots uniformly.
+    std::vector<double> elementPower = {};
 };
 
 class FormFactorRow {

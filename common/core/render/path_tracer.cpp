@@ -110,13 +110,56 @@ bool PathTracer::throughSpecular(int& here, point3& x, vec3& d, Rgb& throughput,
     return false;
 }
 
-Rgb PathTracer::reflectedLight(int here, point3 x, std::uint64_t& s, int maxDepth, double& rays,
-                               bool specularAfterDiffuse) const {
+Rgb PathTracer::reflectedLight(int here, point3 x, vec3 din, std::uint64_t& s, int maxDepth,
+                               double& rays, bool specularAfterDiffuse) const {
     const double emitterArea = emitterCdf_.empty() ? 0 : emitterCdf_.back();
     Rgb total{0, 0, 0}, throughput{1, 1, 1};
+    bool diffuseSeen = false; // a diffuse bounce on the path so far
     for (int depth = 0; depth < maxDepth; ++depth) {
-        const vec3 n = polys_.polygons[size_t(here)].normal;
-        throughput *= rho_[size_t(here)];
+        const Polygon& poly = polys_.polygons[size_t(here)];
+        const vec3 n = poly.normal;
+        const Specular& sp = specular_[size_t(here)];
+        // A glossy surface: its lobe or its diffuse part, chosen at random in proportion to Ks
+        // and rho (the paths the two-pass method computes have no glossy bounce after a diffuse
+        // one: restricted, the lobe is only followed before).
+        double pGlossy = 0;
+        if (sp.kind == SpecularKind::glossy && (specularAfterDiffuse || !diffuseSeen)) {
+            const double wd = maxBand(rho_[size_t(here)]), wg = maxBand(sp.ks);
+            if (wg > 0) pGlossy = wg / (wd + wg);
+        }
+        if (pGlossy > 0 && uniform01(s) < pGlossy) {
+            // One direction of the normalized Phong lobe (core/render/specular_bounce.h) about
+            // the mirror direction of din; the light met along it counts whole, emitters
+            // included (no light sample is taken for the lobe).
+            const vec3 nsf = facingShadingNormal(
+                din, n, interpolatedNormal(poly.vertices, normals_[size_t(here)], n, x));
+            const vec3 r = mirrorDirection(din, n, nsf);
+            const vec3 w = phongLobeDirection(r, sp.ns, uniform01(s), uniform01(s));
+            const double lobe = phongLobeWeight(w, n, nsf, sp.ns);
+            if (!(lobe > 0)) break;
+            throughput *= sp.ks * (lobe / pGlossy);
+            ++rays;
+            const auto hit = caster_.intersect(x, w, 0, 1e30, here);
+            if (!hit) break;
+            int next = hit->polygon;
+            point3 y = x + hit->t * w;
+            vec3 dir = w;
+            if (isSpecular(specular_[size_t(next)])) {
+                if (!throughSpecular(next, y, dir, throughput, total, s, rays)) break;
+            } else {
+                if (glm::dot(polys_.polygons[size_t(next)].normal, w) >= 0) break;
+                total += throughput * emission_[size_t(next)];
+            }
+            const double survive =
+                std::min(1.0, std::max({throughput.r, throughput.g, throughput.b}));
+            if (survive < 0.5) {
+                if (uniform01(s) >= survive) break;
+                throughput /= survive;
+            }
+            here = next, x = y, din = dir;
+            continue;
+        }
+        throughput *= rho_[size_t(here)] / (1 - pGlossy);
         if (throughput.r <= 0 && throughput.g <= 0 && throughput.b <= 0) break;
         // Direct light: a point y uniform by area on the emitters.
         if (!emitters_.empty()) {
@@ -141,14 +184,15 @@ Rgb PathTracer::reflectedLight(int here, point3 x, std::uint64_t& s, int maxDept
         }
         // Continue along a cosine-distributed direction.
         const vec3 d = cosineDirection(n, uniform01(s), uniform01(s));
+        diffuseSeen = true;
         ++rays;
         const auto hit = caster_.intersect(x, d, 0, 1e30, here);
         if (!hit) break;
         int next = hit->polygon;
         point3 y = x + hit->t * d;
+        vec3 dir = d;
         if (isSpecular(specular_[size_t(next)])) {
             if (!specularAfterDiffuse) break;
-            vec3 dir = d;
             if (!throughSpecular(next, y, dir, throughput, total, s, rays)) break;
         } else if (glm::dot(polys_.polygons[size_t(next)].normal, d) >= 0) {
             break;
@@ -160,6 +204,7 @@ Rgb PathTracer::reflectedLight(int here, point3 x, std::uint64_t& s, int maxDept
         }
         here = next;
         x = y;
+        din = dir;
     }
     return total;
 }
@@ -177,11 +222,12 @@ Rgb PathTracer::radiance(const point3& o, const vec3& d, std::uint64_t& s, int m
         vec3 dir = d;
         if (!throughSpecular(p, x, dir, throughput, total, s, rays)) return total / pi;
         return (total +
-                throughput * reflectedLight(p, x, s, maxDepth, rays, specularAfterDiffuse)) /
+                throughput * reflectedLight(p, x, dir, s, maxDepth, rays, specularAfterDiffuse)) /
                pi;
     }
     if (glm::dot(polys_.polygons[size_t(p)].normal, d) >= 0) return {0, 0, 0}; // a back face
-    return (emission_[size_t(p)] + reflectedLight(p, x, s, maxDepth, rays, specularAfterDiffuse)) /
+    return (emission_[size_t(p)] +
+            reflectedLight(p, x, d, s, maxDepth, rays, specularAfterDiffuse)) /
            pi;
 }
 

@@ -17,7 +17,13 @@
 // an emitter: paths through glass onto the floor (caustics) are estimated, slowly but without
 // bias. A scene without specular materials is traced exactly as before. Curved mirrors and glass
 // turn rays about their interpolated shading normals (core/render/specular_bounce.h), as the
-// two-pass renderer does. Glossy materials are traced by their diffuse part only.
+// two-pass renderer does. Glossy materials (Ks with Ns) are their diffuse part plus the
+// normalized Phong lobe of specular_bounce.h, as in the two-pass renderer: at each glossy vertex
+// the path takes the lobe or the diffuse part at random, in proportion to max Ks and max rho
+// (and divides by that probability); a lobe direction is sampled by importance and the light it
+// meets, emitters included, counts whole (no light sample for the lobe, so none counted twice).
+// Restricted (specularAfterDiffuse false), a glossy vertex after a diffuse bounce is diffuse
+// only, as the radiosity pass sees it.
 #pragma once
 
 #include "core/display/camera.h"
@@ -81,8 +87,9 @@ class PathTracer {
     // total; false when the path ends (escape, a back face, too many bounces).
     bool throughSpecular(int& here, point3& x, vec3& d, Rgb& throughput, Rgb& total,
                          std::uint64_t& state, double& rays) const;
-    Rgb reflectedLight(int here, point3 x, std::uint64_t& state, int maxDepth, double& rays,
-                       bool specularAfterDiffuse) const;
+    // The light reflected at the front of `here` at x, met along din (B units: pi x radiance).
+    Rgb reflectedLight(int here, point3 x, vec3 din, std::uint64_t& state, int maxDepth,
+                       double& rays, bool specularAfterDiffuse) const;
 
     const Scene& scene_;
     ScenePolygons polys_;

@@ -23,19 +23,64 @@ double meanBand(const Rgb& c) {
     return (c.r + c.g + c.b) / 3;
 }
 
-// A point uniform by area on a convex polygon: a triangle of its fan by area, then a point in it.
-point3 uniformPoint(const Polygon& p, double u, double v, double w) {
-    const auto& vs = p.vertices;
-    std::vector<double> areas;
-    double total = 0;
-    for (size_t f = 1; f + 1 < vs.size(); ++f)
-        total += areas.emplace_back(glm::length(glm::cross(vs[f] - vs[0], vs[f + 1] - vs[0])));
-    double pick = u * total;
-    size_t f = 0;
-    while (f + 1 < areas.size() && pick >= areas[f]) pick -= areas[f++];
-    const double r = std::sqrt(v);
-    return (1 - r) * vs[0] + r * (1 - w) * vs[f + 1] + r * w * vs[f + 2];
-}
+// Points uniform by area on a convex polygon: a triangle of its fan by area, then a point in it.
+class PolygonPoints {
+  public:
+    explicit PolygonPoints(const Polygon& p) : vertices_(p.vertices) {
+        double total = 0;
+        for (size_t f = 1; f + 1 < vertices_.size(); ++f)
+            cumulative_.push_back(total +=
+                                  glm::length(glm::cross(vertices_[f] - vertices_[0],
+                                                         vertices_[f + 1] - vertices_[0])));
+    }
+    point3 operator()(double u, double v, double w) const {
+        const double pick = u * cumulative_.back();
+        size_t f = 0;
+        while (f + 1 < cumulative_.size() && pick >= cumulative_[f]) ++f;
+        const double r = std::sqrt(v);
+        return (1 - r) * vertices_[0] + r * (1 - w) * vertices_[f + 1] + r * w * vertices_[f + 2];
+    }
+
+  private:
+    std::vector<point3> vertices_;
+    std::vector<double> cumulative_;
+};
+
+// Where a shot's rays start: uniform on the patch, or (when the solver says where the patch's
+// unshot power is, Shooter::elementPower) on its elements in proportion to their power, uniform
+// within each: a patch lit unevenly (the floor under the glass sphere, with its caustic) sends
+// its light from where it is, as the progressive solver's shot, dB_p F_pj A_p = sum over the
+// patch's elements e of dB_e F_ej A_e, says it should.
+class ShotOrigins {
+  public:
+    ShotOrigins(const Shooter& shooter, const Mesh& mesh) {
+        const size_t n = shooter.skipReceivers.size();
+        if (shooter.elementPower.size() == n && n > 1) {
+            double total = 0;
+            for (size_t k = 0; k < n; ++k) {
+                const int e = shooter.skipReceivers[k];
+                const double p = shooter.elementPower[k];
+                if (e < 0 || size_t(e) >= mesh.elements.size() || !(p > 0)) continue;
+                sources_.emplace_back(mesh.elementPolygon(e));
+                cdf_.push_back(total += p);
+            }
+        }
+        if (sources_.empty()) sources_.emplace_back(shooter.polygon), cdf_.assign(1, 1.0);
+    }
+    point3 operator()(std::uint64_t& s) const {
+        size_t k = 0;
+        if (sources_.size() > 1) {
+            const double pick = uniform01(s) * cdf_.back();
+            k = std::min(size_t(std::upper_bound(cdf_.begin(), cdf_.end(), pick) - cdf_.begin()),
+                         sources_.size() - 1);
+        }
+        return sources_[k](uniform01(s), uniform01(s), uniform01(s));
+    }
+
+  private:
+    std::vector<PolygonPoints> sources_;
+    std::vector<double> cdf_;
+};
 
 } // namespace
 
@@ -59,6 +104,7 @@ void SpecularPathRow::specularRow(const Shooter& shooter, std::vector<double>& r
     const int rays = std::max(
         {1, std::min(options_.rays, options_.minRays), int(std::lround(options_.rays * share))});
     const Polygon& from = shooter.polygon;
+    const ShotOrigins origin(shooter, mesh_);
     auto specularOf = [&](int e) -> const Specular& {
         return scene_.materialOf(scene_.surfaces[size_t(mesh_.elements[size_t(e)].surface)])
             .specular;
@@ -84,8 +130,7 @@ void SpecularPathRow::specularRow(const Shooter& shooter, std::vector<double>& r
             std::uint64_t s = streamSeed(options_.seed, shot * std::uint64_t(chunks) + c);
             const int end = std::min(rays, int(c + 1) * chunkRays);
             for (int k = int(c) * chunkRays; k < end; ++k) {
-                point3 x = uniformPoint(from, uniform01(s), uniform01(s), uniform01(s)) +
-                           lift_ * from.normal;
+                point3 x = origin(s) + lift_ * from.normal;
                 vec3 d = cosineDirection(from.normal, uniform01(s), uniform01(s));
                 auto hit = caster_.intersect(x, d, 0, 1e30);
                 if (!hit || !isSpecular(hit->polygon)) continue; // the direct row's light
@@ -122,8 +167,9 @@ void SpecularPathRow::specularRow(const Shooter& shooter, std::vector<double>& r
         1);
     for (const auto& list : deposits)
         for (const auto& [e, w] : list) row[size_t(e)] += w / rays;
-    for (int e : shooter.skipReceivers)
-        if (e >= 0 && size_t(e) < n) row[size_t(e)] = 0;
+    // The shooter's own elements are not skipped: a patch sends light to itself by way of a
+    // mirror or through glass (the floor around a sphere resting on it, about 1% of the floor's
+    // light in cornell-specular).
 }
 
 } // namespace rad

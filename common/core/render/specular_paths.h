@@ -1,15 +1,20 @@
 // Extended form factors (Sillion and Puech 1989): the row of a shooting patch counts, beside the
 // light it sends straight to each element (any FormFactorRow: the hemicube), the light that
 // reaches an element by way of mirrors and through glass. Those paths are found by rays: from
-// points uniform on the patch, directions cosine-distributed (the diffuse emission), and a ray
-// whose first hit is a mirror or glass continues there (weight Ks at a mirror; at glass
-// reflection or refraction chosen with Fresnel's probabilities F and 1 - F, Tf on the way in),
-// about the surface's shading normal, until it meets a diffuse front face: that element's factor
-// gains weight / rays. Rays whose first hit is diffuse are the direct row's business and are not
-// counted twice. Progressive radiosity shooting with these rows delivers the caustics (the glass
-// sphere's light focused on the floor, the mirror's light thrown on the ceiling) into the
-// radiosity solution, where they then light the rest of the room diffusely; the second pass of
-// step 13 reads them with the rest of B.
+// points on the patch, directions cosine-distributed (the diffuse emission), and a ray whose
+// first hit is a mirror or glass continues there (weight Ks at a mirror; at glass reflection or
+// refraction chosen with Fresnel's probabilities F and 1 - F, Tf on the way in), about the
+// surface's shading normal, until it meets a diffuse front face: that element's factor gains
+// weight / rays. Rays whose first hit is diffuse are the direct row's business and are not
+// counted twice. The points: where the patch's unshot power is, when the solver says
+// (Shooter::elementPower: each element in proportion to its dB A, uniform within it), else
+// uniform on the patch; a patch lit unevenly (the floor under the glass sphere, its caustic)
+// sends its light from where it is. The shooter's own elements are receivers too: a patch lights
+// itself by way of a mirror or a sphere resting on it (the direct row skips them, since a flat
+// patch never sees itself directly). Progressive radiosity shooting with these rows delivers the
+// caustics (the glass sphere's light focused on the floor, the mirror's light thrown on the
+// ceiling) into the radiosity solution, where they then light the rest of the room diffusely;
+// the second pass of step 13 reads them with the rest of B.
 //
 // The estimate is Monte Carlo (noise falls as 1/sqrt(rays)); Ks and Tf enter by their mean over
 // the bands (a row is one number per receiver). Deterministic for a given seed and shot order.

@@ -10,7 +10,9 @@
 #include "core/render/specular_bounce.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 namespace rad {
 
@@ -203,12 +205,26 @@ TwoPassImage TwoPassRenderer::render(const Camera& camera, const TwoPassOptions&
     TwoPassImage out;
     const int w = options.width, h = options.height;
     out.radiance = ImageF(w, h);
-    // Slices of rows, so that progress is reported from the calling thread between them.
-    const int slice = std::max(1, h / 50);
-    for (int y = 0; y < h; y += slice) {
-        out.raysCast += renderRows(camera, options, out.radiance, y, std::min(h, y + slice));
-        if (progress) progress(double(std::min(h, y + slice)) / h);
-    }
+    // All rows in one parallel loop; progress from the calling thread as its rows finish.
+    const EyeRays eyeRays(camera, w, h);
+    auto sample = [&](double px, double py, std::uint64_t& state, double& rays) {
+        return radiance(camera.eye, eyeRays.direction(px, py), options, rays, state);
+    };
+    std::atomic<int> rowsDone{0};
+    const std::thread::id caller = std::this_thread::get_id();
+    Stopwatch sinceReport;
+    auto afterRow = [&](int) {
+        const int done = rowsDone.fetch_add(1) + 1;
+        if (progress && std::this_thread::get_id() == caller && sinceReport.seconds() > 0.05) {
+            progress(double(done) / h);
+            sinceReport = Stopwatch();
+        }
+    };
+    out.raysCast = renderPixelRows(out.radiance, 0, h, options.samplesPerPixel, options.seed,
+                                   sample, afterRow);
+    if (progress) progress(1.0);
+    out.seconds = clock.seconds();
+    if (!options.surfaceIds) return out;
     out.surface.assign(size_t(w) * size_t(h), -1);
     const EyeRays eye(camera, w, h);
     parallelFor(size_t(h), [&](size_t y) {

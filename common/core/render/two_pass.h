@@ -42,11 +42,14 @@ struct TwoPassOptions {
     std::uint64_t seed = 1;
     double minWeight = 1e-3; // a branch whose weight falls below this is not traced
     int glossySamples = 4;   // lobe directions at a glossy surface met by an eye ray (1 deeper)
+    bool surfaceIds = true;  // render(): also the surface each pixel's centre ray meets (a ray
+                             // per pixel more, for comparing images; the CLI needs none)
 };
 
 struct TwoPassImage {
     ImageF radiance;          // linear radiance, top row first (as the HDR images: B/pi)
-    std::vector<int> surface; // per pixel: the surface the centre ray meets first, or -1
+    std::vector<int> surface; // per pixel: the surface the centre ray meets first, or -1 (empty
+                              // without options.surfaceIds)
     double seconds = 0;
     double raysCast = 0;
 };

@@ -109,6 +109,11 @@ int ProgressiveSolver::shoot() {
     dBp /= patch.polygon.area;
     // One row of form factors from the patch to every element
     Shooter shooter{patch.polygon, options_.samples, patch.elements, shootingPoints(p)};
+    std::vector<Rgb> shot; // what the patch's elements shoot now
+    for (int e : patch.elements) {
+        shooter.elementPower.push_back(bandSum(dB_[size_t(e)]) * mesh_.elements[size_t(e)].area);
+        shot.push_back(dB_[size_t(e)]);
+    }
     rows_->computeRow(shooter, row_);
     // Shoot: every element receives dB_p F_pj A_p / A_j and reflects rho_j of it
     const double m2 = mesh_.squareMetresPerUnit();
@@ -122,8 +127,11 @@ int ProgressiveSolver::shoot() {
         B_[j] += dR;
         absorbed_ += (Rgb(1.0) - mesh_.rho(e)) * arriving * (e.area * m2);
     }
-    // The patch has shot all it had
-    for (int e : patch.elements) dB_[size_t(e)] = Rgb(0.0);
+    // The patch has shot all it had (what it sent itself, by way of a mirror, is left to shoot)
+    for (size_t k = 0; k < patch.elements.size(); ++k) {
+        Rgb& d = dB_[size_t(patch.elements[k])];
+        d = glm::max(d - shot[k], Rgb(0.0));
+    }
     shotB_[size_t(p)] += dBp;
     lastSequential_ = p;
     history_.add({shots() + 1, p, unshotFraction()});
