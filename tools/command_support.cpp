@@ -4,6 +4,7 @@
 #include "core/display/tonemap.h"
 #include "core/io/output_set.h"
 #include "core/io/text_parse.h"
+#include "core/io/utf8.h"
 #include "core/scene/builtin_scenes.h"
 
 #include <algorithm>
@@ -46,7 +47,7 @@ vec3 unitDirection(const vec3& v) {
 Scene loadCommandScene(const std::string& argument) {
     Scene scene = loadSceneArgument(argument);
     for (const std::string& w : scene.warnings)
-        std::fprintf(stderr, "radiosity: warning: %s\n", w.c_str());
+        std::fprintf(stderr, "radiosity: warning: %s\n", messageLine(w).c_str());
     return scene;
 }
 

@@ -20,6 +20,7 @@
 
 #include "core/base/error.h"
 #include "core/io/output_set.h"
+#include "core/io/utf8.h"
 #include "gl/context_check.h"
 #include "shell/common/headless.h"
 
@@ -51,12 +52,41 @@ constexpr int internalError = 70; // EX_SOFTWARE: a bug of the program, not of i
             std::fprintf(stderr,
                          "radiosity: internal error (a bug of the program, not of its input): "
                          "%s\n",
-                         x.what());
+                         rad::messageLine(x.what()).c_str());
             std::_Exit(internalError);
         } catch (...) {
         }
     }
     std::abort();
+}
+
+// A command line that does not parse: the cause, the usage of the subcommand whose options were
+// wrong, and where the options are described. Exit status 2.
+int reportParseError(CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+    // Name the subcommand whose options were wrong, and show how it is used.
+    CLI::App* at = &app;
+    for (auto* sub : app.get_subcommands()) at = sub;
+    // A first word that names no subcommand is the cause, not the subcommand missing.
+    std::string known;
+    bool named = false;
+    for (auto* sub : app.get_subcommands({})) {
+        known += (known.empty() ? "" : ", ") + sub->get_name();
+        named = named || (argc > 1 && sub->get_name() == argv[1]);
+    }
+    if (at == &app && argc > 1 && argv[1][0] != '-' && !named) {
+        std::cerr << "radiosity: unknown subcommand '" << rad::messageLine(argv[1])
+                  << "' (the subcommands: " << known << ")\n"
+                  << "Run 'radiosity --help' for the options.\n";
+        return 2;
+    }
+    std::string usage = at->help();
+    if (auto u = usage.find("Usage:"); u != std::string::npos)
+        usage = usage.substr(u + 7, usage.find('\n', u) - u - 7);
+    std::string name = at->get_parent() ? "radiosity " + at->get_name() : "radiosity";
+    std::cerr << "radiosity: " << rad::messageLine(e.what()) << "\n"
+              << "usage: " << (at->get_parent() ? "radiosity " : "") << usage << "\n"
+              << "Run '" << name << " --help' for the options.\n";
+    return 2;
 }
 
 int run(int argc, char** argv) {
@@ -87,22 +117,12 @@ int run(int argc, char** argv) {
     } catch (const CLI::Success&) { // --list-devices has printed
         return 0;
     } catch (const CLI::ParseError& e) {
-        // Name the subcommand whose options were wrong, and show how it is used.
-        CLI::App* at = &app;
-        for (auto* sub : app.get_subcommands()) at = sub;
-        std::string usage = at->help();
-        if (auto u = usage.find("Usage:"); u != std::string::npos)
-            usage = usage.substr(u + 7, usage.find('\n', u) - u - 7);
-        std::string name = at->get_parent() ? "radiosity " + at->get_name() : "radiosity";
-        std::cerr << "radiosity: " << e.what() << "\n"
-                  << "usage: " << (at->get_parent() ? "radiosity " : "") << usage << "\n"
-                  << "Run '" << name << " --help' for the options.\n";
-        return 2;
+        return reportParseError(app, e, argc, argv);
     } catch (const rad::InputError& e) {
-        std::cerr << "radiosity: " << e.what() << "\n";
+        std::cerr << "radiosity: " << rad::messageLine(e.what()) << "\n";
         return 1;
     } catch (const rad::GlContextError& e) {
-        std::cerr << "radiosity: " << e.what() << "\n";
+        std::cerr << "radiosity: " << rad::messageLine(e.what()) << "\n";
         return 3;
     } catch (const std::bad_alloc&) {
         std::cerr << "radiosity: out of memory\n";
@@ -112,7 +132,7 @@ int run(int argc, char** argv) {
         return 4;
     } catch (const std::exception& e) { // Embree's runtime_error, invalid_argument, out_of_range
         std::cerr << "radiosity: internal error (a bug of the program, not of its input): "
-                  << e.what() << "\n";
+                  << rad::messageLine(e.what()) << "\n";
         return internalError;
     }
     return 0;
@@ -127,7 +147,7 @@ int main(int argc, char** argv) {
     try {
         rad::finishStandardOutput();
     } catch (const rad::InputError& e) {
-        std::cerr << "radiosity: " << e.what() << "\n";
+        std::cerr << "radiosity: " << rad::messageLine(e.what()) << "\n";
         if (status == 0) status = 1;
     }
     return status;

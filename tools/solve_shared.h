@@ -9,6 +9,7 @@
 #include "core/base/stopwatch.h"
 #include "core/display/camera.h"
 #include "core/io/output_set.h"
+#include "core/io/utf8.h"
 #include "core/scene/scene.h"
 #include "core/solvers/energy_balance.h"
 #include "core/solvers/final_gather.h"
@@ -84,7 +85,7 @@ class ProgressLine {
     // A problem: printed even when quiet (quiet silences progress, not problems).
     void warn(const std::string& text) {
         end();
-        std::fprintf(stderr, "radiosity: warning: %s\n", text.c_str());
+        std::fprintf(stderr, "radiosity: warning: %s\n", messageLine(text).c_str());
     }
     void end() {
         if (!quiet_ && !phase_.empty()) std::fputc('\n', stderr);

@@ -7,12 +7,17 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace radtest;
 namespace fs = std::filesystem;
@@ -367,5 +372,152 @@ TEST(RoundThree, SceneWarningsReachStderrFromEveryCommand) {
             const std::regex line(std::string("(^|\n)radiosity: warning: [^\n]*") + what);
             EXPECT_TRUE(std::regex_search(r.err, line)) << c << ": " << what << "\n" << r.err;
         }
+    }
+}
+
+// Class 12: the face-simplicity check compared every edge with every other: 20 faces of
+// 10 000 vertices took 74 s in `info`. It now sweeps, and a crossing face is still refused.
+TEST(RoundThree, LargeFacesAreCheckedInTimeAndACrossingOneIsRefused) {
+    const std::string dir = outDir("large-faces");
+    std::string text;
+    const int n = 10000, faces = 20;
+    for (int f = 0; f < faces; ++f) {
+        std::string face = "f";
+        for (int k = 0; k < n; ++k) {
+            const double a = 2 * M_PI * k / n;
+            text += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " " +
+                    std::to_string(f) + "\n";
+            face += ' ';
+            face += std::to_string(f * n + k + 1);
+        }
+        text += face + "\n";
+    }
+    std::ofstream(dir + "big.obj") << text;
+    const auto start = std::chrono::steady_clock::now();
+    auto r = runCommand(exe + " info " + dir + "big.obj");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_LT(seconds, 20.0) << "20 faces of 10 000 vertices took " << seconds << " s";
+    // The last face with two neighbouring vertices swapped: its chords cross
+    const std::string last = "f " + std::to_string(19 * n + 1);
+    std::string crossed = text.substr(0, text.rfind(last));
+    crossed += "f";
+    for (int k = 0; k < n; ++k) {
+        const int v = k == 4000 ? 4001 : k == 4001 ? 4000 : k;
+        crossed += ' ';
+        crossed += std::to_string(19 * n + v + 1);
+    }
+    std::ofstream(dir + "crossed.obj") << crossed + "\n";
+    r = runCommand(exe + " info " + dir + "crossed.obj");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("touches or crosses itself"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+// Class 20: each refusal names its real cause.
+TEST(RoundThree, RefusalsNameTheirRealCause) {
+    const std::string dir = outDir("causes");
+    auto r = runCommand(exe + " bogus");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("unknown subcommand 'bogus'"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("A subcommand is required"), std::string::npos) << r.err;
+    r = runCommand(exe);
+    EXPECT_EQ(r.status, 2) << r.err; // no word at all: a subcommand is still missing
+    // An output through /proc's entry of a descriptor that is not open
+    for (const std::string& c :
+         {std::string("--stats /dev/stdout >&-"), std::string("--stats /dev/fd/9 9>&-")}) {
+        r = runCommand(exe + " solve two-squares --quiet --element-size 0.5 " + c);
+        EXPECT_EQ(r.status, 1) << c << "\n" << r.err;
+        EXPECT_NE(r.err.find("which is not open"), std::string::npos) << c << "\n" << r.err;
+        EXPECT_EQ(r.err.find("cannot write in folder"), std::string::npos) << c << "\n" << r.err;
+    }
+    // A material defined twice: a warning with the prefix of every scene warning
+    std::ofstream(dir + "m.mtl") << "newmtl lamp\nKe 1 1 1\nnewmtl lamp\nKe 2 2 2\n";
+    std::ofstream(dir + "s.obj") << "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl lamp\n"
+                                    "f 1 2 3\n";
+    r = runCommand(exe + " solve " + dir + "s.obj --quiet --size 8x8 --image " + dir + "s.png");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(std::regex_search(
+        r.err, std::regex("(^|\n)radiosity: warning: material 'lamp' is defined more than once")))
+        << r.err;
+}
+
+// Class 16: names and values were copied to stderr byte for byte, a newline splitting the
+// refusal. Every message is printed as one line of UTF-8, other bytes written \xHH.
+TEST(RoundThree, MessagesAreOneLineOfUtf8WhateverTheNames) {
+    const std::string odd = "\"$(printf 'a\\nb\\351')\"";
+    const std::vector<std::string> commands = {
+        "info " + odd + ".obj",
+        "solve two-squares --quiet --method " + odd,
+        "solve two-squares --quiet --image /no/such" + odd + "/x.png",
+        "solve two-squares --quiet --" + odd,
+        "compare two-squares " + odd + ".pfm " + odd + "2.pfm",
+        "info cathedral:" + odd};
+    for (const std::string& c : commands) {
+        auto r = runCommand(exe + " " + c);
+        EXPECT_TRUE(r.status == 1 || r.status == 2) << c << "\n" << r.err;
+        const std::string first = r.err.substr(0, r.err.find('\n'));
+        EXPECT_NE(first.find("a\\x0Ab\\xE9"), std::string::npos) << c << "\n" << r.err;
+        EXPECT_EQ(r.err.find('\xE9'), std::string::npos) << c << "\n" << r.err;
+        if (r.status == 1) {
+            EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c;
+        }
+    }
+}
+
+namespace {
+
+// The names of the hidden temporary files left in a folder.
+std::vector<std::string> tempsLeftIn(const std::string& dir) {
+    std::vector<std::string> left;
+    for (auto& e : fs::directory_iterator(dir))
+        if (e.path().filename().string().find(".tmp") != std::string::npos)
+            left.push_back(e.path().filename().string());
+    return left;
+}
+
+} // namespace
+
+// Class 14: only INT, TERM, HUP and PIPE removed the staged files; a file-size limit, a timer
+// or a user's signal left them.
+TEST(RoundThree, EverySignalThatEndsTheRunRemovesItsTemporaries) {
+    const std::string dir = outDir("signals");
+    const std::string solve = exe + " solve two-squares --quiet --element-size 0.5 --size 512x512 ";
+    // ulimit -f: the HDR (3 MiB) passes the limit while it is written beside its target
+    auto r = runCommand("ulimit -c 0; ulimit -f 100; exec " + solve + "--image " + dir +
+                        "a.png --hdr " + dir + "h.pfm");
+    EXPECT_EQ(r.status, 128 + SIGXFSZ) << r.err;
+    EXPECT_TRUE(tempsLeftIn(dir).empty()) << tempsLeftIn(dir).front();
+    EXPECT_FALSE(fs::exists(dir + "a.png") || fs::exists(dir + "h.pfm"));
+    for (int sig : {SIGUSR1, SIGALRM, SIGQUIT}) {
+        // The HDR fills a FIFO that is opened but never read: the run blocks in its write,
+        // after the PNG is staged beside its target
+        const std::string fifo = dir + "stuck.fifo";
+        fs::remove(fifo);
+        ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+        const int reader = open(fifo.c_str(), O_RDWR | O_NONBLOCK);
+        ASSERT_GE(reader, 0);
+        const pid_t pid = fork();
+        if (pid == 0) {
+            const std::string c = "ulimit -c 0; exec " + solve + "--image " + dir + "a.png --hdr " +
+                                  fifo + " </dev/null 2>/dev/null";
+            execl("/bin/sh", "sh", "-c", c.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        ASSERT_GT(pid, 0);
+        bool staged = false;
+        for (int k = 0; k < 600 && !staged; ++k) {
+            staged = !tempsLeftIn(dir).empty();
+            if (!staged) usleep(50000);
+        }
+        EXPECT_TRUE(staged) << "no staged file appeared within 30 s";
+        kill(pid, sig);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        close(reader);
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << sig << ": " << status;
+        EXPECT_TRUE(tempsLeftIn(dir).empty()) << sig << ": " << tempsLeftIn(dir).front();
+        EXPECT_FALSE(fs::exists(dir + "a.png")) << sig;
     }
 }

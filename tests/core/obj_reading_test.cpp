@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -180,4 +181,70 @@ TEST(ObjReading, TextFilesAreRegularAndBounded) {
         EXPECT_NE(std::string(e.what()).find("is a directory, not a scene file"), std::string::npos)
             << e.what();
     }
+}
+
+namespace {
+
+// A regular n-gon of circumradius 1 as one face, with vertices k and k + 1 swapped when
+// `crossAt` >= 0 (their two chords then cross: a small bow tie in a large face).
+std::string circleFace(int n, int crossAt = -1) {
+    std::vector<int> order(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) order[size_t(k)] = k;
+    if (crossAt >= 0) std::swap(order[size_t(crossAt)], order[size_t(crossAt + 1)]);
+    std::string obj, face = "f";
+    for (int k = 0; k < n; ++k) {
+        const double a = 2 * std::numbers::pi * order[size_t(k)] / n;
+        obj += "v ";
+        obj += std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+        face += ' ';
+        face += std::to_string(k + 1);
+    }
+    return obj + face + "\n";
+}
+
+} // namespace
+
+// Issue 26, class 12: the check compared every edge with every other (10 000 vertices: 3.7 s a
+// face). A sweep along x compares only edges whose extents meet: a large face loads at once,
+// and a crossing anywhere in it is still found.
+TEST(ObjReading, TheSimplicityCheckOfALargeFaceIsFastAndStillExact) {
+    const auto start = std::chrono::steady_clock::now();
+    Scene s = loadObjText(circleFace(10000), "circle.obj");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_NEAR(s.totalArea(), std::numbers::pi, 1e-3);
+    EXPECT_LT(seconds, 3.0) << "a 10 000-vertex face took " << seconds << " s";
+    for (int at : {0, 5000, 9998}) {
+        const std::string e = errorOf(circleFace(10000, at));
+        EXPECT_NE(e.find("touches or crosses itself"), std::string::npos) << at << ": " << e;
+    }
+}
+
+// Class 20: two vertices closer than the tolerance, or a face thinner than it, were refused as
+// touching or crossing themselves; the message names the real cause.
+TEST(ObjReading, ACloseVertexPairOrASliverIsNamedAsSuch) {
+    std::string e = errorOf("v 0 0 0\nv 1 0 0\nv 1 1e-10 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4 5\n");
+    EXPECT_NE(e.find("scene.obj:6:"), std::string::npos) << e;
+    EXPECT_NE(e.find("two vertices 1e-10 apart"), std::string::npos) << e;
+    EXPECT_EQ(e.find("crosses itself"), std::string::npos) << e;
+    e = errorOf("v 0 0 0\nv 1 0 0\nv 1 1e-9 0\nv 0 1e-9 0\nf 1 2 3 4\n"); // 1e9:1
+    EXPECT_NE(e.find("too thin"), std::string::npos) << e;
+    EXPECT_EQ(e.find("crosses itself"), std::string::npos) << e;
+    e = errorOf("v 0 0 0\nv 1 0 0\nv 0.5 5e-10 0\nf 1 2 3\n"); // a thin triangle
+    EXPECT_NE(e.find("too thin"), std::string::npos) << e;
+    // A real bow tie is still named as one
+    e = errorOf("v 0 0 0\nv 2 2 0\nv 2 0 0\nv 0 1 0\nf 1 2 3 4\n");
+    EXPECT_NE(e.find("touches or crosses itself"), std::string::npos) << e;
+}
+
+// Class 20: a material defined twice kept the first definition without a word.
+TEST(ObjReading, AMaterialDefinedTwiceIsAWarning) {
+    const std::string mtl = lampMtl + "newmtl lamp\nKd 0.1 0.1 0.1\nKe 1 1 1\n";
+    Scene s =
+        loadObjText("mtllib m.mtl\n" + triangle + "usemtl lamp\nf 1 2 3\n", "scene.obj", mtl, true);
+    EXPECT_DOUBLE_EQ(s.materialOf(s.surfaces[0]).emission.r, 10.0); // the first is kept
+    int said = 0;
+    for (auto& w : s.warnings)
+        said += w.find("'lamp' is defined more than once") != std::string::npos;
+    EXPECT_EQ(said, 1);
 }

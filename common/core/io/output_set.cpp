@@ -32,7 +32,12 @@ struct TempEntry {
     char path[PATH_MAX] = {};
 };
 TempEntry temps[maxTemps];
-constexpr int cleanedSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
+// Every signal whose default action ends the process and that a user or a limit sends: the
+// terminal's (INT, QUIT, HUP), kill's (TERM, USR1, USR2), timers' (ALRM, VTALRM, PROF), a
+// closed pipe (PIPE) and the resource limits (XCPU under ulimit -t, XFSZ under ulimit -f).
+// Faults (SEGV, BUS, ABRT) are bugs: the program's state cannot be trusted there.
+constexpr int cleanedSignals[] = {SIGINT,  SIGTERM, SIGHUP,    SIGPIPE, SIGQUIT, SIGUSR1,
+                                  SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF, SIGXCPU, SIGXFSZ};
 
 extern "C" void removeTempsAndDie(int sig) {
     for (TempEntry& t : temps)
@@ -217,6 +222,10 @@ size_t OutputSet::add(const std::string& option, const std::string& path) {
             if (errno != ENOENT || throughProc) refuse(errnoText(errno));
             // A new file: its folder must exist and be writable
             if (name.empty() || name == "." || name == "..") refuse("names a folder, not a file");
+            // /dev/stdout, /dev/fd/N: /proc's entry of a descriptor that is not open
+            if (inProc(folder))
+                refuse("names file descriptor " + name +
+                       ", which is not open (a closed standard output, or /dev/fd/N never opened)");
             struct stat fs {};
             if (stat(folder.c_str(), &fs) != 0) {
                 if (errno == ENOENT) refuse("folder '" + folder + "' does not exist");

@@ -74,4 +74,8 @@ std::string quotableUtf8(std::string_view text, std::size_t maxChars) {
     return out;
 }
 
+std::string messageLine(std::string_view text) {
+    return quotableUtf8(text, text.size());
+}
+
 } // namespace rad

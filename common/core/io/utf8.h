@@ -36,4 +36,9 @@ std::string sanitizeUtf8(std::string_view text);
 // written \xHH, at most `maxChars` characters (then cut, ending with "…").
 std::string quotableUtf8(std::string_view text, std::size_t maxChars = 40);
 
+// A message as it is printed on one line of stderr: the whole text, ill-formed bytes and control
+// characters (a newline in a file name, an escape sequence) written \xHH. Every refusal and
+// warning of the radiosity command passes through it where it is printed.
+std::string messageLine(std::string_view text);
+
 } // namespace rad

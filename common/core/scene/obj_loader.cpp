@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double largestCoordinate = 1e9; // beyond this, single-precision GL loses the scene
-constexpr size_t largestFace = 10000;     // vertices of one face: the simplicity test is n²
+constexpr size_t largestFace = 10000;     // vertices of one face
 
 using Words = std::vector<std::string>;
 
@@ -378,15 +378,13 @@ ObjText readObj(const std::string& text, const std::string& file) {
     return out;
 }
 
-// A face that touches or crosses itself (a hole given in bridged "keyhole" form, a bow tie)
-// has no single area the mesher can keep: refused. Checked in the face's plane, edges that
-// are not neighbours must stay apart; neighbours must not fold back onto each other.
-void checkSimple(const std::vector<point3>& loop, const std::string& file, int line) {
+// A face's loop in its own plane: the two coordinates across its largest normal component,
+// exact repeats of a vertex removed. Empty when the face has no area to speak of (it is dropped
+// later as degenerate).
+std::vector<glm::dvec2> planarLoop(const std::vector<point3>& loop, double size, double& area) {
     vec3 n = newellNormal(loop);
-    Bounds b;
-    for (auto& v : loop) b.add(v);
-    double size = b.diagonal();
-    if (!(glm::length(n) / 2 > 1e-12 * size * size)) return; // degenerate: dropped later
+    area = glm::length(n) / 2;
+    if (!(area > 1e-12 * size * size)) return {};
     int axis = std::abs(n.x) > std::abs(n.y) ? (std::abs(n.x) > std::abs(n.z) ? 0 : 2)
                                              : (std::abs(n.y) > std::abs(n.z) ? 1 : 2);
     std::vector<glm::dvec2> p;
@@ -397,39 +395,102 @@ void checkSimple(const std::vector<point3>& loop, const std::string& file, int l
         if (p.empty() || q != p.back()) p.push_back(q);
     }
     while (p.size() > 1 && p.front() == p.back()) p.pop_back();
-    size_t m = p.size();
-    if (m < 3) return;
-    double eps = 1e-9 * size;
-    auto cross = [](glm::dvec2 a, glm::dvec2 c) { return a.x * c.y - a.y * c.x; };
-    auto pointSegment = [](glm::dvec2 q, glm::dvec2 a, glm::dvec2 c) {
-        glm::dvec2 d = c - a;
-        double t = std::clamp(glm::dot(q - a, d) / glm::dot(d, d), 0.0, 1.0);
-        return glm::length(q - (a + t * d));
-    };
-    auto segments = [&](glm::dvec2 a, glm::dvec2 c, glm::dvec2 e, glm::dvec2 f) {
-        double d1 = cross(c - a, e - a), d2 = cross(c - a, f - a);
-        double d3 = cross(f - e, a - e), d4 = cross(f - e, c - e);
-        if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) &&
-            ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-            return 0.0;
-        return std::min({pointSegment(a, e, f), pointSegment(c, e, f), pointSegment(e, a, c),
-                         pointSegment(f, a, c)});
-    };
-    auto refuse = [&] {
-        throw InputError(located(file, line,
-                                 "the face touches or crosses itself: give a polygon with a hole "
-                                 "as simple polygons, not in bridged (keyhole) form"));
-    };
+    if (p.size() < 3) return {};
+    return p;
+}
+
+std::string shortDistance(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return buf;
+}
+
+double cross2(glm::dvec2 a, glm::dvec2 c) {
+    return a.x * c.y - a.y * c.x;
+}
+
+double pointSegment(glm::dvec2 q, glm::dvec2 a, glm::dvec2 c) {
+    glm::dvec2 d = c - a;
+    double t = std::clamp(glm::dot(q - a, d) / glm::dot(d, d), 0.0, 1.0);
+    return glm::length(q - (a + t * d));
+}
+
+// The distance between segments ac and ef: 0 when they cross.
+double segmentDistance(glm::dvec2 a, glm::dvec2 c, glm::dvec2 e, glm::dvec2 f) {
+    double d1 = cross2(c - a, e - a), d2 = cross2(c - a, f - a);
+    double d3 = cross2(f - e, a - e), d4 = cross2(f - e, c - e);
+    if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+        return 0.0;
+    return std::min({pointSegment(a, e, f), pointSegment(c, e, f), pointSegment(e, a, c),
+                     pointSegment(f, a, c)});
+}
+
+// True when two edges of the loop that are not neighbours come within eps of each other. A
+// sweep along x: the edges sorted by their left end, each compared only with the edges that
+// start before its right end (plus eps) — n log n for the faces meshes hold, rather than n².
+bool edgesMeet(const std::vector<glm::dvec2>& p, double eps) {
+    const size_t m = p.size();
+    std::vector<size_t> order(m);
+    std::vector<double> lo(m), hi(m);
     for (size_t i = 0; i < m; ++i) {
-        glm::dvec2 a = p[i], c = p[(i + 1) % m], e = p[(i + 2) % m];
-        // Neighbours fold back when the corner between them turns by 180 degrees.
-        if (std::abs(cross(c - a, e - c)) <= eps * glm::length(c - a) && glm::dot(c - a, e - c) < 0)
-            refuse();
-        for (size_t j = i + 2; j < m; ++j) {
-            if (i == 0 && j == m - 1) continue; // neighbours through vertex 0
-            if (segments(a, c, p[j], p[(j + 1) % m]) <= eps) refuse();
+        order[i] = i;
+        lo[i] = std::min(p[i].x, p[(i + 1) % m].x);
+        hi[i] = std::max(p[i].x, p[(i + 1) % m].x);
+    }
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return lo[a] < lo[b]; });
+    for (size_t k = 0; k < m; ++k) {
+        const size_t i = order[k];
+        const double iyLo = std::min(p[i].y, p[(i + 1) % m].y) - eps;
+        const double iyHi = std::max(p[i].y, p[(i + 1) % m].y) + eps;
+        for (size_t l = k + 1; l < m && lo[order[l]] <= hi[i] + eps; ++l) {
+            const size_t j = order[l];
+            const size_t d = i > j ? i - j : j - i;
+            if (d == 1 || d == m - 1) continue; // neighbours share a vertex
+            glm::dvec2 e = p[j], f = p[(j + 1) % m];
+            if (std::max(e.y, f.y) < iyLo || std::min(e.y, f.y) > iyHi) continue;
+            if (segmentDistance(p[i], p[(i + 1) % m], e, f) <= eps) return true;
         }
     }
+    return false;
+}
+
+// A face that touches or crosses itself (a hole given in bridged "keyhole" form, a bow tie)
+// has no single area the mesher can keep: refused. Checked in the face's plane, edges that
+// are not neighbours must stay apart; neighbours must not fold back onto each other. What is
+// refused names its cause: two vertices closer than the tolerance (1e-9 of the face's size),
+// a face thinner than it (a sliver), or a loop that really meets itself.
+void checkSimple(const std::vector<point3>& loop, const std::string& file, int line) {
+    Bounds b;
+    for (auto& v : loop) b.add(v);
+    const double size = b.diagonal();
+    double area = 0;
+    const std::vector<glm::dvec2> p = planarLoop(loop, size, area);
+    const size_t m = p.size();
+    if (m < 3) return;
+    const double eps = 1e-9 * size;
+    auto refuse = [&](const std::string& why) { throw InputError(located(file, line, why)); };
+    double shortest = size;
+    for (size_t i = 0; i < m; ++i)
+        shortest = std::min(shortest, glm::length(p[(i + 1) % m] - p[i]));
+    bool meets = shortest <= eps;
+    for (size_t i = 0; i < m && !meets; ++i) {
+        glm::dvec2 a = p[i], c = p[(i + 1) % m], e = p[(i + 2) % m];
+        // Neighbours fold back when the corner between them turns by 180 degrees.
+        meets = std::abs(cross2(c - a, e - c)) <= eps * glm::length(c - a) &&
+                glm::dot(c - a, e - c) < 0;
+    }
+    if (!meets) meets = m > 3 && edgesMeet(p, eps);
+    if (!meets) return;
+    // Twice the area over the size is the face's width where it is a thin strip.
+    if (2 * area / size <= 10 * eps)
+        refuse("the face is too thin to mesh (a sliver " + shortDistance(2 * area / size) +
+               " wide and " + shortDistance(size) + " long): widen it or drop it");
+    if (shortest <= eps)
+        refuse("the face has two vertices " + shortDistance(shortest) +
+               " apart, closer than its tolerance (1e-9 of its size " + shortDistance(size) +
+               "): merge them or drop one");
+    refuse("the face touches or crosses itself: give a polygon with a hole as simple polygons, "
+           "not in bridged (keyhole) form");
 }
 
 // Every library the OBJ names is read, each once, before any name is looked up.
@@ -541,8 +602,13 @@ Scene buildScene(const std::string& objText, const std::string& file,
     Scene scene;
     // The file name is bytes: a name that is not UTF-8 is shown with U+FFFD in its place.
     scene.name = sanitizeUtf8(fs::path(file).stem().string());
-    std::map<std::string, int> materialIndex; // the first definition of a name wins
-    for (auto& m : materials) materialIndex.emplace(m.name, scene.addMaterial(m));
+    std::map<std::string, int> materialIndex; // the first definition of a name wins, said so
+    std::set<std::string> warned;
+    for (auto& m : materials)
+        if (!materialIndex.emplace(m.name, scene.addMaterial(m)).second &&
+            warned.insert(m.name).second)
+            scene.warnings.push_back("material '" + m.name +
+                                     "' is defined more than once: the first definition is kept");
     for (auto& [line, name] : obj.usedMaterials)
         if (!materialIndex.count(name))
             throw InputError(
