@@ -73,17 +73,15 @@ int reportParseError(CLI::App& app, const CLI::ParseError& e, int argc, char** a
         known += (known.empty() ? "" : ", ") + sub->get_name();
         named = named || (argc > 1 && sub->get_name() == argv[1]);
     }
-    if (at == &app && argc > 1 && argv[1][0] != '-' && !named) {
-        std::cerr << "radiosity: unknown subcommand '" << rad::messageLine(argv[1])
-                  << "' (the subcommands: " << known << ")\n"
-                  << "Run 'radiosity --help' for the options.\n";
-        return 2;
-    }
+    std::string cause = rad::messageLine(e.what());
+    if (at == &app && argc > 1 && argv[1][0] != '-' && !named)
+        cause = "unknown subcommand '" + rad::messageLine(argv[1]) +
+                "' (the subcommands: " + known + ")";
     std::string usage = at->help();
     if (auto u = usage.find("Usage:"); u != std::string::npos)
         usage = usage.substr(u + 7, usage.find('\n', u) - u - 7);
     std::string name = at->get_parent() ? "radiosity " + at->get_name() : "radiosity";
-    std::cerr << "radiosity: " << rad::messageLine(e.what()) << "\n"
+    std::cerr << "radiosity: " << cause << "\n"
               << "usage: " << (at->get_parent() ? "radiosity " : "") << usage << "\n"
               << "Run '" << name << " --help' for the options.\n";
     return 2;
