@@ -115,8 +115,10 @@ TEST(CliRender, BadOptionsAreOneClearMessage) {
     EXPECT_NE(glass.err.find("needs Ni"), std::string::npos) << glass.err;
 }
 
-// The radiosity pass is solve's, with solve's defaults (tools/command_support.h, firstPass: one
-// place defines them): the same mesh and the same shots as `solve --final-gather 0` (the gather
+// The radiosity pass is solve's progressive method, with its defaults (tools/command_support.h,
+// firstPass: one place defines them; solve's own default method is the hierarchy, which casts
+// rays where this pass draws hemicubes): the same mesh and the same shots as `solve --method
+// progressive --final-gather 0` (the gather
 // is solve's display, not its solution), which draws the elements' own solution as render reads
 // it.
 TEST(CliRender, TheRadiosityPassIsSolvesAtItsDefaults) {
@@ -126,8 +128,9 @@ TEST(CliRender, TheRadiosityPassIsSolvesAtItsDefaults) {
     std::smatch elements, shots;
     ASSERT_TRUE(std::regex_search(r.err, elements, std::regex("([0-9]+) elements"))) << r.err;
     ASSERT_TRUE(std::regex_search(r.err, shots, std::regex("([0-9]+) shots"))) << r.err;
-    auto s = runCommand(exe + " solve cornell-specular --final-gather 0 --quiet --stats " + out +
-                        "defaults.json");
+    auto s = runCommand(
+        exe + " solve cornell-specular --method progressive --final-gather 0 --quiet --stats " +
+        out + "defaults.json");
     ASSERT_EQ(s.status, 0) << s.err;
     std::ifstream f(out + "defaults.json");
     const nlohmann::json j = nlohmann::json::parse(f);
