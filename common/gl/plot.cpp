@@ -65,7 +65,10 @@ void drawPlot(Painter& p, TextRenderer& t, const Plot& plot, const PlotFrame& f,
     p.rect(f.x, f.y, f.width, f.height, Rgba(0, 0, 0, 0.65f));
     double ts = f.textSize, pad = ts * 0.6;
     const auto ax = [](double v, bool log) { return log ? std::log10(v) : v; };
-    const auto [x0, x1, y0, y1] = dataRange(plot);
+    // (plain names, not a structured binding: lambdas below capture them, which clang 14, the
+    // web and fuzz builds' compiler, refuses for bindings)
+    const std::array<double, 4> range = dataRange(plot);
+    const double x0 = range[0], x1 = range[1], y0 = range[2], y1 = range[3];
     // The drawing area inside the panel: room for the title above, labels left and below.
     double left = f.x + pad + t.width("0,0000", ts), right = f.x + f.width - pad;
     const double keyTop = f.y + pad + t.lineHeight(ts) * 1.05,
