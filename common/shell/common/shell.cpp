@@ -50,6 +50,10 @@ std::string App::number(double v, int digits) const {
     if (a == 0 || (a >= 1e-3 && a < 1e5)) {
         int decimals =
             a == 0 ? digits - 1 : std::max(0, digits - 1 - int(std::floor(std::log10(a))));
+        // a value that rounds up to the next power of ten keeps its count of digits: 0.99999999
+        // at 7 digits reads 1.000000, as 1.00000001 does (not 1.0000000)
+        if (decimals > 0 && std::round(a * std::pow(10.0, decimals)) >= std::pow(10.0, digits))
+            --decimals;
         std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
         s = buf;
     } else {
